@@ -1,0 +1,96 @@
+//! Redistribution of drop nodes along the meridian.
+//!
+//! A drop surface is not material: only the normal velocity moves it, and its nodes are placed
+//! back after every accepted step at the arclength fractions of the reference clustering,
+//! `s_j / L = (2/π) g(t_j)` (s from the pole, L the quarter length), by Newton's method on the
+//! spectral interpolant of the current meridian. The shape itself is unchanged to spectral
+//! accuracy.
+
+use crate::model::Problem;
+use crate::quadrature::GaussRule;
+use crate::shape::clustering_map;
+use crate::spectral::{coefficient_matrix, Parity};
+use std::f64::consts::PI;
+
+/// Spectral series of the current meridian.
+struct Series {
+    a: Vec<f64>,
+    b: Vec<f64>,
+}
+
+impl Series {
+    fn value(&self, t: f64, d: usize) -> (f64, f64) {
+        let x = self
+            .a
+            .iter()
+            .enumerate()
+            .map(|(k, c)| c * Parity::CosOdd.basis(k, t, d))
+            .sum();
+        let r = self
+            .b
+            .iter()
+            .enumerate()
+            .map(|(k, c)| c * Parity::SinOdd.basis(k, t, d))
+            .sum();
+        (x, r)
+    }
+
+    fn metric(&self, t: f64) -> f64 {
+        let (xt, rt) = self.value(t, 1);
+        xt.hypot(rt)
+    }
+
+    /// ∫_{t0}^{t1} |x_t| dt by Gauss–Legendre.
+    fn length(&self, rule: &GaussRule, t0: f64, t1: f64) -> f64 {
+        let h = t1 - t0;
+        (0..rule.len())
+            .map(|j| h * rule.weights[j] * self.metric(t0 + h * rule.nodes[j]))
+            .sum()
+    }
+}
+
+/// Nodes of the meridian through (x, r) moved along it to the reference arclength fractions.
+pub fn redistribute(problem: &Problem, x: &[f64], r: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let m = x.len();
+    let series = Series {
+        a: coefficient_matrix(Parity::CosOdd, m).apply(x),
+        b: coefficient_matrix(Parity::SinOdd, m).apply(r),
+    };
+    let rule = GaussRule::new(12);
+    let labels = &problem.disc.labels;
+    // Cumulative arclength at the breakpoints 0, t_0, …, t_{M−1}, π/2.
+    let mut breaks = vec![0.0];
+    breaks.extend(labels.iter().copied());
+    breaks.push(PI / 2.0);
+    let mut cumulative = vec![0.0];
+    for w in breaks.windows(2) {
+        let last = *cumulative.last().expect("non-empty");
+        cumulative.push(last + series.length(&rule, w[0], w[1]));
+    }
+    let total = *cumulative.last().expect("non-empty");
+    let alpha = problem.shape.clustering;
+    let mut xn = Vec::with_capacity(m);
+    let mut rn = Vec::with_capacity(m);
+    for &tj in labels {
+        let target = total * 2.0 / PI * clustering_map(alpha, tj).0;
+        // Bracketing interval, then Newton from its start.
+        let p = cumulative
+            .partition_point(|&s| s <= target)
+            .clamp(1, breaks.len() - 1)
+            - 1;
+        let (lo, hi) = (breaks[p], breaks[p + 1]);
+        let mut tau = lo + (hi - lo) * (target - cumulative[p]) / (cumulative[p + 1] - cumulative[p]);
+        for _ in 0..20 {
+            let s = cumulative[p] + series.length(&rule, lo, tau);
+            let step = (s - target) / series.metric(tau);
+            tau = (tau - step).clamp(lo, hi);
+            if step.abs() < 1e-15 {
+                break;
+            }
+        }
+        let (xv, rv) = series.value(tau, 0);
+        xn.push(xv);
+        rn.push(rv);
+    }
+    (xn, rn)
+}

@@ -1,0 +1,184 @@
+//! Trigonometric interpolation on the quarter meridian with the axis and fore-aft symmetries
+//! built in.
+//!
+//! The Lagrangian label `t ∈ [0, π/2]` runs from the pole (t = 0) to the equator (t = π/2);
+//! the full meridian is `t ∈ [0, π]`. The M material points sit at
+//! `t_j = (j + ½) π / (2M)`, j = 0..M−1 (never on the axis or the equator). A quantity is
+//! expanded in the basis of its symmetry class:
+//!
+//! | class | basis | examples |
+//! |---|---|---|
+//! | [`Parity::CosOdd`] | `cos((2k+1)t)`, k = 0..M−1 | axial position x, axial load q_x |
+//! | [`Parity::SinOdd`] | `sin((2k+1)t)`, k = 0..M−1 | radius r, radial load q_r |
+//! | [`Parity::CosEven`] | `cos(2kt)`, k = 0..M−1 | stretches, tensions, curvatures, q_n |
+//! | [`Parity::SinEven`] | `sin(2kt)`, k = 1..M | meridional load q_s |
+//!
+//! On the nodes these bases are the DCT-IV, DST-IV, DCT-II and DST-II matrices, whose
+//! discrete orthogonality gives the interpolation coefficients in closed form. Smooth
+//! (analytic) profiles converge geometrically.
+
+use std::f64::consts::PI;
+
+/// Symmetry class of a field on the meridian (see the module table).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Parity {
+    /// `cos((2k+1)t)`: even about the axis, odd about the equator.
+    CosOdd,
+    /// `sin((2k+1)t)`: odd about the axis, even about the equator.
+    SinOdd,
+    /// `cos(2kt)`: even about both.
+    CosEven,
+    /// `sin(2kt)`: odd about both.
+    SinEven,
+}
+
+impl Parity {
+    /// Frequency of basis function k.
+    fn frequency(self, k: usize) -> f64 {
+        match self {
+            Parity::CosOdd | Parity::SinOdd => (2 * k + 1) as f64,
+            Parity::CosEven => (2 * k) as f64,
+            Parity::SinEven => (2 * k + 2) as f64,
+        }
+    }
+
+    fn is_cos(self) -> bool {
+        matches!(self, Parity::CosOdd | Parity::CosEven)
+    }
+
+    /// d-th derivative of basis function k at t.
+    pub fn basis(self, k: usize, t: f64, d: usize) -> f64 {
+        let w = self.frequency(k);
+        // cos^{(d)}(wt) = w^d cos(wt + dπ/2); sin^{(d)}(wt) = w^d sin(wt + dπ/2).
+        let phase = w * t + d as f64 * PI / 2.0;
+        let v = if self.is_cos() { phase.cos() } else { phase.sin() };
+        w.powi(d as i32) * v
+    }
+}
+
+/// The M material labels `t_j = (j + ½)π/(2M)`.
+pub fn node_labels(m: usize) -> Vec<f64> {
+    (0..m)
+        .map(|j| (j as f64 + 0.5) * PI / (2.0 * m as f64))
+        .collect()
+}
+
+/// Dense row-major matrix.
+#[derive(Debug, Clone)]
+pub struct Matrix {
+    /// Rows.
+    pub rows: usize,
+    /// Columns.
+    pub cols: usize,
+    /// Entries, row-major.
+    pub data: Vec<f64>,
+}
+
+impl Matrix {
+    /// Product with a vector.
+    pub fn apply(&self, v: &[f64]) -> Vec<f64> {
+        debug_assert_eq!(v.len(), self.cols);
+        self.data
+            .chunks_exact(self.cols)
+            .map(|row| row.iter().zip(v).map(|(a, b)| a * b).sum())
+            .collect()
+    }
+
+    /// Entry (i, j).
+    pub fn get(&self, i: usize, j: usize) -> f64 {
+        self.data[i * self.cols + j]
+    }
+}
+
+/// Coefficient map: `coef = C · nodal values` for the class on M nodes, from the discrete
+/// orthogonality of the DCT/DST-II and -IV bases.
+pub fn coefficient_matrix(parity: Parity, m: usize) -> Matrix {
+    let t = node_labels(m);
+    let mut data = vec![0.0; m * m];
+    for k in 0..m {
+        // Σ_j φ_k(t_j)² = M/2, except the constant (CosEven k=0) and the Nyquist (SinEven k=M-1): M.
+        let norm = match (parity, k) {
+            (Parity::CosEven, 0) => m as f64,
+            (Parity::SinEven, k) if k == m - 1 => m as f64,
+            _ => m as f64 / 2.0,
+        };
+        for (j, &tj) in t.iter().enumerate() {
+            data[k * m + j] = parity.basis(k, tj, 0) / norm;
+        }
+    }
+    Matrix {
+        rows: m,
+        cols: m,
+        data,
+    }
+}
+
+/// Matrix mapping the M nodal values of a field of the given class to its d-th derivative at
+/// the labels `at`.
+pub fn evaluation_matrix(parity: Parity, m: usize, at: &[f64], d: usize) -> Matrix {
+    let c = coefficient_matrix(parity, m);
+    let mut data = vec![0.0; at.len() * m];
+    for (i, &t) in at.iter().enumerate() {
+        let phi: Vec<f64> = (0..m).map(|k| parity.basis(k, t, d)).collect();
+        for j in 0..m {
+            data[i * m + j] = (0..m).map(|k| phi[k] * c.get(k, j)).sum();
+        }
+    }
+    Matrix {
+        rows: at.len(),
+        cols: m,
+        data,
+    }
+}
+
+/// Evaluates the d-th derivative of the interpolant of `values` (class `parity`) at one label.
+pub fn interpolate(parity: Parity, values: &[f64], t: f64, d: usize) -> f64 {
+    let m = values.len();
+    let c = coefficient_matrix(parity, m);
+    let coef = c.apply(values);
+    coef.iter()
+        .enumerate()
+        .map(|(k, a)| a * parity.basis(k, t, d))
+        .sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn interpolation_reproduces_nodal_values() {
+        for parity in [
+            Parity::CosOdd,
+            Parity::SinOdd,
+            Parity::CosEven,
+            Parity::SinEven,
+        ] {
+            let m = 9;
+            let t = node_labels(m);
+            let e = evaluation_matrix(parity, m, &t, 0);
+            for i in 0..m {
+                for j in 0..m {
+                    let want = if i == j { 1.0 } else { 0.0 };
+                    assert!((e.get(i, j) - want).abs() < 1e-13, "{parity:?} {i} {j}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn derivative_of_smooth_profile_converges_spectrally() {
+        // x = cos(g(t)) with a clustering map: derivative exact to near round-off at M = 32.
+        let g = |t: f64| t - 0.375 * (2.0 * t).sin();
+        let dg = |t: f64| 1.0 - 0.75 * (2.0 * t).cos();
+        let m = 32;
+        let t = node_labels(m);
+        let x: Vec<f64> = t.iter().map(|&t| g(t).cos()).collect();
+        let probe = [0.0, 0.3, 1.0, PI / 2.0];
+        let d = evaluation_matrix(Parity::CosOdd, m, &probe, 1).apply(&x);
+        for (p, v) in probe.iter().zip(d) {
+            let exact = -g(*p).sin() * dg(*p);
+            assert!((v - exact).abs() < 1e-11, "t = {p}: {v} vs {exact}");
+        }
+    }
+}

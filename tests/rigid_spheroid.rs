@@ -1,0 +1,49 @@
+//! The paper's Table 1 test: a rigid prolate spheroid of axis ratio 4 held fixed in the
+//! straining flow. With the exact fluid traction `f = T·n` (`reference/physics.md` §4, Kim &
+//! Karrila's stresslet function), the single layer `v = v∞ − (1/8π)∫ M·f dl` must vanish on the
+//! surface. The paper reached 1e-4 of v∞ with 31 points; we require 1e-8 with ≤ 32 nodes on the
+//! quarter meridian, and show the error falls geometrically with N.
+
+use capsim::discretization::{Discretization, DEFAULT_GAUSS_POINTS};
+use capsim::exact::rigid_prolate_traction;
+use capsim::flow::{Elongational, ImposedFlow};
+use capsim::geometry::Geometry;
+use capsim::shape::{Shape, ShapeKind};
+use capsim::single_layer::single_layer_velocity;
+
+/// max |v| / max |v∞| on the nodes of a 4:1 spheroid with M nodes.
+fn relative_residual(m: usize) -> f64 {
+    let shape = Shape::isovolumic(ShapeKind::Spheroid, 4.0).unwrap();
+    let disc = Discretization::new(m, DEFAULT_GAUSS_POINTS);
+    let (x, r): (Vec<f64>, Vec<f64>) = disc.labels.iter().map(|&t| { let p = shape.point(t); (p.x, p.r) }).unzip();
+    let geom = Geometry::new(&disc, &x, &r);
+    let (t1, t2) = rigid_prolate_traction(shape.a, shape.b).unwrap();
+    // Force on the fluid is −f.
+    let gx: Vec<f64> = geom.normal.iter().map(|n| -t1 * n.0).collect();
+    let gr: Vec<f64> = geom.normal.iter().map(|n| -t2 * n.1).collect();
+    let (vx, vr) = single_layer_velocity(&disc, &x, &r, &gx, &gr);
+    let mut vmax: f64 = 0.0;
+    let mut vinf: f64 = 0.0;
+    for j in 0..m {
+        let (ux, ur) = Elongational.velocity(x[j], r[j]);
+        vmax = vmax.max((vx[j] + ux).hypot(vr[j] + ur));
+        vinf = vinf.max(ux.hypot(ur));
+    }
+    vmax / vinf
+}
+
+#[test]
+fn rigid_prolate_spheroid_is_held_still() {
+    let mut last = 1.0;
+    for m in [8, 16, 24, 32] {
+        let e = relative_residual(m);
+        println!("M = {m:3}: max|v|/max|v∞| = {e:.3e}");
+        if m == 32 {
+            assert!(e < 1e-8, "residual {e:.2e} at M = 32");
+        }
+        if m > 8 && last > 1e-12 {
+            assert!(e < last, "residual must fall with M");
+        }
+        last = e;
+    }
+}
