@@ -52,8 +52,9 @@ mod tests {
 
     #[test]
     fn both_branches_agree_at_switch() {
-        let a = complete_elliptic_from_m1(NEAR_SINGULAR_M1 * (1.0 - 1e-12));
-        let b = ellip::ellipke(1.0 - NEAR_SINGULAR_M1).unwrap();
+        let m1 = NEAR_SINGULAR_M1 * (1.0 - 1e-12);
+        let a = complete_elliptic_from_m1(m1);
+        let b = ellip::ellipke(1.0 - m1).unwrap();
         assert!((a.0 - b.0).abs() < 1e-13 && (a.1 - b.1).abs() < 1e-13);
     }
 

@@ -7,7 +7,7 @@
 //! (the paper's kernel J = −M; the sign is fixed by physics: a tensed membrane pulls the fluid
 //! inwards, and a drop in extension stretches along x).
 
-use crate::discretization::{Discretization, DEFAULT_GAUSS_POINTS};
+use crate::discretization::{Discretization, LoadSymmetry, DEFAULT_GAUSS_POINTS};
 use crate::error::CapsimError;
 use crate::flow::{Elongational, ImposedFlow};
 use crate::geometry::Geometry;
@@ -86,10 +86,20 @@ impl Problem {
             ));
         }
         let disc = Discretization::new(nodes, DEFAULT_GAUSS_POINTS);
-        let points: Vec<_> = disc.labels.iter().map(|&t| shape.point(t)).collect();
+        // The reference metric comes from the same spectral derivative as the deformed one, so
+        // the discrete reference state is exactly stress-free.
+        let (x0, r0): (Vec<f64>, Vec<f64>) = disc
+            .labels
+            .iter()
+            .map(|&t| {
+                let p = shape.point(t);
+                (p.x, p.r)
+            })
+            .unzip();
+        let reference_geometry = Geometry::new(&disc, &x0, &r0);
         let reference = ReferenceNodes {
-            r: points.iter().map(|p| p.r).collect(),
-            metric: points.iter().map(|p| p.metric()).collect(),
+            r: r0,
+            metric: reference_geometry.metric,
         };
         let reference_arclength = disc
             .labels
@@ -150,23 +160,25 @@ impl Problem {
         }
     }
 
-    /// Enclosed volume `π ∫₀^π r² (−x_t) dt` of the meridian through the nodes.
-    pub fn volume(&self, x: &[f64], r: &[f64]) -> f64 {
-        let (_, xt) = self.disc.axial_at_quadrature(x);
-        let (rq, _) = self.disc.radial_at_quadrature(r);
-        PI * (0..rq.len())
-            .map(|q| self.disc.quad_weights[q] * rq[q] * rq[q] * (-xt[q]))
-            .sum::<f64>()
+    /// Enclosed volume `π ∫₀^π r² (−x_t) dt` and surface area
+    /// `2π ∫₀^π r |x_t| dt`, of the meridian through the nodes, by the panel quadrature.
+    pub fn volume_and_area(&self, x: &[f64], r: &[f64]) -> (f64, f64) {
+        let zeros = vec![0.0; x.len()];
+        let s = self
+            .disc
+            .regular_samples([x, r, &zeros, &zeros], LoadSymmetry::ForeAft);
+        let w = &self.disc.quad_weights;
+        let (mut v, mut a) = (0.0, 0.0);
+        for q in 0..s.x.len() {
+            a += w[q] * s.r[q] * s.metric[q];
+            v += w[q] * s.r[q] * s.r[q] * s.axial_rate[q];
+        }
+        (-PI * v, 2.0 * PI * a)
     }
 
-    /// Surface area `2π ∫₀^π r |x_t| dt`.
-    pub fn area(&self, x: &[f64], r: &[f64]) -> f64 {
-        let (_, xt) = self.disc.axial_at_quadrature(x);
-        let (rq, rt) = self.disc.radial_at_quadrature(r);
-        2.0 * PI
-            * (0..rq.len())
-                .map(|q| self.disc.quad_weights[q] * rq[q] * xt[q].hypot(rt[q]))
-                .sum::<f64>()
+    /// Enclosed volume.
+    pub fn volume(&self, x: &[f64], r: &[f64]) -> f64 {
+        self.volume_and_area(x, r).0
     }
 
     /// Deformed semi-axes (a, b): pole half-length and equatorial radius.

@@ -9,40 +9,10 @@
 //! rule with product integration of the logarithmic singularity (`M = S + L ln|t − t_i|`, [`crate::kernel::ring_stokeslet_log_part`]);
 //! every other panel uses plain Gauss–Legendre.
 
-use crate::discretization::Discretization;
+use crate::discretization::{Discretization, LoadSymmetry, Samples};
 use crate::kernel::{ring_stokeslet, ring_stokeslet_log_part, Block};
 use rayon::prelude::*;
 use std::f64::consts::PI;
-
-/// Meridian and density (times the metric dl/dt) sampled at a set of quadrature points.
-struct Sources {
-    x: Vec<f64>,
-    r: Vec<f64>,
-    fx: Vec<f64>,
-    fr: Vec<f64>,
-}
-
-type Sampler = fn(&Discretization, &[f64]) -> (Vec<f64>, Vec<f64>);
-
-fn sample(
-    disc: &Discretization,
-    axial: Sampler,
-    radial: Sampler,
-    nodal: [&[f64]; 4],
-) -> Sources {
-    let [x, r, gx, gr] = nodal;
-    let (xq, xtq) = axial(disc, x);
-    let (rq, rtq) = radial(disc, r);
-    let (gxq, _) = axial(disc, gx);
-    let (grq, _) = radial(disc, gr);
-    let dl: Vec<f64> = xtq.iter().zip(&rtq).map(|(a, b)| a.hypot(*b)).collect();
-    Sources {
-        fx: gxq.iter().zip(&dl).map(|(g, l)| g * l).collect(),
-        fr: grq.iter().zip(&dl).map(|(g, l)| g * l).collect(),
-        x: xq,
-        r: rq,
-    }
-}
 
 fn accumulate(acc: &mut [f64; 2], m: &Block, w: f64, fx: f64, fr: f64) {
     acc[0] += w * (m[0][0] * fx + m[0][1] * fr);
@@ -52,8 +22,8 @@ fn accumulate(acc: &mut [f64; 2], m: &Block, w: f64, fx: f64, fr: f64) {
 /// Velocity at node i from the whole meridian.
 fn velocity_at_node(
     disc: &Discretization,
-    regular: &Sources,
-    singular: &Sources,
+    regular: &Samples,
+    singular: &Samples,
     x0: f64,
     r0: f64,
     i: usize,
@@ -92,7 +62,7 @@ fn velocity_at_node(
 }
 
 /// Single-layer velocity `(1/8π)∫ M·g dl` at every node, for the meridian through the nodes
-/// (x, r) and the density (g_x, g_r) at the nodes. Targets are processed in parallel.
+/// (x, r) and the density (g_x, g_r) at the nodes, fore-aft symmetric.
 pub fn single_layer_velocity(
     disc: &Discretization,
     x: &[f64],
@@ -100,23 +70,25 @@ pub fn single_layer_velocity(
     gx: &[f64],
     gr: &[f64],
 ) -> (Vec<f64>, Vec<f64>) {
+    single_layer_velocity_with_symmetry(disc, x, r, gx, gr, LoadSymmetry::ForeAft)
+}
+
+/// [`single_layer_velocity`] for a density of either symmetry about the equator (the meridian
+/// itself is always fore-aft symmetric). Targets are processed in parallel.
+pub fn single_layer_velocity_with_symmetry(
+    disc: &Discretization,
+    x: &[f64],
+    r: &[f64],
+    gx: &[f64],
+    gr: &[f64],
+    symmetry: LoadSymmetry,
+) -> (Vec<f64>, Vec<f64>) {
     let nodal = [x, r, gx, gr];
-    let regular = sample(
-        disc,
-        Discretization::axial_at_quadrature,
-        Discretization::radial_at_quadrature,
-        nodal,
-    );
-    let singular = sample(
-        disc,
-        Discretization::axial_at_singular_points,
-        Discretization::radial_at_singular_points,
-        nodal,
-    );
+    let regular = disc.regular_samples(nodal, symmetry);
+    let singular = disc.singular_samples(nodal, symmetry);
     let v: Vec<[f64; 2]> = (0..disc.nodes)
         .into_par_iter()
         .map(|i| velocity_at_node(disc, &regular, &singular, x[i], r[i], i))
         .collect();
     v.iter().map(|a| (a[0], a[1])).unzip()
 }
-
