@@ -6,11 +6,18 @@
 //! Gauss–Legendre rule. Fields are sampled on the first M + 1 panels (up to and across the
 //! equator) by summing their trigonometric series, and mirrored onto the others.
 //! The target at node i owns the two panels that end at it (panels i and i + 1), which are
-//! halved; the halves at the target take a 2n-point product rule for the logarithmic
-//! singularity ([`crate::quadrature`]), the other halves plain 2n-point Gauss. Twice the points
+//! halved; the halves at the target take an (n+4)-point product rule for the logarithmic
+//! singularity ([`crate::quadrature`]), the other halves plain (n+4)-point Gauss. More points
 //! and the halving, because the product rule is exact only to degree n − 1 and, for a target
 //! near the axis, the split parts of the kernel are singular at the pole and at the target's
 //! mirror image, a panel length away.
+//!
+//! Far field: panels are grouped in a binary hierarchy (level ℓ groups 2^ℓ consecutive panels)
+//! with an n-point rule on every group. A target uses the coarsest group that is well separated
+//! from it (distance in t at least [`SEPARATION`] group lengths, from the target and from its
+//! images through the axes, where the kernel's analytic continuation is singular); Gauss then
+//! converges like ρ^{−2n}, ρ = 5 + √24 ≈ 9.9 for SEPARATION = 2, i.e. to round-off with n = 8.
+//! The cost of one velocity evaluation drops from O(M²) to O(M log M) kernel evaluations.
 
 use crate::quadrature::GaussRule;
 use crate::spectral::{coefficient_matrix, evaluation_matrix, node_labels, Matrix, Parity};
@@ -18,6 +25,42 @@ use std::f64::consts::PI;
 
 /// Default Gauss points per panel.
 pub const DEFAULT_GAUSS_POINTS: usize = 8;
+
+/// A group is used for a target when its distance in t from the target (and the target's
+/// images −t_i, 2π − t_i) is at least SEPARATION times its length.
+pub const SEPARATION: f64 = 2.0;
+
+/// A group of consecutive panels with its own Gauss rule (far field).
+#[derive(Debug, Clone, Copy)]
+pub struct Group {
+    /// First panel.
+    pub first: usize,
+    /// One past the last panel.
+    pub end: usize,
+    /// Start label.
+    pub t0: f64,
+    /// End label.
+    pub t1: f64,
+    /// Index of its first sample in the group samples.
+    pub offset: usize,
+}
+
+impl Group {
+    /// True when the group is well separated from the target label t.
+    pub fn separated_from(&self, t: f64) -> bool {
+        let len = self.t1 - self.t0;
+        [t, -t, 2.0 * PI - t].iter().all(|&c| {
+            let d = if c < self.t0 {
+                self.t0 - c
+            } else if c > self.t1 {
+                c - self.t1
+            } else {
+                0.0
+            };
+            d >= SEPARATION * len
+        })
+    }
+}
 
 /// Symmetry of a load density about the equatorial plane.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -81,6 +124,14 @@ pub struct Discretization {
     regular_labels: Vec<f64>,
     /// Labels of the singular-rule points of panels 0..=M, per panel left half then right half.
     singular_labels: Vec<f64>,
+    /// Far-field hierarchy: levels ≥ 1, each a list of groups (level 0 is the panels).
+    pub levels: Vec<Vec<Group>>,
+    /// Labels of the group samples (all levels ≥ 1, group by group).
+    group_labels: Vec<f64>,
+    /// Weights of the group samples.
+    pub group_weights: Vec<f64>,
+    /// Coefficient matrices of the four classes: CosOdd, SinOdd, CosEven, SinEven.
+    coefficients: [Matrix; 4],
     d_cos_odd: [Matrix; 2],
     d_sin_odd: [Matrix; 2],
     d_cos_even: Matrix,
@@ -94,7 +145,7 @@ impl Discretization {
     pub fn new(m: usize, gauss_points: usize) -> Self {
         let labels = node_labels(m);
         let rule = GaussRule::new(gauss_points);
-        let singular_rule = GaussRule::new(2 * gauss_points);
+        let singular_rule = GaussRule::new(gauss_points + 4);
         let mut breaks = vec![0.0];
         breaks.extend(labels.iter().copied());
         breaks.extend(labels.iter().rev().map(|t| PI - t));
@@ -118,6 +169,13 @@ impl Discretization {
                 })
             })
             .collect();
+        let (levels, group_labels, group_weights) = build_hierarchy(&breaks, &rule);
+        let coefficients = [
+            coefficient_matrix(Parity::CosOdd, m),
+            coefficient_matrix(Parity::SinOdd, m),
+            coefficient_matrix(Parity::CosEven, m),
+            coefficient_matrix(Parity::SinEven, m),
+        ];
         let ends = [0.0, PI / 2.0];
         let e = |p: Parity, at: &[f64], d: usize| evaluation_matrix(p, m, at, d);
         Discretization {
@@ -135,7 +193,22 @@ impl Discretization {
             quad_weights,
             regular_labels,
             singular_labels,
+            levels,
+            group_labels,
+            group_weights,
+            coefficients,
         }
+    }
+
+    /// Spectral coefficients of nodal values in the given class.
+    pub fn coefficients(&self, parity: Parity, values: &[f64]) -> Vec<f64> {
+        let i = match parity {
+            Parity::CosOdd => 0,
+            Parity::SinOdd => 1,
+            Parity::CosEven => 2,
+            Parity::SinEven => 3,
+        };
+        self.coefficients[i].apply(values)
     }
 
     /// Number of panels (2M + 1).
@@ -176,26 +249,73 @@ impl Discretization {
 
     /// Meridian and density at all regular quadrature points of the full meridian.
     pub fn regular_samples(&self, nodal: [&[f64]; 4], symmetry: LoadSymmetry) -> Samples {
-        let half = sample(&self.regular_labels, nodal, symmetry);
+        let half = self.sample(&self.regular_labels, nodal, symmetry);
         mirror(&half, self.nodes, self.rule.len(), symmetry)
     }
 
     /// Meridian and density at the singular-rule points of panels 0..=M.
     pub fn singular_samples(&self, nodal: [&[f64]; 4], symmetry: LoadSymmetry) -> Samples {
-        sample(&self.singular_labels, nodal, symmetry)
+        self.sample(&self.singular_labels, nodal, symmetry)
+    }
+
+    /// Meridian and density at the far-field group samples.
+    pub fn group_samples(&self, nodal: [&[f64]; 4], symmetry: LoadSymmetry) -> Samples {
+        self.sample(&self.group_labels, nodal, symmetry)
+    }
+
+    fn sample(&self, labels: &[f64], nodal: [&[f64]; 4], symmetry: LoadSymmetry) -> Samples {
+        let [x, r, gx, gr] = nodal;
+        let (px, pr) = symmetry.classes();
+        let coef = [
+            self.coefficients(Parity::CosOdd, x),
+            self.coefficients(Parity::SinOdd, r),
+            self.coefficients(px, gx),
+            self.coefficients(pr, gr),
+        ];
+        sample(labels, &coef, symmetry)
     }
 }
 
-/// Sums the series of x, r (with derivatives) and of the density at the labels. The angles
-/// `(2k+1)t` and `2kt` advance by rotation through 2t, so a point costs O(M).
-fn sample(labels: &[f64], nodal: [&[f64]; 4], symmetry: LoadSymmetry) -> Samples {
-    let [x, r, gx, gr] = nodal;
-    let m = x.len();
-    let a = coefficient_matrix(Parity::CosOdd, m).apply(x);
-    let b = coefficient_matrix(Parity::SinOdd, m).apply(r);
-    let (px, pr) = symmetry.classes();
-    let ga = coefficient_matrix(px, m).apply(gx);
-    let gb = coefficient_matrix(pr, m).apply(gr);
+/// The far-field hierarchy over the panels cut at `breaks`: level ℓ ≥ 1 groups 2^ℓ panels.
+#[allow(clippy::type_complexity)]
+fn build_hierarchy(breaks: &[f64], rule: &GaussRule) -> (Vec<Vec<Group>>, Vec<f64>, Vec<f64>) {
+    let panels = breaks.len() - 1;
+    let (mut levels, mut labels, mut weights) = (Vec::new(), Vec::new(), Vec::new());
+    let mut size = 2;
+    while size / 2 < panels {
+        let mut level = Vec::new();
+        for first in (0..panels).step_by(size) {
+            let end = (first + size).min(panels);
+            let (t0, t1) = (breaks[first], breaks[end]);
+            level.push(Group {
+                first,
+                end,
+                t0,
+                t1,
+                offset: labels.len(),
+            });
+            for j in 0..rule.len() {
+                labels.push(t0 + (t1 - t0) * rule.nodes[j]);
+                weights.push((t1 - t0) * rule.weights[j]);
+            }
+        }
+        levels.push(level);
+        size *= 2;
+    }
+    (levels, labels, weights)
+}
+
+/// Sums the series of x, r (with derivatives) and of the density at the labels. The odd angles
+/// `(2k+1)t` advance by rotation through 2t, so a point costs O(M); the even angles of an
+/// antisymmetric density follow from `cos 2kt = cos(2k+1)t cos t + sin(2k+1)t sin t` and
+/// `sin 2(k+1)t = sin(2k+1)t cos t + cos(2k+1)t sin t`. Points are processed in chunks so that
+/// the inner loop vectorises.
+fn sample(labels: &[f64], coef: &[Vec<f64>; 4], symmetry: LoadSymmetry) -> Samples {
+    const CHUNK: usize = 32;
+    let [a, b, ga, gb] = coef;
+    let m = a.len();
+    let wa: Vec<f64> = (0..m).map(|k| (2 * k + 1) as f64 * a[k]).collect();
+    let wb: Vec<f64> = (0..m).map(|k| (2 * k + 1) as f64 * b[k]).collect();
     let n = labels.len();
     let mut s = Samples {
         x: vec![0.0; n],
@@ -205,39 +325,54 @@ fn sample(labels: &[f64], nodal: [&[f64]; 4], symmetry: LoadSymmetry) -> Samples
         fx: vec![0.0; n],
         fr: vec![0.0; n],
     };
-    for (q, &t) in labels.iter().enumerate() {
-        let (c2, s2) = ((2.0 * t).cos(), (2.0 * t).sin());
-        // Odd angles (2k+1)t and even angles 2kt (for SinEven, 2(k+1)t).
-        let (mut co, mut so) = (t.cos(), t.sin());
-        let (mut ce, mut se) = (1.0, 0.0);
-        let (mut xv, mut xt, mut rv, mut rt, mut gxv, mut grv) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-        for k in 0..m {
-            let w = (2 * k + 1) as f64;
-            xv += a[k] * co;
-            xt -= w * a[k] * so;
-            rv += b[k] * so;
-            rt += w * b[k] * co;
-            match symmetry {
-                LoadSymmetry::ForeAft => {
-                    gxv += ga[k] * co;
-                    grv += gb[k] * so;
-                }
-                LoadSymmetry::Antisymmetric => {
-                    gxv += ga[k] * ce;
-                    // sin(2(k+1)t) = se·c2 + ce·s2.
-                    grv += gb[k] * (se * c2 + ce * s2);
-                }
-            }
-            (co, so) = (co * c2 - so * s2, so * c2 + co * s2);
-            (ce, se) = (ce * c2 - se * s2, se * c2 + ce * s2);
+    for (c, chunk) in labels.chunks(CHUNK).enumerate() {
+        let len = chunk.len();
+        let mut co = [0.0; CHUNK];
+        let mut so = [0.0; CHUNK];
+        let mut c2 = [0.0; CHUNK];
+        let mut s2 = [0.0; CHUNK];
+        for (q, &t) in chunk.iter().enumerate() {
+            (so[q], co[q]) = t.sin_cos();
+            (s2[q], c2[q]) = (2.0 * t).sin_cos();
         }
-        let dl = xt.hypot(rt);
-        s.x[q] = xv;
-        s.r[q] = rv;
-        s.metric[q] = dl;
-        s.axial_rate[q] = xt;
-        s.fx[q] = gxv * dl;
-        s.fr[q] = grv * dl;
+        // Sums: x, x_t, r, r_t, Σ ga·cos, Σ ga·sin, Σ gb·sin, Σ gb·cos.
+        let mut acc = [[0.0; CHUNK]; 8];
+        for k in 0..m {
+            let (ak, wak, bk, wbk, gak, gbk) = (a[k], wa[k], b[k], wb[k], ga[k], gb[k]);
+            for q in 0..CHUNK {
+                let (cq, sq) = (co[q], so[q]);
+                acc[0][q] += ak * cq;
+                acc[1][q] -= wak * sq;
+                acc[2][q] += bk * sq;
+                acc[3][q] += wbk * cq;
+                acc[4][q] += gak * cq;
+                acc[5][q] += gak * sq;
+                acc[6][q] += gbk * sq;
+                acc[7][q] += gbk * cq;
+                co[q] = cq * c2[q] - sq * s2[q];
+                so[q] = sq * c2[q] + cq * s2[q];
+            }
+        }
+        for (q, &t) in chunk.iter().enumerate().take(len) {
+            let i = c * CHUNK + q;
+            let (gx, gr) = match symmetry {
+                LoadSymmetry::ForeAft => (acc[4][q], acc[6][q]),
+                LoadSymmetry::Antisymmetric => {
+                    let (st, ct) = t.sin_cos();
+                    (
+                        ct * acc[4][q] + st * acc[5][q],
+                        ct * acc[6][q] + st * acc[7][q],
+                    )
+                }
+            };
+            let dl = acc[1][q].hypot(acc[3][q]);
+            s.x[i] = acc[0][q];
+            s.r[i] = acc[2][q];
+            s.metric[i] = dl;
+            s.axial_rate[i] = acc[1][q];
+            s.fx[i] = gx * dl;
+            s.fr[i] = gr * dl;
+        }
     }
     s
 }
@@ -271,7 +406,10 @@ mod tests {
         let m = 12;
         let d = Discretization::new(m, 4);
         let t = &d.labels;
-        let x: Vec<f64> = t.iter().map(|t| 1.3 * t.cos() + 0.1 * (3.0 * t).cos()).collect();
+        let x: Vec<f64> = t
+            .iter()
+            .map(|t| 1.3 * t.cos() + 0.1 * (3.0 * t).cos())
+            .collect();
         let r: Vec<f64> = t.iter().map(|t| 0.8 * t.sin()).collect();
         let gx: Vec<f64> = t.iter().map(|t| (3.0 * t).cos()).collect();
         let gr: Vec<f64> = t.iter().map(|t| t.sin()).collect();
@@ -281,7 +419,7 @@ mod tests {
             .windows(2)
             .flat_map(|w| d.rule.nodes.iter().map(move |u| w[0] + (w[1] - w[0]) * u))
             .collect();
-        let direct = sample(&all, [&x, &r, &gx, &gr], LoadSymmetry::ForeAft);
+        let direct = d.sample(&all, [&x, &r, &gx, &gr], LoadSymmetry::ForeAft);
         for q in 0..all.len() {
             assert!((full.x[q] - direct.x[q]).abs() < 1e-13);
             assert!((full.fx[q] - direct.fx[q]).abs() < 1e-13);

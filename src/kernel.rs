@@ -39,8 +39,22 @@ pub type Block = [[f64; 2]; 2];
 
 /// Below this parameter m the azimuthal trapezoidal rule replaces the closed forms.
 const SMALL_M: f64 = 0.1;
-/// Trapezoidal intervals on [0, π] for small m (error ≈ (m/4)^{2·24}, far below round-off).
-const AZIMUTHAL_INTERVALS: usize = 24;
+/// Trapezoidal intervals on [0, π] for small m: the integrands' Fourier coefficients decay like
+/// qⁿ with q = ε/(1 + √(1 − ε²)), ε = m/(2 − m) < 0.053, so the error is ≈ q^{16} < 1e-25.
+const AZIMUTHAL_INTERVALS: usize = 8;
+
+/// Trapezoidal weights and cos ω at ω_j = jπ/n, j = 0..=n.
+const AZIMUTHAL_RULE: [(f64, f64); AZIMUTHAL_INTERVALS + 1] = [
+    (0.5, 1.0),
+    (1.0, 0.923_879_532_511_286_7),
+    (1.0, std::f64::consts::FRAC_1_SQRT_2),
+    (1.0, 0.382_683_432_365_089_8),
+    (1.0, 0.0),
+    (1.0, -0.382_683_432_365_089_8),
+    (1.0, -std::f64::consts::FRAC_1_SQRT_2),
+    (1.0, -0.923_879_532_511_286_7),
+    (0.5, -1.0),
+];
 
 /// Geometric invariants of a target/source pair.
 struct Pair {
@@ -67,7 +81,13 @@ impl Pair {
 
     /// Coefficient matrices (A_F, A_E) with M = A_F F + A_E E.
     fn coefficients(&self) -> (Block, Block) {
-        let Pair { xh, s0, s, rh2, den } = *self;
+        let Pair {
+            xh,
+            s0,
+            s,
+            rh2,
+            den,
+        } = *self;
         let sq = den.sqrt();
         let xh2 = xh * xh;
         let (s02, s2) = (s0 * s0, s * s);
@@ -93,9 +113,7 @@ impl Pair {
         let p = xh * xh + s * s + s0 * s0;
         let (mut i10, mut i11, mut i30, mut i31, mut i32) = (0.0, 0.0, 0.0, 0.0, 0.0);
         let n = AZIMUTHAL_INTERVALS;
-        for j in 0..=n {
-            let w = if j == 0 || j == n { 0.5 } else { 1.0 };
-            let c = (PI * j as f64 / n as f64).cos();
+        for &(w, c) in &AZIMUTHAL_RULE {
             let d = p - 2.0 * s * s0 * c;
             let d1 = 1.0 / d.sqrt();
             let d3 = d1 / d;
@@ -137,7 +155,10 @@ pub fn ring_stokeslet(x0: f64, s0: f64, x: f64, s: f64) -> Block {
         let r3 = r * pair.rh2;
         let xh = pair.xh;
         let axial = if s0 == 0.0 {
-            [2.0 * PI * s * (1.0 / r + xh * xh / r3), 2.0 * PI * s * s * xh / r3]
+            [
+                2.0 * PI * s * (1.0 / r + xh * xh / r3),
+                2.0 * PI * s * s * xh / r3,
+            ]
         } else {
             [0.0, 0.0]
         };
@@ -170,6 +191,13 @@ pub fn ring_stokeslet_log_part(x0: f64, s0: f64, x: f64, s: f64) -> Block {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn azimuthal_rule_table_is_cos_of_nodes() {
+        for (j, &(_, c)) in AZIMUTHAL_RULE.iter().enumerate() {
+            assert!((c - (PI * j as f64 / AZIMUTHAL_INTERVALS as f64).cos()).abs() < 1e-15);
+        }
+    }
 
     #[test]
     fn switch_between_closed_form_and_quadrature_is_seamless() {

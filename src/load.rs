@@ -55,7 +55,9 @@ impl MembraneState {
         law: &dyn MembraneLaw,
     ) -> Self {
         let m = geom.x.len();
-        let stretch_s: Vec<f64> = (0..m).map(|j| geom.metric[j] / reference.metric[j]).collect();
+        let stretch_s: Vec<f64> = (0..m)
+            .map(|j| geom.metric[j] / reference.metric[j])
+            .collect();
         let stretch_phi: Vec<f64> = (0..m).map(|j| geom.r[j] / reference.r[j]).collect();
         let (tension_s, tension_phi): (Vec<f64>, Vec<f64>) = (0..m)
             .map(|j| law.tensions(stretch_s[j], stretch_phi[j]))

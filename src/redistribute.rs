@@ -9,7 +9,7 @@
 use crate::model::Problem;
 use crate::quadrature::GaussRule;
 use crate::shape::clustering_map;
-use crate::spectral::{coefficient_matrix, Parity};
+use crate::spectral::Parity;
 use std::f64::consts::PI;
 
 /// Spectral series of the current meridian.
@@ -52,9 +52,10 @@ impl Series {
 /// Nodes of the meridian through (x, r) moved along it to the reference arclength fractions.
 pub fn redistribute(problem: &Problem, x: &[f64], r: &[f64]) -> (Vec<f64>, Vec<f64>) {
     let m = x.len();
+    let _ = m;
     let series = Series {
-        a: coefficient_matrix(Parity::CosOdd, m).apply(x),
-        b: coefficient_matrix(Parity::SinOdd, m).apply(r),
+        a: problem.disc.coefficients(Parity::CosOdd, x),
+        b: problem.disc.coefficients(Parity::SinOdd, r),
     };
     let rule = GaussRule::new(12);
     let labels = &problem.disc.labels;
@@ -79,7 +80,8 @@ pub fn redistribute(problem: &Problem, x: &[f64], r: &[f64]) -> (Vec<f64>, Vec<f
             .clamp(1, breaks.len() - 1)
             - 1;
         let (lo, hi) = (breaks[p], breaks[p + 1]);
-        let mut tau = lo + (hi - lo) * (target - cumulative[p]) / (cumulative[p + 1] - cumulative[p]);
+        let mut tau =
+            lo + (hi - lo) * (target - cumulative[p]) / (cumulative[p + 1] - cumulative[p]);
         for _ in 0..20 {
             let s = cumulative[p] + series.length(&rule, lo, tau);
             let step = (s - target) / series.metric(tau);

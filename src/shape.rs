@@ -110,18 +110,10 @@ impl Shape {
                 ))
             }
             ShapeKind::Slug if a < b => {
-                return Err(CapsimError::invalid(
-                    "aspect",
-                    a / b,
-                    "A/B ≥ 1 for a slug",
-                ))
+                return Err(CapsimError::invalid("aspect", a / b, "A/B ≥ 1 for a slug"))
             }
             ShapeKind::Disk if a > b => {
-                return Err(CapsimError::invalid(
-                    "aspect",
-                    a / b,
-                    "A/B ≤ 1 for a disk",
-                ))
+                return Err(CapsimError::invalid("aspect", a / b, "A/B ≤ 1 for a disk"))
             }
             _ => {}
         }
@@ -136,7 +128,11 @@ impl Shape {
     /// The isovolumic shape (volume 4π/3) of the given aspect ratio A/B.
     pub fn isovolumic(kind: ShapeKind, aspect: f64) -> Result<Self, CapsimError> {
         if !(aspect.is_finite() && aspect > 0.0) {
-            return Err(CapsimError::invalid("aspect", aspect, "a finite number > 0"));
+            return Err(CapsimError::invalid(
+                "aspect",
+                aspect,
+                "a finite number > 0",
+            ));
         }
         if kind == ShapeKind::Sphere && (aspect - 1.0).abs() > 1e-12 {
             return Err(CapsimError::invalid(
@@ -209,7 +205,8 @@ impl Shape {
                 (0..rule.len())
                     .map(|j| {
                         let th = rule.nodes[j] * PI / 2.0;
-                        rule.weights[j] * PI / 2.0 * (a * a * th.sin().powi(2) + b * b * th.cos().powi(2)).sqrt()
+                        rule.weights[j] * PI / 2.0
+                            * (a * a * th.sin().powi(2) + b * b * th.cos().powi(2)).sqrt()
                     })
                     .sum()
             }

@@ -19,44 +19,122 @@ fn accumulate(acc: &mut [f64; 2], m: &Block, w: f64, fx: f64, fr: f64) {
     acc[1] += w * (m[1][0] * fx + m[1][1] * fr);
 }
 
-/// Velocity at node i from the whole meridian.
-fn velocity_at_node(
+/// Samples of one evaluation: level-0 panels, the halved panels at the targets, far groups.
+struct AllSamples {
+    regular: Samples,
+    singular: Samples,
+    groups: Samples,
+}
+
+/// Contribution of the two halved panels p ∈ {i, i+1} touching target i.
+fn singular_panel(
     disc: &Discretization,
-    regular: &Samples,
-    singular: &Samples,
+    s: &Samples,
+    p: usize,
+    i: usize,
     x0: f64,
     r0: f64,
-    i: usize,
-) -> [f64; 2] {
-    let mut acc = [0.0; 2];
-    for p in 0..disc.panels() {
-        let h = disc.panel_length(p);
-        if p == i || p == i + 1 {
-            // Target at the right end of panel i, at the left end of panel i + 1.
-            let rule = &disc.singular_rule;
-            let n = rule.len();
-            let half = 0.5 * h;
-            let near_side = if p == i { 1 } else { 0 };
-            for side in 0..2 {
-                for j in 0..n {
-                    let q = (2 * p + side) * n + j;
-                    let (sx, sr) = (singular.x[q], singular.r[q]);
-                    let m = ring_stokeslet(x0, r0, sx, sr);
-                    accumulate(&mut acc, &m, half * rule.weights[j], singular.fx[q], singular.fr[q]);
-                    if side == near_side {
-                        let c = rule.log_correction[if p == i { n - 1 - j } else { j }];
-                        let l = ring_stokeslet_log_part(x0, r0, sx, sr);
-                        accumulate(&mut acc, &l, half * c, singular.fx[q], singular.fr[q]);
-                    }
-                }
-            }
-        } else {
-            let n = disc.rule.len();
-            for q in p * n..(p + 1) * n {
-                let m = ring_stokeslet(x0, r0, regular.x[q], regular.r[q]);
-                accumulate(&mut acc, &m, disc.quad_weights[q], regular.fx[q], regular.fr[q]);
+    acc: &mut [f64; 2],
+) {
+    let rule = &disc.singular_rule;
+    let n = rule.len();
+    let half = 0.5 * disc.panel_length(p);
+    // Target at the right end of panel i (its right half is near), at the left end of i + 1.
+    let near_side = if p == i { 1 } else { 0 };
+    for side in 0..2 {
+        for j in 0..n {
+            let q = (2 * p + side) * n + j;
+            let m = ring_stokeslet(x0, r0, s.x[q], s.r[q]);
+            accumulate(acc, &m, half * rule.weights[j], s.fx[q], s.fr[q]);
+            if side == near_side {
+                let c = rule.log_correction[if p == i { n - 1 - j } else { j }];
+                let l = ring_stokeslet_log_part(x0, r0, s.x[q], s.r[q]);
+                accumulate(acc, &l, half * c, s.fx[q], s.fr[q]);
             }
         }
+    }
+}
+
+/// Plain Gauss over the sample range, weights `w`.
+fn regular_range(
+    s: &Samples,
+    w: &[f64],
+    range: std::ops::Range<usize>,
+    x0: f64,
+    r0: f64,
+    acc: &mut [f64; 2],
+) {
+    for q in range {
+        let m = ring_stokeslet(x0, r0, s.x[q], s.r[q]);
+        accumulate(acc, &m, w[q], s.fx[q], s.fr[q]);
+    }
+}
+
+/// Adds the panels [first, end) seen from target i: the coarsest well-separated groups of the
+/// hierarchy, level-0 panels near the target, the halved singular panels at it.
+#[allow(clippy::too_many_arguments)]
+fn descend(
+    disc: &Discretization,
+    s: &AllSamples,
+    level: usize,
+    index: usize,
+    i: usize,
+    x0: f64,
+    r0: f64,
+    acc: &mut [f64; 2],
+) {
+    let n = disc.rule.len();
+    if level == 0 {
+        let p = index;
+        if p == i || p == i + 1 {
+            singular_panel(disc, &s.singular, p, i, x0, r0, acc);
+        } else {
+            regular_range(
+                &s.regular,
+                &disc.quad_weights,
+                p * n..(p + 1) * n,
+                x0,
+                r0,
+                acc,
+            );
+        }
+        return;
+    }
+    let g = disc.levels[level - 1][index];
+    if g.separated_from(disc.labels[i]) {
+        regular_range(
+            &s.groups,
+            &disc.group_weights,
+            g.offset..g.offset + n,
+            x0,
+            r0,
+            acc,
+        );
+        return;
+    }
+    let children = if level == 1 {
+        disc.panels()
+    } else {
+        disc.levels[level - 2].len()
+    };
+    for c in [2 * index, 2 * index + 1] {
+        if c < children {
+            descend(disc, s, level - 1, c, i, x0, r0, acc);
+        }
+    }
+}
+
+/// Velocity at node i from the whole meridian.
+fn velocity_at_node(disc: &Discretization, s: &AllSamples, x0: f64, r0: f64, i: usize) -> [f64; 2] {
+    let mut acc = [0.0; 2];
+    let top = disc.levels.len();
+    let count = if top == 0 {
+        disc.panels()
+    } else {
+        disc.levels[top - 1].len()
+    };
+    for g in 0..count {
+        descend(disc, s, top, g, i, x0, r0, &mut acc);
     }
     [acc[0] / (8.0 * PI), acc[1] / (8.0 * PI)]
 }
@@ -84,11 +162,14 @@ pub fn single_layer_velocity_with_symmetry(
     symmetry: LoadSymmetry,
 ) -> (Vec<f64>, Vec<f64>) {
     let nodal = [x, r, gx, gr];
-    let regular = disc.regular_samples(nodal, symmetry);
-    let singular = disc.singular_samples(nodal, symmetry);
+    let samples = AllSamples {
+        regular: disc.regular_samples(nodal, symmetry),
+        singular: disc.singular_samples(nodal, symmetry),
+        groups: disc.group_samples(nodal, symmetry),
+    };
     let v: Vec<[f64; 2]> = (0..disc.nodes)
         .into_par_iter()
-        .map(|i| velocity_at_node(disc, &regular, &singular, x[i], r[i], i))
+        .map(|i| velocity_at_node(disc, &samples, x[i], r[i], i))
         .collect();
     v.iter().map(|a| (a[0], a[1])).unzip()
 }

@@ -51,7 +51,11 @@ impl Parity {
         let w = self.frequency(k);
         // cos^{(d)}(wt) = w^d cos(wt + dπ/2); sin^{(d)}(wt) = w^d sin(wt + dπ/2).
         let phase = w * t + d as f64 * PI / 2.0;
-        let v = if self.is_cos() { phase.cos() } else { phase.sin() };
+        let v = if self.is_cos() {
+            phase.cos()
+        } else {
+            phase.sin()
+        };
         w.powi(d as i32) * v
     }
 }

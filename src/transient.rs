@@ -3,9 +3,16 @@
 //!
 //! Capsule nodes are material points: `dx_j/dt = v(x_j)`. Drop nodes move with the normal
 //! velocity, `dx_j/dt = (v·n) n`, and are redistributed along the meridian after every accepted
-//! step. Time integration: Bogacki–Shampine 3(2) with a PI step-size controller; near the
-//! steady state the step is limited by stability (Δt ≲ Ω Δs, the paper's bound) and the
-//! error controller finds that limit by itself, so no user tuning is needed.
+//! step.
+//!
+//! The problem is stiff (the membrane modes of wavenumber k relax at a rate ≈ k/(4Ω), whence
+//! the paper's explicit bound Δt < Ω Δs) with an essentially real spectrum (single layer ∘
+//! elastic stiffness). It is integrated with the second-order Runge–Kutta–Chebyshev method
+//! (RKC, Sommeijer, Shampine & Verwer 1998, *J. Comput. Appl. Math.* 88, 315–326), whose
+//! s-stage stability interval grows like 0.65 s²: the number of stages follows the spectral
+//! radius, estimated by a nonlinear power iteration, and the step follows the local error
+//! estimate. An error-controlled scheme without this knowledge parks a stiff mode at the edge
+//! of stability near the steady state (the speed then never falls below ~1e-5); RKC does not.
 
 use crate::model::Problem;
 use crate::redistribute::redistribute;
@@ -53,8 +60,8 @@ impl Default for TransientOptions {
             t_max: 50.0,
             tol: 1e-6,
             burst_stretch: 4.0,
-            rtol: 1e-6,
-            atol: 1e-8,
+            rtol: 1e-9,
+            atol: 1e-11,
         }
     }
 }
@@ -129,12 +136,7 @@ fn rate(problem: &Problem, y: &[f64]) -> (Vec<f64>, f64, HistoryPoint) {
 }
 
 /// Stretch compared with the burst threshold: max λ_s for a capsule, a/A for a drop.
-fn stretch_measure(
-    problem: &Problem,
-    x: &[f64],
-    r: &[f64],
-    m: &crate::load::MembraneState,
-) -> f64 {
+fn stretch_measure(problem: &Problem, x: &[f64], r: &[f64], m: &crate::load::MembraneState) -> f64 {
     if problem.law.is_fluid() {
         problem.semi_axes(x, r).0 / problem.shape.a
     } else {
@@ -178,15 +180,97 @@ fn segments_cross(a: (f64, f64), b: (f64, f64), c: (f64, f64), d: (f64, f64)) ->
     d1 * d2 < 0.0 && d3 * d4 < 0.0
 }
 
-fn axpy(y: &[f64], terms: &[(f64, &[f64])]) -> Vec<f64> {
-    let mut out = y.to_vec();
-    for (c, k) in terms {
-        for (o, v) in out.iter_mut().zip(k.iter()) {
-            *o += c * v;
+/// Spectral radius of the Jacobian of `f` at `y` by a nonlinear power iteration,
+/// `ρ ≈ |f(y + v) − f(y)| / |v|`, starting from `guess`; returns the estimate (×1.2 safety), the
+/// last direction and the number of evaluations used.
+fn spectral_radius(
+    problem: &Problem,
+    y: &[f64],
+    fy: &[f64],
+    guess: &[f64],
+) -> (f64, Vec<f64>, usize) {
+    let norm = |v: &[f64]| v.iter().map(|a| a * a).sum::<f64>().sqrt();
+    let ynorm = norm(y).max(1.0);
+    let delta = 1e-7 * ynorm;
+    let mut v: Vec<f64> = guess.to_vec();
+    let mut rho = 0.0;
+    let mut evals = 0;
+    for _ in 0..30 {
+        let nv = norm(&v);
+        if nv == 0.0 || !nv.is_finite() {
+            break;
+        }
+        let yp: Vec<f64> = y.iter().zip(&v).map(|(a, b)| a + b * delta / nv).collect();
+        let (fp, _, _) = rate(problem, &yp);
+        evals += 1;
+        let diff: Vec<f64> = fp.iter().zip(fy).map(|(a, b)| a - b).collect();
+        let new_rho = norm(&diff) / delta;
+        v = diff;
+        let converged = (new_rho - rho).abs() <= 0.01 * new_rho;
+        rho = new_rho;
+        if converged {
+            break;
         }
     }
-    out
+    (1.2 * rho.max(1e-6), v, evals)
 }
+
+/// One RKC step of size h with s stages from y (F0 = f(y)); damping ε = 2/13.
+fn rkc_step(problem: &Problem, y: &[f64], f0: &[f64], h: f64, s: usize) -> Vec<f64> {
+    let w0 = 1.0 + 2.0 / (13.0 * (s * s) as f64);
+    // Chebyshev T_j(w0) and derivatives.
+    let mut t = vec![0.0; s + 1];
+    let mut dt = vec![0.0; s + 1];
+    let mut ddt = vec![0.0; s + 1];
+    t[0] = 1.0;
+    t[1] = w0;
+    dt[1] = 1.0;
+    for j in 2..=s {
+        t[j] = 2.0 * w0 * t[j - 1] - t[j - 2];
+        dt[j] = 2.0 * t[j - 1] + 2.0 * w0 * dt[j - 1] - dt[j - 2];
+        ddt[j] = 4.0 * dt[j - 1] + 2.0 * w0 * ddt[j - 1] - ddt[j - 2];
+    }
+    let w1 = dt[s] / ddt[s];
+    let mut b = vec![0.0; s + 1];
+    for j in 2..=s {
+        b[j] = ddt[j] / (dt[j] * dt[j]);
+    }
+    b[0] = b[2];
+    b[1] = b[2];
+    let a = |j: usize| 1.0 - b[j] * t[j];
+    let mut y_prev2 = y.to_vec();
+    let mut y_prev: Vec<f64> = y
+        .iter()
+        .zip(f0)
+        .map(|(a, f)| a + b[1] * w1 * h * f)
+        .collect();
+    for j in 2..=s {
+        let (fj, _, _) = rate(problem, &y_prev);
+        let mu = 2.0 * b[j] * w0 / b[j - 1];
+        let nu = -b[j] / b[j - 2];
+        let mu_t = 2.0 * b[j] * w1 / b[j - 1];
+        let gamma_t = -a(j - 1) * mu_t;
+        let next: Vec<f64> = (0..y.len())
+            .map(|i| {
+                (1.0 - mu - nu) * y[i]
+                    + mu * y_prev[i]
+                    + nu * y_prev2[i]
+                    + mu_t * h * fj[i]
+                    + gamma_t * h * f0[i]
+            })
+            .collect();
+        y_prev2 = std::mem::replace(&mut y_prev, next);
+    }
+    y_prev
+}
+
+/// Stages needed for stability at step h and spectral radius ρ: β(s) ≈ 0.653 s² ≥ hρ.
+fn stages_for(h: f64, rho: f64) -> usize {
+    (1.0 + (1.0 + 1.54 * h * rho).sqrt()).ceil() as usize
+}
+
+/// Most RKC stages per step (bounds the step to about 0.65·MAX_STAGES²/ρ).
+const MAX_STAGES: usize = 200;
 
 /// Runs the transient from the reference shape until steady, burst, failure or t-max.
 /// `observe` is called after every accepted step (for progress display).
@@ -198,21 +282,19 @@ pub fn run_transient(
     let (x0, r0) = problem.reference_positions();
     let m = problem.nodes();
     let mut y: Vec<f64> = x0.iter().chain(&r0).copied().collect();
-    let (mut k1, mut speed, mut point) = rate(problem, &y);
+    let (mut f0, mut speed, mut point) = rate(problem, &y);
     let mut evaluations = 1;
     let mut history = vec![point];
     let mut t = 0.0;
-    // Initial step: a fraction of the stability bound Ω Δs_min.
-    let ds_min = problem
-        .reference
-        .metric
-        .iter()
-        .fold(f64::INFINITY, |a, &b| a.min(b))
-        * std::f64::consts::PI
-        / (2.0 * m as f64);
-    let mut h = (0.1 * problem.capillary_number.min(1.0) * ds_min).max(1e-9);
-    let mut err_prev: f64 = 1.0;
+    // Power-iteration start: an alternating pattern excites the stiffest (shortest) modes.
+    let pattern: Vec<f64> = (0..2 * m)
+        .map(|i| if i % 2 == 0 { 1.0 } else { -1.0 })
+        .collect();
+    let (mut rho, mut direction, used) = spectral_radius(problem, &y, &f0, &pattern);
+    evaluations += used;
+    let mut h = 1e-3 * problem.capillary_number.min(1.0);
     let (mut steps, mut rejected) = (0, 0);
+    let mut since_rho = 0;
     let finish = |status, reason: String, y: &[f64], history, steps, rejected, evaluations, t| {
         TransientResult {
             status,
@@ -229,14 +311,32 @@ pub fn run_transient(
     loop {
         if speed < opts.tol {
             let reason = format!("max surface speed {speed:.2e} below tol {:.1e}", opts.tol);
-            return finish(Status::Steady, reason, &y, history, steps, rejected, evaluations, t);
+            return finish(
+                Status::Steady,
+                reason,
+                &y,
+                history,
+                steps,
+                rejected,
+                evaluations,
+                t,
+            );
         }
         if point.max_stretch > opts.burst_stretch {
             let reason = format!(
                 "stretch {:.3} passed the burst threshold {}",
                 point.max_stretch, opts.burst_stretch
             );
-            return finish(Status::Burst, reason, &y, history, steps, rejected, evaluations, t);
+            return finish(
+                Status::Burst,
+                reason,
+                &y,
+                history,
+                steps,
+                rejected,
+                evaluations,
+                t,
+            );
         }
         if t >= opts.t_max {
             let (status, reason) = verdict_at_t_max(&history, opts.t_max);
@@ -244,63 +344,86 @@ pub fn run_transient(
         }
         if h < 1e-12 {
             let reason = format!("step size collapsed to {h:.1e} at t = {t:.4}");
-            return finish(Status::Failed, reason, &y, history, steps, rejected, evaluations, t);
+            return finish(
+                Status::Failed,
+                reason,
+                &y,
+                history,
+                steps,
+                rejected,
+                evaluations,
+                t,
+            );
         }
-        h = h.min(opts.t_max - t).max(1e-14);
-        // Bogacki–Shampine 3(2), first same as last.
-        let y2 = axpy(&y, &[(0.5 * h, &k1)]);
-        let (k2, _, _) = rate(problem, &y2);
-        let y3 = axpy(&y, &[(0.75 * h, &k2)]);
-        let (k3, _, _) = rate(problem, &y3);
-        let mut yn = axpy(&y, &[(2.0 / 9.0 * h, &k1), (h / 3.0, &k2), (4.0 / 9.0 * h, &k3)]);
-        let (mut k4, mut s4, mut p4) = rate(problem, &yn);
-        evaluations += 3;
+        if since_rho >= 20 {
+            let (r, d, used) = spectral_radius(problem, &y, &f0, &direction);
+            (rho, direction) = (r, d);
+            evaluations += used;
+            since_rho = 0;
+        }
+        let h_max_stable = 0.653 * (MAX_STAGES * MAX_STAGES) as f64 / rho;
+        h = h.min(opts.t_max - t).min(h_max_stable).max(1e-14);
+        let s = stages_for(h, rho).max(2);
+        let mut yn = rkc_step(problem, &y, &f0, h, s);
+        let (mut fn_, mut sn, mut pn) = rate(problem, &yn);
+        evaluations += s;
+        // Error estimate of RKC: (1/15)[12(y_n − y_{n+1}) + 6h(F_n + F_{n+1})].
         let mut err: f64 = 0.0;
         for i in 0..2 * m {
-            let e = h * (-5.0 / 72.0 * k1[i] + 1.0 / 12.0 * k2[i] + 1.0 / 9.0 * k3[i]
-                - 0.125 * k4[i]);
+            let e = (12.0 * (y[i] - yn[i]) + 6.0 * h * (f0[i] + fn_[i])) / 15.0;
             let sc = opts.atol + opts.rtol * y[i].abs().max(yn[i].abs());
             err = err.max((e / sc).abs());
         }
         if !err.is_finite() || err > 1.0 {
             rejected += 1;
             h *= if err.is_finite() {
-                (0.9 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.9)
+                (0.8 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.9)
             } else {
                 0.1
             };
+            // A rejected step may mean the spectral radius grew: refresh it.
+            since_rho = 20;
             continue;
         }
         if problem.law.is_fluid() {
             let (xs, rs) = yn.split_at(m);
             let (xn, rn) = redistribute(problem, xs, rs);
             yn = xn.into_iter().chain(rn).collect();
-            (k4, s4, p4) = rate(problem, &yn);
+            (fn_, sn, pn) = rate(problem, &yn);
             evaluations += 1;
         }
         if let Some(defect) = meridian_defect(&yn[..m], &yn[m..]) {
             let reason = format!("{defect} at t = {:.4}", t + h);
-            return finish(Status::Failed, reason, &y, history, steps, rejected, evaluations, t);
+            return finish(
+                Status::Failed,
+                reason,
+                &y,
+                history,
+                steps,
+                rejected,
+                evaluations,
+                t,
+            );
         }
         t += h;
         steps += 1;
+        since_rho += 1;
         y = yn;
-        k1 = k4;
-        speed = s4;
-        point = HistoryPoint { t, ..p4 };
+        f0 = fn_;
+        speed = sn;
+        point = HistoryPoint { t, ..pn };
         history.push(point);
         observe(&point);
-        // PI controller (Gustafsson), exponents for a 3rd-order pair.
-        let e = err.max(1e-10);
-        let fac = 0.9 * e.powf(-0.7 / 3.0) * err_prev.powf(0.4 / 3.0);
-        h *= fac.clamp(0.2, 5.0);
-        err_prev = e;
+        h *= (0.8 * err.max(1e-8).powf(-1.0 / 3.0)).clamp(0.1, 5.0);
     }
 }
 
 /// At t-max: burst if the deformation still grows over the last tenth of the run.
 fn verdict_at_t_max(history: &[HistoryPoint], t_max: f64) -> (Status, String) {
-    let last = history.last().copied().expect("history has the initial point");
+    let last = history
+        .last()
+        .copied()
+        .expect("history has the initial point");
     let earlier = history
         .iter()
         .rev()

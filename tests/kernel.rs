@@ -20,9 +20,8 @@ fn brute_force(x0: f64, s0: f64, x: f64, s: f64) -> [[f64; 2]; 2] {
             let d = [x - x0, s * w.cos() - s0, s * w.sin()];
             let r2: f64 = d.iter().map(|v| v * v).sum();
             let r = r2.sqrt();
-            let g = |i: usize, k: usize| {
-                (if i == k { 1.0 / r } else { 0.0 }) + d[i] * d[k] / (r2 * r)
-            };
+            let g =
+                |i: usize, k: usize| (if i == k { 1.0 / r } else { 0.0 }) + d[i] * d[k] / (r2 * r);
             // Target basis: e_x, e_r = (0,1,0); source basis: e_x, e_σ(ω) = (0, cos ω, sin ω).
             let es = [0.0, w.cos(), w.sin()];
             m[0][0] += wt * g(0, 0);
@@ -43,11 +42,18 @@ fn matches_direct_azimuthal_quadrature_at_random_pairs() {
     // A fixed linear congruential sequence: reproducible "random" pairs.
     let mut seed: u64 = 12345;
     let mut rnd = || {
-        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (seed >> 11) as f64 / (1u64 << 53) as f64
     };
     for _ in 0..40 {
-        let (x0, s0, x, s) = (rnd() * 2.0 - 1.0, rnd() * 1.5 + 0.01, rnd() * 2.0 - 1.0, rnd() * 1.5 + 0.01);
+        let (x0, s0, x, s) = (
+            rnd() * 2.0 - 1.0,
+            rnd() * 1.5 + 0.01,
+            rnd() * 2.0 - 1.0,
+            rnd() * 1.5 + 0.01,
+        );
         if ((x - x0).powi(2) + (s - s0).powi(2)).sqrt() < 0.05 {
             continue;
         }
@@ -55,7 +61,12 @@ fn matches_direct_azimuthal_quadrature_at_random_pairs() {
         let b = brute_force(x0, s0, x, s);
         for a in 0..2 {
             for c in 0..2 {
-                assert!(close(k[a][c], b[a][c], 1e-12), "({x0},{s0};{x},{s}) [{a}{c}]: {} vs {}", k[a][c], b[a][c]);
+                assert!(
+                    close(k[a][c], b[a][c], 1e-12),
+                    "({x0},{s0};{x},{s}) [{a}{c}]: {} vs {}",
+                    k[a][c],
+                    b[a][c]
+                );
             }
         }
     }
@@ -64,9 +75,33 @@ fn matches_direct_azimuthal_quadrature_at_random_pairs() {
 #[test]
 fn reference_values_of_physics_md() {
     let cases = [
-        ((0.3, 0.7, -0.4, 1.3), [7.257516446232, -2.154231846582, -0.057008041430, 0.202608232096]),
-        ((0.0, 1.0, 0.5, 0.5), [3.600506463855, -0.063102948290, -1.086462233985, 0.151810917027]),
-        ((1.0, 0.2, 1.1, 0.25), [7.994654077029, 1.691680553431, -0.027731586226, 0.506883724608]),
+        (
+            (0.3, 0.7, -0.4, 1.3),
+            [
+                7.257516446232,
+                -2.154231846582,
+                -0.057008041430,
+                0.202608232096,
+            ],
+        ),
+        (
+            (0.0, 1.0, 0.5, 0.5),
+            [
+                3.600506463855,
+                -0.063102948290,
+                -1.086462233985,
+                0.151810917027,
+            ],
+        ),
+        (
+            (1.0, 0.2, 1.1, 0.25),
+            [
+                7.994654077029,
+                1.691680553431,
+                -0.027731586226,
+                0.506883724608,
+            ],
+        ),
     ];
     for ((x0, s0, x, s), want) in cases {
         let k = ring_stokeslet(x0, s0, x, s);
@@ -82,7 +117,11 @@ fn axis_limit_is_exact_and_continuous() {
     let (x, s) = (0.4, 0.9);
     let on = ring_stokeslet(0.0, 0.0, x, s);
     let r = (x * x + s * s).sqrt();
-    assert!(close(on[0][0], 2.0 * PI * s * (1.0 / r + x * x / r.powi(3)), 1e-15));
+    assert!(close(
+        on[0][0],
+        2.0 * PI * s * (1.0 / r + x * x / r.powi(3)),
+        1e-15
+    ));
     assert!(close(on[0][1], 2.0 * PI * s * s * x / r.powi(3), 1e-15));
     assert_eq!(on[1], [0.0, 0.0]);
     let near = ring_stokeslet(0.0, 1e-7, x, s);
@@ -95,7 +134,11 @@ fn axis_limit_is_exact_and_continuous() {
 
 #[test]
 fn reciprocity() {
-    for &(x0, s0, x, s) in &[(0.3, 0.7, -0.4, 1.3), (0.1, 0.05, 0.9, 0.6), (1.0, 0.2, 1.1, 0.25)] {
+    for &(x0, s0, x, s) in &[
+        (0.3, 0.7, -0.4, 1.3),
+        (0.1, 0.05, 0.9, 0.6),
+        (1.0, 0.2, 1.1, 0.25),
+    ] {
         let a = ring_stokeslet(x0, s0, x, s);
         let b = ring_stokeslet(x, s, x0, s0);
         for i in 0..2 {

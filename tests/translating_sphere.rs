@@ -2,10 +2,10 @@
 //! as `g = (3U/2a) e_x` per unit area (Stokes), produces exactly the uniform velocity U on the
 //! surface through the single layer (μ = 1).
 
+use capsim::discretization::LoadSymmetry;
 use capsim::discretization::{Discretization, DEFAULT_GAUSS_POINTS};
 use capsim::exact::translating_sphere_load;
 use capsim::shape::Shape;
-use capsim::discretization::LoadSymmetry;
 use capsim::single_layer::single_layer_velocity_with_symmetry;
 
 #[test]
@@ -14,10 +14,24 @@ fn uniform_drag_traction_gives_uniform_velocity() {
     for m in [8, 16, 32] {
         let disc = Discretization::new(m, DEFAULT_GAUSS_POINTS);
         let sphere = Shape::unit_sphere();
-        let (x, r): (Vec<f64>, Vec<f64>) = disc.labels.iter().map(|&t| { let p = sphere.point(t); (p.x, p.r) }).unzip();
+        let (x, r): (Vec<f64>, Vec<f64>) = disc
+            .labels
+            .iter()
+            .map(|&t| {
+                let p = sphere.point(t);
+                (p.x, p.r)
+            })
+            .unzip();
         let gx = vec![translating_sphere_load(u, radius); m];
         let gr = vec![0.0; m];
-        let (vx, vr) = single_layer_velocity_with_symmetry(&disc, &x, &r, &gx, &gr, LoadSymmetry::Antisymmetric);
+        let (vx, vr) = single_layer_velocity_with_symmetry(
+            &disc,
+            &x,
+            &r,
+            &gx,
+            &gr,
+            LoadSymmetry::Antisymmetric,
+        );
         let err = (0..m).map(|j| (vx[j] - u).hypot(vr[j])).fold(0.0, f64::max);
         println!("M = {m}: max |v − U| = {err:.2e}");
         let tol = if m < 16 { 1e-9 } else { 1e-12 };
