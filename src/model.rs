@@ -181,6 +181,26 @@ impl Problem {
         self.volume_and_area(x, r).0
     }
 
+    /// The meridian through the nodes sampled at `n + 1` labels evenly spaced on [0, π] (pole to
+    /// pole, r ≥ 0), by the spectral interpolant; for plots.
+    pub fn meridian_curve(&self, x: &[f64], r: &[f64], n: usize) -> Vec<(f64, f64)> {
+        use crate::spectral::Parity;
+        let a = self.disc.coefficients(Parity::CosOdd, x);
+        let b = self.disc.coefficients(Parity::SinOdd, r);
+        (0..=n)
+            .map(|i| {
+                let t = PI * i as f64 / n as f64;
+                let xv = (0..a.len())
+                    .map(|k| a[k] * Parity::CosOdd.basis(k, t, 0))
+                    .sum();
+                let rv = (0..b.len())
+                    .map(|k| b[k] * Parity::SinOdd.basis(k, t, 0))
+                    .sum();
+                (xv, rv)
+            })
+            .collect()
+    }
+
     /// Deformed semi-axes (a, b): pole half-length and equatorial radius.
     pub fn semi_axes(&self, x: &[f64], r: &[f64]) -> (f64, f64) {
         self.disc.semi_axes(x, r)

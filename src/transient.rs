@@ -60,8 +60,8 @@ impl Default for TransientOptions {
             t_max: 50.0,
             tol: 1e-6,
             burst_stretch: 4.0,
-            rtol: 1e-9,
-            atol: 1e-11,
+            rtol: 1e-8,
+            atol: 1e-10,
         }
     }
 }

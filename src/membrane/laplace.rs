@@ -28,4 +28,8 @@ impl MembraneLaw for Laplace {
     fn small_deformation_slope(&self) -> f64 {
         105.0 / 32.0
     }
+
+    fn clone_box(&self) -> Box<dyn MembraneLaw> {
+        Box::new(*self)
+    }
 }

@@ -30,6 +30,8 @@ pub trait MembraneLaw: Send + Sync + std::fmt::Debug {
     /// First-order small-deformation slope D/Ω of an initially spherical particle at λ = 1
     /// (Barthès-Biesel & Rallison 1981; Taylor 1932 for the drop), `reference/physics.md` §1, §3.
     fn small_deformation_slope(&self) -> f64;
+    /// A boxed copy.
+    fn clone_box(&self) -> Box<dyn MembraneLaw>;
 }
 
 /// The law names the CLI accepts.

@@ -55,4 +55,8 @@ impl MembraneLaw for Mooney {
     fn small_deformation_slope(&self) -> f64 {
         75.0 / 4.0
     }
+
+    fn clone_box(&self) -> Box<dyn MembraneLaw> {
+        Box::new(*self)
+    }
 }

@@ -49,4 +49,8 @@ impl MembraneLaw for Skalak {
     fn small_deformation_slope(&self) -> f64 {
         45.0 / 4.0 * (2.0 + 3.0 * self.c) / (1.0 + 2.0 * self.c)
     }
+
+    fn clone_box(&self) -> Box<dyn MembraneLaw> {
+        Box::new(*self)
+    }
 }

@@ -1,0 +1,301 @@
+//! Flags and the TOML configuration file (same keys; flags override the file).
+
+use super::InputError;
+use capsim::membrane::{law_from_name, MembraneLaw};
+use capsim::shape::{Shape, ShapeKind};
+use capsim::transient::TransientOptions;
+use clap::{Args, Parser, Subcommand};
+use serde::Deserialize;
+use std::path::PathBuf;
+
+/// Axisymmetric boundary-integral solver for capsules and drops in elongational Stokes flow.
+#[derive(Debug, Parser)]
+#[command(name = "capsim", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Transient run from the reference shape to a steady state or burst
+    /// (default: neo-Hookean sphere, Ω = 0.05, λ = 1; files in out/run/).
+    Run(RunArgs),
+    /// The paper's Table 3 computed (A/B, K_s, A, B) beside the printed values.
+    Shapes(ShapesArgs),
+}
+
+fn positive(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        _ => Err("expected a finite number > 0".into()),
+    }
+}
+
+fn non_negative(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err("expected a finite number ≥ 0".into()),
+    }
+}
+
+fn unit_interval(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if (0.0..=1.0).contains(&v) => Ok(v),
+        _ => Err("expected a number in [0, 1]".into()),
+    }
+}
+
+fn semi_axes(s: &str) -> Result<[f64; 2], String> {
+    let v: Vec<&str> = s.split(',').collect();
+    let msg = || "expected A,B with two finite numbers > 0".to_string();
+    if v.len() != 2 {
+        return Err(msg());
+    }
+    let a = positive(v[0].trim()).map_err(|_| msg())?;
+    let b = positive(v[1].trim()).map_err(|_| msg())?;
+    Ok([a, b])
+}
+
+/// Model and numerics shared by the commands that solve.
+#[derive(Debug, Args, Clone, Default)]
+pub struct ModelArgs {
+    /// Reference shape: sphere, spheroid, slug or disk.
+    #[arg(long)]
+    pub shape: Option<String>,
+    /// Aspect ratio A/B of the isovolumic reference shape (V = 4π/3).
+    #[arg(long, value_parser = positive)]
+    pub aspect: Option<f64>,
+    /// Explicit reference semi-axes A,B (instead of --aspect).
+    #[arg(long, value_parser = semi_axes)]
+    pub semi_axes: Option<[f64; 2]>,
+    /// Membrane law: mooney, neo-hookean, skalak or drop.
+    #[arg(long)]
+    pub law: Option<String>,
+    /// Mooney nonlinearity ψ' in [0, 1] (0 = neo-Hookean).
+    #[arg(long, value_parser = unit_interval)]
+    pub psi: Option<f64>,
+    /// Skalak area-dilatation parameter C ≥ 0.
+    #[arg(long, value_parser = non_negative)]
+    pub skalak_c: Option<f64>,
+    /// Capillary number Ω = μGd/E_s (for a drop μGd/γ), > 0.
+    #[arg(long, value_parser = positive)]
+    pub ca: Option<f64>,
+    /// Viscosity ratio λ (only 1 is implemented: steady shapes do not depend on it).
+    #[arg(long, value_parser = positive)]
+    pub lambda: Option<f64>,
+    /// Material points on the quarter meridian, equator to pole.
+    #[arg(long)]
+    pub nodes: Option<usize>,
+    /// Configuration file (TOML, same keys as the flags with '_' for '-').
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+}
+
+/// `capsim run` flags.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Final time, in units of 1/G.
+    #[arg(long, value_parser = positive)]
+    pub t_max: Option<f64>,
+    /// Steady when the max surface speed (units Gd) falls below this.
+    #[arg(long, value_parser = positive)]
+    pub tol: Option<f64>,
+    /// Burst when max λ_s (capsule) or a/A (drop) exceeds this.
+    #[arg(long, value_parser = positive)]
+    pub burst_stretch: Option<f64>,
+    /// Output directory.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print the summary as JSON on stdout (and no progress bar).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `capsim shapes` flags.
+#[derive(Debug, Args)]
+pub struct ShapesArgs {
+    /// Print the table as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The configuration file: every key optional, unknown keys rejected.
+#[derive(Debug, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct FileConfig {
+    pub shape: Option<String>,
+    pub aspect: Option<f64>,
+    pub semi_axes: Option<[f64; 2]>,
+    pub law: Option<String>,
+    pub psi: Option<f64>,
+    pub skalak_c: Option<f64>,
+    pub ca: Option<f64>,
+    pub lambda: Option<f64>,
+    pub nodes: Option<usize>,
+    pub t_max: Option<f64>,
+    pub tol: Option<f64>,
+    pub burst_stretch: Option<f64>,
+    pub out: Option<PathBuf>,
+}
+
+/// Default number of material points on the quarter meridian.
+pub const DEFAULT_NODES: usize = 32;
+/// Default capillary number.
+pub const DEFAULT_CA: f64 = 0.05;
+
+/// The resolved model: every field checked.
+#[derive(Debug)]
+pub struct Model {
+    pub shape: Shape,
+    pub law: Box<dyn MembraneLaw>,
+    pub law_name: String,
+    pub psi: Option<f64>,
+    pub skalak_c: Option<f64>,
+    pub ca: f64,
+    pub lambda: f64,
+    pub nodes: usize,
+}
+
+/// Reads and parses a configuration file.
+pub fn read_config(path: &Option<PathBuf>) -> Result<FileConfig, InputError> {
+    let Some(path) = path else {
+        return Ok(FileConfig::default());
+    };
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| InputError(format!("config: cannot read {}: {e}", path.display())))?;
+    toml::from_str(&text).map_err(|e| {
+        let msg = e.message().replace('\n', " ");
+        InputError(format!("config {}: {msg}", path.display()))
+    })
+}
+
+fn check_range(field: &str, v: f64, ok: bool, expected: &str) -> Result<f64, InputError> {
+    if ok {
+        Ok(v)
+    } else {
+        Err(InputError(format!(
+            "invalid {field} = {v}: expected {expected}"
+        )))
+    }
+}
+
+impl ModelArgs {
+    /// Merges flags over the file and checks every field.
+    pub fn resolve(&self, file: &FileConfig) -> Result<Model, InputError> {
+        let shape_name = self
+            .shape
+            .clone()
+            .or(file.shape.clone())
+            .unwrap_or_else(|| "sphere".into());
+        let kind = ShapeKind::parse(&shape_name)?;
+        let aspect = self.aspect.or(file.aspect);
+        let semi = self.semi_axes.or(file.semi_axes);
+        if let Some(a) = aspect {
+            check_range("aspect", a, a.is_finite() && a > 0.0, "a finite number > 0")?;
+        }
+        let shape = match (semi, aspect) {
+            (Some(_), Some(_)) => {
+                return Err(InputError("give either aspect or semi-axes, not both".into()))
+            }
+            (Some([a, b]), None) => Shape::with_semi_axes(kind, a, b)?,
+            (None, Some(a)) => Shape::isovolumic(kind, a)?,
+            (None, None) if kind == ShapeKind::Sphere => Shape::unit_sphere(),
+            (None, None) => {
+                return Err(InputError(format!(
+                    "missing aspect for shape {shape_name}: give --aspect A/B (slug ≥ 1, disk ≤ 1) or --semi-axes A,B"
+                )))
+            }
+        };
+        let law_name = self
+            .law
+            .clone()
+            .or(file.law.clone())
+            .unwrap_or_else(|| "neo-hookean".into());
+        let psi = self.psi.or(file.psi);
+        let skalak_c = self.skalak_c.or(file.skalak_c);
+        if let Some(p) = psi {
+            check_range("psi", p, (0.0..=1.0).contains(&p), "a number in [0, 1]")?;
+        }
+        if let Some(c) = skalak_c {
+            check_range(
+                "skalak_c",
+                c,
+                c.is_finite() && c >= 0.0,
+                "a finite number ≥ 0",
+            )?;
+        }
+        let law = law_from_name(&law_name, psi.unwrap_or(0.0), skalak_c.unwrap_or(1.0))?;
+        let ca = self.ca.or(file.ca).unwrap_or(DEFAULT_CA);
+        check_range("ca", ca, ca.is_finite() && ca > 0.0, "a finite number > 0")?;
+        let lambda = self.lambda.or(file.lambda).unwrap_or(1.0);
+        check_range(
+            "lambda",
+            lambda,
+            lambda == 1.0,
+            "1 (λ ≠ 1 is not implemented yet; steady capsule shapes do not depend on λ)",
+        )?;
+        let nodes = self.nodes.or(file.nodes).unwrap_or(DEFAULT_NODES);
+        if !(capsim::model::MIN_NODES..=capsim::model::MAX_NODES).contains(&nodes) {
+            return Err(InputError(format!(
+                "invalid nodes = {nodes}: expected an integer in [{}, {}]",
+                capsim::model::MIN_NODES,
+                capsim::model::MAX_NODES
+            )));
+        }
+        let (psi, skalak_c) = match law.name() {
+            "mooney" | "neo-hookean" => (Some(psi.unwrap_or(0.0)), None),
+            "skalak" => (None, Some(skalak_c.unwrap_or(1.0))),
+            _ => (None, None),
+        };
+        Ok(Model {
+            shape,
+            law_name: law.name().to_string(),
+            law,
+            psi,
+            skalak_c,
+            ca,
+            lambda,
+            nodes,
+        })
+    }
+}
+
+impl RunArgs {
+    /// Transient options: flags over the file over the defaults.
+    pub fn transient_options(&self, file: &FileConfig) -> Result<TransientOptions, InputError> {
+        let d = TransientOptions::default();
+        let t_max = self.t_max.or(file.t_max).unwrap_or(d.t_max);
+        let tol = self.tol.or(file.tol).unwrap_or(d.tol);
+        let burst = self
+            .burst_stretch
+            .or(file.burst_stretch)
+            .unwrap_or(d.burst_stretch);
+        check_range(
+            "t_max",
+            t_max,
+            t_max.is_finite() && t_max > 0.0,
+            "a finite number > 0",
+        )?;
+        check_range(
+            "tol",
+            tol,
+            tol.is_finite() && tol > 0.0,
+            "a finite number > 0",
+        )?;
+        check_range(
+            "burst_stretch",
+            burst,
+            burst.is_finite() && burst > 1.0,
+            "a finite number > 1",
+        )?;
+        Ok(TransientOptions {
+            t_max,
+            tol,
+            burst_stretch: burst,
+            ..d
+        })
+    }
+}

@@ -1,0 +1,137 @@
+//! SVG figures (plotters, SVG backend: no system fonts needed).
+
+use anyhow::{anyhow, Result};
+use plotters::prelude::*;
+
+/// A named curve.
+pub struct Curve {
+    pub label: String,
+    pub points: Vec<(f64, f64)>,
+    pub color: RGBColor,
+    pub dashed: bool,
+}
+
+/// Palette for successive curves.
+pub const PALETTE: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(23, 190, 207),
+];
+
+/// Axis ranges.
+pub struct Frame {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    pub x: (f64, f64),
+    pub y: (f64, f64),
+    pub size: (u32, u32),
+}
+
+fn bounds(curves: &[Curve], pick: fn(&(f64, f64)) -> f64) -> (f64, f64) {
+    let vals = curves
+        .iter()
+        .flat_map(|c| c.points.iter().map(pick))
+        .filter(|v| v.is_finite());
+    let (lo, hi) = vals.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    let pad = if hi > lo {
+        0.05 * (hi - lo)
+    } else {
+        0.5 * lo.abs().max(1e-3)
+    };
+    (lo - pad, hi + pad)
+}
+
+impl Frame {
+    /// A frame fitted to the curves.
+    pub fn fitted(title: &str, x_label: &str, y_label: &str, curves: &[Curve]) -> Self {
+        Frame {
+            title: title.into(),
+            x_label: x_label.into(),
+            y_label: y_label.into(),
+            x: bounds(curves, |p| p.0),
+            y: bounds(curves, |p| p.1),
+            size: (720, 480),
+        }
+    }
+}
+
+/// Line chart as SVG text.
+pub fn line_chart(frame: &Frame, curves: &[Curve]) -> Result<String> {
+    let mut buf = String::new();
+    {
+        let root = SVGBackend::with_string(&mut buf, frame.size).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| anyhow!("{e:?}"))?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(&frame.title, ("sans-serif", 18))
+            .margin(12)
+            .x_label_area_size(42)
+            .y_label_area_size(60)
+            .build_cartesian_2d(frame.x.0..frame.x.1, frame.y.0..frame.y.1)
+            .map_err(|e| anyhow!("{e:?}"))?;
+        chart
+            .configure_mesh()
+            .x_desc(&frame.x_label)
+            .y_desc(&frame.y_label)
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(|e| anyhow!("{e:?}"))?;
+        for c in curves {
+            let color = c.color;
+            let style = ShapeStyle::from(&color).stroke_width(2);
+            let series = c.points.clone();
+            let anno = if c.dashed {
+                chart
+                    .draw_series(DashedLineSeries::new(series, 6, 4, style))
+                    .map_err(|e| anyhow!("{e:?}"))?
+            } else {
+                chart
+                    .draw_series(LineSeries::new(series, style))
+                    .map_err(|e| anyhow!("{e:?}"))?
+            };
+            anno.label(c.label.clone()).legend(move |(x, y)| {
+                PathElement::new(
+                    vec![(x, y), (x + 20, y)],
+                    ShapeStyle::from(&color).stroke_width(2),
+                )
+            });
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(|e| anyhow!("{e:?}"))?;
+        root.present().map_err(|e| anyhow!("{e:?}"))?;
+    }
+    Ok(buf)
+}
+
+/// Frame with equal scales on both axes (for meridian profiles drawn to scale).
+pub fn to_scale(title: &str, curves: &[Curve]) -> Frame {
+    let mut f = Frame::fitted(title, "x / d", "r / d", curves);
+    let (w, h) = (f.x.1 - f.x.0, f.y.1 - f.y.0);
+    let (pw, ph) = (f.size.0 as f64 - 90.0, f.size.1 as f64 - 80.0);
+    // Units per pixel equal on both axes.
+    let scale = (w / pw).max(h / ph);
+    let (cx, cy) = (0.5 * (f.x.0 + f.x.1), 0.5 * (f.y.0 + f.y.1));
+    f.x = (cx - 0.5 * scale * pw, cx + 0.5 * scale * pw);
+    f.y = (cy - 0.5 * scale * ph, cy + 0.5 * scale * ph);
+    f
+}
+
+/// A closed meridian from its upper half (pole to pole, r ≥ 0), mirrored below the axis.
+pub fn closed_profile(upper: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let mut pts = upper.to_vec();
+    pts.extend(upper.iter().rev().map(|&(x, r)| (x, -r)));
+    pts
+}

@@ -1,0 +1,265 @@
+//! `capsim run`: a transient from the reference shape to steady state, burst or failure.
+
+use super::args::{read_config, Model, RunArgs};
+use super::output::{csv_text, json_text, write_atomic};
+use super::plot::{closed_profile, line_chart, to_scale, Curve, Frame, PALETTE};
+use anyhow::Result;
+use capsim::model::Problem;
+use capsim::transient::{run_transient, HistoryPoint, TransientResult};
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Default output directory of `capsim run`.
+pub const DEFAULT_OUT: &str = "out/run";
+
+/// summary.json (keys fixed by the issue).
+#[derive(Debug, Serialize)]
+pub struct Summary {
+    pub status: String,
+    pub reason: String,
+    pub ca: f64,
+    pub lambda: f64,
+    pub law: String,
+    pub psi: Option<f64>,
+    pub skalak_c: Option<f64>,
+    pub shape: String,
+    pub aspect: f64,
+    pub nodes: usize,
+    pub deformation: f64,
+    pub max_stretch: f64,
+    pub equator_tension: f64,
+    pub semi_axes: [f64; 2],
+    pub reference_semi_axes: [f64; 2],
+    pub volume_drift: f64,
+    pub steps: usize,
+    pub time: f64,
+    pub wall_seconds: f64,
+}
+
+/// One row of profile.csv, equator (S = 0) to pole.
+#[derive(Debug, Serialize)]
+struct ProfileRow {
+    #[serde(rename = "S")]
+    s: f64,
+    x: f64,
+    r: f64,
+    lambda_s: f64,
+    lambda_phi: f64,
+    tension_s: f64,
+    tension_phi: f64,
+    q_s: f64,
+    q_n: f64,
+    area_dilatation: f64,
+}
+
+/// One row of history.csv.
+#[derive(Debug, Serialize)]
+struct HistoryRow {
+    t: f64,
+    deformation: f64,
+    equator_tension: f64,
+    max_speed: f64,
+}
+
+fn progress_bar(hidden: bool) -> ProgressBar {
+    if hidden || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::new_spinner();
+    pb.set_style(
+        ProgressStyle::with_template("{spinner} {elapsed_precise} {msg}").expect("valid template"),
+    );
+    pb
+}
+
+/// Runs the command.
+pub fn run(args: &RunArgs) -> Result<()> {
+    let file = read_config(&args.model.config)?;
+    let model = args.model.resolve(&file)?;
+    let opts = args.transient_options(&file)?;
+    let out: PathBuf = args
+        .out
+        .clone()
+        .or(file.out.clone())
+        .unwrap_or_else(|| DEFAULT_OUT.into());
+    let problem = Problem::new(model.shape, model.law.clone_box(), model.ca, model.nodes)?;
+    let pb = progress_bar(args.json);
+    let start = Instant::now();
+    let mut count = 0usize;
+    let result = run_transient(&problem, &opts, &mut |p: &HistoryPoint| {
+        count += 1;
+        if count % 10 == 0 {
+            pb.set_message(format!(
+                "t = {:.4}  D = {:.6}  max|v| = {:.2e}",
+                p.t, p.deformation, p.max_speed
+            ));
+            pb.tick();
+        }
+    });
+    pb.finish_and_clear();
+    let wall = start.elapsed().as_secs_f64();
+    let summary = summarize(&problem, &model, &result, wall);
+    write_results(
+        &out,
+        &problem,
+        &result.x,
+        &result.r,
+        &summary,
+        &history_rows(&result),
+    )?;
+    if args.json {
+        print!("{}", String::from_utf8(json_text(&summary)?)?);
+    } else {
+        print_summary(&summary, &out);
+    }
+    Ok(())
+}
+
+fn history_rows(result: &TransientResult) -> Vec<(f64, f64, f64, f64)> {
+    result
+        .history
+        .iter()
+        .map(|p| (p.t, p.deformation, p.equator_tension, p.max_speed))
+        .collect()
+}
+
+/// The summary of a finished run.
+pub fn summarize(problem: &Problem, model: &Model, result: &TransientResult, wall: f64) -> Summary {
+    let (geometry, membrane) = problem.mechanics(&result.x, &result.r);
+    let _ = geometry;
+    let (a, b) = problem.semi_axes(&result.x, &result.r);
+    let v0 = problem.shape.volume();
+    Summary {
+        status: result.status.name().into(),
+        reason: result.reason.clone(),
+        ca: model.ca,
+        lambda: model.lambda,
+        law: model.law_name.clone(),
+        psi: model.psi,
+        skalak_c: model.skalak_c,
+        shape: model.shape.kind.name().into(),
+        aspect: model.shape.aspect(),
+        nodes: model.nodes,
+        deformation: problem.deformation(&result.x, &result.r),
+        max_stretch: problem.max_stretch(&membrane),
+        equator_tension: problem.equator_tension(&membrane),
+        semi_axes: [a, b],
+        reference_semi_axes: [model.shape.a, model.shape.b],
+        volume_drift: (problem.volume(&result.x, &result.r) - v0) / v0,
+        steps: result.steps,
+        time: result.time,
+        wall_seconds: wall,
+    }
+}
+
+/// Writes summary.json, profile.csv, history.csv, profile.svg and history.svg.
+/// `history` rows are (t, D, σ_ss at the equator, max speed).
+pub fn write_results(
+    out: &Path,
+    problem: &Problem,
+    x: &[f64],
+    r: &[f64],
+    summary: &Summary,
+    history: &[(f64, f64, f64, f64)],
+) -> Result<()> {
+    let (geometry, m) = problem.mechanics(x, r);
+    let _ = geometry;
+    let n = problem.nodes();
+    let profile: Vec<ProfileRow> = (0..n)
+        .rev()
+        .map(|j| ProfileRow {
+            s: problem.reference_arclength[j],
+            x: x[j],
+            r: r[j],
+            lambda_s: m.stretch_s[j],
+            lambda_phi: m.stretch_phi[j],
+            tension_s: m.tension_s[j],
+            tension_phi: m.tension_phi[j],
+            q_s: m.load_s[j],
+            q_n: m.load_n[j],
+            area_dilatation: m.stretch_s[j] * m.stretch_phi[j],
+        })
+        .collect();
+    let rows: Vec<HistoryRow> = history
+        .iter()
+        .map(|&(t, d, s, v)| HistoryRow {
+            t,
+            deformation: d,
+            equator_tension: s,
+            max_speed: v,
+        })
+        .collect();
+    let (x0, r0) = problem.reference_positions();
+    let reference = closed_profile(&problem.meridian_curve(&x0, &r0, 400));
+    let deformed = closed_profile(&problem.meridian_curve(x, r, 400));
+    let curves = vec![
+        Curve {
+            label: "reference".into(),
+            points: reference,
+            color: RGBColor(120, 120, 120),
+            dashed: true,
+        },
+        Curve {
+            label: format!("{} (Ω = {})", summary.status, summary.ca),
+            points: deformed,
+            color: PALETTE[0],
+            dashed: false,
+        },
+    ];
+    let title = format!(
+        "{} {}, D = {:.4}",
+        summary.law, summary.shape, summary.deformation
+    );
+    let profile_svg = line_chart(&to_scale(&title, &curves), &curves)?;
+    let d_curve = vec![Curve {
+        label: "D".into(),
+        points: history.iter().map(|h| (h.0, h.1)).collect(),
+        color: PALETTE[0],
+        dashed: false,
+    }];
+    let history_svg = line_chart(
+        &Frame::fitted(
+            &format!("Deformation history, Ω = {}", summary.ca),
+            "t G",
+            "D",
+            &d_curve,
+        ),
+        &d_curve,
+    )?;
+    write_atomic(out, "profile.csv", &csv_text(&profile)?)?;
+    write_atomic(out, "history.csv", &csv_text(&rows)?)?;
+    write_atomic(out, "profile.svg", profile_svg.as_bytes())?;
+    write_atomic(out, "history.svg", history_svg.as_bytes())?;
+    write_atomic(out, "summary.json", &json_text(summary)?)?;
+    Ok(())
+}
+
+use plotters::style::RGBColor;
+
+fn print_summary(s: &Summary, out: &Path) {
+    println!(
+        "capsim run: {} {} (A/B = {:.3}), law {}, Ω = {}, λ = {}, N = {}",
+        s.shape,
+        if s.shape == "sphere" { "" } else { "" },
+        s.aspect,
+        s.law,
+        s.ca,
+        s.lambda,
+        s.nodes
+    );
+    println!("  status           {} ({})", s.status, s.reason);
+    println!("  deformation D    {:.6}", s.deformation);
+    println!("  max stretch λ_s  {:.6}", s.max_stretch);
+    println!("  σ_ss at equator  {:.6}", s.equator_tension);
+    println!(
+        "  semi-axes a, b   {:.6}, {:.6}  (reference {:.4}, {:.4})",
+        s.semi_axes[0], s.semi_axes[1], s.reference_semi_axes[0], s.reference_semi_axes[1]
+    );
+    println!("  volume drift     {:.2e}", s.volume_drift);
+    println!("  steps, time      {}, t = {:.4} / G", s.steps, s.time);
+    println!("  wall time        {:.2} s", s.wall_seconds);
+    println!("  files            {}/{{summary.json, profile.csv, history.csv, profile.svg, history.svg}}", out.display());
+}
