@@ -51,8 +51,6 @@ impl Series {
 
 /// Nodes of the meridian through (x, r) moved along it to the reference arclength fractions.
 pub fn redistribute(problem: &Problem, x: &[f64], r: &[f64]) -> (Vec<f64>, Vec<f64>) {
-    let m = x.len();
-    let _ = m;
     let series = Series {
         a: problem.disc.coefficients(Parity::CosOdd, x),
         b: problem.disc.coefficients(Parity::SinOdd, r),
@@ -70,8 +68,8 @@ pub fn redistribute(problem: &Problem, x: &[f64], r: &[f64]) -> (Vec<f64>, Vec<f
     }
     let total = *cumulative.last().expect("non-empty");
     let alpha = problem.shape.clustering;
-    let mut xn = Vec::with_capacity(m);
-    let mut rn = Vec::with_capacity(m);
+    let mut xn = Vec::with_capacity(x.len());
+    let mut rn = Vec::with_capacity(x.len());
     for &tj in labels {
         let target = total * 2.0 / PI * clustering_map(alpha, tj).0;
         // Bracketing interval, then Newton from its start.

@@ -20,7 +20,8 @@ pub struct Cli {
 pub enum Command {
     /// Transient run from the reference shape to a steady state or burst
     /// (default: neo-Hookean sphere, Ω = 0.05, λ = 1; files in out/run/).
-    Run(RunArgs),
+    #[command(allow_negative_numbers = true)]
+    Run(Box<RunArgs>),
     /// The paper's Table 3 computed (A/B, K_s, A, B) beside the printed values.
     Shapes(ShapesArgs),
 }
@@ -168,7 +169,16 @@ pub fn read_config(path: &Option<PathBuf>) -> Result<FileConfig, InputError> {
         .map_err(|e| InputError(format!("config: cannot read {}: {e}", path.display())))?;
     toml::from_str(&text).map_err(|e| {
         let msg = e.message().replace('\n', " ");
-        InputError(format!("config {}: {msg}", path.display()))
+        let place = e.span().map(|span| {
+            let line_no = text[..span.start].matches('\n').count() + 1;
+            let line = text.lines().nth(line_no - 1).unwrap_or("").trim();
+            format!(" line {line_no} `{line}`")
+        });
+        InputError(format!(
+            "config {}:{}: {msg}",
+            path.display(),
+            place.unwrap_or_default()
+        ))
     })
 }
 

@@ -7,6 +7,7 @@ use anyhow::Result;
 use capsim::model::Problem;
 use capsim::transient::{run_transient, HistoryPoint, TransientResult};
 use indicatif::{ProgressBar, ProgressStyle};
+use plotters::style::RGBColor;
 use serde::Serialize;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -91,7 +92,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let mut count = 0usize;
     let result = run_transient(&problem, &opts, &mut |p: &HistoryPoint| {
         count += 1;
-        if count % 10 == 0 {
+        if count.is_multiple_of(10) {
             pb.set_message(format!(
                 "t = {:.4}  D = {:.6}  max|v| = {:.2e}",
                 p.t, p.deformation, p.max_speed
@@ -128,8 +129,7 @@ fn history_rows(result: &TransientResult) -> Vec<(f64, f64, f64, f64)> {
 
 /// The summary of a finished run.
 pub fn summarize(problem: &Problem, model: &Model, result: &TransientResult, wall: f64) -> Summary {
-    let (geometry, membrane) = problem.mechanics(&result.x, &result.r);
-    let _ = geometry;
+    let (_, membrane) = problem.mechanics(&result.x, &result.r);
     let (a, b) = problem.semi_axes(&result.x, &result.r);
     let v0 = problem.shape.volume();
     Summary {
@@ -165,8 +165,7 @@ pub fn write_results(
     summary: &Summary,
     history: &[(f64, f64, f64, f64)],
 ) -> Result<()> {
-    let (geometry, m) = problem.mechanics(x, r);
-    let _ = geometry;
+    let (_, m) = problem.mechanics(x, r);
     let n = problem.nodes();
     let profile: Vec<ProfileRow> = (0..n)
         .rev()
@@ -237,18 +236,10 @@ pub fn write_results(
     Ok(())
 }
 
-use plotters::style::RGBColor;
-
 fn print_summary(s: &Summary, out: &Path) {
     println!(
-        "capsim run: {} {} (A/B = {:.3}), law {}, Ω = {}, λ = {}, N = {}",
-        s.shape,
-        if s.shape == "sphere" { "" } else { "" },
-        s.aspect,
-        s.law,
-        s.ca,
-        s.lambda,
-        s.nodes
+        "capsim run: {} (A/B = {:.3}), law {}, Ω = {}, λ = {}, N = {}",
+        s.shape, s.aspect, s.law, s.ca, s.lambda, s.nodes
     );
     println!("  status           {} ({})", s.status, s.reason);
     println!("  deformation D    {:.6}", s.deformation);
