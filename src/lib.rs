@@ -20,6 +20,7 @@
 //! - [`exact`]: exact and asymptotic solutions used as truths by the tests.
 #![warn(missing_docs)]
 
+pub mod continuation;
 pub mod discretization;
 pub mod elliptic;
 pub mod error;
@@ -35,6 +36,7 @@ pub mod redistribute;
 pub mod shape;
 pub mod single_layer;
 pub mod spectral;
+pub mod steady;
 pub mod transient;
 
 pub use error::CapsimError;

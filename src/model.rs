@@ -160,6 +160,32 @@ impl Problem {
         }
     }
 
+    /// Surface velocity at capillary number `ca` (instead of the problem's own) together with
+    /// the mechanics: `v = v∞ + S[q]/Ω`; also returns the membrane part `S[q]` at Ω = 1, which
+    /// gives `∂v/∂Ω = −S[q]/Ω²` for continuation in Ω.
+    pub fn velocity_at_ca(
+        &self,
+        x: &[f64],
+        r: &[f64],
+        ca: f64,
+    ) -> (Evaluation, (Vec<f64>, Vec<f64>)) {
+        let (geometry, membrane) = self.mechanics(x, r);
+        let (sx, sr) = single_layer_velocity(&self.disc, x, r, &membrane.load_x, &membrane.load_r);
+        let mut vx = vec![0.0; x.len()];
+        let mut vr = vec![0.0; x.len()];
+        for j in 0..x.len() {
+            let (ux, ur) = self.flow.velocity(x[j], r[j]);
+            vx[j] = ux + sx[j] / ca;
+            vr[j] = ur + sr[j] / ca;
+        }
+        let ev = Evaluation {
+            geometry,
+            membrane,
+            velocity: (vx, vr),
+        };
+        (ev, (sx, sr))
+    }
+
     /// Enclosed volume `π ∫₀^π r² (−x_t) dt` and surface area
     /// `2π ∫₀^π r |x_t| dt`, of the meridian through the nodes, by the panel quadrature.
     pub fn volume_and_area(&self, x: &[f64], r: &[f64]) -> (f64, f64) {

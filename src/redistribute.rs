@@ -49,6 +49,33 @@ impl Series {
     }
 }
 
+/// Arclength fractions `s(t_j)/L` of the nodes (s from the pole, L the quarter length) and the
+/// reference fractions `(2/π) g(t_j)` that [`redistribute`] restores: the tangential gauge of a
+/// steady drop.
+pub fn arclength_fractions(problem: &Problem, x: &[f64], r: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let series = Series {
+        a: problem.disc.coefficients(Parity::CosOdd, x),
+        b: problem.disc.coefficients(Parity::SinOdd, r),
+    };
+    let rule = GaussRule::new(12);
+    let labels = &problem.disc.labels;
+    let mut s = Vec::with_capacity(labels.len());
+    let mut acc = 0.0;
+    let mut prev = 0.0;
+    for &t in labels {
+        acc += series.length(&rule, prev, t);
+        s.push(acc);
+        prev = t;
+    }
+    let total = acc + series.length(&rule, prev, PI / 2.0);
+    let alpha = problem.shape.clustering;
+    let target = labels
+        .iter()
+        .map(|&t| 2.0 / PI * clustering_map(alpha, t).0)
+        .collect();
+    (s.iter().map(|v| v / total).collect(), target)
+}
+
 /// Nodes of the meridian through (x, r) moved along it to the reference arclength fractions.
 pub fn redistribute(problem: &Problem, x: &[f64], r: &[f64]) -> (Vec<f64>, Vec<f64>) {
     let series = Series {

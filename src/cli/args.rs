@@ -22,6 +22,15 @@ pub enum Command {
     /// (default: neo-Hookean sphere, Ω = 0.05, λ = 1; files in out/run/).
     #[command(allow_negative_numbers = true)]
     Run(Box<RunArgs>),
+    /// Steady shape by Newton's method (same flags and files as run; residuals.csv for history).
+    #[command(allow_negative_numbers = true)]
+    Steady(Box<RunArgs>),
+    /// Steady branch over a list or range of Ω, or the whole branch by continuation.
+    #[command(allow_negative_numbers = true)]
+    Sweep(Box<SweepArgs>),
+    /// Critical capillary number Ω_c (the fold of the steady branch) with a mesh study.
+    #[command(allow_negative_numbers = true)]
+    Critical(Box<CriticalArgs>),
     /// The paper's Table 3 computed (A/B, K_s, A, B) beside the printed values.
     Shapes(ShapesArgs),
 }
@@ -115,6 +124,47 @@ pub struct RunArgs {
     pub json: bool,
 }
 
+/// `capsim sweep` flags.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Capillary numbers: a list `0.01,0.02` or a range `start:stop:step`.
+    #[arg(long = "ca-list", alias = "values")]
+    pub ca_list: Option<String>,
+    /// Trace the whole branch by pseudo-arclength continuation instead of a list.
+    #[arg(long)]
+    pub continuation: bool,
+    /// Largest Ω searched by continuation.
+    #[arg(long, value_parser = positive)]
+    pub ca_max: Option<f64>,
+    /// Keep the points already in the output's sweep.csv and compute only the missing ones.
+    #[arg(long)]
+    pub resume: bool,
+    /// Output directory (default out/sweep).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print the table as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `capsim critical` flags.
+#[derive(Debug, Args)]
+pub struct CriticalArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Largest Ω searched for a fold.
+    #[arg(long, value_parser = positive)]
+    pub ca_max: Option<f64>,
+    /// Also bracket Ω_c by transient runs at this spacing in Ω (the paper's procedure).
+    #[arg(long, value_parser = positive)]
+    pub bounds: Option<f64>,
+    /// Print the result as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
 /// `capsim shapes` flags.
 #[derive(Debug, Args)]
 pub struct ShapesArgs {
@@ -195,6 +245,15 @@ fn check_range(field: &str, v: f64, ok: bool, expected: &str) -> Result<f64, Inp
 impl ModelArgs {
     /// Merges flags over the file and checks every field.
     pub fn resolve(&self, file: &FileConfig) -> Result<Model, InputError> {
+        self.resolve_with_nodes(file, DEFAULT_NODES)
+    }
+
+    /// [`ModelArgs::resolve`] with a command-specific default resolution.
+    pub fn resolve_with_nodes(
+        &self,
+        file: &FileConfig,
+        default_nodes: usize,
+    ) -> Result<Model, InputError> {
         let shape_name = self
             .shape
             .clone()
@@ -247,7 +306,7 @@ impl ModelArgs {
             lambda == 1.0,
             "1 (λ ≠ 1 is not implemented yet; steady capsule shapes do not depend on λ)",
         )?;
-        let nodes = self.nodes.or(file.nodes).unwrap_or(DEFAULT_NODES);
+        let nodes = self.nodes.or(file.nodes).unwrap_or(default_nodes);
         if !(capsim::model::MIN_NODES..=capsim::model::MAX_NODES).contains(&nodes) {
             return Err(InputError(format!(
                 "invalid nodes = {nodes}: expected an integer in [{}, {}]",

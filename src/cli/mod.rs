@@ -5,6 +5,7 @@ mod output;
 mod plot;
 mod run;
 mod shapes;
+mod solve;
 
 use args::{Cli, Command};
 use clap::Parser;
@@ -51,6 +52,9 @@ pub fn main() -> ExitCode {
     };
     let result = match cli.command {
         Command::Run(a) => run::run(&a),
+        Command::Steady(a) => solve::steady(&a),
+        Command::Sweep(a) => solve::sweep(&a),
+        Command::Critical(a) => solve::critical(&a),
         Command::Shapes(a) => shapes::shapes(&a),
     };
     match result {

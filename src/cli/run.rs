@@ -65,7 +65,8 @@ struct HistoryRow {
     max_speed: f64,
 }
 
-fn progress_bar(hidden: bool) -> ProgressBar {
+/// A spinner on stderr, hidden when stderr is not a terminal or `hidden`.
+pub fn progress_bar(hidden: bool) -> ProgressBar {
     if hidden || !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
     }
@@ -102,7 +103,15 @@ pub fn run(args: &RunArgs) -> Result<()> {
     });
     pb.finish_and_clear();
     let wall = start.elapsed().as_secs_f64();
-    let summary = summarize(&problem, &model, &result, wall);
+    let outcome = Outcome {
+        x: &result.x,
+        r: &result.r,
+        status: result.status.name(),
+        reason: result.reason.clone(),
+        steps: result.steps,
+        time: result.time,
+    };
+    let summary = summarize(&problem, &model, &outcome, wall);
     write_results(
         &out,
         &problem,
@@ -127,47 +136,53 @@ fn history_rows(result: &TransientResult) -> Vec<(f64, f64, f64, f64)> {
         .collect()
 }
 
-/// The summary of a finished run.
-pub fn summarize(problem: &Problem, model: &Model, result: &TransientResult, wall: f64) -> Summary {
-    let (_, membrane) = problem.mechanics(&result.x, &result.r);
-    let (a, b) = problem.semi_axes(&result.x, &result.r);
+/// What a solver returns for the summary.
+pub struct Outcome<'a> {
+    pub x: &'a [f64],
+    pub r: &'a [f64],
+    pub status: &'a str,
+    pub reason: String,
+    pub steps: usize,
+    pub time: f64,
+}
+
+/// The summary of a finished computation.
+pub fn summarize(problem: &Problem, model: &Model, o: &Outcome, wall: f64) -> Summary {
+    let (_, membrane) = problem.mechanics(o.x, o.r);
+    let (a, b) = problem.semi_axes(o.x, o.r);
     let v0 = problem.shape.volume();
     Summary {
-        status: result.status.name().into(),
-        reason: result.reason.clone(),
-        ca: model.ca,
+        status: o.status.into(),
+        reason: o.reason.clone(),
+        ca: problem.capillary_number,
         lambda: model.lambda,
         law: model.law_name.clone(),
         psi: model.psi,
         skalak_c: model.skalak_c,
         shape: model.shape.kind.name().into(),
         aspect: model.shape.aspect(),
-        nodes: model.nodes,
-        deformation: problem.deformation(&result.x, &result.r),
+        nodes: problem.nodes(),
+        deformation: problem.deformation(o.x, o.r),
         max_stretch: problem.max_stretch(&membrane),
         equator_tension: problem.equator_tension(&membrane),
         semi_axes: [a, b],
         reference_semi_axes: [model.shape.a, model.shape.b],
-        volume_drift: (problem.volume(&result.x, &result.r) - v0) / v0,
-        steps: result.steps,
-        time: result.time,
+        volume_drift: (problem.volume(o.x, o.r) - v0) / v0,
+        steps: o.steps,
+        time: o.time,
         wall_seconds: wall,
     }
 }
 
-/// Writes summary.json, profile.csv, history.csv, profile.svg and history.svg.
-/// `history` rows are (t, D, σ_ss at the equator, max speed).
-pub fn write_results(
-    out: &Path,
+/// profile.csv and profile.svg contents of the state (x, r).
+fn profile_files(
     problem: &Problem,
     x: &[f64],
     r: &[f64],
     summary: &Summary,
-    history: &[(f64, f64, f64, f64)],
-) -> Result<()> {
+) -> Result<(Vec<u8>, String)> {
     let (_, m) = problem.mechanics(x, r);
-    let n = problem.nodes();
-    let profile: Vec<ProfileRow> = (0..n)
+    let profile: Vec<ProfileRow> = (0..problem.nodes())
         .rev()
         .map(|j| ProfileRow {
             s: problem.reference_arclength[j],
@@ -180,15 +195,6 @@ pub fn write_results(
             q_s: m.load_s[j],
             q_n: m.load_n[j],
             area_dilatation: m.stretch_s[j] * m.stretch_phi[j],
-        })
-        .collect();
-    let rows: Vec<HistoryRow> = history
-        .iter()
-        .map(|&(t, d, s, v)| HistoryRow {
-            t,
-            deformation: d,
-            equator_tension: s,
-            max_speed: v,
         })
         .collect();
     let (x0, r0) = problem.reference_positions();
@@ -212,33 +218,86 @@ pub fn write_results(
         "{} {}, D = {:.4}",
         summary.law, summary.shape, summary.deformation
     );
-    let profile_svg = line_chart(&to_scale(&title, &curves), &curves)?;
+    let svg = line_chart(&to_scale(&title, &curves), &curves)?;
+    Ok((csv_text(&profile)?, svg))
+}
+
+/// Writes history.csv and history.svg (rows (t, D, σ_ss at the equator, max speed)), then
+/// profile.csv, profile.svg and summary.json (last: its presence means a complete result).
+pub fn write_results(
+    out: &Path,
+    problem: &Problem,
+    x: &[f64],
+    r: &[f64],
+    summary: &Summary,
+    history: &[(f64, f64, f64, f64)],
+) -> Result<()> {
+    let rows: Vec<HistoryRow> = history
+        .iter()
+        .map(|&(t, d, s, v)| HistoryRow {
+            t,
+            deformation: d,
+            equator_tension: s,
+            max_speed: v,
+        })
+        .collect();
     let d_curve = vec![Curve {
         label: "D".into(),
         points: history.iter().map(|h| (h.0, h.1)).collect(),
         color: PALETTE[0],
         dashed: false,
     }];
-    let history_svg = line_chart(
-        &Frame::fitted(
-            &format!("Deformation history, Ω = {}", summary.ca),
-            "t G",
-            "D",
-            &d_curve,
-        ),
+    let frame = Frame::fitted(
+        &format!("Deformation history, Ω = {}", summary.ca),
+        "t G",
+        "D",
         &d_curve,
-    )?;
-    write_atomic(out, "profile.csv", &csv_text(&profile)?)?;
+    );
+    let history_svg = line_chart(&frame, &d_curve)?;
+    let (profile_csv, profile_svg) = profile_files(problem, x, r, summary)?;
     write_atomic(out, "history.csv", &csv_text(&rows)?)?;
-    write_atomic(out, "profile.svg", profile_svg.as_bytes())?;
     write_atomic(out, "history.svg", history_svg.as_bytes())?;
+    write_state(out, summary, &profile_csv, &profile_svg)
+}
+
+/// Writes residuals.csv (Newton iteration, max-norm residual), then the profile and summary.
+pub fn write_steady_results(
+    out: &Path,
+    problem: &Problem,
+    x: &[f64],
+    r: &[f64],
+    summary: &Summary,
+    residuals: &[f64],
+) -> Result<()> {
+    #[derive(Serialize)]
+    struct Row {
+        iteration: usize,
+        residual: f64,
+    }
+    let rows: Vec<Row> = residuals
+        .iter()
+        .enumerate()
+        .map(|(iteration, &residual)| Row {
+            iteration,
+            residual,
+        })
+        .collect();
+    let (profile_csv, profile_svg) = profile_files(problem, x, r, summary)?;
+    write_atomic(out, "residuals.csv", &csv_text(&rows)?)?;
+    write_state(out, summary, &profile_csv, &profile_svg)
+}
+
+fn write_state(out: &Path, summary: &Summary, profile_csv: &[u8], profile_svg: &str) -> Result<()> {
+    write_atomic(out, "profile.csv", profile_csv)?;
+    write_atomic(out, "profile.svg", profile_svg.as_bytes())?;
     write_atomic(out, "summary.json", &json_text(summary)?)?;
     Ok(())
 }
 
-fn print_summary(s: &Summary, out: &Path) {
+/// The one-screen summary.
+pub fn print_summary(s: &Summary, out: &Path) {
     println!(
-        "capsim run: {} (A/B = {:.3}), law {}, Ω = {}, λ = {}, N = {}",
+        "capsim: {} (A/B = {:.3}), law {}, Ω = {}, λ = {}, N = {}",
         s.shape, s.aspect, s.law, s.ca, s.lambda, s.nodes
     );
     println!("  status           {} ({})", s.status, s.reason);
@@ -252,5 +311,5 @@ fn print_summary(s: &Summary, out: &Path) {
     println!("  volume drift     {:.2e}", s.volume_drift);
     println!("  steps, time      {}, t = {:.4} / G", s.steps, s.time);
     println!("  wall time        {:.2} s", s.wall_seconds);
-    println!("  files            {}/{{summary.json, profile.csv, history.csv, profile.svg, history.svg}}", out.display());
+    println!("  files            {}/", out.display());
 }
