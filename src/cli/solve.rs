@@ -88,7 +88,7 @@ fn parse_ca_list(s: &str) -> Result<Vec<f64>, InputError> {
             .map(|v| v.trim().parse::<f64>())
             .collect::<Result<_, _>>()
             .map_err(|_| bad())?;
-        if p.len() != 3 || !(p[2] > 0.0) || p[1] < p[0] {
+        if p.len() != 3 || p[2].is_nan() || p[2] <= 0.0 || p[1] < p[0] {
             return Err(bad());
         }
         let n = ((p[1] - p[0]) / p[2] + 1e-9).floor() as usize;
