@@ -440,10 +440,15 @@ fn verdict_at_t_max(history: &[HistoryPoint], t_max: f64) -> (Status, String) {
             ),
         )
     } else {
+        let hint = if last.max_speed > 0.5 * earlier.max_speed {
+            "; the speed has levelled off, so the discrete steady state is resolution-limited: raise --nodes or --tol"
+        } else {
+            "; still relaxing: raise --t-max"
+        };
         (
             Status::Failed,
             format!(
-                "no steady state by t-max = {t_max} (max speed {:.2e})",
+                "no steady state by t-max = {t_max} (max speed {:.2e}){hint}",
                 last.max_speed
             ),
         )
