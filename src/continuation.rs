@@ -14,7 +14,7 @@
 
 use crate::error::CapsimError;
 use crate::model::Problem;
-use crate::steady::{newton, pack, SteadyOptions};
+use crate::steady::{newton, pack, solve_steady, SteadyOptions};
 use faer::Mat;
 
 /// Settings of the continuation.
@@ -204,22 +204,17 @@ pub fn trace_branch(
 ) -> Result<Branch, CapsimError> {
     let m = problem.nodes();
     let (x0, r0) = problem.reference_positions();
-    let (wa, _, ja) = newton(
-        problem,
-        &pack(&x0, &r0, 0.0, opts.ca_start),
-        None,
+    // The first two points by the robust steady solver (it falls back on natural continuation
+    // when Newton from the reference shape fails, e.g. for disks).
+    let first = solve_steady(&problem.at_ca(opts.ca_start), &x0, &r0, &opts.newton)?;
+    let second = solve_steady(
+        &problem.at_ca(2.0 * opts.ca_start),
+        &first.x,
+        &first.r,
         &opts.newton,
     )?;
-    let (wb, _, _) = newton(
-        problem,
-        &{
-            let mut w = wa.clone();
-            w[2 * m + 1] = 2.0 * opts.ca_start;
-            w
-        },
-        None,
-        &opts.newton,
-    )?;
+    let (wa, ja) = (first.packed(), first.jacobian);
+    let wb = second.packed();
     let (mut tangent, mut step) = secant(&wb, &wa, m);
     let mut points = vec![point_from(problem, &wa, &ja, tangent[2 * m + 1])];
     observe(&points[0]);
@@ -352,7 +347,10 @@ fn refine_fold(
         if (nearest.0 - a_new).abs() < 1e-10 {
             break;
         }
-        let w = ca_at_pole(problem, a_new, &nearest.2.clone(), opts)?;
+        // A failed refinement solve keeps the best point found so far.
+        let Ok(w) = ca_at_pole(problem, a_new, &nearest.2.clone(), opts) else {
+            break;
+        };
         let ca = w[2 * m + 1];
         // Replace the sample of lowest Ω.
         let worst = (0..3)

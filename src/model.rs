@@ -117,6 +117,19 @@ impl Problem {
         })
     }
 
+    /// The same problem at another capillary number.
+    pub fn at_ca(&self, capillary_number: f64) -> Problem {
+        Problem {
+            disc: self.disc.clone(),
+            shape: self.shape,
+            reference: self.reference.clone(),
+            reference_arclength: self.reference_arclength.clone(),
+            law: self.law.clone_box(),
+            flow: self.flow.clone_box(),
+            capillary_number,
+        }
+    }
+
     /// Number of material points on the quarter meridian.
     pub fn nodes(&self) -> usize {
         self.disc.nodes

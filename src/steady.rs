@@ -88,6 +88,10 @@ pub fn residual(problem: &Problem, w: &[f64]) -> (Vec<f64>, Vec<f64>) {
     (res, dca)
 }
 
+fn two_norm(v: &[f64]) -> f64 {
+    v.iter().map(|a| a * a).sum::<f64>().sqrt()
+}
+
 fn max_norm(v: &[f64]) -> f64 {
     v.iter().fold(0.0, |a, b| a.max(b.abs()))
 }
@@ -196,7 +200,11 @@ pub fn newton(
             if ok {
                 let (rt, dt) = full(&trial);
                 let rn = max_norm(&rt);
-                if rn.is_finite() && (rn < r0 || alpha < 1e-3) {
+                // Sufficient decrease in the 2-norm (the max norm is too spiky at C¹ joints),
+                // or any finite full step while far from the solution.
+                let accept = rn.is_finite()
+                    && (two_norm(&rt) < two_norm(&res) || (alpha == 1.0 && rn < 2.0 * r0));
+                if accept {
                     w = trial;
                     res = rt;
                     dca = dt;
@@ -232,9 +240,9 @@ pub fn pack(x: &[f64], r: &[f64], mu: f64, ca: f64) -> Vec<f64> {
 }
 
 /// Steady state at the problem's capillary number from the start (x, r). When Newton fails
-/// from that start (a large deformation seen from the reference shape), the capillary number is
-/// raised from a small value by natural continuation with a secant predictor, halving the
-/// increment after a failure. The residual history returned is that of the last solve.
+/// from that start, the transient (from the reference shape) is run to a coarse tolerance and
+/// Newton restarted from there; failing that, the capillary number is raised from a small value
+/// by natural continuation with a secant predictor, halving the increment after a failure. The residual history returned is that of the last solve.
 pub fn solve_steady(
     problem: &Problem,
     x0: &[f64],
@@ -246,6 +254,19 @@ pub fn solve_steady(
     let w0 = pack(x0, r0, 0.0, target);
     if let Ok((w, residuals, j)) = newton(problem, &w0, None, opts) {
         return Ok(state_from(m, &w, residuals, &j));
+    }
+    // Hybrid fallback: relax by the transient to a coarse tolerance, then Newton.
+    let coarse = crate::transient::TransientOptions {
+        tol: 1e-3,
+        t_max: 20.0,
+        ..Default::default()
+    };
+    let relaxed = crate::transient::run_transient(problem, &coarse, &mut |_| {});
+    if relaxed.status == crate::transient::Status::Steady {
+        let w1 = pack(&relaxed.x, &relaxed.r, 0.0, target);
+        if let Ok((w, residuals, j)) = newton(problem, &w1, None, opts) {
+            return Ok(state_from(m, &w, residuals, &j));
+        }
     }
     let mut ca = (0.1 * target).min(0.005);
     let mut prev: Option<Vec<f64>> = None;
