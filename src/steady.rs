@@ -240,9 +240,9 @@ pub fn pack(x: &[f64], r: &[f64], mu: f64, ca: f64) -> Vec<f64> {
 }
 
 /// Steady state at the problem's capillary number from the start (x, r). When Newton fails
-/// from that start, the transient (from the reference shape) is run to a coarse tolerance and
-/// Newton restarted from there; failing that, the capillary number is raised from a small value
-/// by natural continuation with a secant predictor, halving the increment after a failure. The residual history returned is that of the last solve.
+/// from that start, the capillary number is raised from a small value by natural continuation
+/// with a secant predictor (halving the increment after a failure); failing that, the transient
+/// (from the reference shape) is run to a coarse tolerance and Newton restarted from there. The residual history returned is that of the last solve.
 pub fn solve_steady(
     problem: &Problem,
     x0: &[f64],
@@ -255,19 +255,33 @@ pub fn solve_steady(
     if let Ok((w, residuals, j)) = newton(problem, &w0, None, opts) {
         return Ok(state_from(m, &w, residuals, &j));
     }
-    // Hybrid fallback: relax by the transient to a coarse tolerance, then Newton.
-    let coarse = crate::transient::TransientOptions {
-        tol: 1e-3,
-        t_max: 20.0,
-        ..Default::default()
-    };
-    let relaxed = crate::transient::run_transient(problem, &coarse, &mut |_| {});
-    if relaxed.status == crate::transient::Status::Steady {
-        let w1 = pack(&relaxed.x, &relaxed.r, 0.0, target);
-        if let Ok((w, residuals, j)) = newton(problem, &w1, None, opts) {
-            return Ok(state_from(m, &w, residuals, &j));
+    natural_continuation(problem, x0, r0, opts).or_else(|e| {
+        // Hybrid fallback: relax by the transient to a coarse tolerance, then Newton.
+        let coarse = crate::transient::TransientOptions {
+            tol: 1e-3,
+            t_max: 20.0,
+            ..Default::default()
+        };
+        let relaxed = crate::transient::run_transient(problem, &coarse, &mut |_| {});
+        if relaxed.status == crate::transient::Status::Steady {
+            let w1 = pack(&relaxed.x, &relaxed.r, 0.0, target);
+            if let Ok((w, residuals, j)) = newton(problem, &w1, None, opts) {
+                return Ok(state_from(m, &w, residuals, &j));
+            }
         }
-    }
+        Err(e)
+    })
+}
+
+/// Natural continuation in Ω from a small value up to the problem's Ω.
+fn natural_continuation(
+    problem: &Problem,
+    x0: &[f64],
+    r0: &[f64],
+    opts: &SteadyOptions,
+) -> Result<SteadyState, CapsimError> {
+    let m = problem.nodes();
+    let target = problem.capillary_number;
     let mut ca = (0.1 * target).min(0.005);
     let mut prev: Option<Vec<f64>> = None;
     let mut current = newton(problem, &pack(x0, r0, 0.0, ca), None, opts)?.0;
