@@ -130,6 +130,14 @@ impl Problem {
         }
     }
 
+    /// Volume enclosed by the discrete reference meridian (equal to the exact shape volume to
+    /// spectral accuracy for smooth shapes; to algebraic accuracy for the C¹ slug and disk).
+    /// The transient conserves it, and the Newton solver imposes it.
+    pub fn reference_volume(&self) -> f64 {
+        let (x0, r0) = self.reference_positions();
+        self.volume(&x0, &r0)
+    }
+
     /// Number of material points on the quarter meridian.
     pub fn nodes(&self) -> usize {
         self.disc.nodes

@@ -83,7 +83,7 @@ pub fn residual(problem: &Problem, w: &[f64]) -> (Vec<f64>, Vec<f64>) {
             dca[m + j] = c2 * sr[j];
         }
     }
-    let v0 = problem.shape.volume();
+    let v0 = problem.reference_volume();
     res[2 * m] = (problem.volume(x, r) - v0) / v0;
     (res, dca)
 }

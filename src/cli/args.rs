@@ -88,9 +88,10 @@ pub struct ModelArgs {
     /// Skalak area-dilatation parameter C ≥ 0.
     #[arg(long, value_parser = non_negative)]
     pub skalak_c: Option<f64>,
-    /// Capillary number Ω = μGd/E_s (for a drop μGd/γ), > 0.
-    #[arg(long, value_parser = positive)]
-    pub ca: Option<f64>,
+    /// Capillary number Ω = μGd/E_s (for a drop μGd/γ), > 0; for `sweep` a list
+    /// `0.01,0.02` or a range `start:stop:step`.
+    #[arg(long)]
+    pub ca: Option<String>,
     /// Viscosity ratio λ (only 1 is implemented: steady shapes do not depend on it).
     #[arg(long, value_parser = positive)]
     pub lambda: Option<f64>,
@@ -129,9 +130,6 @@ pub struct RunArgs {
 pub struct SweepArgs {
     #[command(flatten)]
     pub model: ModelArgs,
-    /// Capillary numbers: a list `0.01,0.02` or a range `start:stop:step`.
-    #[arg(long = "ca-list", alias = "values")]
-    pub ca_list: Option<String>,
     /// Trace the whole branch by pseudo-arclength continuation instead of a list.
     #[arg(long)]
     pub continuation: bool,
@@ -297,7 +295,12 @@ impl ModelArgs {
             )?;
         }
         let law = law_from_name(&law_name, psi.unwrap_or(0.0), skalak_c.unwrap_or(1.0))?;
-        let ca = self.ca.or(file.ca).unwrap_or(DEFAULT_CA);
+        let ca = match &self.ca {
+            Some(text) => text.trim().parse::<f64>().map_err(|_| {
+                InputError(format!("invalid ca = {text}: expected a finite number > 0"))
+            })?,
+            None => file.ca.unwrap_or(DEFAULT_CA),
+        };
         check_range("ca", ca, ca.is_finite() && ca > 0.0, "a finite number > 0")?;
         let lambda = self.lambda.or(file.lambda).unwrap_or(1.0);
         check_range(

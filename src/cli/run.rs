@@ -150,7 +150,7 @@ pub struct Outcome<'a> {
 pub fn summarize(problem: &Problem, model: &Model, o: &Outcome, wall: f64) -> Summary {
     let (_, membrane) = problem.mechanics(o.x, o.r);
     let (a, b) = problem.semi_axes(o.x, o.r);
-    let v0 = problem.shape.volume();
+    let v0 = problem.reference_volume();
     Summary {
         status: o.status.into(),
         reason: o.reason.clone(),

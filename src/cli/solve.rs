@@ -80,7 +80,9 @@ pub struct SweepRow {
 /// Parses `a,b,c` or `start:stop:step`.
 fn parse_ca_list(s: &str) -> Result<Vec<f64>, InputError> {
     let bad = || {
-        InputError(format!("invalid ca-list = {s}: expected a list 0.01,0.02 or a range start:stop:step of numbers > 0"))
+        InputError(format!(
+            "invalid ca = {s}: expected a list 0.01,0.02 or a range start:stop:step of numbers > 0"
+        ))
     };
     let values: Vec<f64> = if s.contains(':') {
         let p: Vec<f64> = s
@@ -158,7 +160,10 @@ fn branch_rows(branch: &Branch) -> Vec<SweepRow> {
 /// `capsim sweep`.
 pub fn sweep(args: &SweepArgs) -> Result<()> {
     let file = read_config(&args.model.config)?;
-    let model = args.model.resolve_with_nodes(&file, 24)?;
+    // --ca holds the list here: resolve the model at a placeholder Ω.
+    let mut model_args = args.model.clone();
+    let list = model_args.ca.take();
+    let model = model_args.resolve_with_nodes(&file, 24)?;
     let out: PathBuf = args.out.clone().unwrap_or_else(|| "out/sweep".into());
     let title = format!(
         "{} {} (A/B = {:.2}), N = {}",
@@ -182,11 +187,10 @@ pub fn sweep(args: &SweepArgs) -> Result<()> {
         write_sweep(&out, &rows, &title)?;
         return report_rows(args.json, &rows, &out);
     }
-    let Some(list) = &args.ca_list else {
-        return Err(InputError(
-            "sweep needs --ca-list LIST|start:stop:step or --continuation".into(),
-        )
-        .into());
+    let Some(list) = &list else {
+        return Err(
+            InputError("sweep needs --ca LIST|start:stop:step or --continuation".into()).into(),
+        );
     };
     let values = parse_ca_list(list)?;
     let existing = if args.resume {
