@@ -23,15 +23,7 @@ fn deformed_state(n: usize) -> (Problem, Vec<f64>, Vec<f64>) {
     )
     .unwrap();
     let s = Shape::isovolumic(ShapeKind::Spheroid, 1.5).unwrap();
-    let (x, r) = problem
-        .disc
-        .labels
-        .iter()
-        .map(|&t| {
-            let p = s.point(t);
-            (p.x, p.r)
-        })
-        .unzip();
+    let (x, r) = s.node_positions(&problem.disc.labels);
     (problem, x, r)
 }
 

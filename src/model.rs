@@ -88,14 +88,7 @@ impl Problem {
         let disc = Discretization::new(nodes, DEFAULT_GAUSS_POINTS);
         // The reference metric comes from the same spectral derivative as the deformed one, so
         // the discrete reference state is exactly stress-free.
-        let (x0, r0): (Vec<f64>, Vec<f64>) = disc
-            .labels
-            .iter()
-            .map(|&t| {
-                let p = shape.point(t);
-                (p.x, p.r)
-            })
-            .unzip();
+        let (x0, r0) = shape.node_positions(&disc.labels);
         let reference_geometry = Geometry::new(&disc, &x0, &r0);
         let reference = ReferenceNodes {
             r: r0,
@@ -145,14 +138,7 @@ impl Problem {
 
     /// Reference node positions (X_j, R_j).
     pub fn reference_positions(&self) -> (Vec<f64>, Vec<f64>) {
-        self.disc
-            .labels
-            .iter()
-            .map(|&t| {
-                let p = self.shape.point(t);
-                (p.x, p.r)
-            })
-            .unzip()
+        self.shape.node_positions(&self.disc.labels)
     }
 
     /// Geometry and membrane mechanics of the meridian through (x, r).

@@ -215,6 +215,17 @@ impl Shape {
         }
     }
 
+    /// Reference node positions (X_j, R_j) at the labels.
+    pub fn node_positions(&self, labels: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        labels
+            .iter()
+            .map(|&t| {
+                let p = self.point(t);
+                (p.x, p.r)
+            })
+            .unzip()
+    }
+
     /// The reference material point of label t (t = 0 pole, t = π/2 equator; valid on [0, π]).
     pub fn point(&self, t: f64) -> ReferencePoint {
         let (g, dg) = clustering_map(self.clustering, t);

@@ -15,14 +15,7 @@ use capsim::single_layer::single_layer_velocity;
 fn relative_residual(m: usize) -> f64 {
     let shape = Shape::isovolumic(ShapeKind::Spheroid, 4.0).unwrap();
     let disc = Discretization::new(m, DEFAULT_GAUSS_POINTS);
-    let (x, r): (Vec<f64>, Vec<f64>) = disc
-        .labels
-        .iter()
-        .map(|&t| {
-            let p = shape.point(t);
-            (p.x, p.r)
-        })
-        .unzip();
+    let (x, r) = shape.node_positions(&disc.labels);
     let geom = Geometry::new(&disc, &x, &r);
     let (t1, t2) = rigid_prolate_traction(shape.a, shape.b).unwrap();
     // Force on the fluid is −f.

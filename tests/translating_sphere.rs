@@ -14,14 +14,7 @@ fn uniform_drag_traction_gives_uniform_velocity() {
     for m in [8, 16, 32] {
         let disc = Discretization::new(m, DEFAULT_GAUSS_POINTS);
         let sphere = Shape::unit_sphere();
-        let (x, r): (Vec<f64>, Vec<f64>) = disc
-            .labels
-            .iter()
-            .map(|&t| {
-                let p = sphere.point(t);
-                (p.x, p.r)
-            })
-            .unzip();
+        let (x, r) = sphere.node_positions(&disc.labels);
         let gx = vec![translating_sphere_load(u, radius); m];
         let gr = vec![0.0; m];
         let (vx, vr) = single_layer_velocity_with_symmetry(
