@@ -17,7 +17,8 @@
 //! - [`geometry`], [`load`]: curvatures, stretches, tensions and membrane load (3.6–3.11);
 //! - [`single_layer`], [`model`]: the boundary velocity (3.2);
 //! - [`transient`], [`redistribute`]: time integration to steady state or burst;
-//! - [`exact`]: exact and asymptotic solutions used as truths by the tests.
+//! - [`exact`]: exact and asymptotic solutions used as truths by the tests;
+//! - [`low_order`]: the paper's Simpson-rule single layer with its two singular treatments (Table 1).
 #![warn(missing_docs)]
 
 pub mod continuation;
@@ -29,6 +30,7 @@ pub mod flow;
 pub mod geometry;
 pub mod kernel;
 pub mod load;
+pub mod low_order;
 pub mod membrane;
 pub mod model;
 pub mod quadrature;

@@ -79,6 +79,10 @@ pub struct HistoryPoint {
     pub max_speed: f64,
     /// Largest meridional stretch.
     pub max_stretch: f64,
+    /// The paper's convergence measure (§4): max over the nodes of |v| / |v∞| (the node speed
+    /// relative to the local undisturbed velocity; normal speeds for a drop). The paper calls
+    /// a shape steady when it falls below 2.5 %.
+    pub max_relative_speed: f64,
 }
 
 /// Outcome of a transient run.
@@ -112,18 +116,22 @@ fn rate(problem: &Problem, y: &[f64]) -> (Vec<f64>, f64, HistoryPoint) {
     let (vx, vr) = &ev.velocity;
     let mut dy = vec![0.0; 2 * m];
     let mut speed: f64 = 0.0;
+    let mut relative: f64 = 0.0;
     for j in 0..m {
-        if problem.law.is_fluid() {
+        let (ux, ur) = problem.flow.velocity(x[j], r[j]);
+        let node_speed = if problem.law.is_fluid() {
             let (nx, nr) = ev.geometry.normal[j];
             let vn = vx[j] * nx + vr[j] * nr;
             dy[j] = vn * nx;
             dy[m + j] = vn * nr;
-            speed = speed.max(vn.abs());
+            vn.abs()
         } else {
             dy[j] = vx[j];
             dy[m + j] = vr[j];
-            speed = speed.max(vx[j].hypot(vr[j]));
-        }
+            vx[j].hypot(vr[j])
+        };
+        speed = speed.max(node_speed);
+        relative = relative.max(node_speed / ux.hypot(ur).max(f64::MIN_POSITIVE));
     }
     let point = HistoryPoint {
         t: 0.0,
@@ -131,6 +139,7 @@ fn rate(problem: &Problem, y: &[f64]) -> (Vec<f64>, f64, HistoryPoint) {
         equator_tension: problem.equator_tension(&ev.membrane),
         max_speed: speed,
         max_stretch: stretch_measure(problem, x, r, &ev.membrane),
+        max_relative_speed: relative,
     };
     (dy, speed, point)
 }
