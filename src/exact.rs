@@ -33,6 +33,33 @@ pub fn translating_sphere_load(u: f64, a: f64) -> f64 {
     1.5 * u / a
 }
 
+/// The ring Stokeslet by brute force, independent of any elliptic integral:
+/// `M = σ ∫₀^{2π} G(x − y(ω))·e(ω) dω` with `G = I/ρ + dd/ρ³`, by composite Gauss–Legendre in ω
+/// (400 panels of 20 points). Target basis e_x, e_r; source basis e_x, e_σ(ω).
+pub fn ring_stokeslet_by_quadrature(x0: f64, s0: f64, x: f64, s: f64) -> [[f64; 2]; 2] {
+    use std::f64::consts::PI;
+    let rule = crate::quadrature::GaussRule::new(20);
+    let panels = 400;
+    let mut m = [[0.0; 2]; 2];
+    for p in 0..panels {
+        for j in 0..rule.len() {
+            let w = (p as f64 + rule.nodes[j]) * 2.0 * PI / panels as f64;
+            let wt = rule.weights[j] * 2.0 * PI / panels as f64 * s;
+            let d = [x - x0, s * w.cos() - s0, s * w.sin()];
+            let r2: f64 = d.iter().map(|v| v * v).sum();
+            let r = r2.sqrt();
+            let g =
+                |i: usize, k: usize| (if i == k { 1.0 / r } else { 0.0 }) + d[i] * d[k] / (r2 * r);
+            let es = [0.0, w.cos(), w.sin()];
+            m[0][0] += wt * g(0, 0);
+            m[0][1] += wt * (0..3).map(|k| g(0, k) * es[k]).sum::<f64>();
+            m[1][0] += wt * g(1, 0);
+            m[1][1] += wt * (0..3).map(|k| g(1, k) * es[k]).sum::<f64>();
+        }
+    }
+    m
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

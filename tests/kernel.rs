@@ -3,35 +3,10 @@
 //! exact axis limit, reciprocity σ₀M(x₀,x) = σM(x,x₀)ᵀ, the log coefficient −2, and
 //! ∫M·n dl = 0 on a closed meridian (a constant pressure makes no flow).
 
+use capsim::exact::ring_stokeslet_by_quadrature as brute_force;
 use capsim::kernel::{ring_stokeslet, ring_stokeslet_log_part};
 use capsim::quadrature::GaussRule;
 use std::f64::consts::PI;
-
-/// σ ∫₀^{2π} G·e dω by composite Gauss–Legendre in ω (brute force, independent of any
-/// elliptic integral).
-fn brute_force(x0: f64, s0: f64, x: f64, s: f64) -> [[f64; 2]; 2] {
-    let rule = GaussRule::new(20);
-    let panels = 400;
-    let mut m = [[0.0; 2]; 2];
-    for p in 0..panels {
-        for j in 0..rule.len() {
-            let w = (p as f64 + rule.nodes[j]) * 2.0 * PI / panels as f64;
-            let wt = rule.weights[j] * 2.0 * PI / panels as f64 * s;
-            let d = [x - x0, s * w.cos() - s0, s * w.sin()];
-            let r2: f64 = d.iter().map(|v| v * v).sum();
-            let r = r2.sqrt();
-            let g =
-                |i: usize, k: usize| (if i == k { 1.0 / r } else { 0.0 }) + d[i] * d[k] / (r2 * r);
-            // Target basis: e_x, e_r = (0,1,0); source basis: e_x, e_σ(ω) = (0, cos ω, sin ω).
-            let es = [0.0, w.cos(), w.sin()];
-            m[0][0] += wt * g(0, 0);
-            m[0][1] += wt * (0..3).map(|k| g(0, k) * es[k]).sum::<f64>();
-            m[1][0] += wt * g(1, 0);
-            m[1][1] += wt * (0..3).map(|k| g(1, k) * es[k]).sum::<f64>();
-        }
-    }
-    m
-}
 
 fn close(a: f64, b: f64, rel: f64) -> bool {
     (a - b).abs() <= rel * (1.0 + b.abs())

@@ -33,6 +33,11 @@ pub enum Command {
     Critical(Box<CriticalArgs>),
     /// The paper's Table 3 computed (A/B, K_s, A, B) beside the printed values.
     Shapes(ShapesArgs),
+    /// The paper's Tables 1–3 and Figures 2–13 recomputed, with its claims checked, as a
+    /// report (report.md, report.html, SVG figures, CSV tables; default out/reproduce).
+    Reproduce(ReproduceArgs),
+    /// The validation checks (SPEC §7) as a table: check, truth, value, error, tolerance.
+    Validate(ValidateArgs),
 }
 
 fn positive(s: &str) -> Result<f64, String> {
@@ -166,6 +171,25 @@ pub struct CriticalArgs {
 /// `capsim shapes` flags.
 #[derive(Debug, Args)]
 pub struct ShapesArgs {
+    /// Print the table as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `capsim reproduce` flags.
+#[derive(Debug, Args)]
+pub struct ReproduceArgs {
+    /// Output directory.
+    #[arg(long, default_value = "out/reproduce")]
+    pub out: PathBuf,
+    /// Coarse resolution (under a minute; marked as such in the report).
+    #[arg(long)]
+    pub quick: bool,
+}
+
+/// `capsim validate` flags.
+#[derive(Debug, Args)]
+pub struct ValidateArgs {
     /// Print the table as JSON.
     #[arg(long)]
     pub json: bool,

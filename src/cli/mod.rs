@@ -3,9 +3,11 @@
 mod args;
 mod output;
 mod plot;
+mod reproduce;
 mod run;
 mod shapes;
 mod solve;
+mod validate;
 
 use args::{Cli, Command};
 use clap::Parser;
@@ -56,6 +58,8 @@ pub fn main() -> ExitCode {
         Command::Sweep(a) => solve::sweep(&a),
         Command::Critical(a) => solve::critical(&a),
         Command::Shapes(a) => shapes::shapes(&a),
+        Command::Reproduce(a) => reproduce::reproduce(&a),
+        Command::Validate(a) => validate::validate(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -9,6 +9,33 @@ pub struct Curve {
     pub points: Vec<(f64, f64)>,
     pub color: RGBColor,
     pub dashed: bool,
+    /// Draw a marker at each point (data points rather than a resolved curve).
+    pub markers: bool,
+}
+
+impl Curve {
+    /// A solid curve in the palette colour of index `i`.
+    pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>, i: usize) -> Self {
+        Curve {
+            label: label.into(),
+            points,
+            color: PALETTE[i % PALETTE.len()],
+            dashed: false,
+            markers: false,
+        }
+    }
+
+    /// The same curve dashed.
+    pub fn dashed(mut self) -> Self {
+        self.dashed = true;
+        self
+    }
+
+    /// The same curve with markers at the points.
+    pub fn with_markers(mut self) -> Self {
+        self.markers = true;
+        self
+    }
 }
 
 /// Palette for successive curves.
@@ -97,12 +124,25 @@ pub fn line_chart(frame: &Frame, curves: &[Curve]) -> Result<String> {
                     .draw_series(LineSeries::new(series, style))
                     .map_err(|e| anyhow!("{e:?}"))?
             };
-            anno.label(c.label.clone()).legend(move |(x, y)| {
-                PathElement::new(
-                    vec![(x, y), (x + 20, y)],
-                    ShapeStyle::from(&color).stroke_width(2),
-                )
-            });
+            if c.label.is_empty() {
+                // Continuation of the previous curve: no legend entry.
+            } else {
+                anno.label(c.label.clone()).legend(move |(x, y)| {
+                    PathElement::new(
+                        vec![(x, y), (x + 20, y)],
+                        ShapeStyle::from(&color).stroke_width(2),
+                    )
+                });
+            }
+            if c.markers {
+                chart
+                    .draw_series(
+                        c.points
+                            .iter()
+                            .map(|&p| Circle::new(p, 4, ShapeStyle::from(&color).filled())),
+                    )
+                    .map_err(|e| anyhow!("{e:?}"))?;
+            }
         }
         chart
             .configure_series_labels()

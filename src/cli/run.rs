@@ -206,12 +206,14 @@ fn profile_files(
             points: reference,
             color: RGBColor(120, 120, 120),
             dashed: true,
+            markers: false,
         },
         Curve {
             label: format!("{} (Ω = {})", summary.status, summary.ca),
             points: deformed,
             color: PALETTE[0],
             dashed: false,
+            markers: false,
         },
     ];
     let title = format!(
@@ -246,6 +248,7 @@ pub fn write_results(
         points: history.iter().map(|h| (h.0, h.1)).collect(),
         color: PALETTE[0],
         dashed: false,
+        markers: false,
     }];
     let frame = Frame::fitted(
         &format!("Deformation history, Ω = {}", summary.ca),

@@ -127,6 +127,7 @@ fn sweep_plot(rows: &[SweepRow], title: &str) -> Result<String> {
         points: pts,
         color: PALETTE[0],
         dashed: false,
+        markers: false,
     }];
     line_chart(&Frame::fitted(title, "Ω", "D", &curves), &curves)
 }

@@ -23,6 +23,8 @@ pub struct Resolution {
     pub strict_tol: f64,
     /// Final time of the transient runs.
     pub t_max: f64,
+    /// Largest continuation step (smaller: more points on the plotted branches).
+    pub max_step: f64,
 }
 
 impl Resolution {
@@ -33,16 +35,18 @@ impl Resolution {
                 quick,
                 nodes: 12,
                 coarse_nodes: 10,
-                strict_tol: 1e-5,
-                t_max: 100.0,
+                strict_tol: 1e-4,
+                t_max: 50.0,
+                max_step: 0.08,
             }
         } else {
             Resolution {
                 quick,
                 nodes: 24,
                 coarse_nodes: 16,
-                strict_tol: 1e-6,
+                strict_tol: 1e-5,
                 t_max: 200.0,
+                max_step: 0.04,
             }
         }
     }
@@ -128,7 +132,10 @@ pub struct Traced {
 impl Traced {
     /// Traces the branch of `case` (and at the coarse resolution when `with_error`).
     pub fn new(case: Case, res: &Resolution, with_error: bool) -> Result<Self> {
-        let opts = ContinuationOptions::default();
+        let opts = ContinuationOptions {
+            max_step: res.max_step,
+            ..Default::default()
+        };
         let problem = case.problem(opts.ca_start, res.nodes)?;
         let branch = trace_branch(&problem, &opts, &mut |_| {})?;
         let coarse_fold = if with_error {
@@ -180,6 +187,31 @@ impl Traced {
         interpolate(self.stable(), |p| p.ca, pick, ca)
     }
 
+    /// The steady state at Ω (Newton from the nearest point of the stable branch).
+    pub fn steady_at(&self, ca: f64) -> Result<SteadyShape> {
+        let near = self
+            .stable()
+            .iter()
+            .min_by(|a, b| (a.ca - ca).abs().total_cmp(&(b.ca - ca).abs()))
+            .ok_or_else(|| anyhow!("{}: empty branch", self.case.label))?;
+        let st = solve_steady(
+            &self.problem.at_ca(ca),
+            &near.x,
+            &near.r,
+            &SteadyOptions::default(),
+        )?;
+        Ok(SteadyShape::new(&self.problem, st.x, st.r, ca))
+    }
+
+    /// Largest λ_s of the steady state at Ω.
+    pub fn max_stretch_at(&self, ca: f64) -> Result<f64> {
+        let s = self.steady_at(ca)?;
+        Ok(s.along_s(&self.problem, 0)
+            .iter()
+            .map(|p| p.1)
+            .fold(0.0, f64::max))
+    }
+
     /// The steady state with deformation `target` on the stable branch (secant in Ω on
     /// Newton solves), with its mechanics.
     pub fn state_at_deformation(&self, target: f64) -> Result<SteadyShape> {
@@ -217,10 +249,6 @@ pub struct SteadyShape {
     pub ca: f64,
     /// Deformation.
     pub deformation: f64,
-    /// Node positions.
-    pub x: Vec<f64>,
-    /// Node radii.
-    pub r: Vec<f64>,
     /// Stretches and tensions.
     pub membrane: MembraneState,
     /// Values at (pole, equator) of λ_s, λ_φ, σ_ss, σ_φφ.
@@ -240,8 +268,6 @@ impl SteadyShape {
         SteadyShape {
             ca,
             deformation: problem.deformation(&x, &r),
-            x,
-            r,
             membrane,
             ends,
         }
@@ -303,10 +329,8 @@ pub struct Judged {
     pub ca: f64,
     /// Steady by the strict test (the run's own status).
     pub strict_steady: bool,
-    /// The run's status and reason.
+    /// The run's status.
     pub status: Status,
-    /// Reason in words.
-    pub reason: String,
     /// The paper's test met at some instant (time, max λ_s then).
     pub paper_steady: Option<(f64, f64)>,
     /// History.
@@ -331,7 +355,6 @@ pub fn judged_transient(case: &Case, ca: f64, res: &Resolution) -> Result<Judged
         ca,
         strict_steady: out.status == Status::Steady,
         status: out.status,
-        reason: out.reason,
         paper_steady: paper,
         history: out.history,
     })
@@ -379,7 +402,10 @@ impl TransientBounds {
 
     /// (last accepted, first rejected) by the paper's test, with λ_s of the last accepted.
     pub fn paper(&self) -> (Option<f64>, Option<f64>, Option<f64>) {
-        self.bounds(|j| j.paper_steady.is_some(), |j| j.paper_steady.map(|p| p.1))
+        self.bounds(
+            |j| j.paper_steady.is_some(),
+            |j| j.paper_steady.map(|p| p.1),
+        )
     }
 
     /// (last steady, first not steady) by the strict test.

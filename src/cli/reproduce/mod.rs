@@ -1,0 +1,254 @@
+//! `capsim reproduce`: the paper's Tables 1–3 and Figures 2–13 recomputed, with every
+//! quantitative claim of §5 checked, as `report.md` and a self-contained `report.html`.
+
+mod claims;
+pub mod compute;
+mod doc;
+mod figures;
+mod report;
+pub mod tables;
+
+use super::args::ReproduceArgs;
+use super::output::{csv_text, write_atomic};
+use anyhow::{anyhow, Result};
+use capsim::shape::ShapeKind;
+use compute::{judged_transient, Case, Judged, Resolution, SteadyShape, Traced, TransientBounds};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use std::collections::HashMap;
+use std::io::IsTerminal;
+use std::time::Instant;
+
+/// Everything computed for the report.
+pub struct Study {
+    /// Resolution used.
+    pub res: Resolution,
+    /// Table 1.
+    pub table1: tables::Table1,
+    /// Traced branches by key.
+    traced: Vec<Traced>,
+    /// Transient bounds of the Table 2 shapes, in Table 2 order.
+    pub bounds: Vec<TransientBounds>,
+    /// Figure 3 runs (below, above Ω_c).
+    pub fig3: Vec<Judged>,
+    /// Steady states at a prescribed D, by key.
+    states: HashMap<String, SteadyShape>,
+    /// Wall time of each computed item (label, seconds).
+    pub timings: Vec<(String, f64)>,
+}
+
+impl Study {
+    /// The branch of `key` (a programming error if absent).
+    pub fn traced(&self, key: &str) -> &Traced {
+        self.traced
+            .iter()
+            .find(|t| t.case.key == key)
+            .unwrap_or_else(|| panic!("branch {key} is computed by Study::compute"))
+    }
+
+    /// The steady state of `key`.
+    pub fn state(&self, key: &str) -> &SteadyShape {
+        &self.states[key]
+    }
+
+    /// Runs every computation, reporting progress on `pb`.
+    pub fn compute(res: Resolution, pb: &ProgressBar) -> Result<Self> {
+        let mut timings: Vec<(String, f64)> = vec![];
+        let table1 = timed(pb, &mut timings, vec![()], |_| {
+            ("Table 1: rigid spheroid".into(), tables::table1(&res))
+        })?
+        .remove(0);
+        let table2_cases: Vec<Case> = tables::TABLE2_PRINTED
+            .iter()
+            .map(|&(kind, aspect, ..)| Case::capsule(kind, aspect, 0.0))
+            .collect::<Result<_>>()?;
+        let mut jobs: Vec<(Case, bool)> = table2_cases.iter().map(|c| (c.clone(), true)).collect();
+        jobs.push((Case::drop(), false));
+        for (kind, aspect, psi) in [
+            (ShapeKind::Spheroid, 0.78, 0.0),
+            (ShapeKind::Spheroid, 4.0, 0.0),
+            (ShapeKind::Slug, 1.92, 0.0),
+            (ShapeKind::Spheroid, 1.33, figures::PSI_VALUES[1]),
+            (ShapeKind::Spheroid, 1.33, figures::PSI_VALUES[2]),
+            (ShapeKind::Spheroid, 0.75, 1.0),
+        ] {
+            jobs.push((Case::capsule(kind, aspect, psi)?, false));
+        }
+        let traced = timed(pb, &mut timings, jobs, |(case, with_error)| {
+            let what = if with_error {
+                "branch with error bar"
+            } else {
+                "branch"
+            };
+            (
+                format!("{what}: {}", case.label),
+                Traced::new(case, &res, with_error),
+            )
+        })?;
+        let mut study = Study {
+            res,
+            table1,
+            traced,
+            bounds: vec![],
+            fig3: vec![],
+            states: HashMap::new(),
+            timings: vec![],
+        };
+        let bound_jobs: Vec<(Case, f64, f64, Option<f64>)> = table2_cases
+            .iter()
+            .zip(&tables::TABLE2_PRINTED)
+            .map(|(c, &(_, _, _, _, lo, hi, _))| {
+                (c.clone(), lo, hi - lo, study.traced(&c.key).critical())
+            })
+            .collect();
+        study.bounds = timed(pb, &mut timings, bound_jobs, |(case, lo, step, guess)| {
+            let label = format!("transient bounds: {}", case.label);
+            let result = guess
+                .ok_or_else(|| anyhow!("{}: no fold found", case.label))
+                .and_then(|g| TransientBounds::new(&case, lo, step, g, &res));
+            (label, result)
+        })?;
+        let sphere = study.traced("sphere_1.00").case.clone();
+        study.fig3 = timed(pb, &mut timings, vec![0.075, 0.085], |ca| {
+            (
+                format!("Figure 3: transient of the sphere at Ω = {ca}"),
+                judged_transient(&sphere, ca, &res),
+            )
+        })?;
+        let wanted = vec![
+            ("oblate_d0.4", "spheroid_0.75", 0.4),
+            ("oblate_d0.8", "spheroid_0.75", 0.8),
+            ("oblate_d0.6", "spheroid_0.75", 0.6),
+            ("sphere_d0.6", "sphere_1.00", 0.6),
+            ("sphere_d0.4", "sphere_1.00", 0.4),
+            ("spheroid_1.33_d0.6", "spheroid_1.33", 0.6),
+            ("slug_1.33_d0.6", "slug_1.33", 0.6),
+            ("disk_0.75_d0.6", "disk_0.75", 0.6),
+            ("oblate_psi1_d0.6", "spheroid_0.75_psi1", 0.6),
+        ];
+        let states = timed(pb, &mut timings, wanted.clone(), |(_, case, d)| {
+            (
+                format!("steady shape at D = {d}: {case}"),
+                study.traced(case).state_at_deformation(d),
+            )
+        })?;
+        for ((key, ..), s) in wanted.into_iter().zip(states) {
+            study.states.insert(key.into(), s);
+        }
+        study.timings = timings;
+        Ok(study)
+    }
+}
+
+/// Runs the independent `jobs` in parallel (the machine's cores), each returning its label
+/// and result; records the wall time of each and advances the progress bar.
+fn timed<J: Send, T: Send>(
+    pb: &ProgressBar,
+    timings: &mut Vec<(String, f64)>,
+    jobs: Vec<J>,
+    work: impl Fn(J) -> (String, Result<T>) + Sync,
+) -> Result<Vec<T>> {
+    let done: Vec<(String, f64, Result<T>)> = jobs
+        .into_par_iter()
+        .map(|job| {
+            let clock = Instant::now();
+            let (label, result) = work(job);
+            pb.set_message(label.clone());
+            pb.inc(1);
+            (label, clock.elapsed().as_secs_f64(), result)
+        })
+        .collect();
+    done.into_iter()
+        .map(|(label, t, result)| {
+            timings.push((label, t));
+            result
+        })
+        .collect()
+}
+
+/// Steps shown by the progress bar (one per computed item).
+const STEPS: u64 = 1 + 8 + 7 + 8 + 2 + 9;
+
+fn progress(hidden: bool) -> ProgressBar {
+    if hidden || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::new(STEPS);
+    pb.set_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} {msg}")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    pb
+}
+
+/// Runs the command.
+pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
+    let start = Instant::now();
+    let res = Resolution::new(args.quick);
+    let pb = progress(false);
+    let study = Study::compute(res, &pb)?;
+    pb.set_message("figures and report");
+    let figs = figures_of(&study)?;
+    let out = &args.out;
+    let t1 = csv_text(&study.table1.rows)?;
+    let t2 = csv_text(&tables::table2(&study.table2_traced(), &study.bounds))?;
+    let t3 = csv_text(&tables::table3()?)?;
+    let claims = claims::claims(&study);
+    let claims_csv = csv_text(&claims)?;
+    let wall = start.elapsed().as_secs_f64();
+    let doc = report::report(&study, &figs, &claims, wall)?;
+    for f in &figs {
+        write_atomic(out, &f.file, f.svg.as_bytes())?;
+    }
+    write_atomic(out, "table1.csv", &t1)?;
+    write_atomic(out, "table2.csv", &t2)?;
+    write_atomic(out, "table3.csv", &t3)?;
+    write_atomic(out, "claims.csv", &claims_csv)?;
+    write_atomic(
+        out,
+        "report.html",
+        doc.html_page("capsim: Li, Barthès-Biesel & Helmy (1988) reproduced")
+            .as_bytes(),
+    )?;
+    let md = write_atomic(out, "report.md", doc.markdown.as_bytes())?;
+    pb.finish_and_clear();
+    let differs = claims.iter().filter(|c| c.verdict != "agrees").count();
+    println!(
+        "capsim reproduce{}: {} figures, 3 tables, {} claims ({} agree, {} differ or not checkable) in {:.0} s",
+        if args.quick { " --quick" } else { "" },
+        figs.len(),
+        claims.len(),
+        claims.len() - differs,
+        differs,
+        wall
+    );
+    println!("  report: {}", md.display());
+    Ok(())
+}
+
+impl Study {
+    /// The Table 2 branches in Table 2 order.
+    pub fn table2_traced(&self) -> Vec<&Traced> {
+        self.traced[..tables::TABLE2_PRINTED.len()].iter().collect()
+    }
+}
+
+fn figures_of(study: &Study) -> Result<Vec<figures::Figure>> {
+    let [f4a, f4b] = figures::fig4(study)?;
+    Ok(vec![
+        figures::fig2(study)?,
+        figures::fig3(study)?,
+        f4a,
+        f4b,
+        figures::fig5(study)?,
+        figures::fig6(study)?,
+        figures::fig7(study)?,
+        figures::fig8(study)?,
+        figures::fig9(study)?,
+        figures::fig10(study)?,
+        figures::fig11(study)?,
+        figures::fig12(study)?,
+        figures::fig13(study)?,
+    ])
+}

@@ -1,0 +1,139 @@
+//! `capsim reproduce --quick` end to end: every table and figure of the paper is written, the
+//! tables' numbers parse, the report names every figure with its quoted caption, and the HTML
+//! report is self-contained (figures inlined). Also `capsim validate`: every check passes.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("capsim-repro-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// Rows of a CSV file, every field checked to be a number, a boolean or a shape name.
+fn csv_rows(path: &Path) -> Vec<Vec<String>> {
+    let mut rd = csv::Reader::from_path(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    rd.records()
+        .map(|r| {
+            r.expect("well-formed row")
+                .iter()
+                .map(String::from)
+                .collect()
+        })
+        .collect()
+}
+
+fn numeric(field: &str) -> bool {
+    field.is_empty() || field.parse::<f64>().is_ok_and(|v| v.is_finite())
+}
+
+#[test]
+fn quick_report_has_every_table_and_figure() {
+    let dir = temp_dir("quick");
+    let out = Command::new(env!("CARGO_BIN_EXE_capsim"))
+        .args(["reproduce", "--quick", "--out"])
+        .arg(&dir)
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+
+    let figures = [
+        "fig02", "fig03", "fig04a", "fig04b", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10",
+        "fig11", "fig12", "fig13",
+    ];
+    for f in figures {
+        let svg = std::fs::read_to_string(dir.join(format!("{f}.svg"))).expect(f);
+        assert!(
+            svg.contains("<svg") && svg.contains("</svg>"),
+            "{f} is not an SVG"
+        );
+    }
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    assert!(md.contains("QUICK MODE"), "quick mode must be marked");
+    for n in 2..=13 {
+        assert!(
+            md.contains(&format!("Figure {n}. Paper: “")),
+            "caption of figure {n}"
+        );
+    }
+    for t in ["Table 1", "Table 2", "Table 3"] {
+        assert!(md.contains(&format!("## {t}")), "{t} section");
+    }
+    assert_eq!(
+        html.matches("<svg").count(),
+        figures.len(),
+        "figures inlined"
+    );
+    assert!(
+        !html.contains("src=\"fig"),
+        "HTML must not depend on the SVG files"
+    );
+
+    // Tables: row counts and numbers.
+    let t1 = csv_rows(&dir.join("table1.csv"));
+    assert_eq!(t1.len(), 5);
+    assert!(t1.iter().flatten().all(|f| numeric(f)));
+    let t2 = csv_rows(&dir.join("table2.csv"));
+    assert_eq!(t2.len(), 8);
+    for row in &t2 {
+        // shape name, then numbers (empty for "not found"), then the in-bounds flag.
+        assert!(row[1..row.len() - 1].iter().all(|f| numeric(f)), "{row:?}");
+        let ca_c: f64 = row[10].parse().expect("Ω_c found for every shape");
+        assert!(ca_c > 0.04 && ca_c < 0.1, "Ω_c = {ca_c}");
+    }
+    let t3 = csv_rows(&dir.join("table3.csv"));
+    assert_eq!(t3.len(), 11);
+    for row in &t3 {
+        assert!(row[1..row.len() - 1].iter().all(|f| numeric(f)), "{row:?}");
+    }
+    let claims = csv_rows(&dir.join("claims.csv"));
+    assert!(claims.len() >= 20, "{} claims", claims.len());
+    let verdicts = [
+        "agrees",
+        "agrees in order of magnitude",
+        "agrees to one grid step",
+        "partly agrees",
+        "differs",
+        "not checkable",
+    ];
+    assert!(claims.iter().all(|c| verdicts.contains(&c[3].as_str())));
+
+    // No temporary files left behind.
+    let leftovers = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .file_name()
+                .to_string_lossy()
+                .ends_with(".tmp")
+        })
+        .count();
+    assert_eq!(leftovers, 0);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn validate_passes_every_check() {
+    let out = Command::new(env!("CARGO_BIN_EXE_capsim"))
+        .args(["validate", "--json"])
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rows: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).expect("JSON table");
+    assert!(rows.len() >= 10);
+    for r in &rows {
+        let result = r["result"].as_str().unwrap();
+        assert!(result == "pass" || result.starts_with("n/a"), "{r}");
+    }
+}
