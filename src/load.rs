@@ -47,6 +47,18 @@ pub struct MembraneState {
 }
 
 impl MembraneState {
+    /// The tangential load as printed in the paper's (3.10a), `q_s/λ_s²` (a misprint, see the
+    /// module docs): rescales q_s and recomputes (q_x, q_r). Only to show the factor's effect.
+    pub fn apply_paper_qs_factor(&mut self, geom: &Geometry) {
+        for j in 0..self.load_s.len() {
+            self.load_s[j] /= self.stretch_s[j] * self.stretch_s[j];
+            let (tx, tr) = geom.tangent[j];
+            let (nx, nr) = geom.normal[j];
+            self.load_x[j] = self.load_s[j] * tx + self.load_n[j] * nx;
+            self.load_r[j] = self.load_s[j] * tr + self.load_n[j] * nr;
+        }
+    }
+
     /// Mechanics of the deformed meridian `geom` relative to `reference` under `law`.
     pub fn new(
         disc: &Discretization,

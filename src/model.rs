@@ -39,6 +39,9 @@ pub struct Problem {
     pub flow: Box<dyn ImposedFlow>,
     /// Capillary number Ω = μGd/E_s (for a drop μGd/γ).
     pub capillary_number: f64,
+    /// Use the paper's misprinted tangential load q_s/λ_s² (3.10a) instead of q_s (default
+    /// false; see [`crate::load`]).
+    pub paper_qs_factor: bool,
 }
 
 /// Boundary state evaluated at the nodes.
@@ -107,7 +110,14 @@ impl Problem {
             law,
             flow,
             capillary_number,
+            paper_qs_factor: false,
         })
+    }
+
+    /// The same problem with the paper's printed (3.10a), `q_s/λ_s²`.
+    pub fn with_paper_qs_factor(mut self, on: bool) -> Self {
+        self.paper_qs_factor = on;
+        self
     }
 
     /// The same problem at another capillary number.
@@ -120,6 +130,7 @@ impl Problem {
             law: self.law.clone_box(),
             flow: self.flow.clone_box(),
             capillary_number,
+            paper_qs_factor: self.paper_qs_factor,
         }
     }
 
@@ -144,7 +155,10 @@ impl Problem {
     /// Geometry and membrane mechanics of the meridian through (x, r).
     pub fn mechanics(&self, x: &[f64], r: &[f64]) -> (Geometry, MembraneState) {
         let geometry = Geometry::new(&self.disc, x, r);
-        let membrane = MembraneState::new(&self.disc, &geometry, &self.reference, &*self.law);
+        let mut membrane = MembraneState::new(&self.disc, &geometry, &self.reference, &*self.law);
+        if self.paper_qs_factor {
+            membrane.apply_paper_qs_factor(&geometry);
+        }
         (geometry, membrane)
     }
 

@@ -103,6 +103,10 @@ pub struct ModelArgs {
     /// Material points on the quarter meridian, equator to pole.
     #[arg(long)]
     pub nodes: Option<usize>,
+    /// Use the tangential load as printed in the paper's (3.10a), q_s/λ_s² (a misprint; only
+    /// to show its effect).
+    #[arg(long)]
+    pub paper_qs_factor: bool,
     /// Configuration file (TOML, same keys as the flags with '_' for '-').
     #[arg(long)]
     pub config: Option<PathBuf>,
@@ -212,6 +216,7 @@ pub struct FileConfig {
     pub tol: Option<f64>,
     pub burst_stretch: Option<f64>,
     pub out: Option<PathBuf>,
+    pub paper_qs_factor: Option<bool>,
 }
 
 /// Default number of material points on the quarter meridian.
@@ -230,6 +235,7 @@ pub struct Model {
     pub ca: f64,
     pub lambda: f64,
     pub nodes: usize,
+    pub paper_qs_factor: bool,
 }
 
 /// Reads and parses a configuration file.
@@ -355,6 +361,7 @@ impl ModelArgs {
             ca,
             lambda,
             nodes,
+            paper_qs_factor: self.paper_qs_factor || file.paper_qs_factor.unwrap_or(false),
         })
     }
 }

@@ -91,6 +91,33 @@ impl Frame {
     }
 }
 
+/// The corner of the frame where the curves pass least (for the legend): counts the points
+/// falling in a box of 40 % × 35 % of the frame at each corner.
+fn emptiest_corner(frame: &Frame, curves: &[Curve]) -> SeriesLabelPosition {
+    let corners = [
+        (SeriesLabelPosition::UpperRight, true, true),
+        (SeriesLabelPosition::UpperLeft, false, true),
+        (SeriesLabelPosition::LowerRight, true, false),
+        (SeriesLabelPosition::LowerLeft, false, false),
+    ];
+    let count = |right: bool, upper: bool| {
+        curves
+            .iter()
+            .flat_map(|c| c.points.iter())
+            .filter(|&&(x, y)| {
+                let u = (x - frame.x.0) / (frame.x.1 - frame.x.0);
+                let v = (y - frame.y.0) / (frame.y.1 - frame.y.0);
+                (if right { u > 0.6 } else { u < 0.4 }) && (if upper { v > 0.65 } else { v < 0.35 })
+            })
+            .count()
+    };
+    corners
+        .into_iter()
+        .min_by_key(|&(_, right, upper)| count(right, upper))
+        .map(|c| c.0)
+        .unwrap_or(SeriesLabelPosition::UpperRight)
+}
+
 /// Line chart as SVG text.
 pub fn line_chart(frame: &Frame, curves: &[Curve]) -> Result<String> {
     let mut buf = String::new();
@@ -148,7 +175,7 @@ pub fn line_chart(frame: &Frame, curves: &[Curve]) -> Result<String> {
             .configure_series_labels()
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
+            .position(emptiest_corner(frame, curves))
             .draw()
             .map_err(|e| anyhow!("{e:?}"))?;
         root.present().map_err(|e| anyhow!("{e:?}"))?;

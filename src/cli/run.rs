@@ -87,7 +87,8 @@ pub fn run(args: &RunArgs) -> Result<()> {
         .clone()
         .or(file.out.clone())
         .unwrap_or_else(|| DEFAULT_OUT.into());
-    let problem = Problem::new(model.shape, model.law.clone_box(), model.ca, model.nodes)?;
+    let problem = Problem::new(model.shape, model.law.clone_box(), model.ca, model.nodes)?
+        .with_paper_qs_factor(model.paper_qs_factor);
     let pb = progress_bar(args.json);
     let start = Instant::now();
     let mut count = 0usize;

@@ -3,50 +3,11 @@
 use super::args::ShapesArgs;
 use super::output::json_text;
 use anyhow::Result;
-use capsim::shape::{Shape, TABLE3_PRINTED};
-use serde::Serialize;
-
-#[derive(Debug, Serialize)]
-struct Row {
-    shape: String,
-    aspect: f64,
-    sphericity_index: f64,
-    a: f64,
-    b: f64,
-    paper_sphericity_index: f64,
-    paper_a: f64,
-    paper_b: f64,
-    differs: bool,
-}
-
-/// Rows of Table 3: ours (exact, isovolumic V = 4π/3) and the paper's.
-fn rows() -> Result<Vec<Row>> {
-    TABLE3_PRINTED
-        .iter()
-        .map(|&(kind, aspect, ks, a, b)| {
-            let s = Shape::isovolumic(kind, aspect)?;
-            let k = s.sphericity_index();
-            // The paper prints 2–3 digits: a difference beyond half a unit of the last digit.
-            let differs =
-                (k - ks).abs() > 0.0015 || (s.a - a).abs() > 0.0051 || (s.b - b).abs() > 0.0051;
-            Ok(Row {
-                shape: kind.name().into(),
-                aspect,
-                sphericity_index: k,
-                a: s.a,
-                b: s.b,
-                paper_sphericity_index: ks,
-                paper_a: a,
-                paper_b: b,
-                differs,
-            })
-        })
-        .collect()
-}
+use super::reproduce::tables::table3;
 
 /// Runs the command.
 pub fn shapes(args: &ShapesArgs) -> Result<()> {
-    let rows = rows()?;
+    let rows = table3()?;
     if args.json {
         print!("{}", String::from_utf8(json_text(&rows)?)?);
         return Ok(());
@@ -57,7 +18,7 @@ pub fn shapes(args: &ShapesArgs) -> Result<()> {
         "shape", "A/B", "K_s", "paper", "A", "paper", "B", "paper"
     );
     for r in &rows {
-        let note = if r.differs { "DIFFERS" } else { "" };
+        let note = if !r.agrees { "DIFFERS" } else { "" };
         println!(
             "{:<9} {:>5.2}  {:>7.4} {:>6.3}  {:>7.4} {:>6.2}  {:>7.4} {:>6.2}  {note}",
             r.shape,
@@ -70,7 +31,7 @@ pub fn shapes(args: &ShapesArgs) -> Result<()> {
             r.paper_b
         );
     }
-    if rows.iter().any(|r| r.differs) {
+    if rows.iter().any(|r| !r.agrees) {
         println!("DIFFERS: beyond the rounding of the printed digits (the spheroid 4.00 K_s is a misprint in the paper: exact 0.782).");
     }
     Ok(())

@@ -17,7 +17,8 @@ use std::sync::Mutex;
 use std::time::Instant;
 
 fn problem_at(model: &Model, ca: f64, nodes: usize) -> Result<Problem> {
-    Ok(Problem::new(model.shape, model.law.clone_box(), ca, nodes)?)
+    Ok(Problem::new(model.shape, model.law.clone_box(), ca, nodes)?
+        .with_paper_qs_factor(model.paper_qs_factor))
 }
 
 /// `capsim steady`.

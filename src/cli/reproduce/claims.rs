@@ -91,6 +91,14 @@ fn section4(study: &Study, out: &mut Vec<Claim>) {
         agrees((l03 - 1.2).abs() < 0.05),
         "our steady shape at Ω = 0.03 is stretched more than the paper says; the paper's number may be rounded or refer to its smoothed-free runs that had not converged",
     ));
+    let printed = study.traced("sphere_1.00_paperqs");
+    out.push(claim(
+        "§3, eq. (3.10a)",
+        "the tangential load carries a factor 1/λ_s²: q_s = (1/λ_s²)[dσ_ss/ds + …]",
+        format!("with the factor as printed the sphere's fold moves to Ω_c = {:.4} (D = {:.3}, λ_s = {:.2}); without it Ω_c = {:.4}", printed.critical().unwrap_or(f64::NAN), fold_value(printed, |f| f.deformation), fold_value(printed, |f| f.max_stretch), sphere.critical().unwrap_or(f64::NAN)),
+        "differs",
+        "a misprint: the factor is absent from the membrane equilibrium equations (Green & Adkins 1960), and with it the paper's own Table 2 (0.083 < Ω_c < 0.086 for the sphere) could not hold; capsim omits it (`--paper-qs-factor` runs it)",
+    ));
     let lc = fold_value(sphere, |f| f.max_stretch);
     let paper_test = study.bounds[1].paper().2.unwrap_or(f64::NAN);
     out.push(claim(

@@ -68,6 +68,8 @@ pub struct Case {
     pub law: &'static str,
     /// Mooney ψ'.
     pub psi: f64,
+    /// The paper's printed (3.10a), q_s/λ_s².
+    pub paper_qs_factor: bool,
 }
 
 impl Case {
@@ -92,6 +94,7 @@ impl Case {
             shape,
             law,
             psi,
+            paper_qs_factor: false,
         })
     }
 
@@ -103,7 +106,16 @@ impl Case {
             shape: Shape::unit_sphere(),
             law: "drop",
             psi: 0.0,
+            paper_qs_factor: false,
         }
+    }
+
+    /// The same case with the paper's printed tangential load q_s/λ_s² (3.10a).
+    pub fn with_paper_qs_factor(mut self) -> Self {
+        self.paper_qs_factor = true;
+        self.key.push_str("_paperqs");
+        self.label.push_str(", q_s/λ_s² as printed");
+        self
     }
 
     /// The problem at Ω on `nodes` nodes.
@@ -113,7 +125,8 @@ impl Case {
             law_from_name(self.law, self.psi, 0.0)?,
             ca,
             nodes,
-        )?)
+        )?
+        .with_paper_qs_factor(self.paper_qs_factor))
     }
 }
 

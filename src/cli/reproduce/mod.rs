@@ -74,6 +74,7 @@ impl Study {
         ] {
             jobs.push((Case::capsule(kind, aspect, psi)?, false));
         }
+        jobs.push((table2_cases[1].clone().with_paper_qs_factor(), false));
         let traced = timed(pb, &mut timings, jobs, |(case, with_error)| {
             let what = if with_error {
                 "branch with error bar"
@@ -167,7 +168,7 @@ fn timed<J: Send, T: Send>(
 }
 
 /// Steps shown by the progress bar (one per computed item).
-const STEPS: u64 = 1 + 8 + 7 + 8 + 2 + 9;
+const STEPS: u64 = 1 + 8 + 8 + 8 + 2 + 9;
 
 fn progress(hidden: bool) -> ProgressBar {
     if hidden || !std::io::stderr().is_terminal() {
@@ -213,14 +214,20 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     )?;
     let md = write_atomic(out, "report.md", doc.markdown.as_bytes())?;
     pb.finish_and_clear();
-    let differs = claims.iter().filter(|c| c.verdict != "agrees").count();
+    let mut verdicts: Vec<(&str, usize)> = vec![];
+    for c in &claims {
+        match verdicts.iter_mut().find(|v| v.0 == c.verdict) {
+            Some(v) => v.1 += 1,
+            None => verdicts.push((&c.verdict, 1)),
+        }
+    }
+    let tally: Vec<String> = verdicts.iter().map(|(v, n)| format!("{n} {v}")).collect();
     println!(
-        "capsim reproduce{}: {} figures, 3 tables, {} claims ({} agree, {} differ or not checkable) in {:.0} s",
+        "capsim reproduce{}: {} figures, 3 tables, {} claims of the paper ({}) in {:.0} s",
         if args.quick { " --quick" } else { "" },
         figs.len(),
         claims.len(),
-        claims.len() - differs,
-        differs,
+        tally.join(", "),
         wall
     );
     println!("  report: {}", md.display());
