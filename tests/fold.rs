@@ -111,3 +111,22 @@ fn transients_bracket_the_fold() {
     assert_eq!(below.status, Status::Steady);
     assert_eq!(above.status, Status::Burst);
 }
+
+/// The paper's (3.10a) as printed, q_s/λ_s², is a misprint: with it the sphere's branch folds
+/// far below the paper's own bounds 0.083 < Ω_c < 0.086 (Table 2), without it just below them.
+#[test]
+fn printed_tangential_load_contradicts_table_2() {
+    let opts = ContinuationOptions::default();
+    let fold = |paper: bool| {
+        let p = sphere("neo-hookean", 12, 0.01).with_paper_qs_factor(paper);
+        trace_branch(&p, &opts, &mut |_| {})
+            .unwrap()
+            .fold
+            .expect("a fold")
+            .ca
+    };
+    let (printed, ours) = (fold(true), fold(false));
+    println!("Ω_c with q_s/λ_s²: {printed:.5}; with q_s: {ours:.5}");
+    assert!(printed < 0.05, "{printed}");
+    assert!((ours - 0.0845).abs() < 0.005, "{ours}");
+}

@@ -2,8 +2,8 @@
 
 use super::args::ShapesArgs;
 use super::output::json_text;
-use anyhow::Result;
 use super::reproduce::tables::table3;
+use anyhow::Result;
 
 /// Runs the command.
 pub fn shapes(args: &ShapesArgs) -> Result<()> {

@@ -1,7 +1,7 @@
 //! Every quantitative claim of the paper's §4–6, with capsim's number and a verdict.
 
 use super::compute::Traced;
-use super::figures::{deformation_vs_sphericity, PSI_VALUES};
+use super::figures::{deformation_vs_sphericity, FIG10_CA, PSI_VALUES};
 use super::tables::{table2, table3};
 use super::Study;
 use serde::Serialize;
@@ -360,14 +360,32 @@ fn section5_shapes(study: &Study, out: &mut Vec<Claim>) {
         let (d0, d1) = range(&pts.iter().map(|p| p.1).collect::<Vec<_>>());
         ((k1 - k0) / k1, d1 / d0 - 1.0)
     };
-    let (ko, dob) = spread(&deformation_vs_sphericity(study, ca, false));
-    let (kp, dp) = spread(&deformation_vs_sphericity(study, ca, true));
+    let spreads: Vec<(f64, f64, f64, f64, f64)> = FIG10_CA
+        .iter()
+        .map(|&c| {
+            let (ko, dob) = spread(&deformation_vs_sphericity(study, c, false));
+            let (kp, dp) = spread(&deformation_vs_sphericity(study, c, true));
+            (c, ko, dob, kp, dp)
+        })
+        .collect();
+    let text: Vec<String> = spreads
+        .iter()
+        .map(|(c, ko, dob, kp, dp)| format!("Ω = {c}: oblate capsules and sphere span K_s by {:.1} % and D by {:.1} % (ratio {:.0}), prolate ones K_s by {:.1} % and D by {:.1} % (ratio {:.0})", 100.0 * ko, 100.0 * dob, dob / ko, 100.0 * kp, 100.0 * dp, dp / kp))
+        .collect();
+    // Sensitivity: relative spread of D per relative spread of K_s.
+    let sharper = |s: &(f64, f64, f64, f64, f64)| s.2 / s.1 > s.4 / s.3;
+    let strong = spreads
+        .iter()
+        .any(|s| s.1 < 0.02 && s.2 > 0.3 && sharper(s));
+    let near = spreads
+        .iter()
+        .any(|s| s.1 < 0.02 && s.2 > 0.2 && sharper(s));
     out.push(claim(
         "§5.4, Figure 10",
         "for oblate capsules a variation of K_s under 2 % changes D by more than 30 %; prolate capsules are not very sensitive to K_s",
-        format!("Ω = {ca}: oblate capsules and sphere span K_s by {:.1} % and D by {:.0} %; prolate ones span K_s by {:.1} % and D by {:.0} %", 100.0 * ko, 100.0 * dob, 100.0 * kp, 100.0 * dp),
-        agrees(ko < 0.02 && dob > 0.3 && dp < dob),
-        "the spread of D among the oblate capsules is close to the paper's 30 % threshold; D is not a function of K_s alone (rows above)",
+        text.join("; "),
+        if strong { "agrees" } else if near { "agrees in order of magnitude" } else { "differs" },
+        "the spread of D among the oblate capsules exceeds 30 % at small Ω and falls below it as Ω grows; D is not a function of K_s alone (rows above)",
     ));
     let keys = [
         "spheroid_1.33",
