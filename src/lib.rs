@@ -21,6 +21,7 @@
 //! - [`low_order`]: the paper's Simpson-rule single layer with its two singular treatments (Table 1).
 #![warn(missing_docs)]
 
+pub mod checks;
 pub mod continuation;
 pub mod discretization;
 pub mod elliptic;

@@ -4,32 +4,13 @@
 //! surface. The paper reached 1e-4 of v∞ with 31 points; we require 1e-8 with ≤ 32 nodes on the
 //! quarter meridian, and show the error falls geometrically with N.
 
-use capsim::discretization::{Discretization, DEFAULT_GAUSS_POINTS};
-use capsim::exact::rigid_prolate_traction;
-use capsim::flow::{Elongational, ImposedFlow};
-use capsim::geometry::Geometry;
+use capsim::checks::{max_speed, rigid_spheroid_residual};
 use capsim::shape::{Shape, ShapeKind};
-use capsim::single_layer::single_layer_velocity;
 
 /// max |v| / max |v∞| on the nodes of a 4:1 spheroid with M nodes.
 fn relative_residual(m: usize) -> f64 {
     let shape = Shape::isovolumic(ShapeKind::Spheroid, 4.0).unwrap();
-    let disc = Discretization::new(m, DEFAULT_GAUSS_POINTS);
-    let (x, r) = shape.node_positions(&disc.labels);
-    let geom = Geometry::new(&disc, &x, &r);
-    let (t1, t2) = rigid_prolate_traction(shape.a, shape.b).unwrap();
-    // Force on the fluid is −f.
-    let gx: Vec<f64> = geom.normal.iter().map(|n| -t1 * n.0).collect();
-    let gr: Vec<f64> = geom.normal.iter().map(|n| -t2 * n.1).collect();
-    let (vx, vr) = single_layer_velocity(&disc, &x, &r, &gx, &gr);
-    let mut vmax: f64 = 0.0;
-    let mut vinf: f64 = 0.0;
-    for j in 0..m {
-        let (ux, ur) = Elongational.velocity(x[j], r[j]);
-        vmax = vmax.max((vx[j] + ux).hypot(vr[j] + ur));
-        vinf = vinf.max(ux.hypot(ur));
-    }
-    vmax / vinf
+    max_speed(&rigid_spheroid_residual(&shape, m).unwrap())
 }
 
 #[test]

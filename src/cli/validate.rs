@@ -3,18 +3,15 @@
 use super::args::ValidateArgs;
 use super::output::json_text;
 use anyhow::Result;
+use capsim::checks::{max_speed, rigid_spheroid_residual};
 use capsim::continuation::{trace_branch, ContinuationOptions};
 use capsim::discretization::{Discretization, LoadSymmetry, DEFAULT_GAUSS_POINTS};
-use capsim::exact::{
-    rigid_prolate_traction, ring_stokeslet_by_quadrature, translating_sphere_load,
-};
-use capsim::flow::{Elongational, ImposedFlow};
-use capsim::geometry::Geometry;
+use capsim::exact::{ring_stokeslet_by_quadrature, translating_sphere_load};
 use capsim::kernel::ring_stokeslet;
 use capsim::membrane::law_from_name;
 use capsim::model::Problem;
 use capsim::shape::{Shape, ShapeKind};
-use capsim::single_layer::{single_layer_velocity, single_layer_velocity_with_symmetry};
+use capsim::single_layer::single_layer_velocity_with_symmetry;
 use capsim::steady::{solve_steady, SteadyOptions};
 use capsim::transient::{run_transient, Status, TransientOptions};
 use serde::Serialize;
@@ -109,25 +106,13 @@ fn translating_sphere_check() -> Check {
 
 fn rigid_spheroid_check() -> Result<Check> {
     let shape = Shape::isovolumic(ShapeKind::Spheroid, 4.0)?;
-    let m = 32;
-    let disc = Discretization::new(m, DEFAULT_GAUSS_POINTS);
-    let (x, r) = shape.node_positions(&disc.labels);
-    let geom = Geometry::new(&disc, &x, &r);
-    let (t1, t2) = rigid_prolate_traction(shape.a, shape.b).expect("prolate");
-    let gx: Vec<f64> = geom.normal.iter().map(|n| -t1 * n.0).collect();
-    let gr: Vec<f64> = geom.normal.iter().map(|n| -t2 * n.1).collect();
-    let (vx, vr) = single_layer_velocity(&disc, &x, &r, &gx, &gr);
-    let (mut v, mut vinf): (f64, f64) = (0.0, 0.0);
-    for j in 0..m {
-        let (ux, ur) = Elongational.velocity(x[j], r[j]);
-        v = v.max((vx[j] + ux).hypot(vr[j] + ur));
-        vinf = vinf.max(ux.hypot(ur));
-    }
+    let v = rigid_spheroid_residual(&shape, 32).expect("prolate");
+    let e = max_speed(&v);
     Ok(check(
         "rigid 4:1 spheroid held in the flow (Table 1), N = 32: max |v|/max |v∞|",
         "v = 0 with Jeffery's exact traction",
-        v / vinf,
-        v / vinf,
+        e,
+        e,
         1e-8,
     ))
 }

@@ -80,7 +80,9 @@ impl Doc {
         }
         self.html.push_str("</tr>\n");
         for r in rows {
-            self.markdown.push_str(&format!("| {} |\n", r.join(" | ")));
+            let cells: Vec<String> = r.iter().map(|c| c.replace('|', "\\|")).collect();
+            self.markdown
+                .push_str(&format!("| {} |\n", cells.join(" | ")));
             self.html.push_str("<tr>");
             for c in r {
                 self.html.push_str(&format!("<td>{}</td>", inline(c)));
@@ -115,6 +117,14 @@ impl Doc {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn table_cells_escape_the_bar() {
+        let mut d = Doc::default();
+        d.table(&["a"], &[vec!["|v|".into()]]);
+        assert!(d.markdown.contains("| \\|v\\| |"));
+        assert!(d.html_page("t").contains("<td>|v|</td>"));
+    }
 
     #[test]
     fn inline_markup_and_escapes() {

@@ -320,6 +320,24 @@ pub fn fig11(study: &Study) -> Result<Figure> {
     figure(11, frame, &curves, "Influence of the membrane material properties on the deformation D of a prolate ellipsoid with aspect ratio A/B = 1.33. ψ' = 0 corresponds to a neo-Hookean material. As the nonlinearity of the material behaviour increases, the capsule deforms more readily, and burst occurs at lower values of Ω.", &format!("Mooney membranes ψ' = 0, 0.5, 1 (the paper does not give its values); {UNSTABLE}."))
 }
 
+/// λ_sλ_φ along S of the steady states `(branch key, state key)`, labelled by the branch
+/// (and its Ω when `with_ca`).
+fn dilatation_curves(study: &Study, keys: &[(&str, &str)], with_ca: bool) -> Vec<Curve> {
+    keys.iter()
+        .enumerate()
+        .map(|(i, (case, state))| {
+            let t = study.traced(case);
+            let s = study.state(state);
+            let label = if with_ca {
+                format!("{} (Ω = {:.4})", t.case.label, s.ca)
+            } else {
+                t.case.label.clone()
+            };
+            Curve::new(label, s.along_s(&t.problem, 4), i)
+        })
+        .collect()
+}
+
 /// Figure 12: λ_sλ_φ along S at D = 0.6.
 pub fn fig12(study: &Study) -> Result<Figure> {
     let keys = [
@@ -329,18 +347,7 @@ pub fn fig12(study: &Study) -> Result<Figure> {
         ("spheroid_0.75", "oblate_d0.6"),
         ("disk_0.75", "disk_0.75_d0.6"),
     ];
-    let curves: Vec<Curve> = keys
-        .iter()
-        .enumerate()
-        .map(|(i, (case, state))| {
-            let t = study.traced(case);
-            Curve::new(
-                t.case.label.clone(),
-                study.state(state).along_s(&t.problem, 4),
-                i,
-            )
-        })
-        .collect();
+    let curves = dilatation_curves(study, &keys, false);
     let frame = Frame::fitted(
         "Local area dilatation at D = 0.6",
         "initial arclength S from x = 0 (units d)",
@@ -356,24 +363,12 @@ pub fn fig13(study: &Study) -> Result<Figure> {
         ("spheroid_0.75", "oblate_d0.6"),
         ("spheroid_0.75_psi1", "oblate_psi1_d0.6"),
     ];
-    let curves: Vec<Curve> = keys
-        .iter()
-        .enumerate()
-        .map(|(i, (case, state))| {
-            let t = study.traced(case);
-            let s = study.state(state);
-            Curve::new(
-                format!("{} (Ω = {:.4})", t.case.label, s.ca),
-                s.along_s(&t.problem, 4),
-                i,
-            )
-        })
-        .collect();
+    let curves = dilatation_curves(study, &keys, true);
     let frame = Frame::fitted(
         "Oblate spheroid A/B = 0.75: effect of ψ' on λ_s λ_φ",
         "initial arclength S from x = 0 (units d)",
         "area dilatation λ_s λ_φ",
         &curves,
     );
-    figure(13, frame, &curves, "Influence of the membrane properties on the local area change for an oblate ellipsoidal capsule with aspect ratio A/B = 0.75. λ_s λ_φ measures the local area dilatation and S is the initial arclength on the meridian of the capsule.", "steady shapes with D = 0.6 (the paper's figure 12 value), ψ' = 0 and 1.")
+    figure(13, frame, &curves, "Influence of the membrane properties on the local area change for an oblate ellipsoidal capsule with aspect ratio A/B = 0.75. λ_s λ_φ measures the local area dilatation and S is the initial arclength on the meridian of the capsule.", "steady shapes with D = 0.6 (the value of the paper's figure 12), ψ' = 0 and 1.")
 }

@@ -183,7 +183,7 @@ pub fn report(study: &Study, figs: &[Figure], claims: &[Claim], wall: f64) -> Re
         "Default resolution: figures converged to plotting accuracy."
     };
     doc.para(&format!(
-        "{mode} Steady branches and states on N = {} material points on the quarter meridian (error bars of Ω_c from N = {}); transient runs at N = {}. capsim {} , computed in {wall:.0} s. Units: lengths d (radius of the sphere of equal volume), tensions E_s, Ω = μGd/E_s, imposed flow v∞ = G(2x, −r) (as in the paper's (3.1)). Membranes neo-Hookean unless stated (Mooney ψ' = 0).",
+        "{mode} Steady branches and states on N = {} material points on the quarter meridian (error bars of Ω_c from N = {}); transient runs at N = {}. capsim {}, computed in {wall:.0} s. Units: lengths d (radius of the sphere of equal volume), tensions E_s, Ω = μGd/E_s, imposed flow v∞ = G(2x, −r) (as in the paper's (3.1)). Membranes neo-Hookean unless stated (Mooney ψ' = 0).",
         study.res.nodes,
         study.res.coarse_nodes,
         study.res.nodes,
@@ -212,6 +212,7 @@ pub fn report(study: &Study, figs: &[Figure], claims: &[Claim], wall: f64) -> Re
     }
     claims_section(&mut doc, claims);
     doc.heading(2, "Cost of each item");
+    doc.para("Wall time of each item; independent items run in parallel on the machine's cores, so the times overlap.");
     let rows: Vec<Vec<String>> = study
         .timings
         .iter()

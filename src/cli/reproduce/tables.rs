@@ -2,13 +2,9 @@
 
 use super::compute::{Resolution, Traced, TransientBounds};
 use anyhow::Result;
-use capsim::discretization::{Discretization, DEFAULT_GAUSS_POINTS};
-use capsim::exact::rigid_prolate_traction;
-use capsim::flow::{Elongational, ImposedFlow};
-use capsim::geometry::Geometry;
+use capsim::checks::{max_speed, rigid_spheroid_residual};
 use capsim::low_order::{rigid_spheroid_velocity, EvenMeridian, SingularTreatment};
 use capsim::shape::{clustering_map, Shape, ShapeKind, TABLE3_PRINTED};
-use capsim::single_layer::single_layer_velocity;
 use capsim::spectral::{interpolate, Parity};
 use serde::Serialize;
 
@@ -54,34 +50,20 @@ pub struct Table1 {
     pub replica_max: (f64, f64),
 }
 
-/// capsim's residual velocity on the 4:1 spheroid at `m` nodes: values at the nodes and the
-/// interpolants at the labels of the paper's points; normalised by max |v∞|.
+/// capsim's residual velocity on the 4:1 spheroid at `m` nodes (normalised by max |v∞|): its
+/// max over the nodes and its spectral interpolants at the labels `at`.
 fn capsim_residual(shape: &Shape, m: usize, at: &[f64]) -> (f64, Vec<(f64, f64)>) {
-    let disc = Discretization::new(m, DEFAULT_GAUSS_POINTS);
-    let (x, r) = shape.node_positions(&disc.labels);
-    let geom = Geometry::new(&disc, &x, &r);
-    let (t1, t2) = rigid_prolate_traction(shape.a, shape.b).expect("prolate");
-    let gx: Vec<f64> = geom.normal.iter().map(|n| -t1 * n.0).collect();
-    let gr: Vec<f64> = geom.normal.iter().map(|n| -t2 * n.1).collect();
-    let (mut vx, mut vr) = single_layer_velocity(&disc, &x, &r, &gx, &gr);
-    let scale = (2.0 * shape.a).max(shape.b);
-    let mut max: f64 = 0.0;
-    for j in 0..m {
-        let (ux, ur) = Elongational.velocity(x[j], r[j]);
-        vx[j] = (vx[j] + ux) / scale;
-        vr[j] = (vr[j] + ur) / scale;
-        max = max.max(vx[j].hypot(vr[j]));
-    }
+    let v = rigid_spheroid_residual(shape, m).expect("prolate");
     let pts = at
         .iter()
         .map(|&t| {
             (
-                interpolate(Parity::CosOdd, &vx, t, 0),
-                interpolate(Parity::SinOdd, &vr, t, 0),
+                interpolate(Parity::CosOdd, &v.0, t, 0),
+                interpolate(Parity::SinOdd, &v.1, t, 0),
             )
         })
         .collect();
-    (max, pts)
+    (max_speed(&v), pts)
 }
 
 /// Label t of the material point at parametric angle θ (x = A cos θ): solves g(t) = θ.
