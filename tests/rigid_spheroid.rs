@@ -28,3 +28,19 @@ fn rigid_prolate_spheroid_is_held_still() {
         last = e;
     }
 }
+
+/// The traction itself, which the velocity test cannot see in its isotropic part: the
+/// first-kind single-layer equation solved for the force on the rigid 4:1 spheroid returns the
+/// exact `−T·n` up to a constant pressure, with an error that falls with N.
+#[test]
+fn traction_solve_recovers_the_exact_traction() {
+    use capsim::checks::rigid_spheroid_traction_error;
+    let shape = Shape::isovolumic(ShapeKind::Spheroid, 4.0).unwrap();
+    let e: Vec<f64> = [8, 16, 24]
+        .iter()
+        .map(|&m| rigid_spheroid_traction_error(&shape, m).unwrap())
+        .collect();
+    println!("traction error at M = 8, 16, 24: {e:?}");
+    assert!(e[2] < 1e-6, "{e:?}");
+    assert!(e[1] < e[0] && e[2] < e[1], "{e:?}");
+}

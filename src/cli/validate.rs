@@ -3,7 +3,7 @@
 use super::args::ValidateArgs;
 use super::output::json_text;
 use anyhow::Result;
-use capsim::checks::{max_speed, rigid_spheroid_residual};
+use capsim::checks::{max_speed, rigid_spheroid_residual, rigid_spheroid_traction_error};
 use capsim::continuation::{trace_branch, ContinuationOptions};
 use capsim::discretization::{Discretization, LoadSymmetry, DEFAULT_GAUSS_POINTS};
 use capsim::exact::{ring_stokeslet_by_quadrature, translating_sphere_load};
@@ -117,6 +117,18 @@ fn rigid_spheroid_check() -> Result<Check> {
     ))
 }
 
+fn traction_check() -> Result<Check> {
+    let shape = Shape::isovolumic(ShapeKind::Spheroid, 4.0)?;
+    let e = rigid_spheroid_traction_error(&shape, 24).expect("prolate");
+    Ok(check(
+        "traction solved on the rigid 4:1 spheroid, N = 24: max |g − g*|/max |g*|",
+        "Jeffery's traction −T·n up to a constant pressure",
+        e,
+        e,
+        1e-8,
+    ))
+}
+
 fn volume_check() -> Result<Check> {
     let p = Problem::new(
         Shape::unit_sphere(),
@@ -202,6 +214,7 @@ pub fn validate(args: &ValidateArgs) -> Result<()> {
         kernel_check(),
         translating_sphere_check(),
         rigid_spheroid_check()?,
+        traction_check()?,
         volume_check()?,
     ];
     rows.push(slope_check(
@@ -226,7 +239,7 @@ pub fn validate(args: &ValidateArgs) -> Result<()> {
         "skalak",
         0.0,
         10.0,
-        5e-4,
+        1e-4,
     )?);
     rows.push(slope_check(
         "small deformation, drop λ = 1: lim D/Ca",
