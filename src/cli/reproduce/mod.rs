@@ -54,10 +54,17 @@ impl Study {
     /// Runs every computation, reporting progress on `pb`.
     pub fn compute(res: Resolution, pb: &ProgressBar) -> Result<Self> {
         let mut timings: Vec<(String, f64)> = vec![];
-        let table1 = timed(pb, &mut timings, vec![()], |_| {
-            ("Table 1: rigid spheroid".into(), tables::table1(&res))
-        })?
-        .remove(0);
+        let wanted = vec![
+            ("oblate_d0.4", "spheroid_0.75", 0.4),
+            ("oblate_d0.8", "spheroid_0.75", 0.8),
+            ("oblate_d0.6", "spheroid_0.75", 0.6),
+            ("sphere_d0.6", "sphere_1.00", 0.6),
+            ("sphere_d0.4", "sphere_1.00", 0.4),
+            ("spheroid_1.33_d0.6", "spheroid_1.33", 0.6),
+            ("slug_1.33_d0.6", "slug_1.33", 0.6),
+            ("disk_0.75_d0.6", "disk_0.75", 0.6),
+            ("oblate_psi1_d0.6", "spheroid_0.75_psi1", 0.6),
+        ];
         let table2_cases: Vec<Case> = tables::TABLE2_PRINTED
             .iter()
             .map(|&(kind, aspect, ..)| Case::capsule(kind, aspect, 0.0))
@@ -75,16 +82,28 @@ impl Study {
             jobs.push((Case::capsule(kind, aspect, psi)?, false));
         }
         jobs.push((table2_cases[1].clone().with_paper_qs_factor(), false));
+        // Items: Table 1, the branches, the transient bounds, 2 transients, the steady shapes.
+        pb.set_length((1 + jobs.len() + table2_cases.len() + 2 + wanted.len()) as u64);
+        let table1 = timed(
+            pb,
+            &mut timings,
+            vec![("Table 1: rigid spheroid".into(), ())],
+            |_| tables::table1(&res),
+        )?
+        .remove(0);
+        let jobs = jobs
+            .into_iter()
+            .map(|(case, with_error)| {
+                let what = if with_error {
+                    "branch with error bar"
+                } else {
+                    "branch"
+                };
+                (format!("{what}: {}", case.label), (case, with_error))
+            })
+            .collect();
         let traced = timed(pb, &mut timings, jobs, |(case, with_error)| {
-            let what = if with_error {
-                "branch with error bar"
-            } else {
-                "branch"
-            };
-            (
-                format!("{what}: {}", case.label),
-                Traced::new(case, &res, with_error),
-            )
+            Traced::new(case, &res, with_error)
         })?;
         let mut study = Study {
             res,
@@ -95,43 +114,35 @@ impl Study {
             states: HashMap::new(),
             timings: vec![],
         };
-        let bound_jobs: Vec<(Case, f64, f64, Option<f64>)> = table2_cases
+        let bound_jobs = table2_cases
             .iter()
             .zip(&tables::TABLE2_PRINTED)
             .map(|(c, &(_, _, _, _, lo, hi, _))| {
-                (c.clone(), lo, hi - lo, study.traced(&c.key).critical())
+                let label = format!("transient bounds: {}", c.label);
+                (
+                    label,
+                    (c.clone(), lo, hi - lo, study.traced(&c.key).critical()),
+                )
             })
             .collect();
         study.bounds = timed(pb, &mut timings, bound_jobs, |(case, lo, step, guess)| {
-            let label = format!("transient bounds: {}", case.label);
-            let result = guess
+            guess
                 .ok_or_else(|| anyhow!("{}: no fold found", case.label))
-                .and_then(|g| TransientBounds::new(&case, lo, step, g, &res));
-            (label, result)
+                .and_then(|g| TransientBounds::new(&case, lo, step, g, &res))
         })?;
         let sphere = study.traced("sphere_1.00").case.clone();
-        study.fig3 = timed(pb, &mut timings, vec![0.075, 0.085], |ca| {
-            (
-                format!("Figure 3: transient of the sphere at Ω = {ca}"),
-                judged_transient(&sphere, ca, &res),
-            )
+        let runs = [0.075, 0.085]
+            .map(|ca| (format!("Figure 3: transient of the sphere at Ω = {ca}"), ca))
+            .to_vec();
+        study.fig3 = timed(pb, &mut timings, runs, |ca| {
+            judged_transient(&sphere, ca, &res)
         })?;
-        let wanted = vec![
-            ("oblate_d0.4", "spheroid_0.75", 0.4),
-            ("oblate_d0.8", "spheroid_0.75", 0.8),
-            ("oblate_d0.6", "spheroid_0.75", 0.6),
-            ("sphere_d0.6", "sphere_1.00", 0.6),
-            ("sphere_d0.4", "sphere_1.00", 0.4),
-            ("spheroid_1.33_d0.6", "spheroid_1.33", 0.6),
-            ("slug_1.33_d0.6", "slug_1.33", 0.6),
-            ("disk_0.75_d0.6", "disk_0.75", 0.6),
-            ("oblate_psi1_d0.6", "spheroid_0.75_psi1", 0.6),
-        ];
-        let states = timed(pb, &mut timings, wanted.clone(), |(_, case, d)| {
-            (
-                format!("steady shape at D = {d}: {case}"),
-                study.traced(case).state_at_deformation(d),
-            )
+        let state_jobs = wanted
+            .iter()
+            .map(|&(_, case, d)| (format!("steady shape at D = {d}: {case}"), (case, d)))
+            .collect();
+        let states = timed(pb, &mut timings, state_jobs, |(case, d)| {
+            study.traced(case).state_at_deformation(d)
         })?;
         for ((key, ..), s) in wanted.into_iter().zip(states) {
             study.states.insert(key.into(), s);
@@ -141,22 +152,31 @@ impl Study {
     }
 }
 
-/// Runs the independent `jobs` in parallel (the machine's cores), each returning its label
-/// and result; records the wall time of each and advances the progress bar.
+/// Runs the independent labelled `jobs` in parallel (the machine's cores); the progress bar
+/// names the items being computed; records the wall time of each.
 fn timed<J: Send, T: Send>(
     pb: &ProgressBar,
     timings: &mut Vec<(String, f64)>,
-    jobs: Vec<J>,
-    work: impl Fn(J) -> (String, Result<T>) + Sync,
+    jobs: Vec<(String, J)>,
+    work: impl Fn(J) -> Result<T> + Sync,
 ) -> Result<Vec<T>> {
+    let running = std::sync::Mutex::new(Vec::<String>::new());
+    let show = |update: &dyn Fn(&mut Vec<String>)| {
+        if let Ok(mut r) = running.lock() {
+            update(&mut r);
+            pb.set_message(r.join(" | "));
+        }
+    };
     let done: Vec<(String, f64, Result<T>)> = jobs
         .into_par_iter()
-        .map(|job| {
+        .map(|(label, job)| {
+            show(&|r| r.push(label.clone()));
             let clock = Instant::now();
-            let (label, result) = work(job);
-            pb.set_message(label.clone());
+            let result = work(job);
+            let t = clock.elapsed().as_secs_f64();
+            show(&|r| r.retain(|l| l != &label));
             pb.inc(1);
-            (label, clock.elapsed().as_secs_f64(), result)
+            (label, t, result)
         })
         .collect();
     done.into_iter()
@@ -167,14 +187,11 @@ fn timed<J: Send, T: Send>(
         .collect()
 }
 
-/// Steps shown by the progress bar (one per computed item).
-const STEPS: u64 = 1 + 8 + 8 + 8 + 2 + 9;
-
 fn progress(hidden: bool) -> ProgressBar {
     if hidden || !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
     }
-    let pb = ProgressBar::new(STEPS);
+    let pb = ProgressBar::new(0);
     pb.set_style(
         ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} {msg}")
             .expect("valid template")

@@ -65,8 +65,8 @@ fn table1_section(doc: &mut Doc, study: &Study) {
         .map(|(n, v)| format!("N = {n}: {v:.1e}"))
         .collect();
     doc.para(&format!(
-        "Max over the 31 points: replica {:.1e} (subtraction), {:.1e} (Rallison–Acrivos). The replica at I = 29 computed directly instead of interpolated: v_x = {:.1e}, v_r = {:.1e} (the O(1) variation of the integrand near the pole the paper describes). capsim (spectral, log-corrected Gauss panels, values interpolated at the paper's points), max over its nodes: {}.",
-        t.replica_max.0, t.replica_max.1, t.direct_29.0, t.direct_29.1, maxes.join(", ")
+        "Max over the 31 points: replica {:.1e} (subtraction), {:.1e} (Rallison–Acrivos). The replica at I = 29 computed directly instead of interpolated: v_x = {:.1e}, v_r = {:.1e} (the O(1) variation of the integrand near the pole the paper describes). capsim (spectral, log-corrected Gauss panels, values interpolated at the paper's points), max over its nodes: {}. The test cannot see an error in the isotropic part of the traction; capsim's first-kind solve for the traction on the same spheroid returns Jeffery's −T·n up to a constant pressure with a relative error of {:.1e} at N = 24.",
+        t.replica_max.0, t.replica_max.1, t.direct_29.0, t.direct_29.1, maxes.join(", "), t.traction_error
     ));
 }
 
@@ -177,10 +177,15 @@ fn claims_section(doc: &mut Doc, claims: &[Claim]) {
 pub fn report(study: &Study, figs: &[Figure], claims: &[Claim], wall: f64) -> Result<Doc> {
     let mut doc = Doc::default();
     doc.heading(1, "Li, Barthès-Biesel & Helmy (1988) reproduced by capsim");
+    let worst = study
+        .table2_traced()
+        .iter()
+        .filter_map(|t| t.critical_error())
+        .fold(0.0, f64::max);
     let mode = if study.res.quick {
-        "**QUICK MODE: coarse resolution, numbers not converged; run without --quick for the report.**"
+        "**QUICK MODE: coarse resolution, numbers not converged; run without --quick for the report.**".to_string()
     } else {
-        "Default resolution: figures converged to plotting accuracy."
+        format!("Default resolution, converged to plotting accuracy: Ω_c changes by at most {worst:.1e} between the two resolutions (Table 2).")
     };
     doc.para(&format!(
         "{mode} Steady branches and states on N = {} material points on the quarter meridian (error bars of Ω_c from N = {}); transient runs at N = {}. capsim {}, computed in {wall:.0} s. Units: lengths d (radius of the sphere of equal volume), tensions E_s, Ω = μGd/E_s, imposed flow v∞ = G(2x, −r) (as in the paper's (3.1)). Membranes neo-Hookean unless stated (Mooney ψ' = 0).",

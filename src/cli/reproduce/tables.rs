@@ -2,7 +2,7 @@
 
 use super::compute::{Resolution, Traced, TransientBounds};
 use anyhow::Result;
-use capsim::checks::{max_speed, rigid_spheroid_residual};
+use capsim::checks::{max_speed, rigid_spheroid_residual, rigid_spheroid_traction_error};
 use capsim::low_order::{rigid_spheroid_velocity, EvenMeridian, SingularTreatment};
 use capsim::shape::{clustering_map, Shape, ShapeKind, TABLE3_PRINTED};
 use capsim::spectral::{interpolate, Parity};
@@ -48,6 +48,8 @@ pub struct Table1 {
     /// Max over all 31 points of the replica (subtraction, I = 29 interpolated) and of the
     /// Rallison–Acrivos replica, max(|v_x|, |v_r|).
     pub replica_max: (f64, f64),
+    /// capsim's traction solve on the same spheroid at N = 24 (error up to a pressure).
+    pub traction_error: f64,
 }
 
 /// capsim's residual velocity on the 4:1 spheroid at `m` nodes (normalised by max |v∞|): its
@@ -129,6 +131,7 @@ pub fn table1(res: &Resolution) -> Result<Table1> {
     };
     Ok(Table1 {
         replica_max: (max(&present_paper), max(&ra)),
+        traction_error: rigid_spheroid_traction_error(&shape, 24).expect("prolate"),
         rows,
         direct_29: (present[29].0.abs(), present[29].1.abs()),
         capsim_max,
