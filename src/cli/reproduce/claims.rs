@@ -169,6 +169,12 @@ fn section5_burst(study: &Study, out: &mut Vec<Claim>) {
     ));
     let rows = table2(&study.table2_traced(), &study.bounds);
     let inside = rows.iter().filter(|r| r.critical_in_paper_bounds).count();
+    let excess = range(
+        &rows
+            .iter()
+            .filter_map(|r| Some(r.paper_lower / r.ca_critical? - 1.0))
+            .collect::<Vec<_>>(),
+    );
     let names: Vec<String> = rows
         .iter()
         .filter(|r| !r.critical_in_paper_bounds)
@@ -186,7 +192,7 @@ fn section5_burst(study: &Study, out: &mut Vec<Claim>) {
         "Ω_c lies between the printed lower bound (last steady profile) and upper bound (continuous deformation)",
         format!("{inside} of 8 folds inside the paper's bounds; outside: {}", names.join("; ")),
         agrees(inside == 8),
-        "the bounds come from transient runs judged steady by the 2.5 % test: shapes creeping slowly just above the fold pass it, so the paper's bounds sit up to ~5 % above the fold (our replica of its procedure reproduces this, Table 2)",
+        &format!("the bounds come from transient runs judged steady by the 2.5 % test: shapes creeping slowly just above the fold pass it, so the printed lower bounds lie mostly above the fold, from {:+.1} % to {:+.1} % of it (our replica of the procedure reproduces this, Table 2)", 100.0 * excess.0, 100.0 * excess.1),
     ));
     let steps_off = |r: &super::tables::Table2Row| {
         r.paper_test_lower
