@@ -154,11 +154,13 @@ pub fn line_chart(frame: &Frame, curves: &[Curve]) -> Result<String> {
             if c.label.is_empty() {
                 // Continuation of the previous curve: no legend entry.
             } else {
+                // Two segments: joined for a solid curve, with a gap for a dashed one.
+                let gap = if c.dashed { 6 } else { 0 };
                 anno.label(c.label.clone()).legend(move |(x, y)| {
-                    PathElement::new(
-                        vec![(x, y), (x + 20, y)],
-                        ShapeStyle::from(&color).stroke_width(2),
-                    )
+                    let style = ShapeStyle::from(&color).stroke_width(2);
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(0, 0), (10 - gap / 2, 0)], style)
+                        + PathElement::new(vec![(10 + gap / 2, 0), (20, 0)], style)
                 });
             }
             if c.markers {
