@@ -349,14 +349,19 @@ fn section5_shapes(study: &Study, out: &mut Vec<Claim>) {
     ] {
         let (ta, tb) = (study.traced(a), study.traced(b));
         let top = 0.6 * ta.critical().unwrap_or(0.05).min(tb.critical().unwrap_or(0.05));
-        let worst = (1..=12)
-            .map(|k| top * k as f64 / 12.0)
-            .map(|c| ((d(a, c) - d(b, c)) / d(a, c)).abs())
+        let grid: Vec<f64> = (1..=12).map(|k| top * k as f64 / 12.0).collect();
+        let worst = grid
+            .iter()
+            .map(|&c| ((d(a, c) - d(b, c)) / d(a, c)).abs())
+            .fold(0.0, f64::max);
+        let worst_abs = grid
+            .iter()
+            .map(|&c| (d(a, c) - d(b, c)).abs())
             .fold(0.0, f64::max);
         out.push(claim(
             "§5.4, Figure 9",
             "capsules of the same K_s have almost superimposed deformation curves except near burst, where their Ω_c differ",
-            format!("{} vs {}: D differs by at most {:.1} % for Ω ≤ {top:.3}; Ω_c = {:.4} vs {:.4}", ta.case.label, tb.case.label, 100.0 * worst, ta.critical().unwrap_or(f64::NAN), tb.critical().unwrap_or(f64::NAN)),
+            format!("{} vs {}: D differs by at most {:.1} % (|ΔD| ≤ {worst_abs:.3}) for Ω ≤ {top:.3}; Ω_c = {:.4} vs {:.4}", ta.case.label, tb.case.label, 100.0 * worst, ta.critical().unwrap_or(f64::NAN), tb.critical().unwrap_or(f64::NAN)),
             agrees(worst < 0.1),
             why,
         ));

@@ -30,11 +30,14 @@ fn figure(
     })
 }
 
-/// Stable part solid, unstable part (past the fold) dashed, of a quantity against Ω.
+/// Stable part solid, unstable part (past the fold) dashed, of a quantity that vanishes at
+/// rest (D, σ_ss) against Ω; the stable part starts from the reference state (0, 0).
 fn branch_curves(t: &Traced, i: usize, pick: fn(&BranchPoint) -> f64) -> Vec<Curve> {
-    let pts = |s: &[BranchPoint]| s.iter().map(|p| (p.ca, pick(p))).collect();
+    let pts = |s: &[BranchPoint]| s.iter().map(|p| (p.ca, pick(p))).collect::<Vec<_>>();
+    let mut stable = vec![(0.0, 0.0)];
+    stable.extend(pts(t.stable()));
     vec![
-        Curve::new(t.case.label.clone(), pts(t.stable()), i),
+        Curve::new(t.case.label.clone(), stable, i),
         Curve::new("", pts(t.unstable()), i).dashed(),
     ]
 }
@@ -303,6 +306,20 @@ pub fn fig10(study: &Study) -> Result<Figure> {
 /// Mooney ψ' values of Figures 11 and 13.
 pub const PSI_VALUES: [f64; 3] = [0.0, 0.5, 1.0];
 
+/// Legend labels ψ' = … for the curve pairs (stable, unstable) of the ψ' values.
+fn label_by_psi(curves: &mut [Curve]) {
+    for (k, c) in curves
+        .iter_mut()
+        .filter(|c| !c.label.is_empty())
+        .enumerate()
+    {
+        c.label = match PSI_VALUES[k] {
+            0.0 => "ψ' = 0 (neo-Hookean)".into(),
+            p => format!("ψ' = {p}"),
+        };
+    }
+}
+
 /// Figure 11: effect of ψ' on D, prolate 1.33.
 pub fn fig11(study: &Study) -> Result<Figure> {
     let keys = [
@@ -310,7 +327,8 @@ pub fn fig11(study: &Study) -> Result<Figure> {
         "spheroid_1.33_psi0.5",
         "spheroid_1.33_psi1",
     ];
-    let curves = versus_ca(study, &keys, deformation);
+    let mut curves = versus_ca(study, &keys, deformation);
+    label_by_psi(&mut curves);
     let frame = Frame::fitted(
         "Prolate spheroid A/B = 1.33: effect of ψ'",
         OMEGA,
@@ -363,7 +381,11 @@ pub fn fig13(study: &Study) -> Result<Figure> {
         ("spheroid_0.75", "oblate_d0.6"),
         ("spheroid_0.75_psi1", "oblate_psi1_d0.6"),
     ];
-    let curves = dilatation_curves(study, &keys, true);
+    let mut curves = dilatation_curves(study, &keys, true);
+    for (c, psi) in curves.iter_mut().zip(["0 (neo-Hookean)", "1"]) {
+        let ca = c.label.rsplit_once('(').map(|p| p.1).unwrap_or(")");
+        c.label = format!("ψ' = {psi} ({ca}");
+    }
     let frame = Frame::fitted(
         "Oblate spheroid A/B = 0.75: effect of ψ' on λ_s λ_φ",
         "initial arclength S from x = 0 (units d)",
