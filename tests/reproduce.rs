@@ -137,3 +137,23 @@ fn validate_passes_every_check() {
         assert!(result == "pass" || result.starts_with("n/a"), "{r}");
     }
 }
+
+#[test]
+fn unusable_output_directory_is_refused_before_computing() {
+    let blocker = temp_dir("blocker");
+    std::fs::write(&blocker, b"a file, not a directory").unwrap();
+    let start = std::time::Instant::now();
+    let out = Command::new(env!("CARGO_BIN_EXE_capsim"))
+        .args(["reproduce", "--quick", "--out"])
+        .arg(blocker.join("report"))
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("out") && err.lines().count() == 1, "{err}");
+    assert!(
+        start.elapsed().as_secs() < 5,
+        "refused only after computing"
+    );
+    let _ = std::fs::remove_file(&blocker);
+}

@@ -203,6 +203,13 @@ fn progress(hidden: bool) -> ProgressBar {
 /// Runs the command.
 pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     let start = Instant::now();
+    // Refuse an unusable output directory before a minute of computing.
+    std::fs::create_dir_all(&args.out).map_err(|e| {
+        super::InputError(format!(
+            "invalid out = {}: cannot create the directory ({e})",
+            args.out.display()
+        ))
+    })?;
     let res = Resolution::new(args.quick);
     let pb = progress(false);
     let study = Study::compute(res, &pb)?;
