@@ -142,7 +142,6 @@ fn validate_passes_every_check() {
 fn unusable_output_directory_is_refused_before_computing() {
     let blocker = temp_dir("blocker");
     std::fs::write(&blocker, b"a file, not a directory").unwrap();
-    let start = std::time::Instant::now();
     let out = Command::new(env!("CARGO_BIN_EXE_capsim"))
         .args(["reproduce", "--quick", "--out"])
         .arg(blocker.join("report"))
