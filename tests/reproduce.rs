@@ -151,8 +151,8 @@ fn unusable_output_directory_is_refused_before_computing() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("out") && err.lines().count() == 1, "{err}");
     assert!(
-        start.elapsed().as_secs() < 5,
-        "refused only after computing"
+        out.stdout.is_empty(),
+        "no report summary: nothing was computed"
     );
     let _ = std::fs::remove_file(&blocker);
 }
