@@ -304,65 +304,9 @@ pub fn run_transient(
     let mut h = 1e-3 * problem.capillary_number.min(1.0);
     let (mut steps, mut rejected) = (0, 0);
     let mut since_rho = 0;
-    let finish = |status, reason: String, y: &[f64], history, steps, rejected, evaluations, t| {
-        TransientResult {
-            status,
-            reason,
-            x: y[..m].to_vec(),
-            r: y[m..].to_vec(),
-            history,
-            steps,
-            rejected,
-            evaluations,
-            time: t,
-        }
-    };
-    loop {
-        if speed < opts.tol {
-            let reason = format!("max surface speed {speed:.2e} below tol {:.1e}", opts.tol);
-            return finish(
-                Status::Steady,
-                reason,
-                &y,
-                history,
-                steps,
-                rejected,
-                evaluations,
-                t,
-            );
-        }
-        if point.max_stretch > opts.burst_stretch {
-            let reason = format!(
-                "stretch {:.3} passed the burst threshold {}",
-                point.max_stretch, opts.burst_stretch
-            );
-            return finish(
-                Status::Burst,
-                reason,
-                &y,
-                history,
-                steps,
-                rejected,
-                evaluations,
-                t,
-            );
-        }
-        if t >= opts.t_max {
-            let (status, reason) = verdict_at_t_max(&history, opts.t_max);
-            return finish(status, reason, &y, history, steps, rejected, evaluations, t);
-        }
-        if h < 1e-12 {
-            let reason = format!("step size collapsed to {h:.1e} at t = {t:.4}");
-            return finish(
-                Status::Failed,
-                reason,
-                &y,
-                history,
-                steps,
-                rejected,
-                evaluations,
-                t,
-            );
+    let (status, reason) = loop {
+        if let Some(stop) = stopping(opts, speed, &point, t, h, &history) {
+            break stop;
         }
         if since_rho >= 20 {
             let (r, d, used) = spectral_radius(problem, &y, &f0, &direction);
@@ -402,17 +346,7 @@ pub fn run_transient(
             evaluations += 1;
         }
         if let Some(defect) = meridian_defect(&yn[..m], &yn[m..]) {
-            let reason = format!("{defect} at t = {:.4}", t + h);
-            return finish(
-                Status::Failed,
-                reason,
-                &y,
-                history,
-                steps,
-                rejected,
-                evaluations,
-                t,
-            );
+            break (Status::Failed, format!("{defect} at t = {:.4}", t + h));
         }
         t += h;
         steps += 1;
@@ -424,7 +358,51 @@ pub fn run_transient(
         history.push(point);
         observe(&point);
         h *= (0.8 * err.max(1e-8).powf(-1.0 / 3.0)).clamp(0.1, 5.0);
+    };
+    TransientResult {
+        status,
+        reason,
+        x: y[..m].to_vec(),
+        r: y[m..].to_vec(),
+        history,
+        steps,
+        rejected,
+        evaluations,
+        time: t,
     }
+}
+
+/// Why the run stops before the next step, if it does: steady, burst, t-max, or a collapsed
+/// step size.
+fn stopping(
+    opts: &TransientOptions,
+    speed: f64,
+    point: &HistoryPoint,
+    t: f64,
+    h: f64,
+    history: &[HistoryPoint],
+) -> Option<(Status, String)> {
+    if speed < opts.tol {
+        let reason = format!("max surface speed {speed:.2e} below tol {:.1e}", opts.tol);
+        return Some((Status::Steady, reason));
+    }
+    if point.max_stretch > opts.burst_stretch {
+        let reason = format!(
+            "stretch {:.3} passed the burst threshold {}",
+            point.max_stretch, opts.burst_stretch
+        );
+        return Some((Status::Burst, reason));
+    }
+    if t >= opts.t_max {
+        return Some(verdict_at_t_max(history, opts.t_max));
+    }
+    if h < 1e-12 {
+        return Some((
+            Status::Failed,
+            format!("step size collapsed to {h:.1e} at t = {t:.4}"),
+        ));
+    }
+    None
 }
 
 /// At t-max: burst if the deformation still grows over the last tenth of the run.

@@ -200,12 +200,17 @@ impl Traced {
         interpolate(self.stable(), |p| p.ca, pick, ca)
     }
 
+    /// The point of the stable branch nearest to Ω.
+    pub fn nearest(&self, ca: f64) -> Option<&BranchPoint> {
+        self.stable()
+            .iter()
+            .min_by(|a, b| (a.ca - ca).abs().total_cmp(&(b.ca - ca).abs()))
+    }
+
     /// The steady state at Ω (Newton from the nearest point of the stable branch).
     pub fn steady_at(&self, ca: f64) -> Result<SteadyShape> {
         let near = self
-            .stable()
-            .iter()
-            .min_by(|a, b| (a.ca - ca).abs().total_cmp(&(b.ca - ca).abs()))
+            .nearest(ca)
             .ok_or_else(|| anyhow!("{}: empty branch", self.case.label))?;
         let st = solve_steady(
             &self.problem.at_ca(ca),
@@ -236,10 +241,7 @@ impl Traced {
                 pts.last().map(|p| p.deformation).unwrap_or(0.0)
             )
         })?;
-        let near = pts
-            .iter()
-            .min_by(|a, b| (a.ca - ca0).abs().total_cmp(&(b.ca - ca0).abs()))
-            .expect("non-empty branch");
+        let near = self.nearest(ca0).expect("non-empty branch");
         let opts = SteadyOptions::default();
         let mut best = solve_steady(&self.problem.at_ca(ca0), &near.x, &near.r, &opts)?;
         let mut prev = (near.ca, near.deformation);

@@ -122,10 +122,7 @@ fn profiles(t: &Traced) -> Vec<Curve> {
     );
     for (i, f) in [0.25, 0.5, 0.75, 1.0].iter().enumerate() {
         let target = f * top;
-        if let Some(p) = stable
-            .iter()
-            .min_by(|a, b| (a.ca - target).abs().total_cmp(&(b.ca - target).abs()))
-        {
+        if let Some(p) = t.nearest(target) {
             curves.push(Curve::new(
                 format!("Ω = {:.4}", p.ca),
                 closed_profile(&t.problem.meridian_curve(&p.x, &p.r, 96)),

@@ -102,10 +102,13 @@ pub fn table1(res: &Resolution) -> Result<Table1> {
         .map(|&i| label_of_angle(&shape, (mer.x[n - i] / shape.a).clamp(-1.0, 1.0).acos()))
         .collect();
     let capsim_nodes = if res.quick { 12 } else { 16 };
-    let (_, ours) = capsim_residual(&shape, capsim_nodes, &labels);
+    let (ours_max, ours) = capsim_residual(&shape, capsim_nodes, &labels);
     let capsim_max = [16, 24, 32]
         .iter()
-        .map(|&m| (m, capsim_residual(&shape, m, &[]).0))
+        .map(|&m| match m == capsim_nodes {
+            true => (m, ours_max),
+            false => (m, capsim_residual(&shape, m, &[]).0),
+        })
         .collect();
     let rows = TABLE1_PRINTED
         .iter()
