@@ -1,0 +1,400 @@
+//! Flags and the TOML configuration file (same keys; flags override the file).
+
+use super::InputError;
+use capsim::geometry::shape::{Shape, ShapeKind};
+use capsim::problem::{DiscretizationOptions, LawSpec, ProblemSpec};
+use capsim::solve::transient::TransientOptions;
+use clap::{Args, Parser, Subcommand};
+use serde::Deserialize;
+use std::path::PathBuf;
+
+/// Axisymmetric boundary-integral solver for capsules and drops in elongational Stokes flow.
+#[derive(Debug, Parser)]
+#[command(name = "capsim", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Transient run from the reference shape to a steady state or burst
+    /// (default: neo-Hookean sphere, Ω = 0.05, λ = 1; files in out/run/).
+    #[command(allow_negative_numbers = true)]
+    Run(Box<RunArgs>),
+    /// Steady shape by Newton's method (same flags and files as run; residuals.csv for history).
+    #[command(allow_negative_numbers = true)]
+    Steady(Box<RunArgs>),
+    /// Steady branch over a list or range of Ω, or the whole branch by continuation.
+    #[command(allow_negative_numbers = true)]
+    Sweep(Box<SweepArgs>),
+    /// Critical capillary number Ω_c (the fold of the steady branch) with a mesh study.
+    #[command(allow_negative_numbers = true)]
+    Critical(Box<CriticalArgs>),
+    /// The paper's Table 3 computed (A/B, K_s, A, B) beside the printed values.
+    Shapes(ShapesArgs),
+    /// The paper's Tables 1–3 and Figures 2–13 recomputed, with its claims checked, as a
+    /// report (report.md, report.html, SVG figures, CSV tables; default out/reproduce).
+    Reproduce(ReproduceArgs),
+    /// The validation checks (SPEC §7) as a table: check, truth, value, error, tolerance.
+    Validate(ValidateArgs),
+}
+
+fn positive(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        _ => Err("expected a finite number > 0".into()),
+    }
+}
+
+fn non_negative(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err("expected a finite number ≥ 0".into()),
+    }
+}
+
+fn unit_interval(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if (0.0..=1.0).contains(&v) => Ok(v),
+        _ => Err("expected a number in [0, 1]".into()),
+    }
+}
+
+fn semi_axes(s: &str) -> Result<[f64; 2], String> {
+    let v: Vec<&str> = s.split(',').collect();
+    let msg = || "expected A,B with two finite numbers > 0".to_string();
+    if v.len() != 2 {
+        return Err(msg());
+    }
+    let a = positive(v[0].trim()).map_err(|_| msg())?;
+    let b = positive(v[1].trim()).map_err(|_| msg())?;
+    Ok([a, b])
+}
+
+/// Model and numerics shared by the commands that solve.
+#[derive(Debug, Args, Clone, Default)]
+pub struct ModelArgs {
+    /// Reference shape: sphere, spheroid, slug or disk.
+    #[arg(long)]
+    pub shape: Option<String>,
+    /// Aspect ratio A/B of the isovolumic reference shape (V = 4π/3).
+    #[arg(long, value_parser = positive)]
+    pub aspect: Option<f64>,
+    /// Explicit reference semi-axes A,B (instead of --aspect).
+    #[arg(long, value_parser = semi_axes)]
+    pub semi_axes: Option<[f64; 2]>,
+    /// Membrane law: mooney, neo-hookean, skalak or drop.
+    #[arg(long)]
+    pub law: Option<String>,
+    /// Mooney nonlinearity ψ' in [0, 1] (0 = neo-Hookean).
+    #[arg(long, value_parser = unit_interval)]
+    pub psi: Option<f64>,
+    /// Skalak area-dilatation parameter C ≥ 0.
+    #[arg(long, value_parser = non_negative)]
+    pub skalak_c: Option<f64>,
+    /// Capillary number Ω = μGd/E_s (for a drop μGd/γ), > 0; for `sweep` a list
+    /// `0.01,0.02` or a range `start:stop:step`.
+    #[arg(long)]
+    pub ca: Option<String>,
+    /// Viscosity ratio λ (only 1 is implemented: steady shapes do not depend on it).
+    #[arg(long, value_parser = positive)]
+    pub lambda: Option<f64>,
+    /// Material points on the quarter meridian, equator to pole.
+    #[arg(long)]
+    pub nodes: Option<usize>,
+    /// Use the tangential load as printed in the paper's (3.10a), q_s/λ_s² (a misprint; only
+    /// to show its effect).
+    #[arg(long)]
+    pub paper_qs_factor: bool,
+    /// Configuration file (TOML, same keys as the flags with '_' for '-').
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+}
+
+/// `capsim run` flags.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Final time, in units of 1/G.
+    #[arg(long, value_parser = positive)]
+    pub t_max: Option<f64>,
+    /// Steady when the max surface speed (units Gd) falls below this.
+    #[arg(long, value_parser = positive)]
+    pub tol: Option<f64>,
+    /// Burst when max λ_s (capsule) or a/A (drop) exceeds this.
+    #[arg(long, value_parser = positive)]
+    pub burst_stretch: Option<f64>,
+    /// Output directory.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print the summary as JSON on stdout (and no progress bar).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `capsim sweep` flags.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Trace the whole branch by pseudo-arclength continuation instead of a list.
+    #[arg(long)]
+    pub continuation: bool,
+    /// Largest Ω searched by continuation.
+    #[arg(long, value_parser = positive)]
+    pub ca_max: Option<f64>,
+    /// Keep the points already in the output's sweep.csv and compute only the missing ones.
+    #[arg(long)]
+    pub resume: bool,
+    /// Output directory (default out/sweep).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print the table as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `capsim critical` flags.
+#[derive(Debug, Args)]
+pub struct CriticalArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Largest Ω searched for a fold.
+    #[arg(long, value_parser = positive)]
+    pub ca_max: Option<f64>,
+    /// Also bracket Ω_c by transient runs at this spacing in Ω (the paper's procedure).
+    #[arg(long, value_parser = positive)]
+    pub bounds: Option<f64>,
+    /// Print the result as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `capsim shapes` flags.
+#[derive(Debug, Args)]
+pub struct ShapesArgs {
+    /// Print the table as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `capsim reproduce` flags.
+#[derive(Debug, Args)]
+pub struct ReproduceArgs {
+    /// Output directory.
+    #[arg(long, default_value = "out/reproduce")]
+    pub out: PathBuf,
+    /// Coarse resolution (under a minute; marked as such in the report).
+    #[arg(long)]
+    pub quick: bool,
+}
+
+/// `capsim validate` flags.
+#[derive(Debug, Args)]
+pub struct ValidateArgs {
+    /// Print the table as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The configuration file: every key optional, unknown keys rejected.
+#[derive(Debug, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct FileConfig {
+    pub shape: Option<String>,
+    pub aspect: Option<f64>,
+    pub semi_axes: Option<[f64; 2]>,
+    pub law: Option<String>,
+    pub psi: Option<f64>,
+    pub skalak_c: Option<f64>,
+    pub ca: Option<f64>,
+    pub lambda: Option<f64>,
+    pub nodes: Option<usize>,
+    pub t_max: Option<f64>,
+    pub tol: Option<f64>,
+    pub burst_stretch: Option<f64>,
+    pub out: Option<PathBuf>,
+    pub paper_qs_factor: Option<bool>,
+}
+
+/// Default number of material points on the quarter meridian.
+pub const DEFAULT_NODES: usize = 32;
+/// Default capillary number.
+pub const DEFAULT_CA: f64 = 0.05;
+
+/// Reads and parses a configuration file.
+pub fn read_config(path: &Option<PathBuf>) -> Result<FileConfig, InputError> {
+    let Some(path) = path else {
+        return Ok(FileConfig::default());
+    };
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| InputError(format!("config: cannot read {}: {e}", path.display())))?;
+    toml::from_str(&text).map_err(|e| {
+        let msg = e.message().replace('\n', " ");
+        let place = e.span().map(|span| {
+            let line_no = text[..span.start].matches('\n').count() + 1;
+            let line = text.lines().nth(line_no - 1).unwrap_or("").trim();
+            format!(" line {line_no} `{line}`")
+        });
+        InputError(format!(
+            "config {}:{}: {msg}",
+            path.display(),
+            place.unwrap_or_default()
+        ))
+    })
+}
+
+fn check_range(field: &str, v: f64, ok: bool, expected: &str) -> Result<f64, InputError> {
+    if ok {
+        Ok(v)
+    } else {
+        Err(InputError(format!(
+            "invalid {field} = {v}: expected {expected}"
+        )))
+    }
+}
+
+impl ModelArgs {
+    /// Merges flags over the file and checks every field.
+    pub fn resolve(&self, file: &FileConfig) -> Result<ProblemSpec, InputError> {
+        self.resolve_with_nodes(file, DEFAULT_NODES)
+    }
+
+    /// [`ModelArgs::resolve`] with a command-specific default resolution.
+    pub fn resolve_with_nodes(
+        &self,
+        file: &FileConfig,
+        default_nodes: usize,
+    ) -> Result<ProblemSpec, InputError> {
+        let shape_name = self
+            .shape
+            .clone()
+            .or(file.shape.clone())
+            .unwrap_or_else(|| "sphere".into());
+        let kind = ShapeKind::parse(&shape_name)?;
+        let aspect = self.aspect.or(file.aspect);
+        let semi = self.semi_axes.or(file.semi_axes);
+        if let Some(a) = aspect {
+            check_range("aspect", a, a.is_finite() && a > 0.0, "a finite number > 0")?;
+        }
+        let shape = match (semi, aspect) {
+            (Some(_), Some(_)) => {
+                return Err(InputError("give either aspect or semi-axes, not both".into()))
+            }
+            (Some([a, b]), None) => Shape::with_semi_axes(kind, a, b)?,
+            (None, Some(a)) => Shape::isovolumic(kind, a)?,
+            (None, None) if kind == ShapeKind::Sphere => Shape::unit_sphere(),
+            (None, None) => {
+                return Err(InputError(format!(
+                    "missing aspect for shape {shape_name}: give --aspect A/B (slug ≥ 1, disk ≤ 1) or --semi-axes A,B"
+                )))
+            }
+        };
+        let law_name = self
+            .law
+            .clone()
+            .or(file.law.clone())
+            .unwrap_or_else(|| "neo-hookean".into());
+        let psi = self.psi.or(file.psi);
+        let skalak_c = self.skalak_c.or(file.skalak_c);
+        let law = law_spec(&law_name, psi, skalak_c)?;
+        let ca = match &self.ca {
+            Some(text) => text.trim().parse::<f64>().map_err(|_| {
+                InputError(format!("invalid ca = {text}: expected a finite number > 0"))
+            })?,
+            None => file.ca.unwrap_or(DEFAULT_CA),
+        };
+        let spec = ProblemSpec {
+            shape,
+            law,
+            viscosity_ratio: self.lambda.or(file.lambda).unwrap_or(1.0),
+            capillary_number: ca,
+            discretization: DiscretizationOptions {
+                nodes: self.nodes.or(file.nodes).unwrap_or(default_nodes),
+                ..Default::default()
+            },
+            paper_qs_factor: self.paper_qs_factor || file.paper_qs_factor.unwrap_or(false),
+            ..Default::default()
+        };
+        spec.validate()?;
+        Ok(spec)
+    }
+}
+
+/// The law of a name with its parameters; a parameter of another law is refused rather than
+/// ignored.
+fn law_spec(name: &str, psi: Option<f64>, skalak_c: Option<f64>) -> Result<LawSpec, InputError> {
+    let law = match name {
+        "mooney" => match psi {
+            Some(psi) => LawSpec::Mooney { psi },
+            None => {
+                return Err(InputError(
+                    "invalid psi = (missing): law mooney needs ψ' in [0, 1] (0 is neo-Hookean)"
+                        .into(),
+                ))
+            }
+        },
+        "neo-hookean" | "neohookean" | "nh" => LawSpec::NeoHookean,
+        "skalak" => LawSpec::Skalak {
+            c: skalak_c.unwrap_or(1.0),
+        },
+        "drop" | "laplace" => LawSpec::Drop,
+        _ => {
+            return Err(InputError(format!(
+                "invalid law = {name}: expected one of mooney, neo-hookean, skalak, drop"
+            )))
+        }
+    };
+    if let (Some(p), false) = (psi, matches!(law, LawSpec::Mooney { .. })) {
+        return Err(InputError(format!(
+            "invalid psi = {p}: ψ' belongs to the Mooney law (law = mooney), not {}",
+            law.name()
+        )));
+    }
+    if let (Some(c), None) = (skalak_c, law.skalak_c()) {
+        return Err(InputError(format!(
+            "invalid skalak_c = {c}: C belongs to the Skalak law (law = skalak), not {}",
+            law.name()
+        )));
+    }
+    Ok(law)
+}
+
+impl RunArgs {
+    /// Transient options: flags over the file over the defaults.
+    pub fn transient_options(&self, file: &FileConfig) -> Result<TransientOptions, InputError> {
+        let d = TransientOptions::default();
+        let t_max = self.t_max.or(file.t_max).unwrap_or(d.t_max);
+        let tol = self.tol.or(file.tol).unwrap_or(d.tol);
+        let burst = self
+            .burst_stretch
+            .or(file.burst_stretch)
+            .unwrap_or(d.burst_stretch);
+        check_range(
+            "t_max",
+            t_max,
+            t_max.is_finite() && t_max > 0.0,
+            "a finite number > 0",
+        )?;
+        check_range(
+            "tol",
+            tol,
+            tol.is_finite() && tol > 0.0,
+            "a finite number > 0",
+        )?;
+        check_range(
+            "burst_stretch",
+            burst,
+            burst.is_finite() && burst > 1.0,
+            "a finite number > 1",
+        )?;
+        Ok(TransientOptions {
+            t_max,
+            tol,
+            burst_stretch: burst,
+            ..d
+        })
+    }
+}

@@ -1,0 +1,76 @@
+//! `capsim reproduce`: runs the reproduction study of `capsim-report` and writes its files
+//! atomically into the output directory.
+
+use super::args::ReproduceArgs;
+use super::output::write_atomic;
+use anyhow::Result;
+use capsim_report::compute::Resolution;
+use capsim_report::Progress;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::io::IsTerminal;
+
+/// The study's progress on an indicatif bar.
+struct Bar(ProgressBar);
+
+impl Progress for Bar {
+    fn set_length(&self, items: u64) {
+        self.0.set_length(items);
+    }
+    fn inc(&self) {
+        self.0.inc(1);
+    }
+    fn message(&self, text: String) {
+        self.0.set_message(text);
+    }
+}
+
+fn progress() -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::new(0);
+    pb.set_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} {msg}")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    pb
+}
+
+/// Runs the command.
+pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
+    // Refuse an unusable output directory before a minute of computing.
+    std::fs::create_dir_all(&args.out).map_err(|e| {
+        super::InputError(format!(
+            "invalid out = {}: cannot create the directory ({e})",
+            args.out.display()
+        ))
+    })?;
+    let bar = Bar(progress());
+    let report = capsim_report::reproduce(Resolution::new(args.quick), &bar)?;
+    let mut md = None;
+    for (name, bytes) in &report.files {
+        let path = write_atomic(&args.out, name, bytes)?;
+        if name == "report.md" {
+            md = Some(path);
+        }
+    }
+    bar.0.finish_and_clear();
+    let tally: Vec<String> = report
+        .verdicts
+        .iter()
+        .map(|(v, n)| format!("{n} {v}"))
+        .collect();
+    println!(
+        "capsim reproduce{}: {} figures, 3 tables, {} claims of the paper ({}) in {:.0} s",
+        if args.quick { " --quick" } else { "" },
+        report.figures,
+        report.claims,
+        tally.join(", "),
+        report.wall_seconds
+    );
+    if let Some(md) = md {
+        println!("  report: {}", md.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,206 @@
+//! The command line: bad input is refused with exit status 2, one line naming the field and the
+//! accepted range, and no output files; a good run writes every result file with the summary
+//! keys of the specification; the TOML file takes the flags' keys and flags override it.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("capsim-cli-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn capsim(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_capsim"))
+        .args(args)
+        .output()
+        .expect("runs")
+}
+
+fn refused(args: &[&str], field: &str) {
+    let out = temp_dir(&format!("bad-{field}"));
+    let mut all: Vec<&str> = args.to_vec();
+    let o = out.to_str().unwrap().to_string();
+    all.extend(
+        ["--out", &o, "--nodes", "8"]
+            .iter()
+            .filter(|_| !args.contains(&"--nodes")),
+    );
+    let res = capsim(&all);
+    let stderr = String::from_utf8_lossy(&res.stderr);
+    assert_eq!(res.status.code(), Some(2), "{args:?}: {stderr}");
+    assert_eq!(
+        stderr.trim_end().lines().count(),
+        1,
+        "{args:?}: one line expected, got {stderr}"
+    );
+    assert!(
+        names_field(&stderr, field),
+        "{args:?}: field '{field}' not named in {stderr}"
+    );
+    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    assert!(!out.exists(), "{args:?}: output directory was created");
+}
+
+/// True when the one-line message names `field` as a field: `invalid FIELD = …` (capsim),
+/// `… for '--FLAG <…>'` or `unexpected argument '--FLAG'` (the argument parser), or a TOML key
+/// in backticks, `` `FIELD = …` `` / `` `FIELD` ``.
+fn names_field(stderr: &str, field: &str) -> bool {
+    let flag = field.replace('_', "-");
+    stderr.contains(&format!("invalid {field} = "))
+        || stderr.contains(&format!("for '--{flag} <"))
+        || stderr.contains(&format!("unexpected argument '--{flag}'"))
+        || stderr.contains(&format!("`{field} = "))
+        || stderr.contains(&format!("`{field}`"))
+}
+
+#[test]
+fn bad_input_is_refused_cleanly() {
+    refused(&["run", "--shape", "cube"], "shape");
+    refused(&["run", "--law", "rubber"], "law");
+    refused(&["run", "--ca", "-0.1"], "ca");
+    refused(&["run", "--ca", "0"], "ca");
+    refused(&["run", "--ca", "nan"], "ca");
+    refused(&["run", "--ca", "inf"], "ca");
+    refused(&["run", "--psi", "1.5"], "psi");
+    refused(&["run", "--law", "skalak", "--skalak-c", "-1"], "skalak_c");
+    refused(&["run", "--shape", "spheroid", "--aspect", "0"], "aspect");
+    refused(&["run", "--shape", "slug", "--aspect", "0.8"], "aspect");
+    refused(&["run", "--shape", "disk", "--aspect", "1.2"], "aspect");
+    refused(&["run", "--nodes", "2"], "nodes");
+    refused(&["run", "--semi-axes", "1,x"], "semi-axes");
+    refused(&["run", "--lambda", "2"], "lambda");
+    // A parameter of another law is refused, not ignored.
+    refused(&["run", "--psi", "0.5"], "psi");
+    refused(
+        &["run", "--law", "mooney", "--psi", "0.5", "--skalak-c", "2"],
+        "skalak_c",
+    );
+    refused(&["run", "--law", "mooney"], "psi");
+    // A mesh study needs three distinct resolutions.
+    let res = capsim(&["critical", "--nodes", "6"]);
+    let stderr = String::from_utf8_lossy(&res.stderr);
+    assert_eq!(res.status.code(), Some(2), "{stderr}");
+    assert!(names_field(&stderr, "nodes"), "{stderr}");
+    refused(&["run", "--frobnicate"], "frobnicate");
+}
+
+#[test]
+fn bad_config_is_refused_cleanly() {
+    let dir = temp_dir("cfg");
+    std::fs::create_dir_all(&dir).unwrap();
+    let unknown = dir.join("unknown.toml");
+    std::fs::write(&unknown, "ca = 0.01\ntend = 3\n").unwrap();
+    refused(&["run", "--config", unknown.to_str().unwrap()], "tend");
+    let malformed = dir.join("malformed.toml");
+    std::fs::write(&malformed, "ca = = 0.01\n").unwrap();
+    let res = capsim(&["run", "--config", malformed.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&res.stderr);
+    assert_eq!(res.status.code(), Some(2), "{stderr}");
+    assert!(stderr.starts_with("error: config "), "{stderr}");
+    let wrong_type = dir.join("type.toml");
+    std::fs::write(&wrong_type, "nodes = \"many\"\n").unwrap();
+    refused(&["run", "--config", wrong_type.to_str().unwrap()], "nodes");
+    let bad_value = dir.join("value.toml");
+    std::fs::write(&bad_value, "ca = -1.0\n").unwrap();
+    refused(&["run", "--config", bad_value.to_str().unwrap()], "ca");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_run_writes_all_files_and_the_summary_keys() {
+    let dir = temp_dir("good");
+    std::fs::create_dir_all(&dir).unwrap();
+    let cfg = dir.join("run.toml");
+    std::fs::write(&cfg, "ca = 0.5\nnodes = 12\nlaw = \"neo-hookean\"\n").unwrap();
+    let out = dir.join("out");
+    // The flag --ca overrides the file's 0.5 (which would burst).
+    let res = capsim(&[
+        "run",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--ca",
+        "0.01",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(
+        res.status.success(),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&res.stdout).expect("JSON on stdout");
+    let keys: Vec<&str> = summary
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(|k| k.as_str())
+        .collect();
+    let expected = [
+        "status",
+        "reason",
+        "ca",
+        "lambda",
+        "law",
+        "psi",
+        "skalak_c",
+        "shape",
+        "aspect",
+        "nodes",
+        "deformation",
+        "max_stretch",
+        "equator_tension",
+        "semi_axes",
+        "reference_semi_axes",
+        "volume_drift",
+        "steps",
+        "time",
+        "wall_seconds",
+    ];
+    let mut sorted = keys.clone();
+    sorted.sort();
+    let mut want = expected.to_vec();
+    want.sort();
+    assert_eq!(sorted, want);
+    assert_eq!(summary["status"], "steady");
+    assert_eq!(summary["ca"], 0.01);
+    assert_eq!(summary["nodes"], 12);
+    for f in [
+        "summary.json",
+        "profile.csv",
+        "history.csv",
+        "profile.svg",
+        "history.svg",
+    ] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    let profile = std::fs::read_to_string(out.join("profile.csv")).unwrap();
+    assert_eq!(
+        profile.lines().next().unwrap(),
+        "S,x,r,lambda_s,lambda_phi,tension_s,tension_phi,q_s,q_n,area_dilatation"
+    );
+    assert_eq!(profile.lines().count(), 13);
+    let history = std::fs::read_to_string(out.join("history.csv")).unwrap();
+    assert_eq!(
+        history.lines().next().unwrap(),
+        "t,deformation,equator_tension,max_speed"
+    );
+    let leftovers: Vec<_> = std::fs::read_dir(&out)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty(), "temporary files left behind");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn shapes_prints_table_3_and_flags_the_misprint() {
+    let res = capsim(&["shapes"]);
+    assert!(res.status.success());
+    let text = String::from_utf8_lossy(&res.stdout);
+    assert_eq!(text.matches("DIFFERS").count(), 2, "{text}"); // the 4:1 row and the footnote
+    assert!(text.contains("0.7819"));
+}

@@ -1,0 +1,297 @@
+//! # capsim-report
+//!
+//! The reproduction study of Li, Barthès-Biesel & Helmy (1988) over the `capsim` library: the
+//! paper's Tables 1–3 and Figures 2–13 recomputed, with every quantitative claim of §4–6
+//! checked, as `report.md`, a self-contained `report.html`, SVG figures and CSV tables. The
+//! crate computes and renders in memory ([`Report::files`]); writing them is the caller's
+//! business (`capsim reproduce` writes them atomically).
+
+pub mod claims;
+pub mod compute;
+mod doc;
+pub mod figures;
+pub mod plot;
+mod report;
+pub mod tables;
+
+use anyhow::{anyhow, Result};
+use capsim::geometry::shape::ShapeKind;
+use compute::{
+    judged_transient, transient_bounds, Case, Judged, Resolution, SteadyShape, Traced,
+    TransientBounds,
+};
+use rayon::prelude::*;
+use std::collections::HashMap;
+use std::time::Instant;
+
+/// Where the study reports its progress (a progress bar in the CLI; nothing by default).
+pub trait Progress: Sync {
+    /// The number of items to compute.
+    fn set_length(&self, _items: u64) {}
+    /// One more item done.
+    fn inc(&self) {}
+    /// What is being computed now.
+    fn message(&self, _text: String) {}
+}
+
+/// Progress reported nowhere.
+pub struct Silent;
+
+impl Progress for Silent {}
+
+/// Everything computed for the report.
+pub struct Study {
+    /// Resolution used.
+    pub res: Resolution,
+    /// Table 1.
+    pub table1: tables::Table1,
+    /// Traced branches by key.
+    traced: Vec<Traced>,
+    /// Transient bounds of the Table 2 shapes, in Table 2 order.
+    pub bounds: Vec<TransientBounds>,
+    /// Figure 3 runs (below, above Ω_c).
+    pub fig3: Vec<Judged>,
+    /// Steady states at a prescribed D, by key.
+    states: HashMap<String, SteadyShape>,
+    /// Wall time of each computed item (label, seconds).
+    pub timings: Vec<(String, f64)>,
+}
+
+impl Study {
+    /// The branch of `key` (a programming error if absent).
+    pub fn traced(&self, key: &str) -> &Traced {
+        self.traced
+            .iter()
+            .find(|t| t.case.key == key)
+            .unwrap_or_else(|| panic!("branch {key} is computed by Study::compute"))
+    }
+
+    /// The steady state of `key`.
+    pub fn state(&self, key: &str) -> &SteadyShape {
+        &self.states[key]
+    }
+
+    /// Runs every computation, reporting progress on `pb`.
+    pub fn compute(res: Resolution, pb: &dyn Progress) -> Result<Self> {
+        let mut timings: Vec<(String, f64)> = vec![];
+        let wanted = vec![
+            ("oblate_d0.4", "spheroid_0.75", 0.4),
+            ("oblate_d0.8", "spheroid_0.75", 0.8),
+            ("oblate_d0.6", "spheroid_0.75", 0.6),
+            ("sphere_d0.6", "sphere_1.00", 0.6),
+            ("sphere_d0.4", "sphere_1.00", 0.4),
+            ("spheroid_1.33_d0.6", "spheroid_1.33", 0.6),
+            ("slug_1.33_d0.6", "slug_1.33", 0.6),
+            ("disk_0.75_d0.6", "disk_0.75", 0.6),
+            ("oblate_psi1_d0.6", "spheroid_0.75_psi1", 0.6),
+        ];
+        let table2_cases: Vec<Case> = tables::TABLE2_PRINTED
+            .iter()
+            .map(|&(kind, aspect, ..)| Case::capsule(kind, aspect, 0.0))
+            .collect::<Result<_>>()?;
+        let mut jobs: Vec<(Case, bool)> = table2_cases.iter().map(|c| (c.clone(), true)).collect();
+        jobs.push((Case::drop(), false));
+        for (kind, aspect, psi) in [
+            (ShapeKind::Spheroid, 0.78, 0.0),
+            (ShapeKind::Spheroid, 4.0, 0.0),
+            (ShapeKind::Slug, 1.92, 0.0),
+            (ShapeKind::Spheroid, 1.33, figures::PSI_VALUES[1]),
+            (ShapeKind::Spheroid, 1.33, figures::PSI_VALUES[2]),
+            (ShapeKind::Spheroid, 0.75, 1.0),
+        ] {
+            jobs.push((Case::capsule(kind, aspect, psi)?, false));
+        }
+        jobs.push((table2_cases[1].clone().with_paper_qs_factor(), false));
+        // Items: Table 1, the branches, the transient bounds, 2 transients, the steady shapes.
+        pb.set_length((1 + jobs.len() + table2_cases.len() + 2 + wanted.len()) as u64);
+        let table1 = timed(
+            pb,
+            &mut timings,
+            vec![("Table 1: rigid spheroid".into(), ())],
+            |_| tables::table1(&res),
+        )?
+        .remove(0);
+        let jobs = jobs
+            .into_iter()
+            .map(|(case, with_error)| {
+                let what = if with_error {
+                    "branch with error bar"
+                } else {
+                    "branch"
+                };
+                (format!("{what}: {}", case.label), (case, with_error))
+            })
+            .collect();
+        let traced = timed(pb, &mut timings, jobs, |(case, with_error)| {
+            Traced::new(case, &res, with_error)
+        })?;
+        let mut study = Study {
+            res,
+            table1,
+            traced,
+            bounds: vec![],
+            fig3: vec![],
+            states: HashMap::new(),
+            timings: vec![],
+        };
+        let bound_jobs = table2_cases
+            .iter()
+            .zip(&tables::TABLE2_PRINTED)
+            .map(|(c, &(_, _, _, _, lo, hi, _))| {
+                let label = format!("transient bounds: {}", c.label);
+                (
+                    label,
+                    (c.clone(), lo, hi - lo, study.traced(&c.key).critical()),
+                )
+            })
+            .collect();
+        study.bounds = timed(pb, &mut timings, bound_jobs, |(case, lo, step, guess)| {
+            guess
+                .ok_or_else(|| anyhow!("{}: no fold found", case.label))
+                .and_then(|g| transient_bounds(&case, lo, step, g, &res))
+        })?;
+        let sphere = study.traced("sphere_1.00").case.clone();
+        let runs = [0.075, 0.085]
+            .map(|ca| (format!("Figure 3: transient of the sphere at Ω = {ca}"), ca))
+            .to_vec();
+        study.fig3 = timed(pb, &mut timings, runs, |ca| {
+            judged_transient(&sphere, ca, &res)
+        })?;
+        let state_jobs = wanted
+            .iter()
+            .map(|&(_, case, d)| (format!("steady shape at D = {d}: {case}"), (case, d)))
+            .collect();
+        let states = timed(pb, &mut timings, state_jobs, |(case, d)| {
+            study.traced(case).state_at_deformation(d)
+        })?;
+        for ((key, ..), s) in wanted.into_iter().zip(states) {
+            study.states.insert(key.into(), s);
+        }
+        study.timings = timings;
+        Ok(study)
+    }
+}
+
+/// Runs the independent labelled `jobs` in parallel (the machine's cores); the progress bar
+/// names the items being computed; records the wall time of each.
+fn timed<J: Send, T: Send>(
+    pb: &dyn Progress,
+    timings: &mut Vec<(String, f64)>,
+    jobs: Vec<(String, J)>,
+    work: impl Fn(J) -> Result<T> + Sync,
+) -> Result<Vec<T>> {
+    let running = std::sync::Mutex::new(Vec::<String>::new());
+    let show = |update: &dyn Fn(&mut Vec<String>)| {
+        if let Ok(mut r) = running.lock() {
+            update(&mut r);
+            pb.message(r.join(" | "));
+        }
+    };
+    let done: Vec<(String, f64, Result<T>)> = jobs
+        .into_par_iter()
+        .map(|(label, job)| {
+            show(&|r| r.push(label.clone()));
+            let clock = Instant::now();
+            let result = work(job);
+            let t = clock.elapsed().as_secs_f64();
+            show(&|r| r.retain(|l| l != &label));
+            pb.inc();
+            (label, t, result)
+        })
+        .collect();
+    done.into_iter()
+        .map(|(label, t, result)| {
+            timings.push((label, t));
+            result
+        })
+        .collect()
+}
+
+/// The rendered report: every file with its name, and the claims' verdicts.
+pub struct Report {
+    /// Files (name, contents): report.md, report.html, figNN.svg, tableN.csv, claims.csv.
+    pub files: Vec<(String, Vec<u8>)>,
+    /// Number of figures.
+    pub figures: usize,
+    /// Verdicts of the claims with their counts, in order of first appearance.
+    pub verdicts: Vec<(String, usize)>,
+    /// Number of claims checked.
+    pub claims: usize,
+    /// Wall time of the computation (s).
+    pub wall_seconds: f64,
+}
+
+/// Computes the study at the resolution `res` and renders every file of the report.
+pub fn reproduce(res: Resolution, pb: &dyn Progress) -> Result<Report> {
+    let start = Instant::now();
+    let study = Study::compute(res, pb)?;
+    pb.message("figures and report".into());
+    let figs = figures_of(&study)?;
+    let t1 = csv_text(&study.table1.rows)?;
+    let t2 = csv_text(&tables::table2(&study.table2_traced(), &study.bounds))?;
+    let t3 = csv_text(&tables::table3()?)?;
+    let claims = claims::claims(&study);
+    let claims_csv = csv_text(&claims)?;
+    let wall = start.elapsed().as_secs_f64();
+    let doc = report::report(&study, &figs, &claims, wall)?;
+    let mut files: Vec<(String, Vec<u8>)> = figs
+        .iter()
+        .map(|f| (f.file.clone(), f.svg.clone().into_bytes()))
+        .collect();
+    files.push(("table1.csv".into(), t1));
+    files.push(("table2.csv".into(), t2));
+    files.push(("table3.csv".into(), t3));
+    files.push(("claims.csv".into(), claims_csv));
+    let title = "capsim: Li, Barthès-Biesel & Helmy (1988) reproduced";
+    files.push(("report.html".into(), doc.html_page(title).into_bytes()));
+    files.push(("report.md".into(), doc.markdown.into_bytes()));
+    let mut verdicts: Vec<(String, usize)> = vec![];
+    for c in &claims {
+        match verdicts.iter_mut().find(|v| v.0 == c.verdict) {
+            Some(v) => v.1 += 1,
+            None => verdicts.push((c.verdict.clone(), 1)),
+        }
+    }
+    Ok(Report {
+        files,
+        figures: figs.len(),
+        verdicts,
+        claims: claims.len(),
+        wall_seconds: wall,
+    })
+}
+
+/// CSV text of serialisable rows (header from the field names).
+pub fn csv_text<T: serde::Serialize>(rows: &[T]) -> Result<Vec<u8>> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for r in rows {
+        w.serialize(r)?;
+    }
+    Ok(w.into_inner()?)
+}
+
+impl Study {
+    /// The Table 2 branches in Table 2 order.
+    pub fn table2_traced(&self) -> Vec<&Traced> {
+        self.traced[..tables::TABLE2_PRINTED.len()].iter().collect()
+    }
+}
+
+fn figures_of(study: &Study) -> Result<Vec<figures::Figure>> {
+    let [f4a, f4b] = figures::fig4(study)?;
+    Ok(vec![
+        figures::fig2(study)?,
+        figures::fig3(study)?,
+        f4a,
+        f4b,
+        figures::fig5(study)?,
+        figures::fig6(study)?,
+        figures::fig7(study)?,
+        figures::fig8(study)?,
+        figures::fig9(study)?,
+        figures::fig10(study)?,
+        figures::fig11(study)?,
+        figures::fig12(study)?,
+        figures::fig13(study)?,
+    ])
+}

@@ -1,0 +1,37 @@
+//! The critical capillary number Ω_c of the neo-Hookean sphere (the fold of its steady branch)
+//! at N = 16, 20, 24 with the project's error-bar rule.
+//!
+//! Run: `cargo run --release -p capsim --example fold_mesh_study`
+
+use capsim::geometry::shape::Shape;
+use capsim::problem::{LawSpec, ProblemSpec};
+use capsim::solve::continuation::ContinuationOptions;
+use capsim::solve::fold::{critical_study, CRITICAL_NODES};
+
+fn main() -> Result<(), capsim::CapsimError> {
+    let spec = ProblemSpec::new(Shape::unit_sphere(), LawSpec::NeoHookean, 0.002);
+    let study = critical_study(
+        &spec,
+        &CRITICAL_NODES,
+        &ContinuationOptions::default(),
+        &mut |_, _| {},
+    )?;
+    for (n, c) in study.nodes.iter().zip(study.folds()) {
+        println!("N = {n}: Ω_c = {c:?}");
+    }
+    match &study.estimate {
+        Some(e) => println!(
+            "Ω_c = {:.8} ± {:.1e} ({}; observed order {:?})",
+            e.value,
+            e.error,
+            if e.converged {
+                "converged"
+            } else {
+                "NOT converged"
+            },
+            e.order
+        ),
+        None => println!("no fold at some resolution"),
+    }
+    Ok(())
+}

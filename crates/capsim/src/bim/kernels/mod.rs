@@ -1,0 +1,31 @@
+//! Axisymmetric ring kernels of Stokes flow, behind one trait so that the panel integrator
+//! ([`crate::bim::panel`]) serves every operator: a new operator is one kernel file and one
+//! `impl RingKernel`.
+
+pub mod stokeslet;
+
+pub use stokeslet::Block;
+
+/// A ring kernel `K_αβ(x₀, σ₀; x, σ)` (target (x₀, σ₀), source (x, σ) in the meridian
+/// half-plane, components axial/radial) with a logarithmic singularity at coincidence:
+/// `K = S + L ln|t − t₀|` along a smooth parametrised source curve, S smooth.
+pub trait RingKernel: Sync {
+    /// The kernel block at a non-coincident pair.
+    fn block(&self, x0: f64, s0: f64, x: f64, s: f64) -> Block;
+    /// The coefficient block L of `ln|t − t₀|` near the target.
+    fn log_part(&self, x0: f64, s0: f64, x: f64, s: f64) -> Block;
+}
+
+/// The ring Stokeslet M of the single layer, [`stokeslet::ring_stokeslet`].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Stokeslet;
+
+impl RingKernel for Stokeslet {
+    fn block(&self, x0: f64, s0: f64, x: f64, s: f64) -> Block {
+        stokeslet::ring_stokeslet(x0, s0, x, s)
+    }
+
+    fn log_part(&self, x0: f64, s0: f64, x: f64, s: f64) -> Block {
+        stokeslet::ring_stokeslet_log_part(x0, s0, x, s)
+    }
+}

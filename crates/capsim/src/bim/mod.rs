@@ -1,0 +1,11 @@
+//! The boundary-integral machinery: complete elliptic integrals, Gauss rules with the
+//! logarithmic correction, spectral interpolation on the material labels, the discretisation of
+//! the meridian, the ring kernels, the panel integrator, and the paper's low-order scheme.
+
+pub mod discretization;
+pub mod elliptic;
+pub mod kernels;
+pub mod low_order;
+pub mod panel;
+pub mod quadrature;
+pub mod spectral;

@@ -1,0 +1,68 @@
+//! Typed errors of the library: every variant carries the quantities that explain it.
+
+use crate::membrane::LawError;
+use thiserror::Error;
+
+/// Errors raised by the library.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum CapsimError {
+    /// A parameter is outside its accepted range.
+    #[error("invalid {field} = {value}: expected {expected}")]
+    InvalidParameter {
+        /// Name of the quantity (as the specification's fields and the config keys spell it).
+        field: String,
+        /// Offending value, printed.
+        value: String,
+        /// Accepted range, in words.
+        expected: String,
+    },
+    /// Newton's method stopped without reaching the tolerance.
+    #[error("Newton did not converge in {iterations} iterations (residual {residual:.3e}, tolerance {tolerance:.1e})")]
+    NewtonNotConverged {
+        /// Iterations made.
+        iterations: usize,
+        /// Last max-norm residual.
+        residual: f64,
+        /// The tolerance.
+        tolerance: f64,
+    },
+    /// The damped Newton step found no decrease of the residual.
+    #[error("Newton line search failed at residual {residual:.3e}")]
+    LineSearchFailed {
+        /// Residual at the failing iterate.
+        residual: f64,
+    },
+    /// No steady state was reached at the requested capillary number.
+    #[error("no steady state reached at Ω = {target} (continuation stalled at Ω = {reached:.6}: {cause})")]
+    NoSteadyState {
+        /// The requested Ω.
+        target: f64,
+        /// The largest Ω where a steady state was found.
+        reached: f64,
+        /// Why the last solve failed.
+        cause: String,
+    },
+    /// The eigenvalue solver of the stability analysis failed.
+    #[error("eigenvalue solver failed on the {size}×{size} linearised dynamics")]
+    EigenSolverFailed {
+        /// Size of the matrix.
+        size: usize,
+    },
+}
+
+impl CapsimError {
+    /// Builds a [`CapsimError::InvalidParameter`].
+    pub fn invalid(field: &str, value: impl std::fmt::Display, expected: &str) -> Self {
+        CapsimError::InvalidParameter {
+            field: field.to_string(),
+            value: value.to_string(),
+            expected: expected.to_string(),
+        }
+    }
+}
+
+impl From<LawError> for CapsimError {
+    fn from(e: LawError) -> Self {
+        CapsimError::invalid(e.parameter, e.value, e.expected)
+    }
+}

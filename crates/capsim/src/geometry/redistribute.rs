@@ -1,0 +1,128 @@
+//! Redistribution of drop nodes along the meridian.
+//!
+//! A drop surface is not material: only the normal velocity moves it, and its nodes are placed
+//! back after every accepted step at the arclength fractions of the reference clustering,
+//! `s_j / L = (2/π) g(t_j)` (s from the pole, L the quarter length), by Newton's method on the
+//! spectral interpolant of the current meridian. The shape itself is unchanged to spectral
+//! accuracy.
+
+use crate::bim::quadrature::GaussRule;
+use crate::bim::spectral::Parity;
+use crate::geometry::meridian::Meridian;
+use crate::geometry::shape::clustering_map;
+use crate::problem::Problem;
+use std::f64::consts::PI;
+
+/// Spectral series of the current meridian.
+struct Series {
+    a: Vec<f64>,
+    b: Vec<f64>,
+}
+
+impl Series {
+    fn value(&self, t: f64, d: usize) -> (f64, f64) {
+        let x = self
+            .a
+            .iter()
+            .enumerate()
+            .map(|(k, c)| c * Parity::CosOdd.basis(k, t, d))
+            .sum();
+        let r = self
+            .b
+            .iter()
+            .enumerate()
+            .map(|(k, c)| c * Parity::SinOdd.basis(k, t, d))
+            .sum();
+        (x, r)
+    }
+
+    fn metric(&self, t: f64) -> f64 {
+        let (xt, rt) = self.value(t, 1);
+        xt.hypot(rt)
+    }
+
+    /// ∫_{t0}^{t1} |x_t| dt by Gauss–Legendre.
+    fn length(&self, rule: &GaussRule, t0: f64, t1: f64) -> f64 {
+        let h = t1 - t0;
+        (0..rule.len())
+            .map(|j| h * rule.weights[j] * self.metric(t0 + h * rule.nodes[j]))
+            .sum()
+    }
+}
+
+/// Arclength fractions `s(t_j)/L` of the nodes (s from the pole, L the quarter length) and the
+/// reference fractions `(2/π) g(t_j)` that [`redistribute`] restores: the tangential gauge of a
+/// steady drop.
+pub fn arclength_fractions(problem: &Problem, meridian: &Meridian) -> (Vec<f64>, Vec<f64>) {
+    let (x, r) = (&meridian.x, &meridian.r);
+    let disc = problem.discretization();
+    let series = Series {
+        a: disc.coefficients(Parity::CosOdd, x),
+        b: disc.coefficients(Parity::SinOdd, r),
+    };
+    let rule = GaussRule::new(12);
+    let labels = disc.labels();
+    let mut s = Vec::with_capacity(labels.len());
+    let mut acc = 0.0;
+    let mut prev = 0.0;
+    for &t in labels {
+        acc += series.length(&rule, prev, t);
+        s.push(acc);
+        prev = t;
+    }
+    let total = acc + series.length(&rule, prev, PI / 2.0);
+    let alpha = problem.shape().clustering;
+    let target = labels
+        .iter()
+        .map(|&t| 2.0 / PI * clustering_map(alpha, t).0)
+        .collect();
+    (s.iter().map(|v| v / total).collect(), target)
+}
+
+/// Nodes of the meridian through (x, r) moved along it to the reference arclength fractions.
+pub fn redistribute(problem: &Problem, meridian: &Meridian) -> Meridian {
+    let (x, r) = (&meridian.x, &meridian.r);
+    let disc = problem.discretization();
+    let series = Series {
+        a: disc.coefficients(Parity::CosOdd, x),
+        b: disc.coefficients(Parity::SinOdd, r),
+    };
+    let rule = GaussRule::new(12);
+    let labels = disc.labels();
+    // Cumulative arclength at the breakpoints 0, t_0, …, t_{M−1}, π/2.
+    let mut breaks = vec![0.0];
+    breaks.extend(labels.iter().copied());
+    breaks.push(PI / 2.0);
+    let mut cumulative = vec![0.0];
+    for w in breaks.windows(2) {
+        let last = *cumulative.last().expect("non-empty");
+        cumulative.push(last + series.length(&rule, w[0], w[1]));
+    }
+    let total = *cumulative.last().expect("non-empty");
+    let alpha = problem.shape().clustering;
+    let mut xn = Vec::with_capacity(x.len());
+    let mut rn = Vec::with_capacity(x.len());
+    for &tj in labels {
+        let target = total * 2.0 / PI * clustering_map(alpha, tj).0;
+        // Bracketing interval, then Newton from its start.
+        let p = cumulative
+            .partition_point(|&s| s <= target)
+            .clamp(1, breaks.len() - 1)
+            - 1;
+        let (lo, hi) = (breaks[p], breaks[p + 1]);
+        let mut tau =
+            lo + (hi - lo) * (target - cumulative[p]) / (cumulative[p + 1] - cumulative[p]);
+        for _ in 0..20 {
+            let s = cumulative[p] + series.length(&rule, lo, tau);
+            let step = (s - target) / series.metric(tau);
+            tau = (tau - step).clamp(lo, hi);
+            if step.abs() < 1e-15 {
+                break;
+            }
+        }
+        let (xv, rv) = series.value(tau, 0);
+        xn.push(xv);
+        rn.push(rv);
+    }
+    Meridian::new(xn, rn)
+}

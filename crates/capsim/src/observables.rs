@@ -1,0 +1,86 @@
+//! Observables of a meridian: one function each, one meaning each, used by every solver and
+//! front end.
+
+use crate::geometry::meridian::Meridian;
+use crate::mechanics::MembraneState;
+use crate::problem::Problem;
+
+/// Deformation `D = (a/A − b/B)/(a/A + b/B)` (§5.1): a, b the deformed pole half-length and
+/// equatorial radius, A, B the reference ones. For a sphere it is Taylor's (L − B)/(L + B).
+pub fn deformation(problem: &Problem, m: &Meridian) -> f64 {
+    let (a, b) = problem.semi_axes(m);
+    let shape = problem.shape();
+    let (p, q) = (a / shape.a, b / shape.b);
+    (p - q) / (p + q)
+}
+
+/// Largest meridional stretch λ_s over the membrane, pole and equator included (interpolated
+/// there).
+pub fn max_meridional_stretch(problem: &Problem, membrane: &MembraneState) -> f64 {
+    let (pole, eq) = problem.discretization().scalar_at_ends(&membrane.stretch_s);
+    membrane
+        .stretch_s
+        .iter()
+        .copied()
+        .fold(pole.max(eq), f64::max)
+}
+
+/// The stretch compared with the burst threshold and reported as `max_stretch`: the largest
+/// meridional stretch λ_s for a capsule; for a drop, whose interface is not material, the
+/// half-length ratio a/A.
+pub fn max_stretch(problem: &Problem, m: &Meridian, membrane: &MembraneState) -> f64 {
+    if problem.is_fluid() {
+        problem.semi_axes(m).0 / problem.shape().a
+    } else {
+        max_meridional_stretch(problem, membrane)
+    }
+}
+
+/// Meridional tension σ_ss at the equator (x = 0), interpolated (units E_s; γ for a drop).
+pub fn equator_tension(problem: &Problem, membrane: &MembraneState) -> f64 {
+    problem
+        .discretization()
+        .scalar_at_ends(&membrane.tension_s)
+        .1
+}
+
+/// Relative volume change `(V − V₀)/V₀` from the discrete reference meridian.
+pub fn volume_drift(problem: &Problem, m: &Meridian) -> f64 {
+    let v0 = problem.reference_volume();
+    (problem.volume(m) - v0) / v0
+}
+
+/// The observables of a steady or transient state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Observables {
+    /// Deformation D, [`deformation`].
+    pub deformation: f64,
+    /// [`max_stretch`]: max λ_s (capsule), a/A (drop).
+    pub max_stretch: f64,
+    /// σ_ss at the equator, [`equator_tension`].
+    pub equator_tension: f64,
+    /// Deformed semi-axes (a, b).
+    pub semi_axes: (f64, f64),
+    /// [`volume_drift`].
+    pub volume_drift: f64,
+}
+
+impl Observables {
+    /// The observables of the meridian `m` with its mechanics `membrane`.
+    pub fn with_mechanics(problem: &Problem, m: &Meridian, membrane: &MembraneState) -> Self {
+        Observables {
+            deformation: deformation(problem, m),
+            max_stretch: max_stretch(problem, m, membrane),
+            equator_tension: equator_tension(problem, membrane),
+            semi_axes: problem.semi_axes(m),
+            volume_drift: volume_drift(problem, m),
+        }
+    }
+
+    /// The observables of the meridian `m`.
+    pub fn of(problem: &Problem, m: &Meridian) -> Self {
+        let (_, membrane) = problem.mechanics(m);
+        Self::with_mechanics(problem, m, &membrane)
+    }
+}

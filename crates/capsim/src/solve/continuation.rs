@@ -1,0 +1,253 @@
+//! The steady branch by pseudo-arclength continuation in Ω, with the stability of every point
+//! and the fold (the critical capillary number Ω_c beyond which no steady shape exists: the
+//! paper's burst), refined by [`crate::solve::fold`].
+//!
+//! Unknowns `w = (y, μ, Ω)` ([`SteadyUnknowns`]); the corrector adds the arclength equation
+//! `⟨w − w_pred, τ⟩ = 0` with the secant tangent τ in the metric
+//! `⟨a, b⟩ = Σ_y a b / (2M) + θ² a_Ω b_Ω` (θ = 10). The fold is detected when the Ω component of
+//! the tangent changes sign.
+
+use crate::error::CapsimError;
+use crate::geometry::meridian::Meridian;
+use crate::observables::Observables;
+use crate::problem::Problem;
+use crate::solve::fold::{refine_fold, Fold};
+use crate::solve::newton::NewtonOptions;
+use crate::solve::stability::unstable_modes;
+use crate::solve::steady::{newton, solve_steady, SteadyState, SteadyUnknowns};
+
+/// Settings of the continuation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct ContinuationOptions {
+    /// First capillary number of the branch (default 0.002; the second point is at twice it).
+    pub ca_start: f64,
+    /// Give up looking for a fold beyond this Ω (default 0.5).
+    pub ca_max: f64,
+    /// Stop once the max stretch ([`crate::observables::max_stretch`]) passes this (default 4).
+    pub stretch_limit: f64,
+    /// Points to follow on the unstable branch after the fold (default 4).
+    pub points_after_fold: usize,
+    /// Largest arclength step (default 0.08).
+    pub max_step: f64,
+    /// Most points on the branch (default 400).
+    pub max_points: usize,
+    /// Newton settings of the corrector.
+    pub newton: NewtonOptions,
+}
+
+impl Default for ContinuationOptions {
+    fn default() -> Self {
+        ContinuationOptions {
+            ca_start: 0.002,
+            ca_max: 0.5,
+            stretch_limit: 4.0,
+            points_after_fold: 4,
+            max_step: 0.08,
+            max_points: 400,
+            newton: NewtonOptions::default(),
+        }
+    }
+}
+
+/// One point of the branch.
+#[derive(Debug, Clone)]
+pub struct BranchPoint {
+    /// Capillary number.
+    pub ca: f64,
+    /// Deformation D.
+    pub deformation: f64,
+    /// [`crate::observables::max_stretch`].
+    pub max_stretch: f64,
+    /// σ_ss at the equator.
+    pub equator_tension: f64,
+    /// Number of eigenvalues of the linearised dynamics with positive real part (`None` when
+    /// the eigenvalue solver failed).
+    pub unstable_modes: Option<usize>,
+    /// Volume multiplier (error indicator).
+    pub multiplier: f64,
+    /// dΩ/ds of the tangent at this point.
+    pub ca_slope: f64,
+    /// Node positions.
+    pub meridian: Meridian,
+}
+
+impl BranchPoint {
+    /// The steady unknowns of the point.
+    pub fn unknowns(&self) -> SteadyUnknowns {
+        SteadyUnknowns {
+            meridian: self.meridian.clone(),
+            multiplier: self.multiplier,
+            capillary_number: self.ca,
+        }
+    }
+}
+
+/// Why the tracing stopped.
+#[derive(Debug, Clone, PartialEq)]
+pub enum BranchEnd {
+    /// Followed the unstable branch for this many points past the fold.
+    PastFold(usize),
+    /// The max stretch passed the limit.
+    StretchLimit {
+        /// The stretch reached.
+        stretch: f64,
+        /// The limit.
+        limit: f64,
+    },
+    /// Ω passed `ca_max` without a fold.
+    CaMax(f64),
+    /// The corrector failed even at a tiny step.
+    StepCollapsed,
+    /// `max_points` points without a fold.
+    TooManyPoints(usize),
+}
+
+impl std::fmt::Display for BranchEnd {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            BranchEnd::PastFold(n) => {
+                write!(
+                    f,
+                    "followed the unstable branch for {n} points past the fold"
+                )
+            }
+            BranchEnd::StretchLimit { stretch, limit } => {
+                write!(f, "stretch {stretch:.3} passed the limit {limit}")
+            }
+            BranchEnd::CaMax(c) => {
+                write!(f, "Ω passed the largest Ω searched, {c}, without a fold")
+            }
+            BranchEnd::StepCollapsed => write!(f, "continuation step collapsed"),
+            BranchEnd::TooManyPoints(n) => write!(f, "{n} points without a fold"),
+        }
+    }
+}
+
+/// A traced branch.
+#[derive(Debug, Clone)]
+pub struct Branch {
+    /// Points in order along the branch.
+    pub points: Vec<BranchPoint>,
+    /// The fold, if one was found below `ca_max`.
+    pub fold: Option<Fold>,
+    /// Why the tracing stopped.
+    pub end: BranchEnd,
+}
+
+const THETA: f64 = 10.0;
+
+fn metric_dot(a: &[f64], b: &[f64], m: usize) -> f64 {
+    let ys: f64 = (0..2 * m).map(|k| a[k] * b[k]).sum::<f64>() / (2 * m) as f64;
+    ys + THETA * THETA * a[2 * m + 1] * b[2 * m + 1]
+}
+
+fn secant(w1: &[f64], w0: &[f64], m: usize) -> (Vec<f64>, f64) {
+    let mut d: Vec<f64> = w1.iter().zip(w0).map(|(a, b)| a - b).collect();
+    d[2 * m] = 0.0;
+    let n = metric_dot(&d, &d, m).sqrt();
+    (d.iter().map(|v| v / n).collect(), n)
+}
+
+fn point_from(problem: &Problem, state: &SteadyState, slope: f64) -> BranchPoint {
+    let u = &state.unknowns;
+    let o = Observables::of(problem, &u.meridian);
+    BranchPoint {
+        ca: u.capillary_number,
+        deformation: o.deformation,
+        max_stretch: o.max_stretch,
+        equator_tension: o.equator_tension,
+        unstable_modes: unstable_modes(problem, state).ok(),
+        multiplier: u.multiplier,
+        ca_slope: slope,
+        meridian: u.meridian.clone(),
+    }
+}
+
+/// Traces the steady branch from Ω = `ca_start` through the fold. `observe` sees every point.
+pub fn trace_branch(
+    problem: &Problem,
+    opts: &ContinuationOptions,
+    observe: &mut dyn FnMut(&BranchPoint),
+) -> Result<Branch, CapsimError> {
+    let m = problem.nodes();
+    // The first two points by the robust steady solver (it falls back on natural continuation
+    // when Newton from the reference shape fails, e.g. for disks).
+    let reference = problem.reference_meridian();
+    let first = solve_steady(
+        &problem.with_capillary_number(opts.ca_start),
+        reference,
+        &opts.newton,
+    )?;
+    let second = solve_steady(
+        &problem.with_capillary_number(2.0 * opts.ca_start),
+        first.meridian(),
+        &opts.newton,
+    )?;
+    let wa = first.unknowns.to_vector();
+    let wb = second.unknowns.to_vector();
+    let (mut tangent, mut step) = secant(&wb, &wa, m);
+    let mut points = vec![point_from(problem, &first, tangent[2 * m + 1])];
+    observe(&points[0]);
+    let mut current = wa;
+    let mut fold_index: Option<usize> = None;
+    let end = loop {
+        let predicted: Vec<f64> = current
+            .iter()
+            .zip(&tangent)
+            .map(|(c, t)| c + step * t)
+            .collect();
+        let t_fixed = tangent.clone();
+        let p_fixed = predicted.clone();
+        let arclength = move |w: &[f64]| {
+            let d: Vec<f64> = w.iter().zip(&p_fixed).map(|(a, b)| a - b).collect();
+            metric_dot(&d, &t_fixed, w.len() / 2 - 1)
+        };
+        let start = SteadyUnknowns::from_vector(&predicted, m);
+        let Ok(state) = newton(problem, &start, Some(&arclength), &opts.newton) else {
+            step *= 0.5;
+            if step < 1e-6 {
+                break BranchEnd::StepCollapsed;
+            }
+            continue;
+        };
+        let w = state.unknowns.to_vector();
+        let (new_tangent, _) = secant(&w, &current, m);
+        let point = point_from(problem, &state, new_tangent[2 * m + 1]);
+        observe(&point);
+        let passed_fold =
+            fold_index.is_none() && new_tangent[2 * m + 1] < 0.0 && tangent[2 * m + 1] > 0.0;
+        points.push(point);
+        if passed_fold {
+            fold_index = Some(points.len() - 1);
+        }
+        current = w;
+        tangent = new_tangent;
+        if state.residuals.len() <= 4 {
+            step = (step * 1.5).min(opts.max_step);
+        }
+        let last = points.last().expect("non-empty");
+        if let Some(f) = fold_index {
+            if points.len() - f >= opts.points_after_fold {
+                break BranchEnd::PastFold(opts.points_after_fold);
+            }
+        }
+        if last.max_stretch > opts.stretch_limit {
+            break BranchEnd::StretchLimit {
+                stretch: last.max_stretch,
+                limit: opts.stretch_limit,
+            };
+        }
+        if last.ca > opts.ca_max {
+            break BranchEnd::CaMax(opts.ca_max);
+        }
+        if points.len() > opts.max_points {
+            break BranchEnd::TooManyPoints(opts.max_points);
+        }
+    };
+    let fold = match fold_index {
+        Some(f) => Some(refine_fold(problem, &points, f, &opts.newton)?),
+        None => None,
+    };
+    Ok(Branch { points, fold, end })
+}

@@ -1,0 +1,131 @@
+//! Damped Newton's method over closures: the residual F(w), its Jacobian J(w) and the
+//! admissible set are the caller's; the solver knows nothing of capsules.
+//!
+//! Step: `J(w) δ = −F(w)` by LU with partial pivoting (faer), then `w ← w + α δ` with α halved
+//! from 1 until the residual's 2-norm decreases (or, for a full step while far from the
+//! solution, the max norm less than doubles); converged when `‖F‖_∞ < tol`.
+
+use crate::error::CapsimError;
+use faer::prelude::*;
+use faer::Mat;
+
+/// Settings of Newton's method.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct NewtonOptions {
+    /// Converged when the max-norm residual is below this (default 1e-10).
+    pub tol: f64,
+    /// Most iterations (default 40).
+    pub max_iterations: usize,
+    /// Smallest damping factor α of the line search before giving up (default 1e-3).
+    pub min_damping: f64,
+}
+
+impl Default for NewtonOptions {
+    fn default() -> Self {
+        NewtonOptions {
+            tol: 1e-10,
+            max_iterations: 40,
+            min_damping: 1e-3,
+        }
+    }
+}
+
+/// A converged Newton solve.
+#[derive(Debug, Clone)]
+pub struct NewtonReport {
+    /// The solution w*.
+    pub solution: Vec<f64>,
+    /// Max-norm residual before the first and after every iteration.
+    pub residuals: Vec<f64>,
+    /// Damped (α < 1) steps taken.
+    pub damped_steps: usize,
+}
+
+impl NewtonReport {
+    /// Newton iterations made.
+    pub fn iterations(&self) -> usize {
+        self.residuals.len().saturating_sub(1)
+    }
+}
+
+fn two_norm(v: &[f64]) -> f64 {
+    v.iter().map(|a| a * a).sum::<f64>().sqrt()
+}
+
+/// Max norm.
+pub fn max_norm(v: &[f64]) -> f64 {
+    v.iter().fold(0.0, |a, b| a.max(b.abs()))
+}
+
+/// The residual F(w) of a Newton system.
+pub type Residual<'a> = &'a (dyn Fn(&[f64]) -> Vec<f64> + Sync);
+/// The square Jacobian J(w), given w and F(w).
+pub type Jacobian<'a> = &'a (dyn Fn(&[f64], &[f64]) -> Mat<f64> + Sync);
+
+/// Solves `F(w) = 0` from `w0` by damped Newton: `residual(w)` is F, `jacobian(w, F(w))` the
+/// square Jacobian, `admissible(w)` false for iterates the residual cannot take (the line
+/// search then halves the step).
+pub fn damped_newton(
+    residual: Residual,
+    jacobian: Jacobian,
+    admissible: &dyn Fn(&[f64]) -> bool,
+    w0: &[f64],
+    opts: &NewtonOptions,
+) -> Result<NewtonReport, CapsimError> {
+    let mut w = w0.to_vec();
+    let mut res = residual(&w);
+    let mut history = vec![max_norm(&res)];
+    let mut damped_steps = 0;
+    for _ in 0..opts.max_iterations {
+        let r0 = *history.last().expect("non-empty");
+        if !r0.is_finite() {
+            break;
+        }
+        if r0 < opts.tol {
+            break;
+        }
+        let a = jacobian(&w, &res);
+        let size = w.len();
+        let b = Mat::<f64>::from_fn(size, 1, |i, _| -res[i]);
+        let delta = a.partial_piv_lu().solve(&b);
+        let mut alpha = 1.0;
+        loop {
+            let trial: Vec<f64> = (0..size).map(|k| w[k] + alpha * delta[(k, 0)]).collect();
+            if admissible(&trial) {
+                let rt = residual(&trial);
+                let rn = max_norm(&rt);
+                // Sufficient decrease in the 2-norm (the max norm is too spiky at C¹ joints),
+                // or any finite full step while far from the solution.
+                let accept = rn.is_finite()
+                    && (two_norm(&rt) < two_norm(&res) || (alpha == 1.0 && rn < 2.0 * r0));
+                if accept {
+                    if alpha < 1.0 {
+                        damped_steps += 1;
+                    }
+                    w = trial;
+                    res = rt;
+                    history.push(rn);
+                    break;
+                }
+            }
+            alpha *= 0.5;
+            if alpha < opts.min_damping {
+                return Err(CapsimError::LineSearchFailed { residual: r0 });
+            }
+        }
+    }
+    let last = *history.last().expect("non-empty");
+    if last < opts.tol {
+        return Ok(NewtonReport {
+            solution: w,
+            residuals: history,
+            damped_steps,
+        });
+    }
+    Err(CapsimError::NewtonNotConverged {
+        iterations: history.len() - 1,
+        residual: last,
+        tolerance: opts.tol,
+    })
+}

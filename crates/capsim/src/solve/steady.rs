@@ -1,0 +1,323 @@
+//! Steady shapes by Newton's method (SPEC §4).
+//!
+//! Capsule: every material point at rest, `v(x_j) = 0`, with the volume imposed. The single
+//! layer has zero net flux for any load, so the 2M velocity equations hold one redundancy
+//! (inflated capsules are also at rest): a multiplier μ along the normal is added,
+//! `v_j + μ n_j = 0`, with `V(y) = V₀`; at an exact steady state μ = 0, so |μ| is reported as an
+//! error indicator. Drop: `v·n = 0` at the nodes with the tangential gauge of
+//! [`crate::geometry::redistribute`] (nodes at the reference arclength fractions),
+//! `v_j·n_j + μ = 0`.
+//!
+//! Unknowns [`SteadyUnknowns`] `(y, μ, Ω)`. At fixed Ω the system is square; for continuation
+//! one more equation (pseudo-arclength, or a fixed pole position) makes Ω an unknown. The
+//! Jacobian is built by forward differences in the positions (one velocity evaluation per
+//! column, columns in parallel), exactly in μ, and exactly in Ω (`∂v/∂Ω = −S[q]/Ω²`, `S[q]` the
+//! single layer of the load at Ω = 1).
+
+use crate::error::CapsimError;
+use crate::geometry::meridian::Meridian;
+use crate::geometry::redistribute::arclength_fractions;
+use crate::problem::Problem;
+use crate::solve::newton::{damped_newton, NewtonOptions, NewtonReport};
+use faer::Mat;
+use rayon::prelude::*;
+
+/// The unknowns of a steady state: node positions, volume multiplier and capillary number.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SteadyUnknowns {
+    /// Node positions y.
+    pub meridian: Meridian,
+    /// Volume multiplier μ (0 at an exact steady state).
+    pub multiplier: f64,
+    /// Capillary number Ω.
+    pub capillary_number: f64,
+}
+
+impl SteadyUnknowns {
+    /// The unknowns as one vector `(x_0..x_{M−1}, r_0..r_{M−1}, μ, Ω)` for [`damped_newton`].
+    pub fn to_vector(&self) -> Vec<f64> {
+        let mut w = self.meridian.to_vector();
+        w.push(self.multiplier);
+        w.push(self.capillary_number);
+        w
+    }
+
+    /// The unknowns from a vector laid out as [`SteadyUnknowns::to_vector`] for M nodes.
+    pub fn from_vector(w: &[f64], m: usize) -> Self {
+        SteadyUnknowns {
+            meridian: Meridian::from_vector(w, m),
+            multiplier: w[2 * m],
+            capillary_number: w[2 * m + 1],
+        }
+    }
+}
+
+/// A converged steady state.
+#[derive(Debug, Clone)]
+pub struct SteadyState {
+    /// The solution.
+    pub unknowns: SteadyUnknowns,
+    /// Max-norm residual before the first and after every Newton iteration.
+    pub residuals: Vec<f64>,
+    /// Jacobian of the steady equations at the solution, (2M+1)×(2M+2), columns
+    /// (x₀..x_{M−1}, r₀..r_{M−1}, μ, Ω): the linearised dynamics of
+    /// [`crate::solve::stability`].
+    pub jacobian: Mat<f64>,
+}
+
+impl SteadyState {
+    /// Node positions.
+    pub fn meridian(&self) -> &Meridian {
+        &self.unknowns.meridian
+    }
+
+    /// Capillary number.
+    pub fn capillary_number(&self) -> f64 {
+        self.unknowns.capillary_number
+    }
+}
+
+/// The steady equations and their Ω-derivative at w = (y, μ, Ω): 2M + 1 rows (velocity or
+/// normal velocity and gauge, then volume).
+pub fn residual(problem: &Problem, w: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let m = problem.nodes();
+    let u = SteadyUnknowns::from_vector(w, m);
+    let (mu, ca) = (u.multiplier, u.capillary_number);
+    let y = &u.meridian;
+    let ev = problem.evaluate_at(y, ca);
+    let (vx, vr) = (&ev.velocity_x, &ev.velocity_r);
+    let (sx, sr) = &ev.membrane_velocity;
+    let mut res = vec![0.0; 2 * m + 1];
+    let mut dca = vec![0.0; 2 * m + 1];
+    let c2 = -1.0 / (ca * ca);
+    if problem.is_fluid() {
+        let (frac, target) = arclength_fractions(problem, y);
+        for j in 0..m {
+            let (nx, nr) = ev.geometry.normal[j];
+            res[j] = vx[j] * nx + vr[j] * nr + mu;
+            dca[j] = c2 * (sx[j] * nx + sr[j] * nr);
+            res[m + j] = frac[j] - target[j];
+        }
+    } else {
+        for j in 0..m {
+            let (nx, nr) = ev.geometry.normal[j];
+            res[j] = vx[j] + mu * nx;
+            res[m + j] = vr[j] + mu * nr;
+            dca[j] = c2 * sx[j];
+            dca[m + j] = c2 * sr[j];
+        }
+    }
+    let v0 = problem.reference_volume();
+    res[2 * m] = (problem.volume(y) - v0) / v0;
+    (res, dca)
+}
+
+/// Jacobian of the steady equations w.r.t. (y, μ, Ω): (2M+1) × (2M+2).
+fn jacobian(problem: &Problem, w: &[f64], res: &[f64], dca: &[f64]) -> Mat<f64> {
+    let m = problem.nodes();
+    let n = 2 * m + 1;
+    let columns: Vec<Vec<f64>> = (0..2 * m)
+        .into_par_iter()
+        .map(|k| {
+            let h = 1e-7 * w[k].abs().max(0.1);
+            let mut wp = w.to_vec();
+            wp[k] += h;
+            let (rp, _) = residual(problem, &wp);
+            rp.iter().zip(res).map(|(a, b)| (a - b) / h).collect()
+        })
+        .collect();
+    // μ column: exact.
+    let geom = crate::geometry::Geometry::new(problem.discretization(), &w[..m], &w[m..2 * m]);
+    let mut j = Mat::<f64>::zeros(n, n + 1);
+    for (k, col) in columns.iter().enumerate() {
+        for i in 0..n {
+            j[(i, k)] = col[i];
+        }
+    }
+    for i in 0..m {
+        if problem.is_fluid() {
+            j[(i, 2 * m)] = 1.0;
+        } else {
+            j[(i, 2 * m)] = geom.normal[i].0;
+            j[(m + i, 2 * m)] = geom.normal[i].1;
+        }
+    }
+    for i in 0..n {
+        j[(i, 2 * m + 1)] = dca[i];
+    }
+    j
+}
+
+/// An extra scalar equation `e(w) = 0` that frees Ω (continuation).
+pub type Extra<'a> = &'a (dyn Fn(&[f64]) -> f64 + Sync);
+
+/// Newton's method on the steady equations from `start`; Ω fixed unless `extra` is given.
+pub fn newton(
+    problem: &Problem,
+    start: &SteadyUnknowns,
+    extra: Option<Extra>,
+    opts: &NewtonOptions,
+) -> Result<SteadyState, CapsimError> {
+    let m = problem.nodes();
+    let n = 2 * m + 1;
+    let size = if extra.is_some() { n + 1 } else { n };
+    // Newton's variables are the first `size` unknowns; without `extra`, Ω stays fixed.
+    let fixed_ca = start.capillary_number;
+    let expand = |v: &[f64]| -> Vec<f64> {
+        let mut w = v.to_vec();
+        if w.len() == n {
+            w.push(fixed_ca);
+        }
+        w
+    };
+    // The residual with its Ω-derivative, cached for the Jacobian of the same iterate.
+    let cache: std::sync::Mutex<Option<(Vec<f64>, Vec<f64>)>> = std::sync::Mutex::new(None);
+    let full = |w: &[f64]| -> Vec<f64> {
+        if let Ok(guard) = cache.lock() {
+            if let Some((cw, cr)) = guard.as_ref() {
+                if cw.as_slice() == w {
+                    return cr.clone();
+                }
+            }
+        }
+        let (mut res, dca) = residual(problem, w);
+        if let Some(e) = extra {
+            res.push(e(w));
+        }
+        res.extend(dca);
+        if let Ok(mut guard) = cache.lock() {
+            *guard = Some((w.to_vec(), res.clone()));
+        }
+        res
+    };
+    let value = |v: &[f64]| -> Vec<f64> {
+        let mut r = full(&expand(v));
+        r.truncate(size);
+        r
+    };
+    let square_jacobian = |v: &[f64], _res: &[f64]| -> Mat<f64> {
+        let w = expand(v);
+        let r = full(&w);
+        let jw = jacobian(problem, &w, &r[..n], &r[size..]);
+        let mut a = Mat::<f64>::zeros(size, size);
+        for i in 0..n {
+            for k in 0..size {
+                a[(i, k)] = jw[(i, k)];
+            }
+        }
+        if let Some(e) = extra {
+            let e0 = r[n];
+            for k in 0..size {
+                let h = 1e-7 * w[k].abs().max(1e-3);
+                let mut wp = w.clone();
+                wp[k] += h;
+                a[(n, k)] = (e(&wp) - e0) / h;
+            }
+        }
+        a
+    };
+    let admissible = |v: &[f64]| {
+        v[..2 * m].iter().all(|x| x.is_finite())
+            && v[m..2 * m].iter().all(|&x| x > 0.0)
+            && (extra.is_none() || v[2 * m + 1] > 0.0)
+    };
+    let w0 = start.to_vector();
+    let report: NewtonReport =
+        damped_newton(&value, &square_jacobian, &admissible, &w0[..size], opts)?;
+    let w = expand(&report.solution);
+    let r = full(&w);
+    let jw = jacobian(problem, &w, &r[..n], &r[size..]);
+    Ok(SteadyState {
+        unknowns: SteadyUnknowns::from_vector(&w, m),
+        residuals: report.residuals,
+        jacobian: jw,
+    })
+}
+
+/// The unknowns at rest: positions `start`, μ = 0, Ω = `ca`.
+fn at(start: &Meridian, ca: f64) -> SteadyUnknowns {
+    SteadyUnknowns {
+        meridian: start.clone(),
+        multiplier: 0.0,
+        capillary_number: ca,
+    }
+}
+
+/// Steady state at the problem's capillary number from the start `start`. When Newton fails
+/// from there, the capillary number is raised from a small value by natural continuation
+/// with a secant predictor (halving the increment after a failure); failing that, the
+/// transient (from the reference shape) is run to a coarse tolerance and Newton restarted from
+/// there. The residual history returned is that of the last solve.
+pub fn solve_steady(
+    problem: &Problem,
+    start: &Meridian,
+    opts: &NewtonOptions,
+) -> Result<SteadyState, CapsimError> {
+    let target = problem.capillary_number();
+    if let Ok(s) = newton(problem, &at(start, target), None, opts) {
+        return Ok(s);
+    }
+    natural_continuation(problem, start, opts).or_else(|e| {
+        // Hybrid fallback: relax by the transient to a coarse tolerance, then Newton.
+        let coarse = crate::solve::transient::TransientOptions {
+            tol: 1e-3,
+            t_max: 20.0,
+            ..Default::default()
+        };
+        let relaxed = crate::solve::transient::run_transient(problem, &coarse, &mut |_| {});
+        if relaxed.status == crate::solve::transient::Status::Steady {
+            if let Ok(s) = newton(problem, &at(&relaxed.meridian, target), None, opts) {
+                return Ok(s);
+            }
+        }
+        Err(e)
+    })
+}
+
+/// Natural continuation in Ω from a small value up to the problem's Ω.
+fn natural_continuation(
+    problem: &Problem,
+    start: &Meridian,
+    opts: &NewtonOptions,
+) -> Result<SteadyState, CapsimError> {
+    let target = problem.capillary_number();
+    let mut ca = (0.1 * target).min(0.005);
+    let mut prev: Option<SteadyUnknowns> = None;
+    let mut current = newton(problem, &at(start, ca), None, opts)?.unknowns;
+    let mut step = ca;
+    loop {
+        let next_ca = (ca + step).min(target);
+        // Secant predictor in Ω.
+        let mut guess = match &prev {
+            Some(p) if p.capillary_number < ca => {
+                let f = (next_ca - ca) / (ca - p.capillary_number);
+                let c = current.to_vector();
+                let q = p.to_vector();
+                let g: Vec<f64> = c.iter().zip(&q).map(|(c, q)| c + f * (c - q)).collect();
+                SteadyUnknowns::from_vector(&g, problem.nodes())
+            }
+            _ => current.clone(),
+        };
+        guess.capillary_number = next_ca;
+        match newton(problem, &guess, None, opts) {
+            Ok(s) => {
+                if next_ca >= target {
+                    return Ok(s);
+                }
+                prev = Some(std::mem::replace(&mut current, s.unknowns));
+                ca = next_ca;
+                step *= 1.5;
+            }
+            Err(e) => {
+                step *= 0.5;
+                if step < 1e-6 * target {
+                    return Err(CapsimError::NoSteadyState {
+                        target,
+                        reached: ca,
+                        cause: e.to_string(),
+                    });
+                }
+            }
+        }
+    }
+}

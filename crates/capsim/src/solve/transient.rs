@@ -1,0 +1,341 @@
+//! Transient response to the sudden start of the flow (the paper's §4 procedure), with an
+//! adaptive embedded Runge–Kutta scheme instead of explicit Euler.
+//!
+//! Capsule nodes are material points: `dx_j/dt = v(x_j)`. Drop nodes move with the normal
+//! velocity, `dx_j/dt = (v·n) n`, and are redistributed along the meridian after every accepted
+//! step.
+//!
+//! The problem is stiff (the membrane modes of wavenumber k relax at a rate ≈ k/(4Ω), whence
+//! the paper's explicit bound Δt < Ω Δs) with an essentially real spectrum (single layer ∘
+//! elastic stiffness). It is integrated with the second-order Runge–Kutta–Chebyshev method
+//! (RKC, Sommeijer, Shampine & Verwer 1998, *J. Comput. Appl. Math.* 88, 315–326), whose
+//! s-stage stability interval grows like 0.65 s²: the number of stages follows the spectral
+//! radius, estimated by a nonlinear power iteration, and the step follows the local error
+//! estimate. An error-controlled scheme without this knowledge parks a stiff mode at the edge
+//! of stability near the steady state (the speed then never falls below ~1e-5); RKC does not.
+
+use crate::geometry::meridian::Meridian;
+use crate::geometry::redistribute::redistribute;
+use crate::observables::{deformation, equator_tension, max_stretch};
+use crate::problem::Problem;
+use crate::solve::rkc::{rkc_step, spectral_radius, stages_for, MAX_STAGES};
+
+/// Why a run stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Status {
+    /// The surface velocity fell below the tolerance.
+    Steady,
+    /// The capsule keeps deforming: stretch past the threshold, or growth up to t-max.
+    Burst,
+    /// A numerical failure (NaN, tangled or crossed meridian, step-size collapse).
+    Failed,
+}
+
+impl Status {
+    /// Lower-case name used in the outputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Steady => "steady",
+            Status::Burst => "burst",
+            Status::Failed => "failed",
+        }
+    }
+}
+
+/// Settings of a transient run.
+#[derive(Debug, Clone, Copy)]
+pub struct TransientOptions {
+    /// Final time (units 1/G).
+    pub t_max: f64,
+    /// Steady when max |v| (capsule) or max |v·n| (drop) is below this (units Gd).
+    pub tol: f64,
+    /// Burst when max λ_s (capsule) or a/A (drop) exceeds this.
+    pub burst_stretch: f64,
+    /// Relative local error tolerance of the integrator.
+    pub rtol: f64,
+    /// Absolute local error tolerance of the integrator (units d).
+    pub atol: f64,
+}
+
+impl Default for TransientOptions {
+    fn default() -> Self {
+        TransientOptions {
+            t_max: 50.0,
+            tol: 1e-6,
+            burst_stretch: 4.0,
+            rtol: 1e-8,
+            atol: 1e-10,
+        }
+    }
+}
+
+/// One recorded instant.
+#[derive(Debug, Clone, Copy)]
+pub struct HistoryPoint {
+    /// Time.
+    pub t: f64,
+    /// Deformation D.
+    pub deformation: f64,
+    /// σ_ss at the equator.
+    pub equator_tension: f64,
+    /// Max surface speed (normal speed for a drop).
+    pub max_speed: f64,
+    /// Largest meridional stretch.
+    pub max_stretch: f64,
+    /// The paper's convergence measure (§4): max over the nodes of |v| / |v∞| (the node speed
+    /// relative to the local undisturbed velocity; normal speeds for a drop). The paper calls
+    /// a shape steady when it falls below 2.5 %.
+    pub max_relative_speed: f64,
+}
+
+/// Outcome of a transient run.
+#[derive(Debug, Clone)]
+pub struct TransientResult {
+    /// Why it stopped.
+    pub status: Status,
+    /// The reason, in words.
+    pub reason: String,
+    /// Final node positions.
+    pub meridian: Meridian,
+    /// History, one point per accepted step.
+    pub history: Vec<HistoryPoint>,
+    /// Accepted steps.
+    pub steps: usize,
+    /// Rejected steps.
+    pub rejected: usize,
+    /// Velocity evaluations.
+    pub evaluations: usize,
+    /// Simulated time.
+    pub time: f64,
+}
+
+/// Node velocity for the integrator and the speed used by the steady test.
+fn rate(problem: &Problem, y: &[f64]) -> (Vec<f64>, f64, HistoryPoint) {
+    let m = problem.nodes();
+    let meridian = Meridian::from_vector(y, m);
+    let ev = problem.evaluate(&meridian);
+    let (vx, vr) = (&ev.velocity_x, &ev.velocity_r);
+    let (x, r) = (&meridian.x, &meridian.r);
+    let mut dy = vec![0.0; 2 * m];
+    let mut speed: f64 = 0.0;
+    let mut relative: f64 = 0.0;
+    for j in 0..m {
+        let (ux, ur) = problem.flow().velocity(x[j], r[j]);
+        let node_speed = if problem.is_fluid() {
+            let (nx, nr) = ev.geometry.normal[j];
+            let vn = vx[j] * nx + vr[j] * nr;
+            dy[j] = vn * nx;
+            dy[m + j] = vn * nr;
+            vn.abs()
+        } else {
+            dy[j] = vx[j];
+            dy[m + j] = vr[j];
+            vx[j].hypot(vr[j])
+        };
+        speed = speed.max(node_speed);
+        relative = relative.max(node_speed / ux.hypot(ur).max(f64::MIN_POSITIVE));
+    }
+    let point = HistoryPoint {
+        t: 0.0,
+        deformation: deformation(problem, &meridian),
+        equator_tension: equator_tension(problem, &ev.membrane),
+        max_speed: speed,
+        max_stretch: max_stretch(problem, &meridian, &ev.membrane),
+        max_relative_speed: relative,
+    };
+    (dy, speed, point)
+}
+
+/// A failure of the meridian, if any: NaN, a node off the quarter plane, or crossed segments.
+pub fn meridian_defect(x: &[f64], r: &[f64]) -> Option<String> {
+    if x.iter().chain(r).any(|v| !v.is_finite()) {
+        return Some("non-finite node position (NaN or inf)".into());
+    }
+    if let Some(j) = (0..x.len()).find(|&j| x[j] <= 0.0 || r[j] <= 0.0) {
+        return Some(format!(
+            "node {j} left the quarter plane (x = {:.3e}, r = {:.3e})",
+            x[j], r[j]
+        ));
+    }
+    let n = x.len();
+    for i in 0..n.saturating_sub(1) {
+        for j in i + 2..n - 1 {
+            if segments_cross(
+                (x[i], r[i]),
+                (x[i + 1], r[i + 1]),
+                (x[j], r[j]),
+                (x[j + 1], r[j + 1]),
+            ) {
+                return Some(format!("self-crossing meridian (segments {i} and {j})"));
+            }
+        }
+    }
+    None
+}
+
+fn segments_cross(a: (f64, f64), b: (f64, f64), c: (f64, f64), d: (f64, f64)) -> bool {
+    let orient = |p: (f64, f64), q: (f64, f64), s: (f64, f64)| {
+        (q.0 - p.0) * (s.1 - p.1) - (q.1 - p.1) * (s.0 - p.0)
+    };
+    let (d1, d2) = (orient(a, b, c), orient(a, b, d));
+    let (d3, d4) = (orient(c, d, a), orient(c, d, b));
+    d1 * d2 < 0.0 && d3 * d4 < 0.0
+}
+
+/// Runs the transient from the reference shape until steady, burst, failure or t-max.
+/// `observe` is called after every accepted step (for progress display).
+pub fn run_transient(
+    problem: &Problem,
+    opts: &TransientOptions,
+    observe: &mut dyn FnMut(&HistoryPoint),
+) -> TransientResult {
+    let m = problem.nodes();
+    let f = |y: &[f64]| rate(problem, y).0;
+    let mut y: Vec<f64> = problem.reference_meridian().to_vector();
+    let (mut f0, mut speed, mut point) = rate(problem, &y);
+    let mut evaluations = 1;
+    let mut history = vec![point];
+    let mut t = 0.0;
+    // Power-iteration start: an alternating pattern excites the stiffest (shortest) modes.
+    let pattern: Vec<f64> = (0..2 * m)
+        .map(|i| if i % 2 == 0 { 1.0 } else { -1.0 })
+        .collect();
+    let (mut rho, mut direction, used) = spectral_radius(&f, &y, &f0, &pattern);
+    evaluations += used;
+    let mut h = 1e-3 * problem.capillary_number().min(1.0);
+    let (mut steps, mut rejected) = (0, 0);
+    let mut since_rho = 0;
+    let (status, reason) = loop {
+        if let Some(stop) = stopping(opts, speed, &point, t, h, &history) {
+            break stop;
+        }
+        if since_rho >= 20 {
+            let (r, d, used) = spectral_radius(&f, &y, &f0, &direction);
+            (rho, direction) = (r, d);
+            evaluations += used;
+            since_rho = 0;
+        }
+        let h_max_stable = 0.653 * (MAX_STAGES * MAX_STAGES) as f64 / rho;
+        h = h.min(opts.t_max - t).min(h_max_stable).max(1e-14);
+        let s = stages_for(h, rho).max(2);
+        let mut yn = rkc_step(&f, &y, &f0, h, s);
+        let (mut fn_, mut sn, mut pn) = rate(problem, &yn);
+        evaluations += s;
+        // Error estimate of RKC: (1/15)[12(y_n − y_{n+1}) + 6h(F_n + F_{n+1})].
+        let mut err: f64 = 0.0;
+        for i in 0..2 * m {
+            let e = (12.0 * (y[i] - yn[i]) + 6.0 * h * (f0[i] + fn_[i])) / 15.0;
+            let sc = opts.atol + opts.rtol * y[i].abs().max(yn[i].abs());
+            err = err.max((e / sc).abs());
+        }
+        if !err.is_finite() || err > 1.0 {
+            rejected += 1;
+            h *= if err.is_finite() {
+                (0.8 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.9)
+            } else {
+                0.1
+            };
+            // A rejected step may mean the spectral radius grew: refresh it.
+            since_rho = 20;
+            continue;
+        }
+        if problem.is_fluid() {
+            yn = redistribute(problem, &Meridian::from_vector(&yn, m)).to_vector();
+            (fn_, sn, pn) = rate(problem, &yn);
+            evaluations += 1;
+        }
+        if let Some(defect) = meridian_defect(&yn[..m], &yn[m..]) {
+            break (Status::Failed, format!("{defect} at t = {:.4}", t + h));
+        }
+        t += h;
+        steps += 1;
+        since_rho += 1;
+        y = yn;
+        f0 = fn_;
+        speed = sn;
+        point = HistoryPoint { t, ..pn };
+        history.push(point);
+        observe(&point);
+        h *= (0.8 * err.max(1e-8).powf(-1.0 / 3.0)).clamp(0.1, 5.0);
+    };
+    TransientResult {
+        status,
+        reason,
+        meridian: Meridian::from_vector(&y, m),
+        history,
+        steps,
+        rejected,
+        evaluations,
+        time: t,
+    }
+}
+
+/// Why the run stops before the next step, if it does: steady, burst, t-max, or a collapsed
+/// step size.
+fn stopping(
+    opts: &TransientOptions,
+    speed: f64,
+    point: &HistoryPoint,
+    t: f64,
+    h: f64,
+    history: &[HistoryPoint],
+) -> Option<(Status, String)> {
+    if speed < opts.tol {
+        let reason = format!("max surface speed {speed:.2e} below tol {:.1e}", opts.tol);
+        return Some((Status::Steady, reason));
+    }
+    if point.max_stretch > opts.burst_stretch {
+        let reason = format!(
+            "stretch {:.3} passed the burst threshold {}",
+            point.max_stretch, opts.burst_stretch
+        );
+        return Some((Status::Burst, reason));
+    }
+    if t >= opts.t_max {
+        return Some(verdict_at_t_max(history, opts.t_max));
+    }
+    if h < 1e-12 {
+        return Some((
+            Status::Failed,
+            format!("step size collapsed to {h:.1e} at t = {t:.4}"),
+        ));
+    }
+    None
+}
+
+/// At t-max: burst if the deformation still grows over the last tenth of the run.
+fn verdict_at_t_max(history: &[HistoryPoint], t_max: f64) -> (Status, String) {
+    let last = history
+        .last()
+        .copied()
+        .expect("history has the initial point");
+    let earlier = history
+        .iter()
+        .rev()
+        .find(|p| p.t <= 0.9 * t_max)
+        .copied()
+        .unwrap_or(history[0]);
+    let growth = last.deformation - earlier.deformation;
+    if growth > 1e-3 * last.deformation.abs().max(1e-3) {
+        (
+            Status::Burst,
+            format!(
+                "deformation still growing at t_max = {t_max} (D from {:.4} to {:.4} over the last 10%)",
+                earlier.deformation, last.deformation
+            ),
+        )
+    } else {
+        let hint = if last.max_speed > 0.5 * earlier.max_speed {
+            "; the speed has levelled off, so the discrete steady state is resolution-limited: raise the resolution (nodes) or the steady tolerance (tol)"
+        } else {
+            "; still relaxing: raise the final time (t_max)"
+        };
+        (
+            Status::Failed,
+            format!(
+                "no steady state by t_max = {t_max} (max speed {:.2e}){hint}",
+                last.max_speed
+            ),
+        )
+    }
+}

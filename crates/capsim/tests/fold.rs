@@ -1,0 +1,200 @@
+//! The fold of the steady branch (the critical capillary number): along the pseudo-arclength
+//! branch dΩ/ds changes sign at the fold and exactly one eigenvalue of the linearised dynamics
+//! crosses zero there; Ω_c does not depend on the continuation step; the mesh study's error
+//! bar covers the converged value (truth: a convergence study at N = 32, 40, 48, typed here);
+//! the drop branch starts on Taylor's slope 105/32; and transient runs (the paper's procedure,
+//! an independent algorithm) are steady just below Ω_c and burst just above.
+
+mod common;
+
+use capsim::problem::{LawSpec, ProblemSpec};
+use capsim::solve::continuation::{trace_branch, ContinuationOptions};
+use capsim::solve::fold::{critical_study, CRITICAL_NODES};
+use capsim::solve::transient::{run_transient, Status, TransientOptions};
+
+fn fold_of(law: LawSpec, n: usize, opts: &ContinuationOptions) -> f64 {
+    let p = common::sphere(law, opts.ca_start, n);
+    trace_branch(&p, opts, &mut |_| {})
+        .unwrap()
+        .fold
+        .expect("a fold")
+        .ca
+}
+
+#[test]
+fn fold_slope_sign_change_and_one_eigenvalue_crosses() {
+    let p = common::sphere(LawSpec::NeoHookean, 0.01, 16);
+    let b = trace_branch(&p, &ContinuationOptions::default(), &mut |_| {}).unwrap();
+    let fold = b.fold.expect("a fold");
+    println!(
+        "Ω_c = {:.8}, D = {:.5}, λ_s = {:.4}, refined: {}",
+        fold.ca, fold.deformation, fold.max_stretch, fold.refined
+    );
+    let before: Vec<_> = b.points.iter().filter(|p| p.ca_slope > 0.0).collect();
+    let after: Vec<_> = b.points.iter().filter(|p| p.ca_slope < 0.0).collect();
+    assert!(!before.is_empty() && !after.is_empty());
+    assert!(
+        before.iter().all(|p| p.unstable_modes == Some(0)),
+        "stable branch before the fold"
+    );
+    assert!(
+        after.iter().all(|p| p.unstable_modes == Some(1)),
+        "one unstable mode after the fold"
+    );
+    assert!(
+        b.points.iter().all(|p| p.ca <= fold.ca + 1e-9),
+        "Ω_c is the largest Ω on the branch"
+    );
+}
+
+#[test]
+fn critical_ca_does_not_depend_on_the_step() {
+    let base = ContinuationOptions::default();
+    let a = fold_of(LawSpec::NeoHookean, 12, &base);
+    let finer = ContinuationOptions {
+        max_step: 0.03,
+        ..base
+    };
+    let b = fold_of(LawSpec::NeoHookean, 12, &finer);
+    println!(
+        "Ω_c = {a:.12} (max step 0.08), {b:.12} (max step 0.03): |Δ| = {:.1e}",
+        (a - b).abs()
+    );
+    assert!((a - b).abs() < 1e-9);
+}
+
+/// Ω_c of the neo-Hookean sphere from the convergence study at N = 32, 40, 48 (run with
+/// `cargo test --release -- --ignored converged_critical`): 0.0818911297, 0.0818907481,
+/// 0.0818907526, error bar 4.5e-9.
+const NEO_HOOKEAN_CRITICAL: f64 = 0.081_890_75;
+
+#[test]
+fn mesh_study_error_bar_covers_the_converged_critical_ca() {
+    let spec = ProblemSpec::new(
+        capsim::geometry::shape::Shape::unit_sphere(),
+        LawSpec::NeoHookean,
+        0.05,
+    );
+    let study = critical_study(
+        &spec,
+        &CRITICAL_NODES,
+        &ContinuationOptions::default(),
+        &mut |_, _| {},
+    )
+    .unwrap();
+    let e = study.estimate.clone().expect("folds at every resolution");
+    println!(
+        "Ω_c by N {:?}: {:?}; estimate {e:?}",
+        study.nodes,
+        study.folds()
+    );
+    assert!(e.converged, "{e:?}");
+    let off = (e.value - NEO_HOOKEAN_CRITICAL).abs();
+    println!(
+        "|Ω_c(24) − converged| = {off:.1e}, error bar {:.1e}",
+        e.error
+    );
+    assert!(
+        off <= e.error,
+        "error bar {:.1e} < actual error {off:.1e}",
+        e.error
+    );
+    // Reached: |Ω_c(24) − converged| = 1.2e-6 under an error bar of 2.2e-6.
+    assert!(e.error < 1e-5, "error bar {:.1e}", e.error);
+}
+
+#[test]
+#[ignore = "convergence study, about a minute: cargo test --release -- --ignored converged_critical"]
+fn converged_critical_ca_of_the_neo_hookean_sphere() {
+    let spec = ProblemSpec::new(
+        capsim::geometry::shape::Shape::unit_sphere(),
+        LawSpec::NeoHookean,
+        0.05,
+    );
+    let study = critical_study(
+        &spec,
+        &[32, 40, 48],
+        &ContinuationOptions::default(),
+        &mut |_, _| {},
+    )
+    .unwrap();
+    let e = study.estimate.clone().expect("folds");
+    println!(
+        "Ω_c by N {:?}: {:?}; estimate {e:?}",
+        study.nodes,
+        study.folds()
+    );
+    assert!(e.converged);
+    assert!((e.value - NEO_HOOKEAN_CRITICAL).abs() < e.error.max(1e-8));
+}
+
+#[test]
+fn drop_branch_starts_on_taylors_slope() {
+    let opts = ContinuationOptions {
+        ca_start: 0.001,
+        ..Default::default()
+    };
+    let p = common::sphere(LawSpec::Drop, 0.001, 16);
+    let b = trace_branch(&p, &opts, &mut |_| {}).unwrap();
+    let first = &b.points[0];
+    let slope = first.deformation / first.ca;
+    // At Ca = 0.001 the O(Ca) correction to D/Ca is about 0.3 %.
+    let err = (slope / (105.0 / 32.0) - 1.0).abs();
+    println!(
+        "D/Ca at Ca = {}: {slope:.6} (Taylor 3.28125), rel. {err:.1e}",
+        first.ca
+    );
+    assert!(err < 0.01);
+}
+
+#[test]
+fn transients_bracket_the_fold() {
+    let fold = fold_of(LawSpec::NeoHookean, 16, &ContinuationOptions::default());
+    let opts = TransientOptions::default();
+    // N = 24 for the transients: at N = 16 the discrete steady state near the fold is
+    // resolution-limited at a speed ~1e-6 (the default tolerance).
+    let below = run_transient(
+        &common::sphere(LawSpec::NeoHookean, fold - 0.002, 24),
+        &opts,
+        &mut |_| {},
+    );
+    let above = run_transient(
+        &common::sphere(LawSpec::NeoHookean, fold + 0.002, 24),
+        &opts,
+        &mut |_| {},
+    );
+    println!(
+        "Ω_c = {fold:.6}: at −0.002 {:?}, at +0.002 {:?} ({})",
+        below.status, above.status, above.reason
+    );
+    assert_eq!(below.status, Status::Steady);
+    assert_eq!(above.status, Status::Burst);
+}
+
+/// The paper's (3.10a) as printed, q_s/λ_s², is a misprint: with it the sphere's branch folds
+/// far below the paper's own bounds 0.083 < Ω_c < 0.086 (Table 2), without it just below them.
+#[test]
+fn printed_tangential_load_contradicts_table_2() {
+    let opts = ContinuationOptions::default();
+    let fold = |paper: bool| {
+        let spec = ProblemSpec {
+            paper_qs_factor: paper,
+            ..ProblemSpec::new(
+                capsim::geometry::shape::Shape::unit_sphere(),
+                LawSpec::NeoHookean,
+                0.01,
+            )
+            .with_nodes(12)
+        };
+        let p = spec.build().unwrap();
+        trace_branch(&p, &opts, &mut |_| {})
+            .unwrap()
+            .fold
+            .expect("a fold")
+            .ca
+    };
+    let (printed, ours) = (fold(true), fold(false));
+    println!("Ω_c with q_s/λ_s²: {printed:.5}; with q_s: {ours:.5}");
+    assert!(printed < 0.05, "{printed}");
+    assert!((0.080..0.083).contains(&ours), "{ours}");
+}

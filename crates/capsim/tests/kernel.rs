@@ -1,0 +1,158 @@
+//! Ring Stokeslet kernel against independent truths: direct azimuthal quadrature of the 3-D
+//! Stokeslet at random point pairs, the reference values of `reference/physics.md` §5.1, the
+//! exact axis limit, reciprocity σ₀M(x₀,x) = σM(x,x₀)ᵀ, the log coefficient −2, and
+//! ∫M·n dl = 0 on a closed meridian (a constant pressure makes no flow).
+
+use capsim::bim::kernels::stokeslet::{ring_stokeslet, ring_stokeslet_log_part};
+use capsim::bim::quadrature::GaussRule;
+use capsim::validation::exact::ring_stokeslet_by_quadrature as brute_force;
+use std::f64::consts::PI;
+
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * (1.0 + b.abs())
+}
+
+#[test]
+fn matches_direct_azimuthal_quadrature_at_random_pairs() {
+    // A fixed linear congruential sequence: reproducible "random" pairs.
+    let mut seed: u64 = 12345;
+    let mut rnd = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for _ in 0..40 {
+        let (x0, s0, x, s) = (
+            rnd() * 2.0 - 1.0,
+            rnd() * 1.5 + 0.01,
+            rnd() * 2.0 - 1.0,
+            rnd() * 1.5 + 0.01,
+        );
+        if ((x - x0).powi(2) + (s - s0).powi(2)).sqrt() < 0.05 {
+            continue;
+        }
+        let k = ring_stokeslet(x0, s0, x, s);
+        let b = brute_force(x0, s0, x, s);
+        for a in 0..2 {
+            for c in 0..2 {
+                assert!(
+                    close(k[a][c], b[a][c], 1e-12),
+                    "({x0},{s0};{x},{s}) [{a}{c}]: {} vs {}",
+                    k[a][c],
+                    b[a][c]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn reference_values_of_physics_md() {
+    let cases = [
+        (
+            (0.3, 0.7, -0.4, 1.3),
+            [
+                7.257516446232,
+                -2.154231846582,
+                -0.057008041430,
+                0.202608232096,
+            ],
+        ),
+        (
+            (0.0, 1.0, 0.5, 0.5),
+            [
+                3.600506463855,
+                -0.063102948290,
+                -1.086462233985,
+                0.151810917027,
+            ],
+        ),
+        (
+            (1.0, 0.2, 1.1, 0.25),
+            [
+                7.994654077029,
+                1.691680553431,
+                -0.027731586226,
+                0.506883724608,
+            ],
+        ),
+    ];
+    for ((x0, s0, x, s), want) in cases {
+        let k = ring_stokeslet(x0, s0, x, s);
+        let got = [k[0][0], k[0][1], k[1][0], k[1][1]];
+        for (g, w) in got.iter().zip(want) {
+            assert!((g - w).abs() < 1e-11, "{g} vs {w}");
+        }
+    }
+}
+
+#[test]
+fn axis_limit_is_exact_and_continuous() {
+    let (x, s) = (0.4, 0.9);
+    let on = ring_stokeslet(0.0, 0.0, x, s);
+    let r = (x * x + s * s).sqrt();
+    assert!(close(
+        on[0][0],
+        2.0 * PI * s * (1.0 / r + x * x / r.powi(3)),
+        1e-15
+    ));
+    assert!(close(on[0][1], 2.0 * PI * s * s * x / r.powi(3), 1e-15));
+    assert_eq!(on[1], [0.0, 0.0]);
+    let near = ring_stokeslet(0.0, 1e-7, x, s);
+    for a in 0..2 {
+        for c in 0..2 {
+            assert!((near[a][c] - on[a][c]).abs() < 1e-6, "[{a}{c}]");
+        }
+    }
+}
+
+#[test]
+fn reciprocity() {
+    for &(x0, s0, x, s) in &[
+        (0.3, 0.7, -0.4, 1.3),
+        (0.1, 0.05, 0.9, 0.6),
+        (1.0, 0.2, 1.1, 0.25),
+    ] {
+        let a = ring_stokeslet(x0, s0, x, s);
+        let b = ring_stokeslet(x, s, x0, s0);
+        for i in 0..2 {
+            for j in 0..2 {
+                assert!(close(s0 * a[i][j], s * b[j][i], 1e-13));
+            }
+        }
+    }
+}
+
+#[test]
+fn log_coefficient_is_minus_two_at_coincidence() {
+    let l = ring_stokeslet_log_part(0.3, 0.7, 0.3 + 1e-6, 0.7 - 1e-6);
+    assert!((l[0][0] + 2.0).abs() < 1e-5 && (l[1][1] + 2.0).abs() < 1e-5);
+    assert!(l[0][1].abs() < 1e-5 && l[1][0].abs() < 1e-5);
+}
+
+#[test]
+fn constant_pressure_makes_no_flow() {
+    // ∫ M·n dl over an ellipse meridian x = 1.3 cos θ, σ = 0.8 sin θ, θ ∈ [0, π], at targets
+    // inside and outside (smooth integrand).
+    let (a, b) = (1.3, 0.8);
+    let rule = GaussRule::new(20);
+    let panels = 200;
+    for &(x0, s0) in &[(0.2, 0.3), (2.0, 0.5), (-0.5, 1.5)] {
+        let mut acc = [0.0, 0.0];
+        for p in 0..panels {
+            for j in 0..rule.len() {
+                let th = (p as f64 + rule.nodes[j]) * PI / panels as f64;
+                let w = rule.weights[j] * PI / panels as f64;
+                let (x, s) = (a * th.cos(), b * th.sin());
+                let (dx, ds) = (-a * th.sin(), b * th.cos());
+                let dl = dx.hypot(ds);
+                let n = (ds / dl, -dx / dl);
+                let m = ring_stokeslet(x0, s0, x, s);
+                acc[0] += w * dl * (m[0][0] * n.0 + m[0][1] * n.1);
+                acc[1] += w * dl * (m[1][0] * n.0 + m[1][1] * n.1);
+            }
+        }
+        assert!(acc[0].abs() < 1e-12 && acc[1].abs() < 1e-12, "{acc:?}");
+    }
+}

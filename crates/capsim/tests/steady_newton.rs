@@ -1,0 +1,85 @@
+//! Steady shapes by Newton's method against independent truths: the converged transient (the
+//! physical relaxation, a different algorithm) gives the same shape; Newton converges
+//! quadratically; the volume multiplier (zero for an exact steady state) is at round-off.
+
+mod common;
+
+use capsim::geometry::shape::{Shape, ShapeKind};
+use capsim::observables::deformation;
+use capsim::problem::LawSpec;
+use capsim::solve::newton::NewtonOptions;
+use capsim::solve::steady::solve_steady;
+use capsim::solve::transient::{run_transient, Status, TransientOptions};
+
+#[test]
+fn newton_equals_converged_transient() {
+    for (shape, law, ca) in [
+        (Shape::unit_sphere(), LawSpec::NeoHookean, 0.05),
+        (
+            Shape::isovolumic(ShapeKind::Spheroid, 0.75).unwrap(),
+            LawSpec::Mooney { psi: 0.5 },
+            0.03,
+        ),
+        (Shape::unit_sphere(), LawSpec::Drop, 0.04),
+    ] {
+        let p = common::problem(shape, law, ca, 16);
+        let opts = TransientOptions {
+            tol: 1e-9,
+            rtol: 1e-10,
+            atol: 1e-12,
+            ..Default::default()
+        };
+        let tr = run_transient(&p, &opts, &mut |_| {});
+        assert_eq!(tr.status, Status::Steady, "{law:?}: {}", tr.reason);
+        let st = solve_steady(&p, p.reference_meridian(), &NewtonOptions::default()).unwrap();
+        let (dt, dn) = (
+            deformation(&p, &tr.meridian),
+            deformation(&p, st.meridian()),
+        );
+        let mu = st.unknowns.multiplier;
+        println!(
+            "{law:?} Ω = {ca}: D transient {dt:.12}, Newton {dn:.12}, |ΔD| = {:.1e}, μ = {mu:.1e}",
+            (dt - dn).abs()
+        );
+        // Reached: |ΔD| ≤ 2.6e-9, nodes 1.6e-8 (transient tolerance 1e-9).
+        assert!((dt - dn).abs() < 3e-8, "{law:?}: {dt} vs {dn}");
+        // μ reached: 1.9e-10 (Newton tolerance 1e-10).
+        assert!(mu.abs() < 2e-9, "{law:?}: μ = {mu:.1e}");
+        if !law.is_fluid() {
+            // Material points coincide (a drop's nodes differ by the tangential gauge).
+            let (a, b) = (&tr.meridian, st.meridian());
+            let dx = (0..16)
+                .map(|j| (a.x[j] - b.x[j]).hypot(a.r[j] - b.r[j]))
+                .fold(0.0, f64::max);
+            println!("  nodes differ by {dx:.1e}");
+            assert!(dx < 2e-7, "{law:?}: nodes differ by {dx:.2e}");
+        }
+    }
+}
+
+#[test]
+fn newton_converges_quadratically() {
+    // From a nearby state (the steady shape at a slightly smaller Ω), residuals square.
+    let p0 = common::sphere(LawSpec::NeoHookean, 0.03, 16);
+    let s0 = solve_steady(&p0, p0.reference_meridian(), &NewtonOptions::default()).unwrap();
+    let p = common::sphere(LawSpec::NeoHookean, 0.031, 16);
+    let opts = NewtonOptions {
+        tol: 1e-13,
+        ..Default::default()
+    };
+    let s = solve_steady(&p, s0.meridian(), &opts).unwrap();
+    println!("residuals: {:?}", s.residuals);
+    let r = &s.residuals;
+    assert!(r.len() >= 3);
+    // Once in the basin, e_{k+1} ≤ C e_k² with a modest C: check the two first contractions.
+    for k in 0..2.min(r.len() - 2) {
+        if r[k + 1] > 1e-11 {
+            assert!(
+                r[k + 1] < 10.0 * r[k] * r[k] + 1e-12,
+                "not quadratic: {} → {}",
+                r[k],
+                r[k + 1]
+            );
+        }
+    }
+}

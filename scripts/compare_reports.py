@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""Compare two `capsim reproduce` output directories number by number.
+
+Usage: scripts/compare_reports.py OLD_DIR NEW_DIR [--rtol 1e-9]
+
+Every CSV cell and every number in the SVG figures (the plotted data) is compared; numbers that
+differ by more than rtol (relative, with an absolute floor of rtol) are listed with their file,
+row and column. Text cells must be identical. Exit status 1 when anything differs.
+"""
+import csv
+import math
+import re
+import sys
+from pathlib import Path
+
+NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?")
+
+
+def as_float(text):
+    try:
+        return float(text)
+    except ValueError:
+        return None
+
+
+def close(a, b, rtol):
+    if math.isnan(a) and math.isnan(b):
+        return True
+    return abs(a - b) <= rtol * max(1.0, abs(a), abs(b))
+
+
+def compare_csv(old, new, rtol):
+    out = []
+    a = list(csv.reader(old.open()))
+    b = list(csv.reader(new.open()))
+    if a[:1] != b[:1]:
+        return [f"{old.name}: headers differ: {a[:1]} vs {b[:1]}"]
+    if len(a) != len(b):
+        out.append(f"{old.name}: {len(a) - 1} rows vs {len(b) - 1}")
+    for i, (ra, rb) in enumerate(zip(a[1:], b[1:]), start=1):
+        for col, (x, y) in enumerate(zip(ra, rb)):
+            fx, fy = as_float(x), as_float(y)
+            same = close(fx, fy, rtol) if fx is not None and fy is not None else x == y
+            if not same:
+                out.append(f"{old.name} row {i} {a[0][col]}: {x} -> {y}")
+    return out
+
+
+def compare_svg(old, new, rtol):
+    a = NUMBER.findall(old.read_text())
+    b = NUMBER.findall(new.read_text())
+    if len(a) != len(b):
+        return [f"{old.name}: {len(a)} numbers vs {len(b)}"]
+    bad = [(x, y) for x, y in zip(a, b) if not close(float(x), float(y), rtol)]
+    return [f"{old.name}: {len(bad)} of {len(a)} numbers differ, e.g. {bad[:3]}"] if bad else []
+
+
+def main():
+    args = sys.argv[1:]
+    rtol = 1e-9
+    if "--rtol" in args:
+        k = args.index("--rtol")
+        rtol = float(args[k + 1])
+        del args[k : k + 2]
+    old_dir, new_dir = map(Path, args)
+    problems = []
+    for old in sorted(old_dir.iterdir()):
+        new = new_dir / old.name
+        if not new.exists():
+            problems.append(f"{old.name}: missing in {new_dir}")
+        elif old.suffix == ".csv":
+            problems += compare_csv(old, new, rtol)
+        elif old.suffix == ".svg":
+            problems += compare_svg(old, new, rtol)
+    for p in problems:
+        print(p)
+    print(f"{len(problems)} difference(s) at rtol {rtol}")
+    sys.exit(1 if problems else 0)
+
+
+if __name__ == "__main__":
+    main()
