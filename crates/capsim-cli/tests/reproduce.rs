@@ -82,8 +82,14 @@ fn quick_report_has_every_table_and_figure() {
     let t2 = csv_rows(&dir.join("table2.csv"));
     assert_eq!(t2.len(), 8);
     for row in &t2 {
-        // shape name, then numbers (empty for "not found"), then the in-bounds flag.
-        assert!(row[1..row.len() - 1].iter().all(|f| numeric(f)), "{row:?}");
+        // shape name, then numbers (empty for "not found") and the converged flag, then the
+        // in-bounds flag.
+        assert!(
+            row[1..row.len() - 1]
+                .iter()
+                .all(|f| numeric(f) || f == "true" || f == "false"),
+            "{row:?}"
+        );
         let ca_c: f64 = row[10].parse().expect("Ω_c found for every shape");
         assert!(ca_c > 0.04 && ca_c < 0.1, "Ω_c = {ca_c}");
     }

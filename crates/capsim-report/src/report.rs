@@ -72,7 +72,7 @@ fn table1_section(doc: &mut Doc, study: &Study) {
 
 fn table2_section(doc: &mut Doc, study: &Study) {
     doc.heading(2, "Table 2: bounds of the critical capillary number");
-    doc.para(&format!("Paper: the last steady and first unsteady Ω of its transient runs, and λ_c, max λ_s of the last steady profile. capsim: transient runs from rest on the paper's grid of Ω (its spacing), judged once by the paper's test (every node speed below 2.5 % of the local undisturbed speed at some instant; λ_s of that instant) and once by a strict one (max |v| < {:.0e} before t = {}); and the fold Ω_c of the steady branch (pseudo-arclength continuation, N = {}), with its error bar from the mesh study at N = {:?} (the larger of the last change and the distance to the Richardson estimate).", study.res.strict_tol, study.res.t_max, study.res.nodes, study.res.study_nodes));
+    doc.para(&format!("Paper: the last steady and first unsteady Ω of its transient runs, and λ_c, max λ_s of the last steady profile. capsim: transient runs from rest on the paper's grid of Ω (its spacing), judged once by the paper's test (every node speed below 2.5 % of the local undisturbed speed at some instant; λ_s of that instant) and once by a strict one (max |v| < {:.0e} before t = {}); and the fold Ω_c of the steady branch (pseudo-arclength continuation, N = {}), with its error bar from the mesh study at N = {:?} (the larger of the last change and the distance to the Richardson estimate; \"not converged\" when the observed order is not above 1).", study.res.strict_tol, study.res.t_max, study.res.nodes, study.res.study_nodes));
     let rows: Vec<Vec<String>> = table2(&study.table2_traced(), &study.bounds)
         .iter()
         .map(|r| {
@@ -88,9 +88,14 @@ fn table2_section(doc: &mut Doc, study: &Study) {
                 opt(r.paper_test_stretch, 2),
                 format!("{}–{}", opt(r.strict_lower, 3), opt(r.strict_upper, 3)),
                 format!(
-                    "{} ± {}",
+                    "{} ± {}{}",
                     opt(r.ca_critical, 5),
-                    r.ca_critical_error.map(e).unwrap_or_else(|| "–".into())
+                    r.ca_critical_error.map(e).unwrap_or_else(|| "–".into()),
+                    if r.ca_critical_converged {
+                        ""
+                    } else {
+                        " (not converged)"
+                    }
                 ),
                 opt(r.deformation_at_critical, 3),
                 opt(r.max_stretch_at_critical, 2),

@@ -1,8 +1,8 @@
 //! The paper's Table 1 test: a rigid prolate spheroid of axis ratio 4 held fixed in the
 //! straining flow. With the exact fluid traction `f = T·n` (`reference/physics.md` §4, Kim &
 //! Karrila's stresslet function), the single layer `v = v∞ − (1/8π)∫ M·f dl` must vanish on the
-//! surface. The paper reached 1e-4 of v∞ with 31 points; we require 1e-8 with ≤ 32 nodes on the
-//! quarter meridian, and show the error falls geometrically with N.
+//! surface. The paper reached 1e-4 of v∞ with 31 points; we reach 2e-14 with 24 and 32 nodes on
+//! the quarter meridian (asserted at 2e-13), and show the error falls geometrically with N.
 
 use capsim::geometry::shape::{Shape, ShapeKind};
 use capsim::validation::checks::{max_speed, rigid_spheroid_residual};
@@ -19,8 +19,8 @@ fn rigid_prolate_spheroid_is_held_still() {
     for m in [8, 16, 24, 32] {
         let e = relative_residual(m);
         println!("M = {m:3}: max|v|/max|v∞| = {e:.3e}");
-        if m == 32 {
-            assert!(e < 1e-8, "residual {e:.2e} at M = 32");
+        if m >= 24 {
+            assert!(e < 2e-13, "residual {e:.2e} at M = {m}");
         }
         if m > 8 && last > 1e-12 {
             assert!(e < last, "residual must fall with M");
@@ -41,6 +41,7 @@ fn traction_solve_recovers_the_exact_traction() {
         .map(|&m| rigid_spheroid_traction_error(&shape, m).unwrap())
         .collect();
     println!("traction error at M = 8, 16, 24: {e:?}");
-    assert!(e[2] < 1e-6, "{e:?}");
+    // Reached: 1.2e-5, 9.5e-9, 1.0e-12.
+    assert!(e[2] < 1e-11, "{e:?}");
     assert!(e[1] < e[0] && e[2] < e[1], "{e:?}");
 }

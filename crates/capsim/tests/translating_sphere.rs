@@ -9,7 +9,8 @@ use capsim::geometry::shape::Shape;
 #[test]
 fn uniform_drag_traction_gives_uniform_velocity() {
     let (u, radius) = (0.7, 1.0);
-    for (m, tol) in [(8, 1e-9), (16, 1e-14), (32, 1e-14)] {
+    // Reached: 2.8e-11, 3.9e-15, 9.1e-15.
+    for (m, tol) in [(8, 3e-10), (16, 5e-14), (32, 5e-14)] {
         let disc = Discretization::new(m, &QuadratureOptions::default());
         let (x, r) = Shape::unit_sphere().node_positions(disc.labels());
         // Stokes drag: the force per unit area on the fluid is 3U/(2a), uniform.

@@ -67,15 +67,12 @@ pub fn node_labels(m: usize) -> Vec<f64> {
         .collect()
 }
 
-/// Dense row-major matrix.
+/// Dense row-major matrix of an interpolation or differentiation operator.
 #[derive(Debug, Clone)]
 pub struct Matrix {
-    /// Rows.
-    pub rows: usize,
-    /// Columns.
-    pub cols: usize,
-    /// Entries, row-major.
-    pub data: Vec<f64>,
+    rows: usize,
+    cols: usize,
+    data: Vec<f64>,
 }
 
 impl Matrix {
@@ -91,6 +88,11 @@ impl Matrix {
     /// Entry (i, j).
     pub fn get(&self, i: usize, j: usize) -> f64 {
         self.data[i * self.cols + j]
+    }
+
+    /// Number of rows and of columns.
+    pub fn shape(&self) -> (usize, usize) {
+        (self.rows, self.cols)
     }
 }
 

@@ -126,8 +126,9 @@ pub struct MeshEstimate {
     /// Observed order of convergence from the last three resolutions, when the changes are
     /// nonzero.
     pub order: Option<f64>,
-    /// True when the changes contract (the last strictly smaller than the one before) and every
-    /// value was computed properly (see [`MeshEstimate::from_sequence`]).
+    /// True when the observed order exceeds 1 (the changes contract faster than first order, so
+    /// the last change bounds the error of the finest value) and every value was computed
+    /// properly (see [`MeshEstimate::from_sequence`]).
     pub converged: bool,
 }
 
@@ -136,9 +137,10 @@ impl MeshEstimate {
     /// (at least three), `values` the results there. With the last two changes
     /// `d₁ = |w₂ − w₁|`, `d₂ = |w₃ − w₂|` and ratio ρ = N₃/N₂: order `p = ln(d₁/d₂)/ln ρ`,
     /// Richardson `w₃ + (w₃ − w₂)/(ρᵖ − 1)`, error `max(d₂, |Richardson − w₃|)`. Converged when
-    /// `d₂ < d₁` and `proper` (e.g. every fold refinement converged): two resolutions agreeing
-    /// by accident, or changes that do not shrink, are reported as not converged. Returns
-    /// `None` with fewer than three values or non-increasing nodes.
+    /// `p > 1` and `proper` (e.g. every fold refinement converged): two resolutions agreeing
+    /// exactly (no order), changes that do not shrink or shrink only algebraically slowly are
+    /// reported as not converged. Returns `None` with fewer than three values or
+    /// non-increasing nodes.
     pub fn from_sequence(nodes: &[usize], values: &[f64], proper: bool) -> Option<MeshEstimate> {
         let n = values.len();
         if n < 3 || nodes.len() != n || nodes.windows(2).any(|w| w[1] <= w[0]) {
@@ -158,7 +160,7 @@ impl MeshEstimate {
             error: d2.max((richardson - w3).abs()),
             richardson,
             order,
-            converged: finite && proper && d2 < d1,
+            converged: finite && proper && order.is_some_and(|p| p > 1.0),
         })
     }
 }
@@ -267,6 +269,12 @@ mod tests {
         );
         assert!(
             !MeshEstimate::from_sequence(&nodes, &[1.0, 1.1, 1.15], false)
+                .unwrap()
+                .converged
+        );
+        // Changes 0.1 then 0.09: order 0.58 with ρ = 1.2, slower than first order.
+        assert!(
+            !MeshEstimate::from_sequence(&nodes, &[1.0, 1.1, 1.19], true)
                 .unwrap()
                 .converged
         );
