@@ -1,6 +1,6 @@
 //! A drop at λ = 1 against Taylor's small-deformation theory: D/Ca → 105/32 as Ca → 0.
 //!
-//! Run: `cargo run --release -p capsim --example drop_taylor`
+//! Run: `cargo run --release --example drop_taylor`
 
 use capsim::geometry::shape::Shape;
 use capsim::observables::deformation;

@@ -1,7 +1,7 @@
 //! The critical capillary number Ω_c of the neo-Hookean sphere (the fold of its steady branch)
 //! at N = 16, 20, 24 with the project's error-bar rule.
 //!
-//! Run: `cargo run --release -p capsim --example fold_mesh_study`
+//! Run: `cargo run --release --example fold_mesh_study`
 
 use capsim::geometry::shape::Shape;
 use capsim::problem::{LawSpec, ProblemSpec};

@@ -1,7 +1,7 @@
 //! The steady shape of a neo-Hookean sphere in the elongational flow at Ω = 0.05 by Newton's
 //! method, with its observables and stability.
 //!
-//! Run: `cargo run --release -p capsim --example steady_sphere`
+//! Run: `cargo run --release --example steady_sphere`
 
 use capsim::geometry::shape::Shape;
 use capsim::observables::Observables;

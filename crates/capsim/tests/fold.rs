@@ -9,7 +9,7 @@ mod common;
 
 use capsim::problem::{LawSpec, ProblemSpec};
 use capsim::solve::continuation::{trace_branch, ContinuationOptions};
-use capsim::solve::fold::{critical_study, CRITICAL_NODES};
+use capsim::solve::fold::{critical_study, MeshEstimate, CRITICAL_NODES};
 use capsim::solve::transient::{run_transient, Status, TransientOptions};
 
 fn fold_of(law: LawSpec, n: usize, opts: &ContinuationOptions) -> f64 {
@@ -68,8 +68,8 @@ fn critical_ca_does_not_depend_on_the_step() {
 /// 0.0818907526, error bar 4.5e-9.
 const NEO_HOOKEAN_CRITICAL: f64 = 0.081_890_75;
 
-#[test]
-fn mesh_study_error_bar_covers_the_converged_critical_ca() {
+/// The mesh study of the neo-Hookean sphere's fold at the resolutions `nodes`.
+fn neo_hookean_study(nodes: &[usize]) -> MeshEstimate {
     let spec = ProblemSpec::new(
         capsim::geometry::shape::Shape::unit_sphere(),
         LawSpec::NeoHookean,
@@ -77,7 +77,7 @@ fn mesh_study_error_bar_covers_the_converged_critical_ca() {
     );
     let study = critical_study(
         &spec,
-        &CRITICAL_NODES,
+        nodes,
         &ContinuationOptions::default(),
         &mut |_, _| {},
     )
@@ -88,6 +88,12 @@ fn mesh_study_error_bar_covers_the_converged_critical_ca() {
         study.nodes,
         study.folds()
     );
+    e
+}
+
+#[test]
+fn mesh_study_error_bar_covers_the_converged_critical_ca() {
+    let e = neo_hookean_study(&CRITICAL_NODES);
     assert!(e.converged, "{e:?}");
     let off = (e.value - NEO_HOOKEAN_CRITICAL).abs();
     println!(
@@ -106,24 +112,7 @@ fn mesh_study_error_bar_covers_the_converged_critical_ca() {
 #[test]
 #[ignore = "convergence study, about a minute: cargo test --release -- --ignored converged_critical"]
 fn converged_critical_ca_of_the_neo_hookean_sphere() {
-    let spec = ProblemSpec::new(
-        capsim::geometry::shape::Shape::unit_sphere(),
-        LawSpec::NeoHookean,
-        0.05,
-    );
-    let study = critical_study(
-        &spec,
-        &[32, 40, 48],
-        &ContinuationOptions::default(),
-        &mut |_, _| {},
-    )
-    .unwrap();
-    let e = study.estimate.clone().expect("folds");
-    println!(
-        "Ω_c by N {:?}: {:?}; estimate {e:?}",
-        study.nodes,
-        study.folds()
-    );
+    let e = neo_hookean_study(&[32, 40, 48]);
     assert!(e.converged);
     assert!((e.value - NEO_HOOKEAN_CRITICAL).abs() < e.error.max(1e-8));
 }

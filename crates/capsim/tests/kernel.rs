@@ -5,7 +5,6 @@
 
 use capsim::bim::kernels::stokeslet::{ring_stokeslet, ring_stokeslet_log_part};
 use capsim::bim::quadrature::GaussRule;
-use capsim::validation::exact::ring_stokeslet_by_quadrature as brute_force;
 use std::f64::consts::PI;
 
 fn close(a: f64, b: f64, rel: f64) -> bool {
@@ -14,37 +13,11 @@ fn close(a: f64, b: f64, rel: f64) -> bool {
 
 #[test]
 fn matches_direct_azimuthal_quadrature_at_random_pairs() {
-    // A fixed linear congruential sequence: reproducible "random" pairs.
-    let mut seed: u64 = 12345;
-    let mut rnd = || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
-    for _ in 0..40 {
-        let (x0, s0, x, s) = (
-            rnd() * 2.0 - 1.0,
-            rnd() * 1.5 + 0.01,
-            rnd() * 2.0 - 1.0,
-            rnd() * 1.5 + 0.01,
-        );
-        if ((x - x0).powi(2) + (s - s0).powi(2)).sqrt() < 0.05 {
-            continue;
-        }
-        let k = ring_stokeslet(x0, s0, x, s);
-        let b = brute_force(x0, s0, x, s);
-        for a in 0..2 {
-            for c in 0..2 {
-                assert!(
-                    close(k[a][c], b[a][c], 1e-12),
-                    "({x0},{s0};{x},{s}) [{a}{c}]: {} vs {}",
-                    k[a][c],
-                    b[a][c]
-                );
-            }
-        }
-    }
+    // Pseudo-random well-separated pairs (fixed seed) against the brute-force azimuthal
+    // quadrature of the 3-D Stokeslet (8000 Gauss points in ω).
+    let worst = capsim::validation::checks::ring_stokeslet_error(40);
+    println!("worst relative difference at 40 pairs: {worst:.1e}");
+    assert!(worst < 1e-12, "{worst:.2e}");
 }
 
 #[test]

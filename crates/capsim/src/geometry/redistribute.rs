@@ -50,58 +50,57 @@ impl Series {
     }
 }
 
+impl Series {
+    /// The series of the meridian through the nodes.
+    fn of(problem: &Problem, meridian: &Meridian) -> Self {
+        let disc = problem.discretization();
+        Series {
+            a: disc.coefficients(Parity::CosOdd, &meridian.x),
+            b: disc.coefficients(Parity::SinOdd, &meridian.r),
+        }
+    }
+
+    /// Breakpoints 0, t_0, …, t_{M−1}, π/2 and the cumulative arclength from the pole at each.
+    fn cumulative(&self, labels: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let rule = GaussRule::new(12);
+        let mut breaks = vec![0.0];
+        breaks.extend(labels.iter().copied());
+        breaks.push(PI / 2.0);
+        let mut cumulative = vec![0.0];
+        for w in breaks.windows(2) {
+            let last = *cumulative.last().expect("non-empty");
+            cumulative.push(last + self.length(&rule, w[0], w[1]));
+        }
+        (breaks, cumulative)
+    }
+}
+
 /// Arclength fractions `s(t_j)/L` of the nodes (s from the pole, L the quarter length) and the
 /// reference fractions `(2/π) g(t_j)` that [`redistribute`] restores: the tangential gauge of a
 /// steady drop.
 pub fn arclength_fractions(problem: &Problem, meridian: &Meridian) -> (Vec<f64>, Vec<f64>) {
-    let (x, r) = (&meridian.x, &meridian.r);
-    let disc = problem.discretization();
-    let series = Series {
-        a: disc.coefficients(Parity::CosOdd, x),
-        b: disc.coefficients(Parity::SinOdd, r),
-    };
-    let rule = GaussRule::new(12);
-    let labels = disc.labels();
-    let mut s = Vec::with_capacity(labels.len());
-    let mut acc = 0.0;
-    let mut prev = 0.0;
-    for &t in labels {
-        acc += series.length(&rule, prev, t);
-        s.push(acc);
-        prev = t;
-    }
-    let total = acc + series.length(&rule, prev, PI / 2.0);
+    let labels = problem.discretization().labels();
+    let (_, cumulative) = Series::of(problem, meridian).cumulative(labels);
+    let total = *cumulative.last().expect("non-empty");
     let alpha = problem.shape().clustering;
     let target = labels
         .iter()
         .map(|&t| 2.0 / PI * clustering_map(alpha, t).0)
         .collect();
+    let s = &cumulative[1..=labels.len()];
     (s.iter().map(|v| v / total).collect(), target)
 }
 
-/// Nodes of the meridian through (x, r) moved along it to the reference arclength fractions.
+/// Nodes of the meridian moved along it to the reference arclength fractions.
 pub fn redistribute(problem: &Problem, meridian: &Meridian) -> Meridian {
-    let (x, r) = (&meridian.x, &meridian.r);
-    let disc = problem.discretization();
-    let series = Series {
-        a: disc.coefficients(Parity::CosOdd, x),
-        b: disc.coefficients(Parity::SinOdd, r),
-    };
+    let labels = problem.discretization().labels();
+    let series = Series::of(problem, meridian);
     let rule = GaussRule::new(12);
-    let labels = disc.labels();
-    // Cumulative arclength at the breakpoints 0, t_0, …, t_{M−1}, π/2.
-    let mut breaks = vec![0.0];
-    breaks.extend(labels.iter().copied());
-    breaks.push(PI / 2.0);
-    let mut cumulative = vec![0.0];
-    for w in breaks.windows(2) {
-        let last = *cumulative.last().expect("non-empty");
-        cumulative.push(last + series.length(&rule, w[0], w[1]));
-    }
+    let (breaks, cumulative) = series.cumulative(labels);
     let total = *cumulative.last().expect("non-empty");
     let alpha = problem.shape().clustering;
-    let mut xn = Vec::with_capacity(x.len());
-    let mut rn = Vec::with_capacity(x.len());
+    let mut xn = Vec::with_capacity(labels.len());
+    let mut rn = Vec::with_capacity(labels.len());
     for &tj in labels {
         let target = total * 2.0 / PI * clustering_map(alpha, tj).0;
         // Bracketing interval, then Newton from its start.
