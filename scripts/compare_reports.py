@@ -30,19 +30,29 @@ def close(a, b, rtol):
 
 
 def compare_csv(old, new, rtol):
+    """Cells compared by column name; added or removed columns are listed."""
     out = []
-    a = list(csv.reader(old.open()))
-    b = list(csv.reader(new.open()))
-    if a[:1] != b[:1]:
-        return [f"{old.name}: headers differ: {a[:1]} vs {b[:1]}"]
+    a = list(csv.DictReader(old.open()))
+    b = list(csv.DictReader(new.open()))
+    ca = list(a[0].keys()) if a else []
+    cb = list(b[0].keys()) if b else []
+    for c in cb:
+        if c not in ca:
+            out.append(f"{old.name}: new column {c}")
+    for c in ca:
+        if c not in cb:
+            out.append(f"{old.name}: column {c} removed")
     if len(a) != len(b):
-        out.append(f"{old.name}: {len(a) - 1} rows vs {len(b) - 1}")
-    for i, (ra, rb) in enumerate(zip(a[1:], b[1:]), start=1):
-        for col, (x, y) in enumerate(zip(ra, rb)):
+        out.append(f"{old.name}: {len(a)} rows vs {len(b)}")
+    for i, (ra, rb) in enumerate(zip(a, b), start=1):
+        for col in ca:
+            if col not in rb:
+                continue
+            x, y = ra[col], rb[col]
             fx, fy = as_float(x), as_float(y)
             same = close(fx, fy, rtol) if fx is not None and fy is not None else x == y
             if not same:
-                out.append(f"{old.name} row {i} {a[0][col]}: {x} -> {y}")
+                out.append(f"{old.name} row {i} {col}: {x} -> {y}")
     return out
 
 
