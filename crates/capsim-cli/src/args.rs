@@ -36,7 +36,8 @@ pub enum Command {
     /// The paper's Tables 1–3 and Figures 2–13 recomputed, with its claims checked, as a
     /// report (report.md, report.html, SVG figures, CSV tables; default out/reproduce).
     Reproduce(ReproduceArgs),
-    /// The validation checks (SPEC §7) as a table: check, truth, value, error, tolerance.
+    /// The validation checks (problems with known answers) as a table: check, truth, value,
+    /// error, tolerance.
     Validate(ValidateArgs),
 }
 
@@ -302,7 +303,9 @@ impl ModelArgs {
         let law = law_spec(&law_name, psi, skalak_c)?;
         let ca = match &self.ca {
             Some(text) => text.trim().parse::<f64>().map_err(|_| {
-                InputError(format!("invalid ca = {text}: expected a finite number > 0"))
+                InputError(format!(
+                    "invalid ca = {text}: expected a number in [1e-6, 1e3]"
+                ))
             })?,
             None => file.ca.unwrap_or(DEFAULT_CA),
         };

@@ -4,6 +4,17 @@
 //! summary), 2 on bad input (one line naming the field and its accepted range), 1 on an I/O
 //! or internal error.
 
+/// `println!` on stdout, except that a closed stdout (a reader gone from the pipe) ends the
+/// program quietly instead of panicking.
+macro_rules! outln {
+    ($($t:tt)*) => { $crate::write_stdout(format_args!($($t)*), true) };
+}
+
+/// `print!` on stdout with the same closed-pipe rule as [`outln!`].
+macro_rules! out {
+    ($($t:tt)*) => { $crate::write_stdout(format_args!($($t)*), false) };
+}
+
 mod args;
 mod output;
 mod reproduce;
@@ -34,24 +45,46 @@ impl From<capsim::CapsimError> for InputError {
     }
 }
 
+/// Writes to stdout; on a closed pipe exits with status 0 (the reader has what it wanted), on
+/// another write error with status 1.
+pub fn write_stdout(args: std::fmt::Arguments, newline: bool) {
+    use std::io::Write;
+    let mut o = std::io::stdout().lock();
+    let done = o
+        .write_fmt(args)
+        .and_then(|_| if newline { o.write_all(b"\n") } else { Ok(()) })
+        .and_then(|_| o.flush());
+    if let Err(e) = done {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: cannot write to stdout: {e}");
+        std::process::exit(1);
+    }
+}
+
 /// Parses the command line and runs the command.
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
             use clap::error::ErrorKind;
-            if matches!(
-                e.kind(),
-                ErrorKind::DisplayHelp
-                    | ErrorKind::DisplayVersion
-                    | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
-            ) {
-                let _ = e.print();
+            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+                out!("{}", e.render());
                 return ExitCode::SUCCESS;
+            }
+            if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                // No command: the usage on stderr, a usage error.
+                eprint!("{}", e.render());
+                return ExitCode::from(2);
             }
             let text = e.render().to_string();
             let line = text.lines().next().unwrap_or("error: bad arguments");
-            eprintln!("{line}");
+            // Keep the parser's "did you mean" suggestion on the same line.
+            match text.lines().find(|l| l.trim_start().starts_with("tip:")) {
+                Some(tip) => eprintln!("{line} ({})", tip.trim()),
+                None => eprintln!("{line}"),
+            }
             return ExitCode::from(2);
         }
     };

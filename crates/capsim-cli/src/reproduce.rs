@@ -61,7 +61,7 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
         .iter()
         .map(|(v, n)| format!("{n} {v}"))
         .collect();
-    println!(
+    outln!(
         "capsim reproduce{}: {} figures, 3 tables, {} claims of the paper ({}) in {:.0} s",
         if args.quick { " --quick" } else { "" },
         report.figures,
@@ -70,7 +70,7 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
         report.wall_seconds
     );
     if let Some(md) = md {
-        println!("  report: {}", md.display());
+        outln!("  report: {}", md.display());
     }
     Ok(())
 }

@@ -121,7 +121,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
         &history_rows(&result),
     )?;
     if args.json {
-        print!("{}", String::from_utf8(json_text(&summary)?)?);
+        out!("{}", String::from_utf8(json_text(&summary)?)?);
     } else {
         print_summary(&summary, &out);
     }
@@ -295,20 +295,28 @@ fn write_state(out: &Path, summary: &Summary, profile_csv: &[u8], profile_svg: &
 
 /// The one-screen summary.
 pub fn print_summary(s: &Summary, out: &Path) {
-    println!(
+    outln!(
         "capsim: {} (A/B = {:.3}), law {}, Ω = {}, λ = {}, N = {}",
-        s.shape, s.aspect, s.law, s.ca, s.lambda, s.nodes
+        s.shape,
+        s.aspect,
+        s.law,
+        s.ca,
+        s.lambda,
+        s.nodes
     );
-    println!("  status           {} ({})", s.status, s.reason);
-    println!("  deformation D    {:.6}", s.deformation);
-    println!("  max stretch λ_s  {:.6}", s.max_stretch);
-    println!("  σ_ss at equator  {:.6}", s.equator_tension);
-    println!(
+    outln!("  status           {} ({})", s.status, s.reason);
+    outln!("  deformation D    {:.6}", s.deformation);
+    outln!("  max stretch λ_s  {:.6}", s.max_stretch);
+    outln!("  σ_ss at equator  {:.6}", s.equator_tension);
+    outln!(
         "  semi-axes a, b   {:.6}, {:.6}  (reference {:.4}, {:.4})",
-        s.semi_axes[0], s.semi_axes[1], s.reference_semi_axes[0], s.reference_semi_axes[1]
+        s.semi_axes[0],
+        s.semi_axes[1],
+        s.reference_semi_axes[0],
+        s.reference_semi_axes[1]
     );
-    println!("  volume drift     {:.2e}", s.volume_drift);
-    println!("  steps, time      {}, t = {:.4} / G", s.steps, s.time);
-    println!("  wall time        {:.2} s", s.wall_seconds);
-    println!("  files            {}/", out.display());
+    outln!("  volume drift     {:.2e}", s.volume_drift);
+    outln!("  steps, time      {}, t = {:.4} / G", s.steps, s.time);
+    outln!("  wall time        {:.2} s", s.wall_seconds);
+    outln!("  files            {}/", out.display());
 }

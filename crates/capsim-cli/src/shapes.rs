@@ -9,17 +9,24 @@ use capsim_report::tables::table3;
 pub fn shapes(args: &ShapesArgs) -> Result<()> {
     let rows = table3()?;
     if args.json {
-        print!("{}", String::from_utf8(json_text(&rows)?)?);
+        out!("{}", String::from_utf8(json_text(&rows)?)?);
         return Ok(());
     }
-    println!("Table 3 of Li, Barthès-Biesel & Helmy (1988): isovolumic shapes (V = 4π/3)");
-    println!(
+    outln!("Table 3 of Li, Barthès-Biesel & Helmy (1988): isovolumic shapes (V = 4π/3)");
+    outln!(
         "{:<9} {:>5}  {:>7} {:>6}  {:>7} {:>6}  {:>7} {:>6}  note",
-        "shape", "A/B", "K_s", "paper", "A", "paper", "B", "paper"
+        "shape",
+        "A/B",
+        "K_s",
+        "paper",
+        "A",
+        "paper",
+        "B",
+        "paper"
     );
     for r in &rows {
         let note = if !r.agrees { "DIFFERS" } else { "" };
-        println!(
+        outln!(
             "{:<9} {:>5.2}  {:>7.4} {:>6.3}  {:>7.4} {:>6.2}  {:>7.4} {:>6.2}  {note}",
             r.shape,
             r.aspect,
@@ -32,7 +39,7 @@ pub fn shapes(args: &ShapesArgs) -> Result<()> {
         );
     }
     if rows.iter().any(|r| !r.agrees) {
-        println!("DIFFERS: beyond the rounding of the printed digits (the spheroid 4.00 K_s is a misprint in the paper: exact 0.782).");
+        outln!("DIFFERS: beyond the rounding of the printed digits (the spheroid 4.00 K_s is a misprint in the paper: exact 0.782).");
     }
     Ok(())
 }

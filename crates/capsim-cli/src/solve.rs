@@ -34,7 +34,19 @@ fn problem_at(spec: &ProblemSpec, ca: f64) -> Result<Problem> {
 pub fn steady(args: &RunArgs) -> Result<()> {
     let file = read_config(&args.model.config)?;
     let spec = args.model.resolve(&file)?;
-    let _ = args.transient_options(&file)?;
+    // Newton takes none of the transient's settings: refused rather than ignored.
+    for (field, value) in [
+        ("tol", args.tol.or(file.tol)),
+        ("t_max", args.t_max.or(file.t_max)),
+        ("burst_stretch", args.burst_stretch.or(file.burst_stretch)),
+    ] {
+        if let Some(v) = value {
+            return Err(InputError(format!(
+                "invalid {field} = {v}: steady finds the steady state by Newton's method and takes no {field} (a setting of run)"
+            ))
+            .into());
+        }
+    }
     let out: PathBuf = args
         .out
         .clone()
@@ -70,7 +82,7 @@ pub fn steady(args: &RunArgs) -> Result<()> {
     let summary = summarize(&problem, &outcome, wall);
     write_steady_results(&out, &problem, &meridian, &summary, &residuals)?;
     if args.json {
-        print!("{}", String::from_utf8(json_text(&summary)?)?);
+        out!("{}", String::from_utf8(json_text(&summary)?)?);
     } else {
         print_summary(&summary, &out);
     }
@@ -88,11 +100,12 @@ pub struct SweepRow {
     pub unstable_modes: Option<usize>,
 }
 
-/// Parses `a,b,c` or `start:stop:step`.
+/// Parses `a,b,c` or `start:stop:step` (stop included); range values are rounded to 12
+/// significant digits, so that `0.01:0.08:0.01` gives 0.06 and not 0.060000000000000005.
 fn parse_ca_list(s: &str) -> Result<Vec<f64>, InputError> {
     let bad = || {
         InputError(format!(
-            "invalid ca = {s}: expected a list 0.01,0.02 or a range start:stop:step of numbers > 0"
+            "invalid ca = {s}: expected a list 0.01,0.02 or a range start:stop:step of numbers in [1e-6, 1e3]"
         ))
     };
     let values: Vec<f64> = if s.contains(':') {
@@ -101,24 +114,32 @@ fn parse_ca_list(s: &str) -> Result<Vec<f64>, InputError> {
             .map(|v| v.trim().parse::<f64>())
             .collect::<Result<_, _>>()
             .map_err(|_| bad())?;
-        if p.len() != 3 || p[2].is_nan() || p[2] <= 0.0 || p[1] < p[0] {
+        if p.len() != 3 || p.iter().any(|v| !v.is_finite()) || p[2] <= 0.0 || p[1] < p[0] {
             return Err(bad());
         }
-        let n = ((p[1] - p[0]) / p[2] + 1e-9).floor() as usize;
-        if n > 10_000 {
+        let n = ((p[1] - p[0]) / p[2] + 1e-9).floor();
+        if n > 10_000.0 {
             return Err(bad());
         }
-        (0..=n).map(|i| p[0] + i as f64 * p[2]).collect()
+        (0..=n as usize)
+            .map(|i| round_to_12_digits(p[0] + i as f64 * p[2]))
+            .collect()
     } else {
         s.split(',')
             .map(|v| v.trim().parse::<f64>())
             .collect::<Result<_, _>>()
             .map_err(|_| bad())?
     };
-    if values.is_empty() || values.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
+    let range = capsim::problem::CAPILLARY_NUMBER_RANGE;
+    if values.is_empty() || values.iter().any(|v| !range.contains(v)) {
         return Err(bad());
     }
     Ok(values)
+}
+
+/// The nearest double to `v` rounded to 12 significant decimal digits.
+fn round_to_12_digits(v: f64) -> f64 {
+    format!("{v:.11e}").parse().unwrap_or(v)
 }
 
 fn read_existing(path: &Path) -> Vec<SweepRow> {
@@ -272,12 +293,16 @@ pub fn sweep(args: &SweepArgs) -> Result<()> {
 
 fn report_rows(json: bool, rows: &[SweepRow], out: &Path) -> Result<()> {
     if json {
-        print!("{}", String::from_utf8(json_text(&rows)?)?);
+        out!("{}", String::from_utf8(json_text(&rows)?)?);
         return Ok(());
     }
-    println!(
+    outln!(
         "{:>10} {:>10} {:>10} {:>10}  {:>8} status",
-        "ca", "D", "max λ_s", "σ_ss(eq)", "unstable"
+        "ca",
+        "D",
+        "max λ_s",
+        "σ_ss(eq)",
+        "unstable"
     );
     for r in rows {
         let f = |v: Option<f64>| {
@@ -288,7 +313,7 @@ fn report_rows(json: bool, rows: &[SweepRow], out: &Path) -> Result<()> {
             .unstable_modes
             .map(|v| v.to_string())
             .unwrap_or_else(|| "—".into());
-        println!(
+        outln!(
             "{:>10.6} {} {} {}  {:>8} {}",
             r.ca,
             f(r.deformation),
@@ -298,7 +323,7 @@ fn report_rows(json: bool, rows: &[SweepRow], out: &Path) -> Result<()> {
             r.status
         );
     }
-    println!("files: {}/sweep.{{csv,json,svg}}", out.display());
+    outln!("files: {}/sweep.{{csv,json,svg}}", out.display());
     Ok(())
 }
 
@@ -324,6 +349,12 @@ struct CriticalReport {
 /// `capsim critical`.
 pub fn critical(args: &CriticalArgs) -> Result<()> {
     let file = read_config(&args.model.config)?;
+    if let Some(ca) = args.model.ca.clone().or(file.ca.map(|c| c.to_string())) {
+        return Err(InputError(format!(
+            "invalid ca = {ca}: critical traces the steady branch from Ω = 0.002 and takes no ca"
+        ))
+        .into());
+    }
     let spec = args.model.resolve_with_nodes(&file, 24)?;
     let nodes: Vec<usize> = match args.model.nodes.or(file.nodes) {
         Some(n) => mesh_study_nodes(n).map_err(InputError::from)?,
@@ -385,9 +416,9 @@ pub fn critical(args: &CriticalArgs) -> Result<()> {
     pb.finish_and_clear();
     report.wall_seconds = start.elapsed().as_secs_f64();
     if args.json {
-        print!("{}", String::from_utf8(json_text(&report)?)?);
+        out!("{}", String::from_utf8(json_text(&report)?)?);
     } else {
-        println!(
+        outln!(
             "capsim critical: {} {} (A/B = {:.3}), N = {:?}",
             spec.law.name(),
             spec.shape.kind.name(),
@@ -396,43 +427,81 @@ pub fn critical(args: &CriticalArgs) -> Result<()> {
         );
         match report.ca_critical {
             Some(c) => {
-                println!(
-                    "  Ω_c              {c:.7} ± {:.1e}{}  (by N: {:?})",
+                let by_n: Vec<String> = nodes
+                    .iter()
+                    .zip(&folds)
+                    .map(|(n, f)| match f {
+                        Some(v) => format!("N = {n}: {v:.9}"),
+                        None => format!("N = {n}: no fold"),
+                    })
+                    .collect();
+                let verdict = if report.converged {
+                    ""
+                } else {
+                    " NOT CONVERGED"
+                };
+                outln!(
+                    "  Ω_c              {c:.7} ± {:.1e}{verdict}  ({})",
                     report.ca_critical_error.unwrap_or(f64::NAN),
-                    if report.converged {
-                        ""
-                    } else {
-                        " NOT CONVERGED"
-                    },
-                    folds
+                    by_n.join(", ")
                 );
-                println!(
-                    "  Richardson       {:.7} (observed order {:.2})",
-                    report.ca_critical_richardson.unwrap_or(f64::NAN),
-                    report.orders_observed.first().copied().unwrap_or(f64::NAN)
-                );
-                println!(
+                match report.orders_observed.first() {
+                    Some(p) => outln!(
+                        "  Richardson       {:.7} (observed order {p:.2})",
+                        report.ca_critical_richardson.unwrap_or(f64::NAN)
+                    ),
+                    None => outln!("  Richardson       — (no order observed: equal values)"),
+                }
+                outln!(
                     "  D at Ω_c         {:.6}",
                     report.deformation_at_critical.unwrap_or(f64::NAN)
                 );
-                println!(
+                outln!(
                     "  max λ_s at Ω_c   {:.6}",
                     report.max_stretch_at_critical.unwrap_or(f64::NAN)
                 );
-                println!(
+                outln!(
                     "  σ_ss(eq) at Ω_c  {:.6}",
                     report.equator_tension_at_critical.unwrap_or(f64::NAN)
                 );
                 if !report.converged {
-                    println!("  {}", report.note);
+                    outln!("  {}", report.note);
                 }
             }
-            None => println!("  {}", report.note),
+            None => outln!("  {}", report.note),
         }
         if let Some([lo, hi]) = report.transient_bounds {
-            println!("  transient bounds {lo:.4} < Ω_c < {hi:.4}");
+            outln!("  transient bounds {lo:.4} < Ω_c < {hi:.4}");
         }
-        println!("  wall time        {:.2} s", report.wall_seconds);
+        outln!("  wall time        {:.2} s", report.wall_seconds);
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn range_values_are_the_decimals_typed() {
+        let v = parse_ca_list("0.01:0.08:0.01").unwrap();
+        assert_eq!(v.len(), 8);
+        assert_eq!(v[5], 0.06);
+        assert_eq!(format!("{}", v[2]), "0.03");
+        assert_eq!(v[7], 0.08);
+    }
+
+    #[test]
+    fn bad_ranges_are_refused() {
+        for bad in [
+            "0.01:nan:0.01",
+            "0.01:0.02:0",
+            "0.02:0.01:0.01",
+            "0.01:inf:1",
+            "1e-9",
+            "a,b",
+        ] {
+            assert!(parse_ca_list(bad).is_err(), "{bad}");
+        }
+    }
 }

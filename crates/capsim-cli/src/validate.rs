@@ -1,4 +1,5 @@
-//! `capsim validate`: the validation checks of SPEC §7 run on this build, as a table.
+//! `capsim validate`: the validation checks (problems with known answers) run on this build, as
+//! a table.
 
 use super::args::ValidateArgs;
 use super::output::json_text;
@@ -182,7 +183,7 @@ pub fn validate(args: &ValidateArgs) -> Result<()> {
     )?);
     rows.push(slope_check(
         "small deformation, Skalak C = 10: lim D/Ω",
-        "(15/4)(2+3C)/(1+2C)",
+        "Barthès-Biesel & Rallison (1981): (45/4)(2+3C)/(1+2C)",
         LawSpec::Skalak { c: 10.0 },
         1e-4,
     )?);
@@ -203,16 +204,19 @@ pub fn validate(args: &ValidateArgs) -> Result<()> {
     });
     let failed = rows.iter().filter(|r| r.result == "FAIL").count();
     if args.json {
-        print!("{}", String::from_utf8(json_text(&rows)?)?);
+        out!("{}", String::from_utf8(json_text(&rows)?)?);
     } else {
-        println!(
+        outln!(
             "{:<72} {:>13} {:>9} {:>9}  result   truth",
-            "check", "value", "error", "tol"
+            "check",
+            "value",
+            "error",
+            "tol"
         );
         let f =
             |v: Option<f64>, p: usize| v.map(|x| format!("{x:.p$e}")).unwrap_or_else(|| "–".into());
         for r in &rows {
-            println!(
+            outln!(
                 "{:<72} {:>13} {:>9} {:>9}  {:<7}  {}",
                 r.check,
                 f(r.value, 6),
@@ -222,7 +226,7 @@ pub fn validate(args: &ValidateArgs) -> Result<()> {
                 r.truth
             );
         }
-        println!(
+        outln!(
             "{} checks, {} failed, {:.1} s",
             rows.len(),
             failed,

@@ -78,12 +78,58 @@ fn bad_input_is_refused_cleanly() {
         "skalak_c",
     );
     refused(&["run", "--law", "mooney"], "psi");
+    // Settings a command does not use are refused, not recorded.
+    refused(&["steady", "--tol", "1e-15"], "tol");
+    refused(&["steady", "--t-max", "0.001"], "t_max");
+    refused(&["steady", "--burst-stretch", "3"], "burst_stretch");
+    let res = capsim(&["critical", "--ca", "0.5"]);
+    let stderr = String::from_utf8_lossy(&res.stderr);
+    assert_eq!(res.status.code(), Some(2), "{stderr}");
+    assert!(names_field(&stderr, "ca"), "{stderr}");
     // A mesh study needs three distinct resolutions.
     let res = capsim(&["critical", "--nodes", "6"]);
     let stderr = String::from_utf8_lossy(&res.stderr);
     assert_eq!(res.status.code(), Some(2), "{stderr}");
     assert!(names_field(&stderr, "nodes"), "{stderr}");
     refused(&["run", "--frobnicate"], "frobnicate");
+}
+
+#[test]
+fn extreme_capillary_numbers_and_ranges_are_refused() {
+    refused(&["run", "--ca", "5e-324"], "ca");
+    refused(&["steady", "--ca", "1e-9"], "ca");
+    refused(&["sweep", "--ca", "0.01:nan:0.01"], "ca");
+    refused(&["sweep", "--ca", "0.01:inf:0.01"], "ca");
+}
+
+#[test]
+fn a_closed_stdout_ends_quietly() {
+    for args in [&["shapes"][..], &["shapes", "--json"][..]] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_capsim"))
+            .args(args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("runs");
+        drop(child.stdout.take());
+        let out = child.wait_with_output().expect("finishes");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        assert_eq!(out.status.code(), Some(0), "{args:?}: {stderr}");
+    }
+}
+
+#[test]
+fn no_command_is_a_usage_error_and_suggestions_are_kept() {
+    let res = capsim(&[]);
+    let stderr = String::from_utf8_lossy(&res.stderr);
+    assert_eq!(res.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("Usage: capsim"), "{stderr}");
+    let res = capsim(&["stedy"]);
+    let stderr = String::from_utf8_lossy(&res.stderr);
+    assert_eq!(res.status.code(), Some(2), "{stderr}");
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+    assert!(stderr.contains("'steady'"), "{stderr}");
 }
 
 #[test]

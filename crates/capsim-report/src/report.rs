@@ -22,7 +22,7 @@ fn table1_section(doc: &mut Doc, study: &Study) {
         2,
         "Table 1: rigid prolate spheroid (axis ratio 4) in the straining flow",
     );
-    doc.para("The exact traction of the rigid spheroid held in the flow (Jeffery 1922; `reference/physics.md` §4) is put in the single layer (3.4); the surface velocity must vanish. Velocities are divided by max |v∞| on the surface (the paper does not state its normalisation). *Replica* columns rebuild the paper's procedure: 31 points evenly spaced in arclength on the half meridian (I = 0 at x = 0, I = 30 at the pole), Simpson's rule, and either the paper's subtraction of the logarithmic singularity (with the paper's linear interpolation at I = 29) or the Rallison–Acrivos replacement of the singular Simpson panel by the integral of the local expansion J* with the load frozen (§4).");
+    doc.para("The exact traction of the rigid spheroid held in the flow (Jeffery 1922; Kim & Karrila 1991, Table 3.4) is put in the single layer (3.4); the surface velocity must vanish. Velocities are divided by max |v∞| on the surface (the paper does not state its normalisation). *Replica* columns rebuild the paper's procedure: 31 points evenly spaced in arclength on the half meridian (I = 0 at x = 0, I = 30 at the pole), Simpson's rule, and either the paper's subtraction of the logarithmic singularity (with the paper's linear interpolation at I = 29) or the Rallison–Acrivos replacement of the singular Simpson panel by the integral of the local expansion J* with the load frozen (§4).");
     let rows: Vec<Vec<String>> = t
         .rows
         .iter()

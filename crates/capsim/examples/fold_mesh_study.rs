@@ -17,11 +17,14 @@ fn main() -> Result<(), capsim::CapsimError> {
         &mut |_, _| {},
     )?;
     for (n, c) in study.nodes.iter().zip(study.folds()) {
-        println!("N = {n}: Ω_c = {c:?}");
+        match c {
+            Some(c) => println!("N = {n}: Ω_c = {c:.10}"),
+            None => println!("N = {n}: no fold"),
+        }
     }
     match &study.estimate {
         Some(e) => println!(
-            "Ω_c = {:.8} ± {:.1e} ({}; observed order {:?})",
+            "Ω_c = {:.8} ± {:.1e} ({}; observed order {})",
             e.value,
             e.error,
             if e.converged {
@@ -29,7 +32,7 @@ fn main() -> Result<(), capsim::CapsimError> {
             } else {
                 "NOT converged"
             },
-            e.order
+            e.order.map_or("none".to_string(), |p| format!("{p:.2}"))
         ),
         None => println!("no fold at some resolution"),
     }

@@ -20,7 +20,8 @@ fn main() -> Result<(), capsim::CapsimError> {
     )?;
     let o = Observables::of(&problem, state.meridian());
     println!("neo-Hookean sphere, Ω = 0.05, N = {}", problem.nodes());
-    println!("  Newton residuals     {:?}", state.residuals);
+    let residuals: Vec<String> = state.residuals.iter().map(|r| format!("{r:.1e}")).collect();
+    println!("  Newton residuals     {}", residuals.join(" → "));
     println!("  deformation D        {:.8}", o.deformation);
     println!("  max stretch λ_s      {:.8}", o.max_stretch);
     println!("  σ_ss at the equator  {:.8}", o.equator_tension);

@@ -24,6 +24,10 @@ use std::f64::consts::PI;
 pub const MIN_NODES: usize = 4;
 /// Most material points accepted on the quarter meridian.
 pub const MAX_NODES: usize = 1024;
+/// Accepted capillary numbers: below 1e-6 the membrane is so stiff that the deformation
+/// (D ≈ 19Ω) is below the discretisation's accuracy and the transient's stiffness unbounded;
+/// above 1e3 every capsule bursts at once.
+pub const CAPILLARY_NUMBER_RANGE: std::ops::RangeInclusive<f64> = 1e-6..=1e3;
 
 /// The interface law with its parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -141,7 +145,8 @@ pub struct ProblemSpec {
     pub law: LawSpec,
     /// Viscosity ratio λ (inner/outer); only λ = 1 is implemented (default 1).
     pub viscosity_ratio: f64,
-    /// Capillary number Ω = μGd/E_s (for a drop μGd/γ), finite and > 0 (default 0.05).
+    /// Capillary number Ω = μGd/E_s (for a drop μGd/γ), in [`CAPILLARY_NUMBER_RANGE`] (default
+    /// 0.05).
     pub capillary_number: f64,
     /// Imposed flow (default elongational).
     pub flow: FlowSpec,
@@ -186,8 +191,8 @@ impl ProblemSpec {
     /// Checks every field, naming the first one out of range.
     pub fn validate(&self) -> Result<(), CapsimError> {
         let ca = self.capillary_number;
-        if !(ca.is_finite() && ca > 0.0) {
-            return Err(CapsimError::invalid("ca", ca, "a finite number > 0"));
+        if !CAPILLARY_NUMBER_RANGE.contains(&ca) {
+            return Err(CapsimError::invalid("ca", ca, "a number in [1e-6, 1e3]"));
         }
         if self.viscosity_ratio != 1.0 {
             return Err(CapsimError::invalid(

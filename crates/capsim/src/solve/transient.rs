@@ -132,7 +132,12 @@ fn rate(problem: &Problem, y: &[f64]) -> (Vec<f64>, f64, HistoryPoint) {
             dy[m + j] = vr[j];
             vx[j].hypot(vr[j])
         };
-        speed = speed.max(node_speed);
+        // f64::max drops a NaN: a non-finite node speed makes the speed NaN explicitly.
+        speed = if node_speed.is_finite() && !speed.is_nan() {
+            speed.max(node_speed)
+        } else {
+            f64::NAN
+        };
         relative = relative.max(node_speed / ux.hypot(ur).max(f64::MIN_POSITIVE));
     }
     let point = HistoryPoint {
@@ -280,6 +285,10 @@ fn stopping(
     h: f64,
     history: &[HistoryPoint],
 ) -> Option<(Status, String)> {
+    if !speed.is_finite() {
+        let reason = format!("non-finite surface velocity (NaN or inf) at t = {t:.4}");
+        return Some((Status::Failed, reason));
+    }
     if speed < opts.tol {
         let reason = format!("max surface speed {speed:.2e} below tol {:.1e}", opts.tol);
         return Some((Status::Steady, reason));
