@@ -42,7 +42,7 @@ pub fn steady(args: &RunArgs) -> Result<()> {
     ] {
         if let Some(v) = value {
             return Err(InputError(format!(
-                "invalid {field} = {v}: steady finds the steady state by Newton's method and takes no {field} (a setting of run)"
+                "invalid {field} = {v:e}: steady finds the steady state by Newton's method and takes no {field} (a setting of run)"
             ))
             .into());
         }
