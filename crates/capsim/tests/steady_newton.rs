@@ -42,7 +42,7 @@ fn newton_equals_converged_transient() {
             (dt - dn).abs()
         );
         // Reached: |ΔD| ≤ 2.6e-9, nodes 1.6e-8 (transient tolerance 1e-9).
-        assert!((dt - dn).abs() < 3e-8, "{law:?}: {dt} vs {dn}");
+        assert!((dt - dn).abs() < 1e-8, "{law:?}: {dt} vs {dn}");
         // μ reached: 1.9e-10 (Newton tolerance 1e-10).
         assert!(mu.abs() < 2e-9, "{law:?}: μ = {mu:.1e}");
         if !law.is_fluid() {
@@ -52,7 +52,7 @@ fn newton_equals_converged_transient() {
                 .map(|j| (a.x[j] - b.x[j]).hypot(a.r[j] - b.r[j]))
                 .fold(0.0, f64::max);
             println!("  nodes differ by {dx:.1e}");
-            assert!(dx < 2e-7, "{law:?}: nodes differ by {dx:.2e}");
+            assert!(dx < 1e-7, "{law:?}: nodes differ by {dx:.2e}");
         }
     }
 }
