@@ -43,6 +43,15 @@ fn refused(args: &[&str], field: &str) {
     assert!(!out.exists(), "{args:?}: output directory was created");
 }
 
+/// A command without an output directory (`critical`) refused with exit 2 naming `field`.
+fn refused_as_is(args: &[&str], field: &str) {
+    let res = capsim(args);
+    let stderr = String::from_utf8_lossy(&res.stderr);
+    assert_eq!(res.status.code(), Some(2), "{args:?}: {stderr}");
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
+    assert!(names_field(&stderr, field), "{args:?}: {stderr}");
+}
+
 /// True when the one-line message names `field` as a field: `invalid FIELD = …` (capsim),
 /// `… for '--FLAG <…>'` or `unexpected argument '--FLAG'` (the argument parser), or a TOML key
 /// in backticks, `` `FIELD = …` `` / `` `FIELD` ``.
@@ -82,15 +91,9 @@ fn bad_input_is_refused_cleanly() {
     refused(&["steady", "--tol", "1e-15"], "tol");
     refused(&["steady", "--t-max", "0.001"], "t_max");
     refused(&["steady", "--burst-stretch", "3"], "burst_stretch");
-    let res = capsim(&["critical", "--ca", "0.5"]);
-    let stderr = String::from_utf8_lossy(&res.stderr);
-    assert_eq!(res.status.code(), Some(2), "{stderr}");
-    assert!(names_field(&stderr, "ca"), "{stderr}");
+    refused_as_is(&["critical", "--ca", "0.5"], "ca");
     // A mesh study needs three distinct resolutions.
-    let res = capsim(&["critical", "--nodes", "6"]);
-    let stderr = String::from_utf8_lossy(&res.stderr);
-    assert_eq!(res.status.code(), Some(2), "{stderr}");
-    assert!(names_field(&stderr, "nodes"), "{stderr}");
+    refused_as_is(&["critical", "--nodes", "6"], "nodes");
     refused(&["run", "--frobnicate"], "frobnicate");
 }
 
