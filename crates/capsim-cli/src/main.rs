@@ -1,8 +1,9 @@
 //! `capsim`: command-line front end of the capsim library.
 //!
-//! Exit status: 0 on success (whatever the physical outcome: steady, burst or failed is in the
-//! summary), 2 on bad input (one line naming the field and its accepted range), 1 on an I/O
-//! or internal error.
+//! Exit status: 0 on success, including the physical answers `steady` and `burst`; 3 for a run
+//! left `unfinished` (t_max reached while still approaching a steady state); 4 for a `failed`
+//! run or steady solve (the reason is in the summary); 2 on bad input (one line naming the field
+//! and its accepted range); 1 on an I/O or internal error.
 
 /// `println!` on stdout, except that a closed stdout (a reader gone from the pipe) ends the
 /// program quietly instead of panicking.
@@ -63,6 +64,15 @@ pub fn write_stdout(args: std::fmt::Arguments, newline: bool) {
     }
 }
 
+/// The exit status of a run's or a steady solve's status (see the crate docs).
+fn exit_code(status: &str) -> ExitCode {
+    match status {
+        "unfinished" => ExitCode::from(3),
+        "failed" => ExitCode::from(4),
+        _ => ExitCode::SUCCESS,
+    }
+}
+
 /// Parses the command line and runs the command.
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -89,16 +99,16 @@ fn main() -> ExitCode {
         }
     };
     let result = match cli.command {
-        Command::Run(a) => run::run(&a),
-        Command::Steady(a) => solve::steady(&a),
-        Command::Sweep(a) => solve::sweep(&a),
-        Command::Critical(a) => solve::critical(&a),
-        Command::Shapes(a) => shapes::shapes(&a),
-        Command::Reproduce(a) => reproduce::reproduce(&a),
-        Command::Validate(a) => validate::validate(&a),
+        Command::Run(a) => run::run(&a).map(|status| exit_code(&status)),
+        Command::Steady(a) => solve::steady(&a).map(|status| exit_code(&status)),
+        Command::Sweep(a) => solve::sweep(&a).map(|_| ExitCode::SUCCESS),
+        Command::Critical(a) => solve::critical(&a).map(|_| ExitCode::SUCCESS),
+        Command::Shapes(a) => shapes::shapes(&a).map(|_| ExitCode::SUCCESS),
+        Command::Reproduce(a) => reproduce::reproduce(&a).map(|_| ExitCode::SUCCESS),
+        Command::Validate(a) => validate::validate(&a).map(|_| ExitCode::SUCCESS),
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(e) => {
             if let Some(input) = e.downcast_ref::<InputError>() {
                 eprintln!("error: {input}");

@@ -79,8 +79,8 @@ pub fn progress_bar(hidden: bool) -> ProgressBar {
     pb
 }
 
-/// Runs the command.
-pub fn run(args: &RunArgs) -> Result<()> {
+/// Runs the command; returns the run's status.
+pub fn run(args: &RunArgs) -> Result<String> {
     let file = read_config(&args.model.config)?;
     let spec = args.model.resolve(&file)?;
     let opts = args.transient_options(&file)?;
@@ -125,7 +125,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
     } else {
         print_summary(&summary, &out);
     }
-    Ok(())
+    Ok(summary.status)
 }
 
 fn history_rows(result: &TransientResult) -> Vec<(f64, f64, f64, f64)> {

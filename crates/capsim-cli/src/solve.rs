@@ -30,8 +30,8 @@ fn problem_at(spec: &ProblemSpec, ca: f64) -> Result<Problem> {
     .build()?)
 }
 
-/// `capsim steady`.
-pub fn steady(args: &RunArgs) -> Result<()> {
+/// `capsim steady`; returns the status (`steady` or `failed`).
+pub fn steady(args: &RunArgs) -> Result<String> {
     let file = read_config(&args.model.config)?;
     let spec = args.model.resolve(&file)?;
     // Newton takes none of the transient's settings: refused rather than ignored.
@@ -86,7 +86,7 @@ pub fn steady(args: &RunArgs) -> Result<()> {
     } else {
         print_summary(&summary, &out);
     }
-    Ok(())
+    Ok(summary.status)
 }
 
 /// One row of a sweep.

@@ -106,6 +106,24 @@ fn extreme_capillary_numbers_and_ranges_are_refused() {
 }
 
 #[test]
+fn exit_status_follows_the_run_status() {
+    let dir = temp_dir("short");
+    let o = dir.to_str().unwrap();
+    // Stopped long before the steady state at Ω = 0.05 (below Ω_c): unfinished, exit 3.
+    let res = capsim(&[
+        "run", "--t-max", "0.01", "--nodes", "8", "--out", o, "--json",
+    ]);
+    let summary: serde_json::Value = serde_json::from_slice(&res.stdout).expect("JSON");
+    assert_eq!(summary["status"], "unfinished", "{summary}");
+    assert_eq!(res.status.code(), Some(3));
+    let res = capsim(&["run", "--nodes", "8", "--out", o, "--json"]);
+    let summary: serde_json::Value = serde_json::from_slice(&res.stdout).expect("JSON");
+    assert_eq!(summary["status"], "steady", "{summary}");
+    assert_eq!(res.status.code(), Some(0));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn a_closed_stdout_ends_quietly() {
     for args in [&["shapes"][..], &["shapes", "--json"][..]] {
         let mut child = Command::new(env!("CARGO_BIN_EXE_capsim"))

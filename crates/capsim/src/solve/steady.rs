@@ -254,10 +254,7 @@ pub fn solve_steady(
     opts: &NewtonOptions,
 ) -> Result<SteadyState, CapsimError> {
     let target = problem.capillary_number();
-    if let Ok(s) = newton(problem, &at(start, target), None, opts) {
-        return Ok(s);
-    }
-    natural_continuation(problem, start, opts).or_else(|e| {
+    steady_without_transient(problem, start, opts).or_else(|e| {
         // Hybrid fallback: relax by the transient to a coarse tolerance, then Newton.
         let coarse = crate::solve::transient::TransientOptions {
             tol: 1e-3,
@@ -272,6 +269,20 @@ pub fn solve_steady(
         }
         Err(e)
     })
+}
+
+/// Newton from `start`, then natural continuation in Ω from `start` (the first two stages of
+/// [`solve_steady`], without its transient fallback: safe to call from within a transient).
+pub fn steady_without_transient(
+    problem: &Problem,
+    start: &Meridian,
+    opts: &NewtonOptions,
+) -> Result<SteadyState, CapsimError> {
+    let target = problem.capillary_number();
+    if let Ok(s) = newton(problem, &at(start, target), None, opts) {
+        return Ok(s);
+    }
+    natural_continuation(problem, start, opts)
 }
 
 /// Natural continuation in Ω from a small value up to the problem's Ω.

@@ -25,9 +25,14 @@ use crate::solve::rkc::{rkc_step, spectral_radius, stages_for, MAX_STAGES};
 pub enum Status {
     /// The surface velocity fell below the tolerance.
     Steady,
-    /// The capsule keeps deforming: stretch past the threshold, or growth up to t-max.
+    /// The capsule keeps deforming beyond any steady state: stretch past the threshold, or still
+    /// growing at t_max with no stable steady state found from the current shape.
     Burst,
-    /// A numerical failure (NaN, tangled or crossed meridian, step-size collapse).
+    /// t_max reached while still approaching a steady state (one exists from the current shape,
+    /// or the run was still relaxing).
+    Unfinished,
+    /// A numerical failure (NaN, tangled or crossed meridian, step-size collapse, a steady state
+    /// limited by the resolution).
     Failed,
 }
 
@@ -37,6 +42,7 @@ impl Status {
         match self {
             Status::Steady => "steady",
             Status::Burst => "burst",
+            Status::Unfinished => "unfinished",
             Status::Failed => "failed",
         }
     }
@@ -211,7 +217,7 @@ pub fn run_transient(
     let (mut steps, mut rejected) = (0, 0);
     let mut since_rho = 0;
     let (status, reason) = loop {
-        if let Some(stop) = stopping(opts, speed, &point, t, h, &history) {
+        if let Some(stop) = stopping(problem, &y, opts, speed, &point, t, h, &history) {
             break stop;
         }
         if since_rho >= 20 {
@@ -278,6 +284,8 @@ pub fn run_transient(
 /// Why the run stops before the next step, if it does: steady, burst, t-max, or a collapsed
 /// step size.
 fn stopping(
+    problem: &Problem,
+    y: &[f64],
     opts: &TransientOptions,
     speed: f64,
     point: &HistoryPoint,
@@ -301,7 +309,7 @@ fn stopping(
         return Some((Status::Burst, reason));
     }
     if t >= opts.t_max {
-        return Some(verdict_at_t_max(history, opts.t_max));
+        return Some(verdict_at_t_max(problem, y, history, opts.t_max));
     }
     if h < 1e-12 {
         return Some((
@@ -312,8 +320,16 @@ fn stopping(
     None
 }
 
-/// At t-max: burst if the deformation still grows over the last tenth of the run.
-fn verdict_at_t_max(history: &[HistoryPoint], t_max: f64) -> (Status, String) {
+/// At t_max: when the deformation still grows over the last tenth of the run, burst unless
+/// the steady solver from the current shape finds a stable steady state at this Ω (then the run
+/// is unfinished); otherwise unfinished while still relaxing, failed when the speed has levelled
+/// off above the tolerance (a resolution-limited steady state).
+fn verdict_at_t_max(
+    problem: &Problem,
+    y: &[f64],
+    history: &[HistoryPoint],
+    t_max: f64,
+) -> (Status, String) {
     let last = history
         .last()
         .copied()
@@ -326,25 +342,49 @@ fn verdict_at_t_max(history: &[HistoryPoint], t_max: f64) -> (Status, String) {
         .unwrap_or(history[0]);
     let growth = last.deformation - earlier.deformation;
     if growth > 1e-3 * last.deformation.abs().max(1e-3) {
-        (
-            Status::Burst,
-            format!(
-                "deformation still growing at t_max = {t_max} (D from {:.4} to {:.4} over the last 10%)",
-                earlier.deformation, last.deformation
+        let growing = format!(
+            "deformation still growing at t_max = {t_max} (D from {:.4} to {:.4} over the last 10%)",
+            earlier.deformation, last.deformation
+        );
+        match stable_steady_state_from(problem, y) {
+            Some(d) => (
+                Status::Unfinished,
+                format!(
+                    "{growing}; a stable steady state exists at this Ω (D = {d:.4}): raise t_max"
+                ),
             ),
-        )
+            None => (
+                Status::Burst,
+                format!("{growing}, and no stable steady state is found from the current shape"),
+            ),
+        }
     } else {
-        let hint = if last.max_speed > 0.5 * earlier.max_speed {
-            "; the speed has levelled off, so the discrete steady state is resolution-limited: raise the resolution (nodes) or the steady tolerance (tol)"
+        let (status, hint) = if last.max_speed > 0.5 * earlier.max_speed {
+            (Status::Failed, "; the speed has levelled off, so the discrete steady state is resolution-limited: raise the resolution (nodes) or the steady tolerance (tol)")
         } else {
-            "; still relaxing: raise the final time (t_max)"
+            (
+                Status::Unfinished,
+                "; still relaxing: raise the final time (t_max)",
+            )
         };
         (
-            Status::Failed,
+            status,
             format!(
                 "no steady state by t_max = {t_max} (max speed {:.2e}){hint}",
                 last.max_speed
             ),
         )
     }
+}
+
+/// D of the stable steady state that Newton's method reaches from the node positions `y` at the
+/// problem's Ω (directly, or by natural continuation in Ω from that shape), if it reaches one;
+/// without the steady solver's transient fallback, since this is called from a transient.
+fn stable_steady_state_from(problem: &Problem, y: &[f64]) -> Option<f64> {
+    use crate::solve::newton::NewtonOptions;
+    use crate::solve::stability::unstable_modes;
+    use crate::solve::steady::steady_without_transient;
+    let start = Meridian::from_vector(y, problem.nodes());
+    let state = steady_without_transient(problem, &start, &NewtonOptions::default()).ok()?;
+    (unstable_modes(problem, &state).ok()? == 0).then(|| deformation(problem, state.meridian()))
 }
