@@ -225,6 +225,27 @@ pub const DEFAULT_NODES: usize = 32;
 /// Default capillary number.
 pub const DEFAULT_CA: f64 = 0.05;
 
+/// Refuses the transient's settings (`tol`, `t_max`, `burst_stretch`) in a command that does
+/// not use them, whether given as flags (`flags`, in that order) or in the file: a setting is
+/// used or refused, never recorded unused.
+pub fn refuse_run_settings(
+    command: &str,
+    flags: [Option<f64>; 3],
+    file: &FileConfig,
+) -> Result<(), InputError> {
+    let given = [
+        ("tol", flags[0].or(file.tol)),
+        ("t_max", flags[1].or(file.t_max)),
+        ("burst_stretch", flags[2].or(file.burst_stretch)),
+    ];
+    match given.iter().find_map(|(f, v)| v.map(|v| (f, v))) {
+        Some((field, v)) => Err(InputError(format!(
+            "invalid {field} = {v:e}: {command} takes no {field} (a setting of run's transient)"
+        ))),
+        None => Ok(()),
+    }
+}
+
 /// Reads and parses a configuration file.
 pub fn read_config(path: &Option<PathBuf>) -> Result<FileConfig, InputError> {
     let Some(path) = path else {

@@ -1,6 +1,6 @@
 //! `capsim steady`, `capsim sweep` and `capsim critical`: Newton, continuation and the fold.
 
-use super::args::{read_config, CriticalArgs, RunArgs, SweepArgs};
+use super::args::{read_config, refuse_run_settings, CriticalArgs, RunArgs, SweepArgs};
 use super::output::{csv_text, json_text, write_atomic};
 use super::run::{print_summary, progress_bar, summarize, write_steady_results, Outcome};
 use super::InputError;
@@ -34,19 +34,11 @@ fn problem_at(spec: &ProblemSpec, ca: f64) -> Result<Problem> {
 pub fn steady(args: &RunArgs) -> Result<String> {
     let file = read_config(&args.model.config)?;
     let spec = args.model.resolve(&file)?;
-    // Newton takes none of the transient's settings: refused rather than ignored.
-    for (field, value) in [
-        ("tol", args.tol.or(file.tol)),
-        ("t_max", args.t_max.or(file.t_max)),
-        ("burst_stretch", args.burst_stretch.or(file.burst_stretch)),
-    ] {
-        if let Some(v) = value {
-            return Err(InputError(format!(
-                "invalid {field} = {v:e}: steady finds the steady state by Newton's method and takes no {field} (a setting of run)"
-            ))
-            .into());
-        }
-    }
+    refuse_run_settings(
+        "steady (Newton's method)",
+        [args.tol, args.t_max, args.burst_stretch],
+        &file,
+    )?;
     let out: PathBuf = args
         .out
         .clone()
@@ -193,11 +185,22 @@ fn branch_rows(branch: &Branch) -> Vec<SweepRow> {
 /// `capsim sweep`.
 pub fn sweep(args: &SweepArgs) -> Result<()> {
     let file = read_config(&args.model.config)?;
+    refuse_run_settings("sweep", [None; 3], &file)?;
+    if let Some(ca) = file.ca {
+        return Err(InputError(format!(
+            "invalid ca = {ca} in the config file: sweep takes its Ω list from --ca"
+        ))
+        .into());
+    }
     // --ca holds the list here: resolve the model at a placeholder Ω.
     let mut model_args = args.model.clone();
     let list = model_args.ca.take();
     let spec = model_args.resolve_with_nodes(&file, 24)?;
-    let out: PathBuf = args.out.clone().unwrap_or_else(|| "out/sweep".into());
+    let out: PathBuf = args
+        .out
+        .clone()
+        .or(file.out.clone())
+        .unwrap_or_else(|| "out/sweep".into());
     let title = format!(
         "{} {} (A/B = {:.2}), N = {}",
         spec.law.name(),
@@ -352,6 +355,14 @@ pub fn critical(args: &CriticalArgs) -> Result<()> {
     if let Some(ca) = args.model.ca.clone().or(file.ca.map(|c| c.to_string())) {
         return Err(InputError(format!(
             "invalid ca = {ca}: critical traces the steady branch from Ω = 0.002 and takes no ca"
+        ))
+        .into());
+    }
+    refuse_run_settings("critical", [None; 3], &file)?;
+    if let Some(out) = &file.out {
+        return Err(InputError(format!(
+            "invalid out = {}: critical writes no files (use --json for its result)",
+            out.display()
         ))
         .into());
     }

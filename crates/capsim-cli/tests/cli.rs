@@ -160,6 +160,25 @@ fn bad_config_is_refused_cleanly() {
     let unknown = dir.join("unknown.toml");
     std::fs::write(&unknown, "ca = 0.01\ntend = 3\n").unwrap();
     refused(&["run", "--config", unknown.to_str().unwrap()], "tend");
+    // A run-only key in a command that does not use it is refused, not ignored.
+    let run_only = dir.join("run_only.toml");
+    std::fs::write(&run_only, "t_max = 5.0\n").unwrap();
+    let cfg = run_only.to_str().unwrap();
+    refused(&["steady", "--config", cfg], "t_max");
+    refused(&["sweep", "--config", cfg, "--ca", "0.01"], "t_max");
+    refused_as_is(&["critical", "--config", cfg], "t_max");
+    let ca_in_file = dir.join("ca.toml");
+    std::fs::write(&ca_in_file, "ca = 0.02\n").unwrap();
+    refused(
+        &[
+            "sweep",
+            "--config",
+            ca_in_file.to_str().unwrap(),
+            "--ca",
+            "0.01",
+        ],
+        "ca",
+    );
     let malformed = dir.join("malformed.toml");
     std::fs::write(&malformed, "ca = = 0.01\n").unwrap();
     let res = capsim(&["run", "--config", malformed.to_str().unwrap()]);

@@ -190,6 +190,7 @@ impl ProblemSpec {
 
     /// Checks every field, naming the first one out of range.
     pub fn validate(&self) -> Result<(), CapsimError> {
+        self.shape.validate()?;
         let ca = self.capillary_number;
         if !CAPILLARY_NUMBER_RANGE.contains(&ca) {
             return Err(CapsimError::invalid("ca", ca, "a number in [1e-6, 1e3]"));

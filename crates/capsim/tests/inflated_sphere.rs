@@ -54,3 +54,16 @@ fn inflated_sphere_loads_and_rest() {
         assert!(w < &t, "quantity {k}: {w:.2e} ≥ {t:.0e}");
     }
 }
+
+/// A specification built by hand with an impossible shape is refused by `build`, naming it.
+#[test]
+fn hand_built_invalid_shapes_are_refused() {
+    let mut spec = ProblemSpec::new(Shape::unit_sphere(), LawSpec::NeoHookean, 0.05);
+    spec.shape.b = 0.0;
+    let e = spec.build().unwrap_err().to_string();
+    assert!(e.starts_with("invalid semi-axes (B) = 0"), "{e}");
+    spec.shape.b = 1.0;
+    spec.shape.clustering = 1.0;
+    let e = spec.build().unwrap_err().to_string();
+    assert!(e.starts_with("invalid clustering = 1"), "{e}");
+}

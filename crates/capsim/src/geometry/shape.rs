@@ -98,12 +98,26 @@ pub struct Shape {
 impl Shape {
     /// A shape with explicit semi-axes, checked for the kind's constraints.
     pub fn with_semi_axes(kind: ShapeKind, a: f64, b: f64) -> Result<Self, CapsimError> {
+        let shape = Shape {
+            kind,
+            a,
+            b,
+            clustering: DEFAULT_CLUSTERING,
+        };
+        shape.validate()?;
+        Ok(shape)
+    }
+
+    /// Checks the semi-axes (finite, > 0, and the kind's constraints) and the clustering α of
+    /// the label map (in [0, 1)).
+    pub fn validate(&self) -> Result<(), CapsimError> {
+        let (a, b) = (self.a, self.b);
         for (name, v) in [("semi-axes (A)", a), ("semi-axes (B)", b)] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(CapsimError::invalid(name, v, "a finite number > 0"));
             }
         }
-        match kind {
+        match self.kind {
             ShapeKind::Sphere if (a - b).abs() > 1e-12 * b => {
                 return Err(CapsimError::invalid(
                     "semi-axes",
@@ -119,12 +133,14 @@ impl Shape {
             }
             _ => {}
         }
-        Ok(Shape {
-            kind,
-            a,
-            b,
-            clustering: DEFAULT_CLUSTERING,
-        })
+        if !(0.0..1.0).contains(&self.clustering) {
+            return Err(CapsimError::invalid(
+                "clustering",
+                self.clustering,
+                "a number in [0, 1)",
+            ));
+        }
+        Ok(())
     }
 
     /// The isovolumic shape (volume 4π/3) of the given aspect ratio A/B.
