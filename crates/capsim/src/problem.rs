@@ -243,7 +243,8 @@ impl ProblemSpec {
             reference_arclength,
             reference_volume: 0.0,
         };
-        problem.reference_volume = problem.volume(&problem.reference_nodes.clone());
+        let v0 = problem.volume(&problem.reference_nodes);
+        problem.reference_volume = v0;
         Ok(problem)
     }
 }
