@@ -42,6 +42,14 @@ pub enum CapsimError {
         /// Why the last solve failed.
         cause: String,
     },
+    /// A budget of the computation (time limit, steps, stages) ran out.
+    #[error("stopped: {budget} was reached ({doing})")]
+    BudgetExhausted {
+        /// The budget, with its setting, e.g. `the time limit of 900 s (max_seconds)`.
+        budget: String,
+        /// What was being computed.
+        doing: String,
+    },
     /// The eigenvalue solver of the stability analysis failed.
     #[error("eigenvalue solver failed on the {size}×{size} linearised dynamics")]
     EigenSolverFailed {
@@ -58,6 +66,13 @@ impl CapsimError {
             value: value.to_string(),
             expected: expected.to_string(),
         }
+    }
+}
+
+impl CapsimError {
+    /// True for [`CapsimError::BudgetExhausted`]: the computation was stopped, not answered.
+    pub fn is_budget(&self) -> bool {
+        matches!(self, CapsimError::BudgetExhausted { .. })
     }
 }
 

@@ -14,6 +14,14 @@ pub fn deformation(problem: &Problem, m: &Meridian) -> f64 {
     (p - q) / (p + q)
 }
 
+/// Taylor's deformation `(L − B)/(L + B)` of the deformed shape, from its pole half-length
+/// L = a and equatorial radius B = b alone (no reference): equal to [`deformation`] for a
+/// sphere; for another reference shape it is not zero at rest.
+pub fn taylor_deformation(problem: &Problem, m: &Meridian) -> f64 {
+    let (a, b) = problem.semi_axes(m);
+    (a - b) / (a + b)
+}
+
 /// Largest meridional stretch λ_s over the membrane, pole and equator included (interpolated
 /// there).
 pub fn max_meridional_stretch(problem: &Problem, membrane: &MembraneState) -> f64 {
@@ -56,6 +64,8 @@ pub fn volume_drift(problem: &Problem, m: &Meridian) -> f64 {
 pub struct Observables {
     /// Deformation D, [`deformation`].
     pub deformation: f64,
+    /// Taylor's (L − B)/(L + B), [`taylor_deformation`].
+    pub taylor_deformation: f64,
     /// [`max_stretch`]: max λ_s (capsule), a/A (drop).
     pub max_stretch: f64,
     /// σ_ss at the equator, [`equator_tension`].
@@ -71,6 +81,7 @@ impl Observables {
     pub fn with_mechanics(problem: &Problem, m: &Meridian, membrane: &MembraneState) -> Self {
         Observables {
             deformation: deformation(problem, m),
+            taylor_deformation: taylor_deformation(problem, m),
             max_stretch: max_stretch(problem, m, membrane),
             equator_tension: equator_tension(problem, membrane),
             semi_axes: problem.semi_axes(m),

@@ -81,6 +81,27 @@ impl ShapeKind {
     }
 }
 
+/// Accepted reference semi-axes A, B (units d, the radius of the sphere of equal volume: an
+/// isovolumic shape has them of order 1).
+pub const SEMI_AXIS_RANGE: std::ops::RangeInclusive<f64> = 1e-2..=1e2;
+
+/// Accepted aspect ratios A/B: beyond 10:1 (or 1:10) the default resolution no longer resolves
+/// the ends and the transient becomes too stiff to be useful.
+pub const ASPECT_RANGE: std::ops::RangeInclusive<f64> = 0.1..=10.0;
+
+/// Checks an aspect ratio A/B against [`ASPECT_RANGE`], blaming `field`.
+fn check_aspect(field: &str, aspect: f64) -> Result<(), CapsimError> {
+    if ASPECT_RANGE.contains(&aspect) {
+        Ok(())
+    } else {
+        Err(CapsimError::invalid(
+            field,
+            aspect,
+            "a number in [0.1, 10] (A/B, the axial over the equatorial semi-axis)",
+        ))
+    }
+}
+
 /// A reference shape with its semi-axes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -108,19 +129,23 @@ impl Shape {
         Ok(shape)
     }
 
-    /// Checks the semi-axes (finite, > 0, and the kind's constraints) and the clustering α of
-    /// the label map (in [0, 1)).
+    /// Checks the semi-axes (in [`SEMI_AXIS_RANGE`], A/B in [`ASPECT_RANGE`], and the kind's
+    /// constraints) and the clustering α of the label map (in [0, 1)).
     pub fn validate(&self) -> Result<(), CapsimError> {
         let (a, b) = (self.a, self.b);
-        for (name, v) in [("semi-axes (A)", a), ("semi-axes (B)", b)] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(CapsimError::invalid(name, v, "a finite number > 0"));
-            }
+        let (lo, hi) = (*SEMI_AXIS_RANGE.start(), *SEMI_AXIS_RANGE.end());
+        if !(SEMI_AXIS_RANGE.contains(&a) && SEMI_AXIS_RANGE.contains(&b)) {
+            return Err(CapsimError::invalid(
+                "semi_axes",
+                format!("{a},{b}"),
+                &format!("two numbers in [{lo:e}, {hi:e}] (lengths in units of d)"),
+            ));
         }
+        check_aspect("semi_axes (A/B)", a / b)?;
         match self.kind {
             ShapeKind::Sphere if (a - b).abs() > 1e-12 * b => {
                 return Err(CapsimError::invalid(
-                    "semi-axes",
+                    "semi_axes",
                     format!("{a},{b}"),
                     "A = B for a sphere (a spheroid otherwise)",
                 ))
@@ -145,13 +170,7 @@ impl Shape {
 
     /// The isovolumic shape (volume 4π/3) of the given aspect ratio A/B.
     pub fn isovolumic(kind: ShapeKind, aspect: f64) -> Result<Self, CapsimError> {
-        if !(aspect.is_finite() && aspect > 0.0) {
-            return Err(CapsimError::invalid(
-                "aspect",
-                aspect,
-                "a finite number > 0",
-            ));
-        }
+        check_aspect("aspect", aspect)?;
         if kind == ShapeKind::Sphere && (aspect - 1.0).abs() > 1e-12 {
             return Err(CapsimError::invalid(
                 "aspect",

@@ -204,12 +204,16 @@ pub fn trace_branch(
             metric_dot(&d, &t_fixed, w.len() / 2 - 1)
         };
         let start = SteadyUnknowns::from_vector(&predicted, m);
-        let Ok(state) = newton(problem, &start, Some(&arclength), &opts.newton) else {
-            step *= 0.5;
-            if step < 1e-6 {
-                break BranchEnd::StepCollapsed;
+        let state = match newton(problem, &start, Some(&arclength), &opts.newton) {
+            Ok(state) => state,
+            Err(e) if e.is_budget() => return Err(e),
+            Err(_) => {
+                step *= 0.5;
+                if step < 1e-6 {
+                    break BranchEnd::StepCollapsed;
+                }
+                continue;
             }
-            continue;
         };
         let w = state.unknowns.to_vector();
         let (new_tangent, _) = secant(&w, &current, m);

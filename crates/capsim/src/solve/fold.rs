@@ -86,8 +86,10 @@ pub fn refine_fold(
             refined = true;
             break;
         }
-        let Ok(u) = ca_at_pole(problem, a_new, &nearest.2.clone(), opts) else {
-            break;
+        let u = match ca_at_pole(problem, a_new, &nearest.2.clone(), opts) {
+            Ok(u) => u,
+            Err(e) if e.is_budget() => return Err(e),
+            Err(_) => break,
         };
         let ca = u.capillary_number;
         // Replace the sample of lowest Ω.

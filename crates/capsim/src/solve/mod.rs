@@ -3,6 +3,7 @@
 //! stability and fold with the mesh study, and the paper-style transient bounds.
 
 pub mod bounds;
+pub mod budget;
 pub mod continuation;
 pub mod fold;
 pub mod newton;

@@ -6,6 +6,7 @@
 //! solution, the max norm less than doubles); converged when `‖F‖_∞ < tol`.
 
 use crate::error::CapsimError;
+use crate::solve::budget::Deadline;
 use faer::prelude::*;
 use faer::Mat;
 
@@ -19,6 +20,9 @@ pub struct NewtonOptions {
     pub max_iterations: usize,
     /// Smallest damping factor α of the line search before giving up (default 1e-3).
     pub min_damping: f64,
+    /// Wall-clock limit, checked before and after every Jacobian (default none).
+    #[cfg_attr(feature = "serde", serde(skip))]
+    pub deadline: Deadline,
 }
 
 impl Default for NewtonOptions {
@@ -27,6 +31,7 @@ impl Default for NewtonOptions {
             tol: 1e-10,
             max_iterations: 40,
             min_damping: 1e-3,
+            deadline: Deadline::none(),
         }
     }
 }
@@ -85,7 +90,9 @@ pub fn damped_newton(
         if r0 < opts.tol {
             break;
         }
+        opts.deadline.check("Newton's method")?;
         let a = jacobian(&w, &res);
+        opts.deadline.check("Newton's method")?;
         let size = w.len();
         let b = Mat::<f64>::from_fn(size, 1, |i, _| -res[i]);
         let delta = a.partial_piv_lu().solve(&b);

@@ -18,6 +18,7 @@ use crate::error::CapsimError;
 use crate::geometry::meridian::Meridian;
 use crate::geometry::redistribute::arclength_fractions;
 use crate::problem::Problem;
+use crate::solve::budget::Deadline;
 use crate::solve::newton::{damped_newton, NewtonOptions, NewtonReport};
 use faer::Mat;
 use rayon::prelude::*;
@@ -113,12 +114,22 @@ pub fn residual(problem: &Problem, w: &[f64]) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// Jacobian of the steady equations w.r.t. (y, μ, Ω): (2M+1) × (2M+2).
-fn jacobian(problem: &Problem, w: &[f64], res: &[f64], dca: &[f64]) -> Mat<f64> {
+/// Once `deadline` has passed the remaining columns are NaN (Newton then stops on the deadline).
+fn jacobian(
+    problem: &Problem,
+    w: &[f64],
+    res: &[f64],
+    dca: &[f64],
+    deadline: &Deadline,
+) -> Mat<f64> {
     let m = problem.nodes();
     let n = 2 * m + 1;
     let columns: Vec<Vec<f64>> = (0..2 * m)
         .into_par_iter()
         .map(|k| {
+            if deadline.passed() {
+                return vec![f64::NAN; n];
+            }
             let h = 1e-7 * w[k].abs().max(0.1);
             let mut wp = w.to_vec();
             wp[k] += h;
@@ -198,7 +209,7 @@ pub fn newton(
     let square_jacobian = |v: &[f64], _res: &[f64]| -> Mat<f64> {
         let w = expand(v);
         let r = full(&w);
-        let jw = jacobian(problem, &w, &r[..n], &r[size..]);
+        let jw = jacobian(problem, &w, &r[..n], &r[size..], &opts.deadline);
         let mut a = Mat::<f64>::zeros(size, size);
         for i in 0..n {
             for k in 0..size {
@@ -226,7 +237,8 @@ pub fn newton(
         damped_newton(&value, &square_jacobian, &admissible, &w0[..size], opts)?;
     let w = expand(&report.solution);
     let r = full(&w);
-    let jw = jacobian(problem, &w, &r[..n], &r[size..]);
+    // The converged state's Jacobian (for its stability) is completed whatever the deadline.
+    let jw = jacobian(problem, &w, &r[..n], &r[size..], &Deadline::none());
     Ok(SteadyState {
         unknowns: SteadyUnknowns::from_vector(&w, m),
         residuals: report.residuals,
@@ -255,10 +267,14 @@ pub fn solve_steady(
 ) -> Result<SteadyState, CapsimError> {
     let target = problem.capillary_number();
     steady_without_transient(problem, start, opts).or_else(|e| {
+        if e.is_budget() {
+            return Err(e);
+        }
         // Hybrid fallback: relax by the transient to a coarse tolerance, then Newton.
         let coarse = crate::solve::transient::TransientOptions {
             tol: 1e-3,
             t_max: 20.0,
+            deadline: opts.deadline,
             ..Default::default()
         };
         let relaxed = crate::solve::transient::run_transient(problem, &coarse, &mut |_| {});
@@ -279,10 +295,11 @@ pub fn steady_without_transient(
     opts: &NewtonOptions,
 ) -> Result<SteadyState, CapsimError> {
     let target = problem.capillary_number();
-    if let Ok(s) = newton(problem, &at(start, target), None, opts) {
-        return Ok(s);
+    match newton(problem, &at(start, target), None, opts) {
+        Ok(s) => Ok(s),
+        Err(e) if e.is_budget() => Err(e),
+        Err(_) => natural_continuation(problem, start, opts),
     }
-    natural_continuation(problem, start, opts)
 }
 
 /// Natural continuation in Ω from a small value up to the problem's Ω.
@@ -319,6 +336,7 @@ fn natural_continuation(
                 ca = next_ca;
                 step *= 1.5;
             }
+            Err(e) if e.is_budget() => return Err(e),
             Err(e) => {
                 step *= 0.5;
                 if step < 1e-6 * target {

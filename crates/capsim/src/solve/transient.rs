@@ -18,6 +18,7 @@ use crate::geometry::meridian::Meridian;
 use crate::geometry::redistribute::redistribute;
 use crate::observables::{deformation, equator_tension, max_stretch};
 use crate::problem::Problem;
+use crate::solve::budget::Deadline;
 use crate::solve::rkc::{rkc_step, spectral_radius, stages_for, MAX_STAGES};
 
 /// Why a run stopped.
@@ -49,7 +50,8 @@ impl Status {
 }
 
 /// Settings of a transient run.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct TransientOptions {
     /// Final time (units 1/G).
     pub t_max: f64,
@@ -61,7 +63,20 @@ pub struct TransientOptions {
     pub rtol: f64,
     /// Absolute local error tolerance of the integrator (units d).
     pub atol: f64,
+    /// Most accepted time steps (default [`MAX_STEPS`]); the run fails with its reason beyond.
+    pub max_steps: usize,
+    /// Wall-clock limit, checked every step (default none).
+    #[cfg_attr(feature = "serde", serde(skip))]
+    pub deadline: Deadline,
 }
+
+/// Default budget of accepted time steps: the default problems take a few hundred; a run that
+/// needs more is too stiff for explicit stepping at this resolution and Ω.
+pub const MAX_STEPS: usize = 100_000;
+
+/// Smallest time step that the RKC stability bound may impose (units 1/G) before the run is
+/// refused as too stiff for explicit time stepping.
+pub const MIN_STABLE_STEP: f64 = 1e-12;
 
 impl Default for TransientOptions {
     fn default() -> Self {
@@ -71,6 +86,8 @@ impl Default for TransientOptions {
             burst_stretch: 4.0,
             rtol: 1e-8,
             atol: 1e-10,
+            max_steps: MAX_STEPS,
+            deadline: Deadline::none(),
         }
     }
 }
@@ -227,8 +244,11 @@ pub fn run_transient(
             since_rho = 0;
         }
         let h_max_stable = 0.653 * (MAX_STAGES * MAX_STAGES) as f64 / rho;
+        if let Some(stop) = budget_stop(opts, steps, t, rho, h_max_stable) {
+            break stop;
+        }
         h = h.min(opts.t_max - t).min(h_max_stable).max(1e-14);
-        let s = stages_for(h, rho).max(2);
+        let s = stages_for(h, rho).clamp(2, MAX_STAGES);
         let mut yn = rkc_step(&f, &y, &f0, h, s);
         let (mut fn_, mut sn, mut pn) = rate(problem, &yn);
         evaluations += s;
@@ -281,6 +301,37 @@ pub fn run_transient(
     }
 }
 
+/// A budget that stops the run before the next step, if one does: the stability bound of RKC
+/// with [`MAX_STAGES`] stages below [`MIN_STABLE_STEP`] (too stiff for explicit stepping), the
+/// step budget, or the deadline.
+fn budget_stop(
+    opts: &TransientOptions,
+    steps: usize,
+    t: f64,
+    rho: f64,
+    h_max_stable: f64,
+) -> Option<(Status, String)> {
+    if h_max_stable.is_nan() || h_max_stable < MIN_STABLE_STEP {
+        let reason = format!(
+            "too stiff for explicit time stepping: the spectral radius {rho:.1e} allows steps of \
+             {h_max_stable:.1e} only with {MAX_STAGES} RKC stages (lower C or raise Ω; the steady \
+             solver does not have this limit)"
+        );
+        return Some((Status::Failed, reason));
+    }
+    if steps >= opts.max_steps {
+        let reason = format!(
+            "step budget of {} steps (max_steps) used up at t = {t:.4}",
+            opts.max_steps
+        );
+        return Some((Status::Failed, reason));
+    }
+    opts.deadline
+        .check(&format!("transient at t = {t:.4}"))
+        .err()
+        .map(|e| (Status::Failed, e.to_string()))
+}
+
 /// Why the run stops before the next step, if it does: steady, burst, t-max, or a collapsed
 /// step size.
 fn stopping(
@@ -309,7 +360,7 @@ fn stopping(
         return Some((Status::Burst, reason));
     }
     if t >= opts.t_max {
-        return Some(verdict_at_t_max(problem, y, history, opts.t_max));
+        return Some(verdict_at_t_max(problem, y, history, opts));
     }
     if h < 1e-12 {
         return Some((
@@ -328,8 +379,9 @@ fn verdict_at_t_max(
     problem: &Problem,
     y: &[f64],
     history: &[HistoryPoint],
-    t_max: f64,
+    opts: &TransientOptions,
 ) -> (Status, String) {
+    let t_max = opts.t_max;
     let last = history
         .last()
         .copied()
@@ -346,14 +398,15 @@ fn verdict_at_t_max(
             "deformation still growing at t_max = {t_max} (D from {:.4} to {:.4} over the last 10%)",
             earlier.deformation, last.deformation
         );
-        match stable_steady_state_from(problem, y) {
-            Some(d) => (
+        match stable_steady_state_from(problem, y, opts.deadline) {
+            Err(e) => (Status::Failed, format!("{growing}; {e}")),
+            Ok(Some(d)) => (
                 Status::Unfinished,
                 format!(
                     "{growing}; a stable steady state exists at this Ω (D = {d:.4}): raise t_max"
                 ),
             ),
-            None => (
+            Ok(None) => (
                 Status::Burst,
                 format!("{growing}, and no stable steady state is found from the current shape"),
             ),
@@ -380,11 +433,25 @@ fn verdict_at_t_max(
 /// D of the stable steady state that Newton's method reaches from the node positions `y` at the
 /// problem's Ω (directly, or by natural continuation in Ω from that shape), if it reaches one;
 /// without the steady solver's transient fallback, since this is called from a transient.
-fn stable_steady_state_from(problem: &Problem, y: &[f64]) -> Option<f64> {
+/// `Err` only when the deadline stopped the search (then nothing is known).
+fn stable_steady_state_from(
+    problem: &Problem,
+    y: &[f64],
+    deadline: Deadline,
+) -> Result<Option<f64>, crate::error::CapsimError> {
     use crate::solve::newton::NewtonOptions;
     use crate::solve::stability::unstable_modes;
     use crate::solve::steady::steady_without_transient;
     let start = Meridian::from_vector(y, problem.nodes());
-    let state = steady_without_transient(problem, &start, &NewtonOptions::default()).ok()?;
-    (unstable_modes(problem, &state).ok()? == 0).then(|| deformation(problem, state.meridian()))
+    let opts = NewtonOptions {
+        deadline,
+        ..Default::default()
+    };
+    let state = match steady_without_transient(problem, &start, &opts) {
+        Ok(state) => state,
+        Err(e) if e.is_budget() => return Err(e),
+        Err(_) => return Ok(None),
+    };
+    let stable = unstable_modes(problem, &state).is_ok_and(|n| n == 0);
+    Ok(stable.then(|| deformation(problem, state.meridian())))
 }
