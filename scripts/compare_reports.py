@@ -32,8 +32,10 @@ def close(a, b, rtol):
 def compare_csv(old, new, rtol):
     """Cells compared by column name; added or removed columns are listed."""
     out = []
-    a = list(csv.DictReader(old.open()))
-    b = list(csv.DictReader(new.open()))
+    def rows(path):
+        return list(csv.DictReader(l for l in path.open() if not l.startswith("#")))
+    a = rows(old)
+    b = rows(new)
     ca = list(a[0].keys()) if a else []
     cb = list(b[0].keys()) if b else []
     for c in cb:

@@ -62,6 +62,14 @@ fn unit_interval(s: &str) -> Result<f64, String> {
     }
 }
 
+fn node_count(s: &str) -> Result<usize, String> {
+    use capsim::problem::{MAX_NODES, MIN_NODES};
+    match s.trim().parse::<usize>() {
+        Ok(n) if (MIN_NODES..=MAX_NODES).contains(&n) => Ok(n),
+        _ => Err(format!("expected an integer in [{MIN_NODES}, {MAX_NODES}]")),
+    }
+}
+
 fn semi_axes(s: &str) -> Result<[f64; 2], String> {
     let v: Vec<&str> = s.split(',').collect();
     let msg = || "expected A,B with two finite numbers > 0".to_string();
@@ -80,30 +88,34 @@ pub struct ModelArgs {
     #[arg(long)]
     pub shape: Option<String>,
     /// Aspect ratio A/B of the isovolumic reference shape (V = 4π/3).
-    #[arg(long, value_parser = positive)]
+    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
     pub aspect: Option<f64>,
     /// Explicit reference semi-axes A,B (instead of --aspect).
-    #[arg(long, value_parser = semi_axes)]
+    #[arg(long, value_parser = semi_axes, allow_hyphen_values = true)]
     pub semi_axes: Option<[f64; 2]>,
     /// Membrane law: mooney, neo-hookean, skalak or drop.
     #[arg(long)]
     pub law: Option<String>,
     /// Mooney nonlinearity ψ' in [0, 1] (0 = neo-Hookean).
-    #[arg(long, value_parser = unit_interval)]
+    #[arg(long, value_parser = unit_interval, allow_hyphen_values = true)]
     pub psi: Option<f64>,
     /// Skalak area-dilatation parameter C ≥ 0.
-    #[arg(long, value_parser = non_negative)]
+    #[arg(long, value_parser = non_negative, allow_hyphen_values = true)]
     pub skalak_c: Option<f64>,
     /// Capillary number Ω = μGd/E_s (for a drop μGd/γ), > 0; for `sweep` a list
     /// `0.01,0.02` or a range `start:stop:step`.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub ca: Option<String>,
     /// Viscosity ratio λ (only 1 is implemented: steady shapes do not depend on it).
-    #[arg(long, value_parser = positive)]
+    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
     pub lambda: Option<f64>,
-    /// Material points on the quarter meridian, equator to pole.
-    #[arg(long)]
+    /// Material points on the quarter meridian, equator to pole (4–1024).
+    #[arg(long, value_parser = node_count, allow_hyphen_values = true)]
     pub nodes: Option<usize>,
+    /// Time limit of the computation in seconds (default 900): past it the run or solve stops
+    /// with status failed and says so.
+    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
+    pub max_seconds: Option<f64>,
     /// Use the tangential load as printed in the paper's (3.10a), q_s/λ_s² (a misprint; only
     /// to show its effect).
     #[arg(long)]
@@ -119,13 +131,13 @@ pub struct RunArgs {
     #[command(flatten)]
     pub model: ModelArgs,
     /// Final time, in units of 1/G.
-    #[arg(long, value_parser = positive)]
+    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
     pub t_max: Option<f64>,
     /// Steady when the max surface speed (units Gd) falls below this.
-    #[arg(long, value_parser = positive)]
+    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
     pub tol: Option<f64>,
     /// Burst when max λ_s (capsule) or a/A (drop) exceeds this.
-    #[arg(long, value_parser = positive)]
+    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
     pub burst_stretch: Option<f64>,
     /// Output directory.
     #[arg(long)]
@@ -144,7 +156,7 @@ pub struct SweepArgs {
     #[arg(long)]
     pub continuation: bool,
     /// Largest Ω searched by continuation.
-    #[arg(long, value_parser = positive)]
+    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
     pub ca_max: Option<f64>,
     /// Keep the points already in the output's sweep.csv and compute only the missing ones.
     #[arg(long)]
@@ -163,10 +175,10 @@ pub struct CriticalArgs {
     #[command(flatten)]
     pub model: ModelArgs,
     /// Largest Ω searched for a fold.
-    #[arg(long, value_parser = positive)]
+    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
     pub ca_max: Option<f64>,
     /// Also bracket Ω_c by transient runs at this spacing in Ω (the paper's procedure).
-    #[arg(long, value_parser = positive)]
+    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
     pub bounds: Option<f64>,
     /// Print the result as JSON on stdout.
     #[arg(long)]
@@ -201,7 +213,7 @@ pub struct ValidateArgs {
 }
 
 /// The configuration file: every key optional, unknown keys rejected.
-#[derive(Debug, Deserialize, Default)]
+#[derive(Debug, Deserialize, Default, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct FileConfig {
     pub shape: Option<String>,
@@ -210,15 +222,47 @@ pub struct FileConfig {
     pub law: Option<String>,
     pub psi: Option<f64>,
     pub skalak_c: Option<f64>,
-    pub ca: Option<f64>,
+    pub ca: Option<CaValue>,
     pub lambda: Option<f64>,
     pub nodes: Option<usize>,
+    pub max_seconds: Option<f64>,
     pub t_max: Option<f64>,
     pub tol: Option<f64>,
     pub burst_stretch: Option<f64>,
     pub out: Option<PathBuf>,
     pub paper_qs_factor: Option<bool>,
 }
+
+/// The `ca` key of the configuration file: a number (run, steady), or for sweep also a list
+/// of numbers or a range text `"start:stop:step"`.
+#[derive(Debug, Deserialize, Clone, PartialEq)]
+#[serde(untagged)]
+pub enum CaValue {
+    /// One capillary number.
+    Number(f64),
+    /// A list of capillary numbers (sweep).
+    List(Vec<f64>),
+    /// A list or range as text, as the flag takes it (sweep).
+    Text(String),
+}
+
+impl CaValue {
+    /// The value as the flag would have spelled it.
+    pub fn as_flag_text(&self) -> String {
+        match self {
+            CaValue::Number(v) => format!("{v}"),
+            CaValue::List(v) => v
+                .iter()
+                .map(|x| format!("{x}"))
+                .collect::<Vec<_>>()
+                .join(","),
+            CaValue::Text(t) => t.clone(),
+        }
+    }
+}
+
+/// Default time limit of a computation (seconds).
+pub const DEFAULT_MAX_SECONDS: f64 = 900.0;
 
 /// Default number of material points on the quarter meridian.
 pub const DEFAULT_NODES: usize = 32;
@@ -251,18 +295,25 @@ pub fn read_config(path: &Option<PathBuf>) -> Result<FileConfig, InputError> {
     let Some(path) = path else {
         return Ok(FileConfig::default());
     };
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| InputError(format!("config: cannot read {}: {e}", path.display())))?;
+    let shown = path.display();
+    let bytes = std::fs::read(path).map_err(|e| {
+        InputError(format!(
+            "invalid config = {shown}: cannot read it ({})",
+            super::output::io_words(&e)
+        ))
+    })?;
+    let text = String::from_utf8(bytes)
+        .map_err(|_| InputError(format!("invalid config = {shown}: not a UTF-8 text file")))?;
     toml::from_str(&text).map_err(|e| {
         let msg = e.message().replace('\n', " ");
         let place = e.span().map(|span| {
-            let line_no = text[..span.start].matches('\n').count() + 1;
+            let line_no = text.get(..span.start).unwrap_or("").matches('\n').count() + 1;
             let line = text.lines().nth(line_no - 1).unwrap_or("").trim();
+            let line: String = line.chars().take(60).collect();
             format!(" line {line_no} `{line}`")
         });
         InputError(format!(
-            "config {}:{}: {msg}",
-            path.display(),
+            "invalid config = {shown}:{}: {msg}",
             place.unwrap_or_default()
         ))
     })
@@ -279,6 +330,20 @@ fn check_range(field: &str, v: f64, ok: bool, expected: &str) -> Result<f64, Inp
 }
 
 impl ModelArgs {
+    /// The time limit (flag over file over [`DEFAULT_MAX_SECONDS`]).
+    pub fn max_seconds(&self, file: &FileConfig) -> Result<f64, InputError> {
+        let v = self
+            .max_seconds
+            .or(file.max_seconds)
+            .unwrap_or(DEFAULT_MAX_SECONDS);
+        check_range(
+            "max_seconds",
+            v,
+            v.is_finite() && v > 0.0,
+            "a finite number of seconds > 0",
+        )
+    }
+
     /// Merges flags over the file and checks every field.
     pub fn resolve(&self, file: &FileConfig) -> Result<ProblemSpec, InputError> {
         self.resolve_with_nodes(file, DEFAULT_NODES)
@@ -328,7 +393,16 @@ impl ModelArgs {
                     "invalid ca = {text}: expected a number in [1e-6, 1e3]"
                 ))
             })?,
-            None => file.ca.unwrap_or(DEFAULT_CA),
+            None => match &file.ca {
+                None => DEFAULT_CA,
+                Some(CaValue::Number(v)) => *v,
+                Some(other) => {
+                    return Err(InputError(format!(
+                        "invalid ca = {} in the config file: expected one number in [1e-6, 1e3] (a list is for sweep)",
+                        other.as_flag_text()
+                    )))
+                }
+            },
         };
         let spec = ProblemSpec {
             shape,
@@ -387,6 +461,14 @@ fn law_spec(name: &str, psi: Option<f64>, skalak_c: Option<f64>) -> Result<LawSp
 }
 
 impl RunArgs {
+    /// The output directory: flag over file over `default`.
+    pub fn out_dir(&self, file: &FileConfig, default: &str) -> PathBuf {
+        self.out
+            .clone()
+            .or(file.out.clone())
+            .unwrap_or_else(|| default.into())
+    }
+
     /// Transient options: flags over the file over the defaults.
     pub fn transient_options(&self, file: &FileConfig) -> Result<TransientOptions, InputError> {
         let d = TransientOptions::default();

@@ -17,11 +17,14 @@ macro_rules! out {
 }
 
 mod args;
+mod critical;
 mod output;
+mod provenance;
 mod reproduce;
 mod run;
 mod shapes;
-mod solve;
+mod steady;
+mod sweep;
 mod validate;
 
 use args::{Cli, Command};
@@ -64,6 +67,54 @@ pub fn write_stdout(args: std::fmt::Arguments, newline: bool) {
     }
 }
 
+/// Longest error line printed (bytes, before the ellipsis).
+const MAX_MESSAGE: usize = 400;
+
+/// One clean line of an error message: control characters shown as `\u{..}`, whitespace runs
+/// collapsed, the parser libraries' type names in words, no OS error numbers, at most
+/// [`MAX_MESSAGE`] bytes.
+pub fn clean_message(text: &str) -> String {
+    let mut line = String::new();
+    for c in text.chars() {
+        if c == '\n' || c == '\t' || c == '\r' {
+            if !line.ends_with(' ') {
+                line.push(' ');
+            }
+        } else if c.is_control() {
+            line.push_str(&c.escape_unicode().to_string());
+        } else {
+            line.push(c);
+        }
+    }
+    let words = [
+        ("expected f64", "expected a number"),
+        ("expected usize", "expected a non-negative integer"),
+        ("expected a boolean", "expected true or false"),
+        ("invalid type: floating point", "invalid type: number"),
+        (
+            "data did not match any variant of untagged enum CaValue",
+            "expected a number, a list of numbers or a text \"start:stop:step\"",
+        ),
+        ("invalid digit found in string", "not a number"),
+    ];
+    for (from, to) in words {
+        line = line.replace(from, to);
+    }
+    while let Some(i) = line.find(" (os error") {
+        let end = line[i..].find(')').map_or(line.len(), |k| i + k + 1);
+        line.replace_range(i..end, "");
+    }
+    let line = line.trim().to_string();
+    if line.len() <= MAX_MESSAGE {
+        return line;
+    }
+    let mut cut = MAX_MESSAGE;
+    while !line.is_char_boundary(cut) {
+        cut -= 1;
+    }
+    format!("{}…", &line[..cut])
+}
+
 /// The exit status of a run's or a steady solve's status (see the crate docs).
 fn exit_code(status: &str) -> ExitCode {
     match status {
@@ -92,17 +143,19 @@ fn main() -> ExitCode {
             let line = text.lines().next().unwrap_or("error: bad arguments");
             // Keep the parser's "did you mean" suggestion on the same line.
             match text.lines().find(|l| l.trim_start().starts_with("tip:")) {
-                Some(tip) => eprintln!("{line} ({})", tip.trim()),
-                None => eprintln!("{line}"),
+                Some(tip) => eprintln!("{}", clean_message(&format!("{line} ({})", tip.trim()))),
+                None => eprintln!("{}", clean_message(line)),
             }
             return ExitCode::from(2);
         }
     };
     let result = match cli.command {
         Command::Run(a) => run::run(&a).map(|status| exit_code(&status)),
-        Command::Steady(a) => solve::steady(&a).map(|status| exit_code(&status)),
-        Command::Sweep(a) => solve::sweep(&a).map(|_| ExitCode::SUCCESS),
-        Command::Critical(a) => solve::critical(&a).map(|_| ExitCode::SUCCESS),
+        Command::Steady(a) => steady::steady(&a).map(|status| exit_code(&status)),
+        Command::Sweep(a) => {
+            sweep::sweep(&a).map(|all| exit_code(if all { "steady" } else { "failed" }))
+        }
+        Command::Critical(a) => critical::critical(&a).map(ExitCode::from),
         Command::Shapes(a) => shapes::shapes(&a).map(|_| ExitCode::SUCCESS),
         Command::Reproduce(a) => reproduce::reproduce(&a).map(|_| ExitCode::SUCCESS),
         Command::Validate(a) => validate::validate(&a).map(|_| ExitCode::SUCCESS),
@@ -111,10 +164,10 @@ fn main() -> ExitCode {
         Ok(code) => code,
         Err(e) => {
             if let Some(input) = e.downcast_ref::<InputError>() {
-                eprintln!("error: {input}");
+                eprintln!("error: {}", clean_message(&input.to_string()));
                 ExitCode::from(2)
             } else {
-                eprintln!("error: {e:#}");
+                eprintln!("error: {}", clean_message(&format!("{e:#}")));
                 ExitCode::from(1)
             }
         }

@@ -2,7 +2,8 @@
 //! atomically into the output directory.
 
 use super::args::ReproduceArgs;
-use super::output::write_atomic;
+use super::output::OutputDir;
+use super::provenance::Provenance;
 use anyhow::Result;
 use capsim_report::compute::Resolution;
 use capsim_report::Progress;
@@ -37,20 +38,24 @@ fn progress() -> ProgressBar {
     pb
 }
 
+/// The report's completeness markers: removed first, written last.
+const MARKERS: [&str; 2] = ["report.md", "report.html"];
+
 /// Runs the command.
 pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
-    // Refuse an unusable output directory before a minute of computing.
-    std::fs::create_dir_all(&args.out).map_err(|e| {
-        super::InputError(format!(
-            "invalid out = {}: cannot create the directory ({e})",
-            args.out.display()
-        ))
-    })?;
+    // Refuse an unusable output directory before minutes of computing.
+    let out = OutputDir::prepare(&args.out, &MARKERS)?;
     let bar = Bar(progress());
-    let report = capsim_report::reproduce(Resolution::new(args.quick), &bar)?;
+    let provenance = Provenance::current();
+    let lines = vec![provenance.one_line()];
+    let report = capsim_report::reproduce(Resolution::new(args.quick), &bar, &lines)?;
+    let (markers, others): (Vec<_>, Vec<_>) = report
+        .files
+        .iter()
+        .partition(|(name, _)| MARKERS.contains(&name.as_str()));
     let mut md = None;
-    for (name, bytes) in &report.files {
-        let path = write_atomic(&args.out, name, bytes)?;
+    for (name, bytes) in others.into_iter().chain(markers) {
+        let path = out.write(name, bytes)?;
         if name == "report.md" {
             md = Some(path);
         }

@@ -1,24 +1,38 @@
 //! `capsim run`: a transient from the reference shape to steady state, burst or failure.
 
 use super::args::{read_config, RunArgs};
-use super::output::{csv_text, json_text, write_atomic};
+use super::output::{json_text, OutputDir};
+use super::provenance::Provenance;
 use anyhow::Result;
 use capsim::geometry::meridian::Meridian;
 use capsim::observables::Observables;
-use capsim::problem::Problem;
+use capsim::problem::{Problem, ProblemSpec};
+use capsim::solve::budget::Deadline;
 use capsim::solve::transient::{run_transient, HistoryPoint, TransientResult};
 use capsim_report::plot::{closed_profile, line_chart, to_scale, Curve, Frame, PALETTE};
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::style::RGBColor;
 use serde::Serialize;
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
 /// Default output directory of `capsim run`.
 pub const DEFAULT_OUT: &str = "out/run";
 
-/// summary.json (keys fixed by the issue).
+/// The files that `run` and `steady` write, the completeness marker first (removed first and
+/// written last; see [`crate::output`]).
+pub const RESULT_FILES: [&str; 6] = [
+    "summary.json",
+    "history.csv",
+    "history.svg",
+    "residuals.csv",
+    "profile.csv",
+    "profile.svg",
+];
+
+/// summary.json: the result's observables, the full problem and solver settings, and where it
+/// comes from.
 #[derive(Debug, Serialize)]
 pub struct Summary {
     pub status: String,
@@ -32,39 +46,20 @@ pub struct Summary {
     pub aspect: f64,
     pub nodes: usize,
     pub deformation: f64,
+    pub taylor_deformation: f64,
     pub max_stretch: f64,
-    pub equator_tension: f64,
+    /// σ_ss at the equator; absent for a drop (its tension is γ everywhere).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub equator_tension: Option<f64>,
     pub semi_axes: [f64; 2],
     pub reference_semi_axes: [f64; 2],
     pub volume_drift: f64,
     pub steps: usize,
     pub time: f64,
     pub wall_seconds: f64,
-}
-
-/// One row of profile.csv, equator (S = 0) to pole.
-#[derive(Debug, Serialize)]
-struct ProfileRow {
-    #[serde(rename = "S")]
-    s: f64,
-    x: f64,
-    r: f64,
-    lambda_s: f64,
-    lambda_phi: f64,
-    tension_s: f64,
-    tension_phi: f64,
-    q_s: f64,
-    q_n: f64,
-    area_dilatation: f64,
-}
-
-/// One row of history.csv.
-#[derive(Debug, Serialize)]
-struct HistoryRow {
-    t: f64,
-    deformation: f64,
-    equator_tension: f64,
-    max_speed: f64,
+    pub problem: ProblemSpec,
+    pub solver: serde_json::Value,
+    pub provenance: Provenance,
 }
 
 /// A spinner on stderr, hidden when stderr is not a terminal or `hidden`.
@@ -83,13 +78,11 @@ pub fn progress_bar(hidden: bool) -> ProgressBar {
 pub fn run(args: &RunArgs) -> Result<String> {
     let file = read_config(&args.model.config)?;
     let spec = args.model.resolve(&file)?;
-    let opts = args.transient_options(&file)?;
-    let out: PathBuf = args
-        .out
-        .clone()
-        .or(file.out.clone())
-        .unwrap_or_else(|| DEFAULT_OUT.into());
+    let mut opts = args.transient_options(&file)?;
+    let max_seconds = args.model.max_seconds(&file)?;
+    let out = OutputDir::prepare(&args.out_dir(&file, DEFAULT_OUT), &RESULT_FILES)?;
     let problem = spec.build()?;
+    opts.deadline = Deadline::after_seconds(max_seconds);
     let pb = progress_bar(args.json);
     let start = Instant::now();
     let mut count = 0usize;
@@ -104,36 +97,78 @@ pub fn run(args: &RunArgs) -> Result<String> {
         }
     });
     pb.finish_and_clear();
-    let wall = start.elapsed().as_secs_f64();
     let outcome = Outcome {
         meridian: &result.meridian,
         status: result.status.name(),
         reason: result.reason.clone(),
         steps: result.steps,
         time: result.time,
+        solver: solver_settings(&opts, max_seconds),
     };
-    let summary = summarize(&problem, &outcome, wall);
-    write_results(
-        &out,
-        &problem,
-        &result.meridian,
-        &summary,
-        &history_rows(&result),
-    )?;
-    if args.json {
-        out!("{}", String::from_utf8(json_text(&summary)?)?);
-    } else {
-        print_summary(&summary, &out);
-    }
+    let summary = summarize(&problem, &outcome, start.elapsed().as_secs_f64());
+    let history = history_table(&problem, &result);
+    let plot = history_plot(&result, summary.ca)?;
+    let files = [("history.csv", history), ("history.svg", plot.into_bytes())];
+    write_results(&out, &problem, &result.meridian, &summary, &files)?;
+    report_summary(args.json, &summary, out.path())?;
     Ok(summary.status)
 }
 
-fn history_rows(result: &TransientResult) -> Vec<(f64, f64, f64, f64)> {
-    result
-        .history
-        .iter()
-        .map(|p| (p.t, p.deformation, p.equator_tension, p.max_speed))
-        .collect()
+/// The solver's settings as recorded: the options and the time limit.
+pub fn solver_settings<T: Serialize>(options: &T, max_seconds: f64) -> serde_json::Value {
+    let mut v = serde_json::to_value(options).unwrap_or_default();
+    if let Some(map) = v.as_object_mut() {
+        map.insert("max_seconds".into(), max_seconds.into());
+    }
+    v
+}
+
+/// Prints the summary (JSON or the one-screen text).
+pub fn report_summary(json: bool, summary: &Summary, out: &Path) -> Result<()> {
+    if json {
+        out!("{}", String::from_utf8(json_text(summary)?)?);
+    } else {
+        print_summary(summary, out);
+    }
+    Ok(())
+}
+
+/// history.csv: t, D, σ_ss at the equator (capsules only), max speed.
+fn history_table(problem: &Problem, result: &TransientResult) -> Vec<u8> {
+    let h = &result.history;
+    let mut columns = vec![
+        ("t", h.iter().map(|p| p.t).collect()),
+        ("deformation", h.iter().map(|p| p.deformation).collect()),
+    ];
+    if !problem.is_fluid() {
+        columns.push((
+            "equator_tension",
+            h.iter().map(|p| p.equator_tension).collect(),
+        ));
+    }
+    columns.push(("max_speed", h.iter().map(|p| p.max_speed).collect()));
+    csv_columns(&provenance_comments(problem), &columns)
+}
+
+fn history_plot(result: &TransientResult, ca: f64) -> Result<String> {
+    let d_curve = vec![Curve {
+        label: "D".into(),
+        points: result
+            .history
+            .iter()
+            .map(|h| (h.t, h.deformation))
+            .collect(),
+        color: PALETTE[0],
+        dashed: false,
+        markers: false,
+    }];
+    let frame = Frame::fitted(
+        &format!("Deformation history, Ω = {ca}"),
+        "t G",
+        "D",
+        &d_curve,
+    );
+    line_chart(&frame, &d_curve)
 }
 
 /// What a solver returns for the summary.
@@ -143,6 +178,7 @@ pub struct Outcome<'a> {
     pub reason: String,
     pub steps: usize,
     pub time: f64,
+    pub solver: serde_json::Value,
 }
 
 /// The summary of a finished computation.
@@ -162,40 +198,85 @@ pub fn summarize(problem: &Problem, o: &Outcome, wall: f64) -> Summary {
         aspect: spec.shape.aspect(),
         nodes: problem.nodes(),
         deformation: obs.deformation,
+        taylor_deformation: obs.taylor_deformation,
         max_stretch: obs.max_stretch,
-        equator_tension: obs.equator_tension,
+        equator_tension: (!problem.is_fluid()).then_some(obs.equator_tension),
         semi_axes: [a, b],
         reference_semi_axes: [spec.shape.a, spec.shape.b],
         volume_drift: obs.volume_drift,
         steps: o.steps,
         time: o.time,
         wall_seconds: wall,
+        problem: spec.clone(),
+        solver: o.solver.clone(),
+        provenance: Provenance::current(),
     }
 }
 
-/// profile.csv and profile.svg contents of the state (x, r).
+/// The comment lines of a result table: provenance and the problem.
+pub fn provenance_comments(problem: &Problem) -> Vec<String> {
+    vec![
+        Provenance::current().one_line(),
+        format!(
+            "problem: {}",
+            serde_json::to_string(problem.spec()).unwrap_or_default()
+        ),
+    ]
+}
+
+/// A CSV table of named columns after comment lines.
+pub fn csv_columns(comments: &[String], columns: &[(&str, Vec<f64>)]) -> Vec<u8> {
+    let rows: Vec<Vec<String>> = (0..columns.first().map_or(0, |c| c.1.len()))
+        .map(|i| columns.iter().map(|c| format!("{:?}", c.1[i])).collect())
+        .collect();
+    let mut text: Vec<u8> = comments
+        .iter()
+        .flat_map(|c| c.lines().map(|l| format!("# {l}\n")).collect::<Vec<_>>())
+        .collect::<String>()
+        .into_bytes();
+    let names: Vec<&str> = columns.iter().map(|c| c.0).collect();
+    text.extend(names.join(",").into_bytes());
+    text.push(b'\n');
+    for row in rows {
+        text.extend(row.join(",").into_bytes());
+        text.push(b'\n');
+    }
+    text
+}
+
+/// profile.csv (capsule: S, x, r, stretches, tensions, loads, area dilatation; drop: x, r,
+/// q_n) and profile.svg (reference and deformed meridian to scale), equator to pole.
 fn profile_files(
     problem: &Problem,
     meridian: &Meridian,
     summary: &Summary,
 ) -> Result<(Vec<u8>, String)> {
-    let (x, r) = (&meridian.x, &meridian.r);
     let (_, m) = problem.mechanics(meridian);
-    let profile: Vec<ProfileRow> = (0..problem.nodes())
-        .rev()
-        .map(|j| ProfileRow {
-            s: problem.reference_arclength()[j],
-            x: x[j],
-            r: r[j],
-            lambda_s: m.stretch_s[j],
-            lambda_phi: m.stretch_phi[j],
-            tension_s: m.tension_s[j],
-            tension_phi: m.tension_phi[j],
-            q_s: m.load_s[j],
-            q_n: m.load_n[j],
-            area_dilatation: m.stretch_s[j] * m.stretch_phi[j],
-        })
-        .collect();
+    let order: Vec<usize> = (0..problem.nodes()).rev().collect();
+    let col = |v: &[f64]| order.iter().map(|&j| v[j]).collect::<Vec<f64>>();
+    let columns: Vec<(&str, Vec<f64>)> = if problem.is_fluid() {
+        vec![
+            ("x", col(&meridian.x)),
+            ("r", col(&meridian.r)),
+            ("q_n", col(&m.load_n)),
+        ]
+    } else {
+        let dilatation: Vec<f64> = (0..problem.nodes())
+            .map(|j| m.stretch_s[j] * m.stretch_phi[j])
+            .collect();
+        vec![
+            ("S", col(problem.reference_arclength())),
+            ("x", col(&meridian.x)),
+            ("r", col(&meridian.r)),
+            ("lambda_s", col(&m.stretch_s)),
+            ("lambda_phi", col(&m.stretch_phi)),
+            ("tension_s", col(&m.tension_s)),
+            ("tension_phi", col(&m.tension_phi)),
+            ("q_s", col(&m.load_s)),
+            ("q_n", col(&m.load_n)),
+            ("area_dilatation", col(&dilatation)),
+        ]
+    };
     let reference = closed_profile(&problem.meridian_curve(problem.reference_meridian(), 400));
     let deformed = closed_profile(&problem.meridian_curve(meridian, 400));
     let curves = vec![
@@ -219,78 +300,38 @@ fn profile_files(
         summary.law, summary.shape, summary.deformation
     );
     let svg = line_chart(&to_scale(&title, &curves), &curves)?;
-    Ok((csv_text(&profile)?, svg))
+    Ok((csv_columns(&provenance_comments(problem), &columns), svg))
 }
 
-/// Writes history.csv and history.svg (rows (t, D, σ_ss at the equator, max speed)), then
-/// profile.csv, profile.svg and summary.json (last: its presence means a complete result).
+/// Writes the command's own `files`, then profile.csv, profile.svg and summary.json (last: its
+/// presence means a complete result).
 pub fn write_results(
-    out: &Path,
+    out: &OutputDir,
     problem: &Problem,
     meridian: &Meridian,
     summary: &Summary,
-    history: &[(f64, f64, f64, f64)],
+    files: &[(&str, Vec<u8>)],
 ) -> Result<()> {
-    let rows: Vec<HistoryRow> = history
-        .iter()
-        .map(|&(t, d, s, v)| HistoryRow {
-            t,
-            deformation: d,
-            equator_tension: s,
-            max_speed: v,
-        })
-        .collect();
-    let d_curve = vec![Curve {
-        label: "D".into(),
-        points: history.iter().map(|h| (h.0, h.1)).collect(),
-        color: PALETTE[0],
-        dashed: false,
-        markers: false,
-    }];
-    let frame = Frame::fitted(
-        &format!("Deformation history, Ω = {}", summary.ca),
-        "t G",
-        "D",
-        &d_curve,
-    );
-    let history_svg = line_chart(&frame, &d_curve)?;
     let (profile_csv, profile_svg) = profile_files(problem, meridian, summary)?;
-    write_atomic(out, "history.csv", &csv_text(&rows)?)?;
-    write_atomic(out, "history.svg", history_svg.as_bytes())?;
-    write_state(out, summary, &profile_csv, &profile_svg)
-}
-
-/// Writes residuals.csv (Newton iteration, max-norm residual), then the profile and summary.
-pub fn write_steady_results(
-    out: &Path,
-    problem: &Problem,
-    meridian: &Meridian,
-    summary: &Summary,
-    residuals: &[f64],
-) -> Result<()> {
-    #[derive(Serialize)]
-    struct Row {
-        iteration: usize,
-        residual: f64,
+    for (name, bytes) in files {
+        out.write(name, bytes)?;
     }
-    let rows: Vec<Row> = residuals
-        .iter()
-        .enumerate()
-        .map(|(iteration, &residual)| Row {
-            iteration,
-            residual,
-        })
-        .collect();
-    let (profile_csv, profile_svg) = profile_files(problem, meridian, summary)?;
-    write_atomic(out, "residuals.csv", &csv_text(&rows)?)?;
-    write_state(out, summary, &profile_csv, &profile_svg)
+    out.write("profile.csv", &profile_csv)?;
+    out.write("profile.svg", profile_svg.as_bytes())?;
+    out.write("summary.json", &json_text(summary)?)?;
+    Ok(())
 }
 
-fn write_state(out: &Path, summary: &Summary, profile_csv: &[u8], profile_svg: &str) -> Result<()> {
-    write_atomic(out, "profile.csv", profile_csv)?;
-    write_atomic(out, "profile.svg", profile_svg.as_bytes())?;
-    write_atomic(out, "summary.json", &json_text(summary)?)?;
-    Ok(())
+/// residuals.csv of a steady solve: Newton iteration, max-norm residual.
+pub fn residuals_table(problem: &Problem, residuals: &[f64]) -> Vec<u8> {
+    let columns = [
+        (
+            "iteration",
+            (0..residuals.len()).map(|i| i as f64).collect(),
+        ),
+        ("residual", residuals.to_vec()),
+    ];
+    csv_columns(&provenance_comments(problem), &columns)
 }
 
 /// The one-screen summary.
@@ -306,8 +347,14 @@ pub fn print_summary(s: &Summary, out: &Path) {
     );
     outln!("  status           {} ({})", s.status, s.reason);
     outln!("  deformation D    {:.6}", s.deformation);
-    outln!("  max stretch λ_s  {:.6}", s.max_stretch);
-    outln!("  σ_ss at equator  {:.6}", s.equator_tension);
+    if s.law == "drop" {
+        outln!("  a/A              {:.6}", s.max_stretch);
+    } else {
+        outln!("  max stretch λ_s  {:.6}", s.max_stretch);
+    }
+    if let Some(t) = s.equator_tension {
+        outln!("  σ_ss at equator  {t:.6}");
+    }
     outln!(
         "  semi-axes a, b   {:.6}, {:.6}  (reference {:.4}, {:.4})",
         s.semi_axes[0],

@@ -167,24 +167,16 @@ fn bad_config_is_refused_cleanly() {
     refused(&["steady", "--config", cfg], "t_max");
     refused(&["sweep", "--config", cfg, "--ca", "0.01"], "t_max");
     refused_as_is(&["critical", "--config", cfg], "t_max");
-    let ca_in_file = dir.join("ca.toml");
-    std::fs::write(&ca_in_file, "ca = 0.02\n").unwrap();
-    refused(
-        &[
-            "sweep",
-            "--config",
-            ca_in_file.to_str().unwrap(),
-            "--ca",
-            "0.01",
-        ],
-        "ca",
-    );
+    // A list is sweep's only.
+    let list_in_file = dir.join("list.toml");
+    std::fs::write(&list_in_file, "ca = [0.01, 0.02]\n").unwrap();
+    refused(&["run", "--config", list_in_file.to_str().unwrap()], "ca");
     let malformed = dir.join("malformed.toml");
     std::fs::write(&malformed, "ca = = 0.01\n").unwrap();
     let res = capsim(&["run", "--config", malformed.to_str().unwrap()]);
     let stderr = String::from_utf8_lossy(&res.stderr);
     assert_eq!(res.status.code(), Some(2), "{stderr}");
-    assert!(stderr.starts_with("error: config "), "{stderr}");
+    assert!(names_field(&stderr, "config"), "{stderr}");
     let wrong_type = dir.join("type.toml");
     std::fs::write(&wrong_type, "nodes = \"many\"\n").unwrap();
     refused(&["run", "--config", wrong_type.to_str().unwrap()], "nodes");
@@ -236,6 +228,7 @@ fn a_run_writes_all_files_and_the_summary_keys() {
         "aspect",
         "nodes",
         "deformation",
+        "taylor_deformation",
         "max_stretch",
         "equator_tension",
         "semi_axes",
@@ -244,6 +237,9 @@ fn a_run_writes_all_files_and_the_summary_keys() {
         "steps",
         "time",
         "wall_seconds",
+        "problem",
+        "solver",
+        "provenance",
     ];
     let mut sorted = keys.clone();
     sorted.sort();
@@ -263,15 +259,25 @@ fn a_run_writes_all_files_and_the_summary_keys() {
         assert!(out.join(f).is_file(), "{f} missing");
     }
     let profile = std::fs::read_to_string(out.join("profile.csv")).unwrap();
+    let header = |text: &str| {
+        text.lines()
+            .find(|l| !l.starts_with('#'))
+            .unwrap()
+            .to_string()
+    };
     assert_eq!(
-        profile.lines().next().unwrap(),
+        header(&profile),
         "S,x,r,lambda_s,lambda_phi,tension_s,tension_phi,q_s,q_n,area_dilatation"
     );
-    assert_eq!(profile.lines().count(), 13);
+    assert_eq!(profile.lines().filter(|l| !l.starts_with('#')).count(), 13);
     let history = std::fs::read_to_string(out.join("history.csv")).unwrap();
+    assert_eq!(header(&history), "t,deformation,equator_tension,max_speed");
+    assert_eq!(summary["solver"]["t_max"], 50.0);
+    assert_eq!(summary["solver"]["max_seconds"], 900.0);
+    assert_eq!(summary["problem"]["discretization"]["nodes"], 12);
     assert_eq!(
-        history.lines().next().unwrap(),
-        "t,deformation,equator_tension,max_speed"
+        summary["provenance"]["capsim_version"],
+        env!("CARGO_PKG_VERSION")
     );
     let leftovers: Vec<_> = std::fs::read_dir(&out)
         .unwrap()

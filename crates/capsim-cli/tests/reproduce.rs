@@ -13,7 +13,10 @@ fn temp_dir(tag: &str) -> PathBuf {
 
 /// Rows of a CSV file, every field checked to be a number, a boolean or a shape name.
 fn csv_rows(path: &Path) -> Vec<Vec<String>> {
-    let mut rd = csv::Reader::from_path(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut rd = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .from_path(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     rd.records()
         .map(|r| {
             r.expect("well-formed row")

@@ -222,18 +222,33 @@ pub struct Report {
 }
 
 /// Computes the study at the resolution `res` and renders every file of the report.
-pub fn reproduce(res: Resolution, pb: &dyn Progress) -> Result<Report> {
+///
+/// `provenance`: lines saying where the report comes from (program version and commit, command
+/// line, machine), written at the head of every CSV table as `# ` comments and as the report's
+/// last section.
+pub fn reproduce(res: Resolution, pb: &dyn Progress, provenance: &[String]) -> Result<Report> {
     let start = Instant::now();
     let study = Study::compute(res, pb)?;
     pb.message("figures and report".into());
     let figs = figures_of(&study)?;
-    let t1 = csv_text(&study.table1.rows)?;
-    let t2 = csv_text(&tables::table2(&study.table2_traced(), &study.bounds))?;
-    let t3 = csv_text(&tables::table3()?)?;
+    let commented = |csv: Vec<u8>| -> Vec<u8> {
+        let mut text: Vec<u8> = provenance
+            .iter()
+            .flat_map(|l| format!("# {l}\n").into_bytes())
+            .collect();
+        text.extend(csv);
+        text
+    };
+    let t1 = commented(csv_text(&study.table1.rows)?);
+    let t2 = commented(csv_text(&tables::table2(
+        &study.table2_traced(),
+        &study.bounds,
+    ))?);
+    let t3 = commented(csv_text(&tables::table3()?)?);
     let claims = claims::claims(&study);
-    let claims_csv = csv_text(&claims)?;
+    let claims_csv = commented(csv_text(&claims)?);
     let wall = start.elapsed().as_secs_f64();
-    let doc = report::report(&study, &figs, &claims, wall)?;
+    let doc = report::report(&study, &figs, &claims, wall, provenance)?;
     let mut files: Vec<(String, Vec<u8>)> = figs
         .iter()
         .map(|f| (f.file.clone(), f.svg.clone().into_bytes()))

@@ -179,7 +179,13 @@ fn claims_section(doc: &mut Doc, claims: &[Claim]) {
 }
 
 /// The whole report.
-pub fn report(study: &Study, figs: &[Figure], claims: &[Claim], wall: f64) -> Result<Doc> {
+pub fn report(
+    study: &Study,
+    figs: &[Figure],
+    claims: &[Claim],
+    wall: f64,
+    provenance: &[String],
+) -> Result<Doc> {
     let mut doc = Doc::default();
     doc.heading(1, "Li, Barthès-Biesel & Helmy (1988) reproduced by capsim");
     let worst = study
@@ -229,5 +235,8 @@ pub fn report(study: &Study, figs: &[Figure], claims: &[Claim], wall: f64) -> Re
         .map(|(what, t)| vec![what.clone(), format!("{t:.2}")])
         .collect();
     doc.table(&["item", "wall time (s)"], &rows);
+    doc.heading(2, "Provenance");
+    doc.para("The CSV tables carry the same lines as `#` comments (read them with `pandas.read_csv(path, comment=\"#\")`).");
+    doc.bullets(provenance);
     Ok(doc)
 }

@@ -1,0 +1,219 @@
+//! `capsim critical`: the critical capillary number Ω_c (the fold of the steady branch) by a
+//! mesh study, with the paper-style transient bounds on request. Writes no files.
+
+use super::args::{read_config, refuse_run_settings, CriticalArgs};
+use super::output::json_text;
+use super::provenance::Provenance;
+use super::run::{progress_bar, solver_settings};
+use super::sweep::{problem_at, problem_record};
+use super::InputError;
+use anyhow::Result;
+use capsim::solve::bounds::TransientBounds;
+use capsim::solve::budget::Deadline;
+use capsim::solve::continuation::ContinuationOptions;
+use capsim::solve::fold::{critical_study, mesh_study_nodes, CRITICAL_NODES};
+use capsim::solve::newton::NewtonOptions;
+use capsim::solve::transient::TransientOptions;
+use serde::Serialize;
+use std::time::Instant;
+
+/// `capsim critical` output.
+#[derive(Debug, Serialize)]
+struct CriticalReport {
+    ca_critical: Option<f64>,
+    ca_critical_error: Option<f64>,
+    ca_critical_richardson: Option<f64>,
+    converged: bool,
+    deformation_at_critical: Option<f64>,
+    max_stretch_at_critical: Option<f64>,
+    equator_tension_at_critical: Option<f64>,
+    nodes: Vec<usize>,
+    ca_critical_by_nodes: Vec<Option<f64>>,
+    orders_observed: Vec<f64>,
+    ca_max_reached: Option<f64>,
+    transient_bounds: Option<[f64; 2]>,
+    note: String,
+    wall_seconds: f64,
+    /// The problem (its `discretization.nodes` is the finest of `nodes`; no capillary number).
+    problem: serde_json::Value,
+    solver: serde_json::Value,
+    provenance: Provenance,
+}
+
+/// Accepted spacing of the transient bounds in Ω: finer than 1e-4 resolves nothing that the
+/// fold's error bar does not give, at the cost of transients that slow down near the fold.
+const BOUNDS_RANGE: std::ops::RangeInclusive<f64> = 1e-4..=0.1;
+
+/// The exit status of a study: 0 converged, 3 a fold without a converged error bar, 4 no fold.
+pub fn exit_status(converged: bool, found: bool) -> u8 {
+    match (converged, found) {
+        (true, _) => 0,
+        (false, true) => 3,
+        (false, false) => 4,
+    }
+}
+
+/// `capsim critical`.
+pub fn critical(args: &CriticalArgs) -> Result<u8> {
+    let file = read_config(&args.model.config)?;
+    if let Some(ca) = args
+        .model
+        .ca
+        .clone()
+        .or(file.ca.as_ref().map(|c| c.as_flag_text()))
+    {
+        return Err(InputError(format!(
+            "invalid ca = {ca}: critical traces the steady branch from Ω = 0.002 and takes no ca"
+        ))
+        .into());
+    }
+    refuse_run_settings("critical", [None; 3], &file)?;
+    if let Some(out) = &file.out {
+        return Err(InputError(format!(
+            "invalid out = {}: critical writes no files (use --json for its result)",
+            out.display()
+        ))
+        .into());
+    }
+    let spec = args.model.resolve_with_nodes(&file, 24)?;
+    let nodes: Vec<usize> = match args.model.nodes.or(file.nodes) {
+        Some(n) => mesh_study_nodes(n).map_err(InputError::from)?,
+        None => CRITICAL_NODES.to_vec(),
+    };
+    if let Some(step) = args.bounds {
+        if !BOUNDS_RANGE.contains(&step) {
+            return Err(InputError(format!(
+                "invalid bounds = {step}: expected a spacing in Ω in [1e-4, 0.1]"
+            ))
+            .into());
+        }
+    }
+    let max_seconds = args.model.max_seconds(&file)?;
+    let deadline = Deadline::after_seconds(max_seconds);
+    let start = Instant::now();
+    let opts = ContinuationOptions {
+        ca_max: args.ca_max.unwrap_or(0.5),
+        newton: NewtonOptions {
+            deadline,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let pb = progress_bar(args.json);
+    let study = critical_study(&spec, &nodes, &opts, &mut |n, p| {
+        pb.set_message(format!(
+            "N = {n}: Ω = {:.5}, D = {:.4}",
+            p.ca, p.deformation
+        ))
+    })?;
+    let folds = study.folds();
+    let finest = study.branches.last().expect("three branches");
+    let fold = study.finest_fold();
+    let estimate = study.estimate.as_ref();
+    let mut report = CriticalReport {
+        ca_critical: estimate.map(|e| e.value),
+        ca_critical_error: estimate.map(|e| e.error),
+        ca_critical_richardson: estimate.map(|e| e.richardson),
+        converged: estimate.is_some_and(|e| e.converged),
+        deformation_at_critical: fold.map(|f| f.deformation),
+        max_stretch_at_critical: fold.map(|f| f.max_stretch),
+        equator_tension_at_critical: fold.map(|f| f.equator_tension),
+        nodes: nodes.clone(),
+        ca_critical_by_nodes: folds.clone(),
+        orders_observed: estimate.and_then(|e| e.order).into_iter().collect(),
+        ca_max_reached: None,
+        transient_bounds: None,
+        note: String::new(),
+        wall_seconds: 0.0,
+        problem: problem_record(&spec.clone().with_nodes(*nodes.last().unwrap_or(&0))),
+        solver: solver_settings(&opts, max_seconds),
+        provenance: Provenance::current(),
+    };
+    report.note = match estimate {
+        Some(e) if e.converged => "fold of the steady branch (pseudo-arclength continuation, refined by maximising Ω over the pole position); error bar = the larger of the last change and the distance to the Richardson estimate".into(),
+        Some(_) => "NOT CONVERGED: the changes between resolutions do not shrink or a fold refinement stopped early; Ω_c is the finest value, its error bar is not reliable".into(),
+        None => {
+            report.ca_max_reached = finest.points.iter().map(|p| p.ca).reduce(f64::max);
+            format!(
+                "no fold found up to ca_max = {} at every resolution ({})",
+                opts.ca_max, finest.end
+            )
+        }
+    };
+    if let Some(step) = args.bounds {
+        pb.set_message("transient bounds");
+        let guess = report.ca_critical.unwrap_or(opts.ca_max);
+        let finest_n = nodes[nodes.len() - 1];
+        let problem = problem_at(&spec.clone().with_nodes(finest_n), guess)?;
+        let transient = TransientOptions {
+            deadline,
+            ..Default::default()
+        };
+        let bounds = TransientBounds::new(&problem, 0.0, step, guess, &transient)?;
+        let strict = bounds.strict();
+        report.transient_bounds = strict.lower.zip(strict.upper).map(|(lo, hi)| [lo, hi]);
+    }
+    pb.finish_and_clear();
+    report.wall_seconds = start.elapsed().as_secs_f64();
+    if args.json {
+        out!("{}", String::from_utf8(json_text(&report)?)?);
+    } else {
+        outln!(
+            "capsim critical: {} {} (A/B = {:.3}), N = {:?}",
+            spec.law.name(),
+            spec.shape.kind.name(),
+            spec.shape.aspect(),
+            nodes
+        );
+        match report.ca_critical {
+            Some(c) => {
+                let by_n: Vec<String> = nodes
+                    .iter()
+                    .zip(&folds)
+                    .map(|(n, f)| match f {
+                        Some(v) => format!("N = {n}: {v:.9}"),
+                        None => format!("N = {n}: no fold"),
+                    })
+                    .collect();
+                let verdict = if report.converged {
+                    ""
+                } else {
+                    " NOT CONVERGED"
+                };
+                outln!(
+                    "  Ω_c              {c:.7} ± {:.1e}{verdict}  ({})",
+                    report.ca_critical_error.unwrap_or(f64::NAN),
+                    by_n.join(", ")
+                );
+                match report.orders_observed.first() {
+                    Some(p) => outln!(
+                        "  Richardson       {:.7} (observed order {p:.2})",
+                        report.ca_critical_richardson.unwrap_or(f64::NAN)
+                    ),
+                    None => outln!("  Richardson       — (no order observed: equal values)"),
+                }
+                outln!(
+                    "  D at Ω_c         {:.6}",
+                    report.deformation_at_critical.unwrap_or(f64::NAN)
+                );
+                outln!(
+                    "  max λ_s at Ω_c   {:.6}",
+                    report.max_stretch_at_critical.unwrap_or(f64::NAN)
+                );
+                outln!(
+                    "  σ_ss(eq) at Ω_c  {:.6}",
+                    report.equator_tension_at_critical.unwrap_or(f64::NAN)
+                );
+                if !report.converged {
+                    outln!("  {}", report.note);
+                }
+            }
+            None => outln!("  {}", report.note),
+        }
+        if let Some([lo, hi]) = report.transient_bounds {
+            outln!("  transient bounds {lo:.4} < Ω_c < {hi:.4}");
+        }
+        outln!("  wall time        {:.2} s", report.wall_seconds);
+    }
+    Ok(exit_status(report.converged, report.ca_critical.is_some()))
+}

@@ -1,0 +1,65 @@
+//! `capsim steady`: the steady shape by Newton's method, with its stability.
+
+use super::args::{read_config, refuse_run_settings, RunArgs};
+use super::output::OutputDir;
+use super::run::{
+    report_summary, residuals_table, solver_settings, summarize, write_results, Outcome,
+    RESULT_FILES,
+};
+use anyhow::Result;
+use capsim::solve::budget::Deadline;
+use capsim::solve::newton::NewtonOptions;
+use capsim::solve::stability::unstable_modes;
+use capsim::solve::steady::solve_steady;
+use std::time::Instant;
+
+/// Default output directory of `capsim steady`.
+pub const DEFAULT_OUT: &str = "out/steady";
+
+/// `capsim steady`; returns the status (`steady` or `failed`).
+pub fn steady(args: &RunArgs) -> Result<String> {
+    let file = read_config(&args.model.config)?;
+    let spec = args.model.resolve(&file)?;
+    refuse_run_settings(
+        "steady (Newton's method)",
+        [args.tol, args.t_max, args.burst_stretch],
+        &file,
+    )?;
+    let max_seconds = args.model.max_seconds(&file)?;
+    let out = OutputDir::prepare(&args.out_dir(&file, DEFAULT_OUT), &RESULT_FILES)?;
+    let problem = spec.build()?;
+    let start = Instant::now();
+    let opts = NewtonOptions {
+        deadline: Deadline::after_seconds(max_seconds),
+        ..Default::default()
+    };
+    let reference = problem.reference_meridian().clone();
+    let (meridian, status, reason, residuals) = match solve_steady(&problem, &reference, &opts) {
+        Ok(s) => {
+            let modes = match unstable_modes(&problem, &s) {
+                Ok(n) => format!("{n} unstable mode(s)"),
+                Err(e) => format!("stability unknown ({e})"),
+            };
+            let reason = format!(
+                "Newton residual {:.1e}, volume multiplier {:.1e}, {modes}",
+                s.residuals.last().copied().unwrap_or(f64::NAN),
+                s.unknowns.multiplier,
+            );
+            (s.unknowns.meridian, "steady", reason, s.residuals)
+        }
+        Err(e) => (reference, "failed", e.to_string(), vec![]),
+    };
+    let outcome = Outcome {
+        meridian: &meridian,
+        status,
+        reason,
+        steps: residuals.len().saturating_sub(1),
+        time: 0.0,
+        solver: solver_settings(&opts, max_seconds),
+    };
+    let summary = summarize(&problem, &outcome, start.elapsed().as_secs_f64());
+    let files = [("residuals.csv", residuals_table(&problem, &residuals))];
+    write_results(&out, &problem, &meridian, &summary, &files)?;
+    report_summary(args.json, &summary, out.path())?;
+    Ok(summary.status)
+}
