@@ -231,6 +231,12 @@ pub struct FileConfig {
     pub burst_stretch: Option<f64>,
     pub out: Option<PathBuf>,
     pub paper_qs_factor: Option<bool>,
+    /// Largest Ω of a continuation (sweep --continuation, critical).
+    pub ca_max: Option<f64>,
+    /// Spacing of the transient bounds (critical).
+    pub bounds: Option<f64>,
+    /// Trace the branch by continuation (sweep).
+    pub continuation: Option<bool>,
 }
 
 /// The `ca` key of the configuration file: a number (run, steady), or for sweep also a list
@@ -290,6 +296,39 @@ pub fn refuse_run_settings(
     }
 }
 
+/// Refuses the file's keys of other commands (`ca_max`, `bounds`, `continuation`) that
+/// `command` does not take; `takes` lists those it does.
+pub fn refuse_other_keys(
+    command: &str,
+    file: &FileConfig,
+    takes: &[&str],
+) -> Result<(), InputError> {
+    let given = [
+        ("ca_max", file.ca_max.map(|v| format!("{v:?}"))),
+        ("bounds", file.bounds.map(|v| format!("{v:?}"))),
+        ("continuation", file.continuation.map(|v| v.to_string())),
+    ];
+    for (key, value) in given {
+        if let (Some(v), false) = (value, takes.contains(&key)) {
+            return Err(InputError(format!(
+                "invalid {key} = {v} in the config file: {command} takes no {key}"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The largest Ω of a continuation (flag over file), checked: above the branch's first point
+/// Ω = 0.002 and at most 1e3.
+pub fn ca_max(flag: Option<f64>, file: &FileConfig) -> Result<Option<f64>, InputError> {
+    match flag.or(file.ca_max) {
+        Some(v) if !(v > 0.002 && v <= 1e3) => Err(InputError(format!(
+            "invalid ca_max = {v:?}: expected a number in (0.002, 1e3] (the branch starts at Ω = 0.002)"
+        ))),
+        other => Ok(other),
+    }
+}
+
 /// Reads and parses a configuration file.
 pub fn read_config(path: &Option<PathBuf>) -> Result<FileConfig, InputError> {
     let Some(path) = path else {
@@ -304,7 +343,7 @@ pub fn read_config(path: &Option<PathBuf>) -> Result<FileConfig, InputError> {
     })?;
     let text = String::from_utf8(bytes)
         .map_err(|_| InputError(format!("invalid config = {shown}: not a UTF-8 text file")))?;
-    toml::from_str(&text).map_err(|e| {
+    let config: FileConfig = toml::from_str(&text).map_err(|e| {
         let msg = e.message().replace('\n', " ");
         let place = e.span().map(|span| {
             let line_no = text.get(..span.start).unwrap_or("").matches('\n').count() + 1;
@@ -316,7 +355,17 @@ pub fn read_config(path: &Option<PathBuf>) -> Result<FileConfig, InputError> {
             "invalid config = {shown}:{}: {msg}",
             place.unwrap_or_default()
         ))
-    })
+    })?;
+    if config
+        .out
+        .as_ref()
+        .is_some_and(|o| o.as_os_str().is_empty())
+    {
+        return Err(InputError(format!(
+            "invalid out = \"\" in {shown}: expected a directory path"
+        )));
+    }
+    Ok(config)
 }
 
 fn check_range(field: &str, v: f64, ok: bool, expected: &str) -> Result<f64, InputError> {
@@ -324,7 +373,7 @@ fn check_range(field: &str, v: f64, ok: bool, expected: &str) -> Result<f64, Inp
         Ok(v)
     } else {
         Err(InputError(format!(
-            "invalid {field} = {v}: expected {expected}"
+            "invalid {field} = {v:?}: expected {expected}"
         )))
     }
 }
@@ -368,14 +417,16 @@ impl ModelArgs {
         }
         let shape = match (semi, aspect) {
             (Some(_), Some(_)) => {
-                return Err(InputError("give either aspect or semi-axes, not both".into()))
+                return Err(InputError(
+                    "invalid semi_axes: give either aspect or semi_axes, not both".into(),
+                ))
             }
             (Some([a, b]), None) => Shape::with_semi_axes(kind, a, b)?,
             (None, Some(a)) => Shape::isovolumic(kind, a)?,
             (None, None) if kind == ShapeKind::Sphere => Shape::unit_sphere(),
             (None, None) => {
                 return Err(InputError(format!(
-                    "missing aspect for shape {shape_name}: give --aspect A/B (slug ≥ 1, disk ≤ 1) or --semi-axes A,B"
+                    "invalid aspect = (missing): shape {shape_name} needs aspect A/B (slug ≥ 1, disk ≤ 1) or semi_axes A,B"
                 )))
             }
         };

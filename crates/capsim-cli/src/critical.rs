@@ -1,7 +1,7 @@
 //! `capsim critical`: the critical capillary number Ω_c (the fold of the steady branch) by a
 //! mesh study, with the paper-style transient bounds on request. Writes no files.
 
-use super::args::{read_config, refuse_run_settings, CriticalArgs};
+use super::args::{ca_max, read_config, refuse_other_keys, refuse_run_settings, CriticalArgs};
 use super::output::json_text;
 use super::provenance::Provenance;
 use super::run::{progress_bar, solver_settings};
@@ -68,6 +68,9 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
         .into());
     }
     refuse_run_settings("critical", [None; 3], &file)?;
+    refuse_other_keys("critical", &file, &["ca_max", "bounds"])?;
+    let ca_max = ca_max(args.ca_max, &file)?;
+    let bounds = args.bounds.or(file.bounds);
     if let Some(out) = &file.out {
         return Err(InputError(format!(
             "invalid out = {}: critical writes no files (use --json for its result)",
@@ -80,7 +83,7 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
         Some(n) => mesh_study_nodes(n).map_err(InputError::from)?,
         None => CRITICAL_NODES.to_vec(),
     };
-    if let Some(step) = args.bounds {
+    if let Some(step) = bounds {
         if !BOUNDS_RANGE.contains(&step) {
             return Err(InputError(format!(
                 "invalid bounds = {step}: expected a spacing in Ω in [1e-4, 0.1]"
@@ -92,7 +95,7 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
     let deadline = Deadline::after_seconds(max_seconds);
     let start = Instant::now();
     let opts = ContinuationOptions {
-        ca_max: args.ca_max.unwrap_or(0.5),
+        ca_max: ca_max.unwrap_or(0.5),
         newton: NewtonOptions {
             deadline,
             ..Default::default()
@@ -105,7 +108,28 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
             "N = {n}: Ω = {:.5}, D = {:.4}",
             p.ca, p.deformation
         ))
-    })?;
+    });
+    let study = match study {
+        Ok(study) => study,
+        Err(e) => {
+            // A failed study (a budget, or no branch at all) is a result too: status 4.
+            pb.finish_and_clear();
+            if args.json {
+                let failed = serde_json::json!({
+                    "status": "failed",
+                    "reason": e.to_string(),
+                    "nodes": nodes,
+                    "problem": problem_record(&spec),
+                    "solver": solver_settings(&opts, max_seconds),
+                    "provenance": Provenance::current(),
+                });
+                out!("{}", String::from_utf8(json_text(&failed)?)?);
+            } else {
+                outln!("capsim critical: failed ({e})");
+            }
+            return Ok(4);
+        }
+    };
     let folds = study.folds();
     let finest = study.branches.last().expect("three branches");
     let fold = study.finest_fold();
@@ -140,7 +164,7 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
             )
         }
     };
-    if let Some(step) = args.bounds {
+    if let Some(step) = bounds {
         pb.set_message("transient bounds");
         let guess = report.ca_critical.unwrap_or(opts.ca_max);
         let finest_n = nodes[nodes.len() - 1];

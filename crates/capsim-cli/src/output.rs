@@ -38,6 +38,11 @@ impl OutputDir {
         let refuse = |what: &str, e: std::io::Error| {
             InputError(format!("invalid out = {shown}: {what} ({})", io_words(&e)))
         };
+        if path.exists() && !path.is_dir() {
+            return Err(InputError(format!(
+                "invalid out = {shown}: it is a file, not a directory"
+            )));
+        }
         std::fs::create_dir_all(path).map_err(|e| refuse("cannot create the directory", e))?;
         let probe = write_unnamed(path, b"").map_err(|e| refuse("cannot write in it", e))?;
         drop(probe);

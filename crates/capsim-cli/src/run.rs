@@ -1,6 +1,6 @@
 //! `capsim run`: a transient from the reference shape to steady state, burst or failure.
 
-use super::args::{read_config, RunArgs};
+use super::args::{read_config, refuse_other_keys, RunArgs};
 use super::output::{json_text, OutputDir};
 use super::provenance::Provenance;
 use anyhow::Result;
@@ -77,6 +77,7 @@ pub fn progress_bar(hidden: bool) -> ProgressBar {
 /// Runs the command; returns the run's status.
 pub fn run(args: &RunArgs) -> Result<String> {
     let file = read_config(&args.model.config)?;
+    refuse_other_keys("run", &file, &[])?;
     let spec = args.model.resolve(&file)?;
     let mut opts = args.transient_options(&file)?;
     let max_seconds = args.model.max_seconds(&file)?;

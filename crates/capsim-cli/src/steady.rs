@@ -1,6 +1,6 @@
 //! `capsim steady`: the steady shape by Newton's method, with its stability.
 
-use super::args::{read_config, refuse_run_settings, RunArgs};
+use super::args::{read_config, refuse_other_keys, refuse_run_settings, RunArgs};
 use super::output::OutputDir;
 use super::run::{
     report_summary, residuals_table, solver_settings, summarize, write_results, Outcome,
@@ -19,6 +19,7 @@ pub const DEFAULT_OUT: &str = "out/steady";
 /// `capsim steady`; returns the status (`steady` or `failed`).
 pub fn steady(args: &RunArgs) -> Result<String> {
     let file = read_config(&args.model.config)?;
+    refuse_other_keys("steady", &file, &[])?;
     let spec = args.model.resolve(&file)?;
     refuse_run_settings(
         "steady (Newton's method)",

@@ -2,13 +2,15 @@
 //! in its own file as it completes so that `--resume` computes only the missing ones), or the
 //! whole branch by pseudo-arclength continuation.
 
-use super::args::{read_config, refuse_run_settings, CaValue, SweepArgs};
+use super::args::{
+    ca_max, read_config, refuse_other_keys, refuse_run_settings, CaValue, SweepArgs,
+};
 use super::output::{csv_text, json_text, OutputDir};
 use super::provenance::Provenance;
 use super::run::{progress_bar, solver_settings};
 use super::InputError;
 use anyhow::Result;
-use capsim::observables::Observables;
+use capsim::observables::{taylor_deformation, Observables};
 use capsim::problem::{Problem, ProblemSpec};
 use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::{trace_branch, Branch, BranchEnd, ContinuationOptions};
@@ -319,16 +321,16 @@ fn write_sweep(
     Ok(())
 }
 
-fn branch_rows(branch: &Branch, fluid: bool) -> Vec<SweepRow> {
+fn branch_rows(problem: &Problem, branch: &Branch) -> Vec<SweepRow> {
     branch
         .points
         .iter()
         .map(|p| SweepRow {
             ca: p.ca,
             deformation: Some(p.deformation),
-            taylor_deformation: None,
+            taylor_deformation: Some(taylor_deformation(problem, &p.meridian)),
             max_stretch: Some(p.max_stretch),
-            equator_tension: (!fluid).then_some(p.equator_tension),
+            equator_tension: (!problem.is_fluid()).then_some(p.equator_tension),
             status: match p.unstable_modes {
                 Some(0) => "steady".into(),
                 Some(_) => "unstable".into(),
@@ -359,6 +361,9 @@ fn ca_list(args: &SweepArgs, file_ca: &Option<CaValue>) -> Result<Option<Vec<f64
 pub fn sweep(args: &SweepArgs) -> Result<bool> {
     let file = read_config(&args.model.config)?;
     refuse_run_settings("sweep", [None; 3], &file)?;
+    refuse_other_keys("sweep", &file, &["ca_max", "continuation"])?;
+    let continuation = args.continuation || file.continuation.unwrap_or(false);
+    let ca_max = ca_max(args.ca_max, &file)?;
     let list = ca_list(args, &file.ca)?;
     // The list is the sweep's: resolve the model at a placeholder Ω.
     let mut model_args = args.model.clone();
@@ -373,7 +378,7 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
         .clone()
         .or(file.out.clone())
         .unwrap_or_else(|| DEFAULT_OUT.into());
-    if args.continuation {
+    if continuation {
         if list.is_some() {
             return Err(InputError(
                 "invalid ca: sweep --continuation traces the branch from Ω = 0.002 and takes no ca list"
@@ -389,9 +394,9 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
             .into());
         }
         let out = OutputDir::prepare(&out_path, &SWEEP_FILES)?;
-        return continuation(args, &spec, &out, deadline, max_seconds);
+        return trace(args.json, ca_max, &spec, &out, deadline, max_seconds);
     }
-    if args.ca_max.is_some() {
+    if ca_max.is_some() {
         return Err(InputError(
             "invalid ca_max: it bounds sweep --continuation; a list sweep takes its Ω from ca"
                 .into(),
@@ -400,7 +405,10 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
     }
     let Some(values) = list else {
         return Err(
-            InputError("sweep needs --ca LIST|start:stop:step or --continuation".into()).into(),
+            InputError(
+                "invalid ca = (missing): sweep needs a list 0.01,0.02, a range start:stop:step, or --continuation"
+                    .into(),
+            ).into(),
         );
     };
     let problem = problem_record(&spec);
@@ -468,15 +476,16 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
 
 /// `sweep --continuation`; true when the branch ended by one of its stopping rules (not a
 /// collapsed step or a budget).
-fn continuation(
-    args: &SweepArgs,
+fn trace(
+    json: bool,
+    ca_max: Option<f64>,
     spec: &ProblemSpec,
     out: &OutputDir,
     deadline: Deadline,
     max_seconds: f64,
 ) -> Result<bool> {
     let opts = ContinuationOptions {
-        ca_max: args.ca_max.unwrap_or(0.5),
+        ca_max: ca_max.unwrap_or(0.5),
         newton: NewtonOptions {
             deadline,
             ..Default::default()
@@ -484,7 +493,7 @@ fn continuation(
         ..Default::default()
     };
     let problem = problem_at(spec, opts.ca_start)?;
-    let pb = progress_bar(args.json);
+    let pb = progress_bar(json);
     let traced = trace_branch(&problem, &opts, &mut |p| {
         pb.set_message(format!("Ω = {:.5}  D = {:.4}", p.ca, p.deformation))
     });
@@ -498,10 +507,10 @@ fn continuation(
             return Ok(false);
         }
     };
-    let rows = branch_rows(&branch, spec.law.is_fluid());
+    let rows = branch_rows(&problem, &branch);
     write_sweep(out, spec, &solver, &rows)?;
-    report_rows(args.json, &rows, out.path())?;
-    if !args.json {
+    report_rows(json, &rows, out.path())?;
+    if !json {
         outln!("branch end: {}", branch.end);
     }
     Ok(!matches!(branch.end, BranchEnd::StepCollapsed))

@@ -60,10 +60,16 @@ pub enum CapsimError {
 
 impl CapsimError {
     /// Builds a [`CapsimError::InvalidParameter`].
+    /// A number is shown in its shortest form (`1e308`, not 309 digits).
     pub fn invalid(field: &str, value: impl std::fmt::Display, expected: &str) -> Self {
+        let text = value.to_string();
+        let value = match text.parse::<f64>() {
+            Ok(v) if text.len() > 16 => format!("{v:?}"),
+            _ => text,
+        };
         CapsimError::InvalidParameter {
             field: field.to_string(),
-            value: value.to_string(),
+            value,
             expected: expected.to_string(),
         }
     }

@@ -123,11 +123,16 @@ pub fn coefficient_matrix(parity: Parity, m: usize) -> Matrix {
 /// the labels `at`.
 pub fn evaluation_matrix(parity: Parity, m: usize, at: &[f64], d: usize) -> Matrix {
     let c = coefficient_matrix(parity, m);
-    let mut data = vec![0.0; at.len() * m];
+    // Row i = Σ_k φ_k(t_i) C[k, ·], summed in k order from −0.0 like `Iterator::sum`, with the
+    // rows of C streamed (O(M³) at the nodes, so the access pattern matters at large M).
+    let mut data = vec![-0.0; at.len() * m];
     for (i, &t) in at.iter().enumerate() {
-        let phi: Vec<f64> = (0..m).map(|k| parity.basis(k, t, d)).collect();
-        for j in 0..m {
-            data[i * m + j] = (0..m).map(|k| phi[k] * c.get(k, j)).sum();
+        let row = &mut data[i * m..(i + 1) * m];
+        for k in 0..m {
+            let phi = parity.basis(k, t, d);
+            for (r, ckj) in row.iter_mut().zip(&c.data[k * m..(k + 1) * m]) {
+                *r += phi * ckj;
+            }
         }
     }
     Matrix {
