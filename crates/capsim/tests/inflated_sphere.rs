@@ -61,7 +61,7 @@ fn hand_built_invalid_shapes_are_refused() {
     let mut spec = ProblemSpec::new(Shape::unit_sphere(), LawSpec::NeoHookean, 0.05);
     spec.shape.b = 0.0;
     let e = spec.build().unwrap_err().to_string();
-    assert!(e.starts_with("invalid semi-axes (B) = 0"), "{e}");
+    assert!(e.starts_with("invalid semi_axes = 1,0"), "{e}");
     spec.shape.b = 1.0;
     spec.shape.clustering = 1.0;
     let e = spec.build().unwrap_err().to_string();
