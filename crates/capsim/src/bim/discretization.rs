@@ -157,10 +157,23 @@ pub struct Samples {
     pub metric: Vec<f64>,
     /// Label derivative of the axial position, dx/dt.
     pub axial_rate: Vec<f64>,
+    /// Label derivative of the radial position, dr/dt.
+    pub radial_rate: Vec<f64>,
     /// Axial density times the metric, g_x |x_t|.
     pub fx: Vec<f64>,
     /// Radial density times the metric, g_r |x_t|.
     pub fr: Vec<f64>,
+}
+
+impl Samples {
+    /// Outward unit normal `(dr/dt, −dx/dt)/|x_t|` at sample q (t runs pole → equator →
+    /// pole).
+    pub fn normal(&self, q: usize) -> (f64, f64) {
+        (
+            self.radial_rate[q] / self.metric[q],
+            -self.axial_rate[q] / self.metric[q],
+        )
+    }
 }
 
 /// Spectral operators and the quadrature layout for M material points.
@@ -403,6 +416,7 @@ fn sample(labels: &[f64], coef: &[Vec<f64>; 4], symmetry: LoadSymmetry) -> Sampl
         r: vec![0.0; n],
         metric: vec![0.0; n],
         axial_rate: vec![0.0; n],
+        radial_rate: vec![0.0; n],
         fx: vec![0.0; n],
         fr: vec![0.0; n],
     };
@@ -451,6 +465,7 @@ fn sample(labels: &[f64], coef: &[Vec<f64>; 4], symmetry: LoadSymmetry) -> Sampl
             s.r[i] = acc[2][q];
             s.metric[i] = dl;
             s.axial_rate[i] = acc[1][q];
+            s.radial_rate[i] = acc[3][q];
             s.fx[i] = gx * dl;
             s.fr[i] = gr * dl;
         }
@@ -470,6 +485,7 @@ fn mirror(half: &Samples, m: usize, n: usize, symmetry: LoadSymmetry) -> Samples
             full.r.push(half.r[q]);
             full.metric.push(half.metric[q]);
             full.axial_rate.push(half.axial_rate[q]);
+            full.radial_rate.push(-half.radial_rate[q]);
             full.fx.push(sx * half.fx[q]);
             full.fr.push(sr * half.fr[q]);
         }

@@ -47,11 +47,11 @@ fn singular_panel<K: RingKernel>(
     for side in 0..2 {
         for j in 0..n {
             let q = (2 * p + side) * n + j;
-            let m = kernel.block(x0, r0, s.x[q], s.r[q]);
+            let m = kernel.block(x0, r0, s.x[q], s.r[q], s.normal(q));
             accumulate(acc, &m, half * rule.weights[j], s.fx[q], s.fr[q]);
             if side == near_side {
                 let c = rule.log_correction[if p == i { n - 1 - j } else { j }];
-                let l = kernel.log_part(x0, r0, s.x[q], s.r[q]);
+                let l = kernel.log_part(x0, r0, s.x[q], s.r[q], s.normal(q));
                 accumulate(acc, &l, half * c, s.fx[q], s.fr[q]);
             }
         }
@@ -69,7 +69,7 @@ fn regular_range<K: RingKernel>(
     acc: &mut [f64; 2],
 ) {
     for q in range {
-        let m = kernel.block(x0, r0, s.x[q], s.r[q]);
+        let m = kernel.block(x0, r0, s.x[q], s.r[q], s.normal(q));
         accumulate(acc, &m, w[q], s.fx[q], s.fr[q]);
     }
 }

@@ -3,17 +3,20 @@
 //! `impl RingKernel`.
 
 pub mod stokeslet;
+pub mod stresslet;
 
 pub use stokeslet::Block;
 
 /// A ring kernel `K_αβ(x₀, σ₀; x, σ)` (target (x₀, σ₀), source (x, σ) in the meridian
 /// half-plane, components axial/radial) with a logarithmic singularity at coincidence:
 /// `K = S + L ln|t − t₀|` along a smooth parametrised source curve, S smooth.
+/// The source point carries its outward unit normal `n = (nx, ns)`, which a kernel of the double
+/// layer contracts with.
 pub trait RingKernel: Sync {
     /// The kernel block at a non-coincident pair.
-    fn block(&self, x0: f64, s0: f64, x: f64, s: f64) -> Block;
+    fn block(&self, x0: f64, s0: f64, x: f64, s: f64, n: (f64, f64)) -> Block;
     /// The coefficient block L of `ln|t − t₀|` near the target.
-    fn log_part(&self, x0: f64, s0: f64, x: f64, s: f64) -> Block;
+    fn log_part(&self, x0: f64, s0: f64, x: f64, s: f64, n: (f64, f64)) -> Block;
 }
 
 /// The ring Stokeslet M of the single layer, [`stokeslet::ring_stokeslet`].
@@ -21,11 +24,26 @@ pub trait RingKernel: Sync {
 pub struct Stokeslet;
 
 impl RingKernel for Stokeslet {
-    fn block(&self, x0: f64, s0: f64, x: f64, s: f64) -> Block {
+    fn block(&self, x0: f64, s0: f64, x: f64, s: f64, _n: (f64, f64)) -> Block {
         stokeslet::ring_stokeslet(x0, s0, x, s)
     }
 
-    fn log_part(&self, x0: f64, s0: f64, x: f64, s: f64) -> Block {
+    fn log_part(&self, x0: f64, s0: f64, x: f64, s: f64, _n: (f64, f64)) -> Block {
         stokeslet::ring_stokeslet_log_part(x0, s0, x, s)
+    }
+}
+
+/// The ring stresslet Q of the double layer contracted with the source normal, `Q_αβγ n_γ`
+/// ([`stresslet::ring_stresslet`]).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Stresslet;
+
+impl RingKernel for Stresslet {
+    fn block(&self, x0: f64, s0: f64, x: f64, s: f64, n: (f64, f64)) -> Block {
+        stresslet::ring_stresslet(x0, s0, x, s, n.0, n.1)
+    }
+
+    fn log_part(&self, x0: f64, s0: f64, x: f64, s: f64, n: (f64, f64)) -> Block {
+        stresslet::ring_stresslet_log_part(x0, s0, x, s, n.0, n.1)
     }
 }
