@@ -190,3 +190,111 @@ fn a_uniform_axial_velocity_reproduces_itself() {
         assert!(errors.iter().all(|&e| e < 2e-10), "{errors:?}");
     }
 }
+
+/// The reciprocal identity of the linear flow u∞ = (2x, −σ), whose stress is 2E
+/// (E = diag(2, −1, −1)): `DL(u∞) − 2 SL(E·n) = −u∞/2` on the contour, with
+/// `DL = (1/8π)PV∫Q·u·n dl` and `SL(g) = (1/8π)∫M·g dl` (physics.md §5.2's equation for a drop
+/// through which the imposed flow passes undisturbed, Δf = 2(1 − λ)E·n). It checks the radial
+/// column of Q, which the uniform-velocity identity does not.
+#[test]
+fn a_linear_flow_reproduces_itself() {
+    use capsim::bim::discretization::LoadSymmetry;
+    use capsim::bim::kernels::Stresslet;
+    use capsim::bim::panel::{integrate, single_layer_velocity};
+    use capsim::geometry::meridian::Geometry;
+    use capsim::geometry::shape::{Shape, ShapeKind};
+    use capsim::problem::{LawSpec, ProblemSpec};
+    let shapes = [
+        Shape::unit_sphere(),
+        Shape::isovolumic(ShapeKind::Spheroid, 2.0).unwrap(),
+        Shape::isovolumic(ShapeKind::Spheroid, 0.5).unwrap(),
+    ];
+    for shape in shapes {
+        let mut errors = Vec::new();
+        for nodes in [8, 16, 32] {
+            let p = ProblemSpec::new(shape, LawSpec::NeoHookean, 0.05)
+                .with_nodes(nodes)
+                .build()
+                .unwrap();
+            let m = p.reference_meridian();
+            let disc = p.discretization();
+            let g = Geometry::new(disc, &m.x, &m.r);
+            let ux: Vec<f64> = m.x.iter().map(|x| 2.0 * x).collect();
+            let ur: Vec<f64> = m.r.iter().map(|r| -r).collect();
+            let ex: Vec<f64> = g.normal.iter().map(|n| 2.0 * n.0).collect();
+            let er: Vec<f64> = g.normal.iter().map(|n| -n.1).collect();
+            let (dx, dr) = integrate(
+                &Stresslet,
+                disc,
+                &m.x,
+                &m.r,
+                &ux,
+                &ur,
+                LoadSymmetry::ForeAft,
+            );
+            let (sx, sr) = single_layer_velocity(disc, &m.x, &m.r, &ex, &er);
+            let e = (0..nodes).fold(0.0f64, |e, j| {
+                e.max((dx[j] - 2.0 * sx[j] + 0.5 * ux[j]).abs())
+                    .max((dr[j] - 2.0 * sr[j] + 0.5 * ur[j]).abs())
+            });
+            errors.push(e);
+        }
+        println!(
+            "A/B = {:.2}: max error at N = 8, 16, 32: {errors:?}",
+            shape.aspect()
+        );
+        // Reached: sphere 1e-11 at every N; 2:1 spheroid 1.6e-7, 2e-11, 7e-11 (the rounding
+        // floor of the kernel); 1:2 spheroid 6e-5, 1.4e-7, 2.4e-10 (the discretisation error of
+        // the flatter geometry, converging).
+        assert!(errors[2] < 3e-9, "{errors:?}");
+        assert!(errors[1] < 2e-6 && errors[0] < 7e-4, "{errors:?}");
+        assert!(
+            errors[2] < 1e-10 || errors[2] < errors[1] * 1e-2,
+            "{errors:?}"
+        );
+    }
+}
+
+/// The assembled matrix of the double layer applies the same linear map as the panel
+/// integrator (one pass of the kernel instead of 2M): to round-off on a deformed meridian.
+#[test]
+fn the_double_layer_matrix_is_the_integrator() {
+    use capsim::bim::discretization::LoadSymmetry;
+    use capsim::bim::double_layer::double_layer_matrix;
+    use capsim::bim::kernels::Stresslet;
+    use capsim::bim::panel::integrate;
+    use capsim::geometry::shape::{Shape, ShapeKind};
+    use capsim::problem::{LawSpec, ProblemSpec};
+    let nodes = 16;
+    let shape = Shape::isovolumic(ShapeKind::Spheroid, 1.5).unwrap();
+    let p = ProblemSpec::new(shape, LawSpec::NeoHookean, 0.05)
+        .with_nodes(nodes)
+        .build()
+        .unwrap();
+    let m = p.reference_meridian();
+    let ux: Vec<f64> = m.x.iter().map(|x| x * (1.0 + x * x)).collect();
+    let ur: Vec<f64> = m.r.iter().map(|r| -0.5 * r * (1.0 + r)).collect();
+    let (dx, dr) = integrate(
+        &Stresslet,
+        p.discretization(),
+        &m.x,
+        &m.r,
+        &ux,
+        &ur,
+        LoadSymmetry::ForeAft,
+    );
+    let k = double_layer_matrix(p.discretization(), &m.x, &m.r);
+    let u: Vec<f64> = ux.iter().chain(&ur).copied().collect();
+    let mut worst: f64 = 0.0;
+    for row in 0..2 * nodes {
+        let ku: f64 = (0..2 * nodes).map(|c| k[(row, c)] * u[c]).sum();
+        let direct = if row < nodes {
+            dx[row]
+        } else {
+            dr[row - nodes]
+        };
+        worst = worst.max((ku - direct).abs());
+    }
+    println!("matrix vs integrator: {worst:.1e}");
+    assert!(worst < 1e-13);
+}

@@ -211,6 +211,8 @@ pub struct Discretization {
     ends_cos_even: Matrix,
     ends_cos_odd: Matrix,
     ends_sin_odd: Matrix,
+    /// Interpolation rows to every sample (the double layer's matrix), built on first use.
+    interpolation: std::sync::OnceLock<crate::bim::double_layer::InterpolationTables>,
 }
 
 impl Discretization {
@@ -272,7 +274,43 @@ impl Discretization {
             group_labels,
             group_weights,
             coefficients,
+            interpolation: std::sync::OnceLock::new(),
         }
+    }
+
+    /// The labels of the samples of a set, in the order of [`Samples`] (the regular set mirrored
+    /// onto panels M+1…2M as [`Discretization::regular_samples`] does).
+    pub(crate) fn sample_labels(&self, set: crate::bim::panel::SampleSet) -> Vec<f64> {
+        use crate::bim::panel::SampleSet;
+        match set {
+            SampleSet::Singular => self.singular_labels.clone(),
+            SampleSet::Groups => self.group_labels.clone(),
+            SampleSet::Regular => {
+                let (m, n) = (self.nodes, self.rule.len());
+                let mut labels = self.regular_labels.clone();
+                for p in m + 1..=2 * m {
+                    let src = 2 * m - p;
+                    for j in 0..n {
+                        labels.push(PI - self.regular_labels[src * n + (n - 1 - j)]);
+                    }
+                }
+                labels
+            }
+        }
+    }
+
+    /// Rows of the interpolation from the M nodal values to the labels, for the axial class
+    /// (CosOdd) and the radial class (SinOdd) of a fore-aft symmetric field, row-major.
+    pub(crate) fn interpolation_rows(&self, labels: &[f64]) -> [Vec<f64>; 2] {
+        let m = self.nodes;
+        [Parity::CosOdd, Parity::SinOdd]
+            .map(|p| crate::bim::spectral::evaluation_matrix(p, m, labels, 0).into_data())
+    }
+
+    /// The interpolation tables of the double layer (computed once).
+    pub(crate) fn interpolation_tables(&self) -> &crate::bim::double_layer::InterpolationTables {
+        self.interpolation
+            .get_or_init(|| crate::bim::double_layer::InterpolationTables::new(self))
     }
 
     /// Number of material points on the quarter meridian, M.

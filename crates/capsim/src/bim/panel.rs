@@ -21,136 +21,179 @@ fn accumulate(acc: &mut [f64; 2], m: &Block, w: f64, fx: f64, fr: f64) {
     acc[1] += w * (m[1][0] * fx + m[1][1] * fr);
 }
 
-/// Samples of one evaluation: level-0 panels, the halved panels at the targets, far groups.
-struct AllSamples {
-    regular: Samples,
-    singular: Samples,
-    groups: Samples,
+/// The sample sets of one evaluation: level-0 panels, the halved panels at the targets, far
+/// groups.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum SampleSet {
+    Regular,
+    Singular,
+    Groups,
 }
 
-/// Contribution of the two halved panels p ∈ {i, i+1} touching target i.
-fn singular_panel<K: RingKernel>(
-    kernel: &K,
-    disc: &Discretization,
-    s: &Samples,
-    p: usize,
+/// Samples of one evaluation: level-0 panels, the halved panels at the targets, far groups.
+pub(crate) struct AllSamples {
+    pub(crate) regular: Samples,
+    pub(crate) singular: Samples,
+    pub(crate) groups: Samples,
+}
+
+impl AllSamples {
+    pub(crate) fn of(disc: &Discretization, nodal: [&[f64]; 4], symmetry: LoadSymmetry) -> Self {
+        AllSamples {
+            regular: disc.regular_samples(nodal, symmetry),
+            singular: disc.singular_samples(nodal, symmetry),
+            groups: disc.group_samples(nodal, symmetry),
+        }
+    }
+
+    fn set(&self, set: SampleSet) -> &Samples {
+        match set {
+            SampleSet::Regular => &self.regular,
+            SampleSet::Singular => &self.singular,
+            SampleSet::Groups => &self.groups,
+        }
+    }
+}
+
+/// One quadrature contribution `weight · block` at sample `q` of a set (the block applied to
+/// the density there, which the samples hold times the metric).
+pub(crate) trait Sink {
+    fn add(&mut self, set: SampleSet, q: usize, weight: f64, block: &Block);
+}
+
+/// The traversal of the meridian seen from target i at (x0, r0): every quadrature contribution
+/// of the kernel, handed to a sink.
+struct Traversal<'a, K: RingKernel> {
+    kernel: &'a K,
+    disc: &'a Discretization,
+    s: &'a AllSamples,
     i: usize,
     x0: f64,
     r0: f64,
-    acc: &mut [f64; 2],
-) {
-    let rule = &disc.singular_rule;
-    let n = rule.len();
-    let half = 0.5 * disc.panel_length(p);
-    // Target at the right end of panel i (its right half is near), at the left end of i + 1.
-    let near_side = if p == i { 1 } else { 0 };
-    for side in 0..2 {
-        for j in 0..n {
-            let q = (2 * p + side) * n + j;
-            let m = kernel.block(x0, r0, s.x[q], s.r[q], s.normal(q));
-            accumulate(acc, &m, half * rule.weights[j], s.fx[q], s.fr[q]);
-            if side == near_side {
-                let c = rule.log_correction[if p == i { n - 1 - j } else { j }];
-                let l = kernel.log_part(x0, r0, s.x[q], s.r[q], s.normal(q));
-                accumulate(acc, &l, half * c, s.fx[q], s.fr[q]);
+}
+
+impl<K: RingKernel> Traversal<'_, K> {
+    /// Contribution of the two halved panels p ∈ {i, i+1} touching target i.
+    fn singular_panel(&self, p: usize, sink: &mut impl Sink) {
+        let (disc, s) = (self.disc, &self.s.singular);
+        let rule = &disc.singular_rule;
+        let n = rule.len();
+        let half = 0.5 * disc.panel_length(p);
+        // Target at the right end of panel i (its right half is near), at the left end of i + 1.
+        let near_side = if p == self.i { 1 } else { 0 };
+        for side in 0..2 {
+            for j in 0..n {
+                let q = (2 * p + side) * n + j;
+                let (x, r, nrm) = (s.x[q], s.r[q], s.normal(q));
+                let m = self.kernel.block(self.x0, self.r0, x, r, nrm);
+                sink.add(SampleSet::Singular, q, half * rule.weights[j], &m);
+                if side == near_side {
+                    let c = rule.log_correction[if p == self.i { n - 1 - j } else { j }];
+                    let l = self.kernel.log_part(self.x0, self.r0, x, r, nrm);
+                    sink.add(SampleSet::Singular, q, half * c, &l);
+                }
             }
         }
     }
-}
 
-/// Plain Gauss over the sample range, weights `w`.
-fn regular_range<K: RingKernel>(
-    kernel: &K,
-    s: &Samples,
-    w: &[f64],
-    range: std::ops::Range<usize>,
-    x0: f64,
-    r0: f64,
-    acc: &mut [f64; 2],
-) {
-    for q in range {
-        let m = kernel.block(x0, r0, s.x[q], s.r[q], s.normal(q));
-        accumulate(acc, &m, w[q], s.fx[q], s.fr[q]);
+    /// Plain Gauss over the sample range of a set, weights `w`.
+    fn regular_range(
+        &self,
+        set: SampleSet,
+        w: &[f64],
+        range: std::ops::Range<usize>,
+        sink: &mut impl Sink,
+    ) {
+        let s = self.s.set(set);
+        for q in range {
+            let m = self
+                .kernel
+                .block(self.x0, self.r0, s.x[q], s.r[q], s.normal(q));
+            sink.add(set, q, w[q], &m);
+        }
     }
-}
 
-/// Adds the panels [first, end) seen from target i: the coarsest well-separated groups of the
-/// hierarchy, level-0 panels near the target, the halved singular panels at it.
-#[allow(clippy::too_many_arguments)]
-fn descend<K: RingKernel>(
-    kernel: &K,
-    disc: &Discretization,
-    s: &AllSamples,
-    level: usize,
-    index: usize,
-    i: usize,
-    x0: f64,
-    r0: f64,
-    acc: &mut [f64; 2],
-) {
-    let n = disc.rule.len();
-    if level == 0 {
-        let p = index;
-        if p == i || p == i + 1 {
-            singular_panel(kernel, disc, &s.singular, p, i, x0, r0, acc);
+    /// Adds the panels under group `index` of `level`: the coarsest well-separated groups of
+    /// the hierarchy, level-0 panels near the target, the halved singular panels at it.
+    fn descend(&self, level: usize, index: usize, sink: &mut impl Sink) {
+        let disc = self.disc;
+        let n = disc.rule.len();
+        if level == 0 {
+            let p = index;
+            if p == self.i || p == self.i + 1 {
+                self.singular_panel(p, sink);
+            } else {
+                let range = p * n..(p + 1) * n;
+                self.regular_range(SampleSet::Regular, &disc.quad_weights, range, sink);
+            }
+            return;
+        }
+        let g = disc.levels[level - 1][index];
+        if g.separated_from(disc.labels()[self.i], disc.options().separation) {
+            let range = g.offset..g.offset + n;
+            self.regular_range(SampleSet::Groups, &disc.group_weights, range, sink);
+            return;
+        }
+        let children = if level == 1 {
+            disc.panels()
         } else {
-            regular_range(
-                kernel,
-                &s.regular,
-                &disc.quad_weights,
-                p * n..(p + 1) * n,
-                x0,
-                r0,
-                acc,
-            );
+            disc.levels[level - 2].len()
+        };
+        for c in [2 * index, 2 * index + 1] {
+            if c < children {
+                self.descend(level - 1, c, sink);
+            }
         }
-        return;
     }
-    let g = disc.levels[level - 1][index];
-    if g.separated_from(disc.labels()[i], disc.options().separation) {
-        regular_range(
-            kernel,
-            &s.groups,
-            &disc.group_weights,
-            g.offset..g.offset + n,
-            x0,
-            r0,
-            acc,
-        );
-        return;
-    }
-    let children = if level == 1 {
-        disc.panels()
-    } else {
-        disc.levels[level - 2].len()
-    };
-    for c in [2 * index, 2 * index + 1] {
-        if c < children {
-            descend(kernel, disc, s, level - 1, c, i, x0, r0, acc);
+
+    /// Every contribution seen from the target.
+    fn run(&self, sink: &mut impl Sink) {
+        let disc = self.disc;
+        let top = disc.levels.len();
+        let count = if top == 0 {
+            disc.panels()
+        } else {
+            disc.levels[top - 1].len()
+        };
+        for g in 0..count {
+            self.descend(top, g, sink);
         }
     }
 }
 
-/// Velocity at node i from the whole meridian.
-fn velocity_at_node<K: RingKernel>(
+/// The sink of an evaluation: the kernel applied to the sampled density, summed.
+struct Velocity<'a> {
+    s: &'a AllSamples,
+    acc: [f64; 2],
+}
+
+impl Sink for Velocity<'_> {
+    fn add(&mut self, set: SampleSet, q: usize, weight: f64, block: &Block) {
+        let s = self.s.set(set);
+        accumulate(&mut self.acc, block, weight, s.fx[q], s.fr[q]);
+    }
+}
+
+/// Visits every quadrature contribution of `kernel` seen from node i of the meridian whose
+/// samples are `s`.
+pub(crate) fn visit<K: RingKernel>(
     kernel: &K,
     disc: &Discretization,
     s: &AllSamples,
-    x0: f64,
-    r0: f64,
+    x: &[f64],
+    r: &[f64],
     i: usize,
-) -> [f64; 2] {
-    let mut acc = [0.0; 2];
-    let top = disc.levels.len();
-    let count = if top == 0 {
-        disc.panels()
-    } else {
-        disc.levels[top - 1].len()
-    };
-    for g in 0..count {
-        descend(kernel, disc, s, top, g, i, x0, r0, &mut acc);
+    sink: &mut impl Sink,
+) {
+    Traversal {
+        kernel,
+        disc,
+        s,
+        i,
+        x0: x[i],
+        r0: r[i],
     }
-    [acc[0] / (8.0 * PI), acc[1] / (8.0 * PI)]
+    .run(sink);
 }
 
 /// Single-layer velocity `(1/8π)∫ M·g dl` at every node, for the meridian through the nodes
@@ -190,15 +233,17 @@ pub fn integrate<K: RingKernel>(
     gr: &[f64],
     symmetry: LoadSymmetry,
 ) -> (Vec<f64>, Vec<f64>) {
-    let nodal = [x, r, gx, gr];
-    let samples = AllSamples {
-        regular: disc.regular_samples(nodal, symmetry),
-        singular: disc.singular_samples(nodal, symmetry),
-        groups: disc.group_samples(nodal, symmetry),
-    };
+    let samples = AllSamples::of(disc, [x, r, gx, gr], symmetry);
     let v: Vec<[f64; 2]> = (0..disc.nodes())
         .into_par_iter()
-        .map(|i| velocity_at_node(kernel, disc, &samples, x[i], r[i], i))
+        .map(|i| {
+            let mut sink = Velocity {
+                s: &samples,
+                acc: [0.0; 2],
+            };
+            visit(kernel, disc, &samples, x, r, i, &mut sink);
+            sink.acc.map(|a| a / (8.0 * PI))
+        })
         .collect();
     v.iter().map(|a| (a[0], a[1])).unzip()
 }

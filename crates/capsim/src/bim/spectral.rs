@@ -90,6 +90,11 @@ impl Matrix {
         self.data[i * self.cols + j]
     }
 
+    /// The entries, row-major.
+    pub fn into_data(self) -> Vec<f64> {
+        self.data
+    }
+
     /// Number of rows and of columns.
     pub fn shape(&self) -> (usize, usize) {
         (self.rows, self.cols)

@@ -1,0 +1,114 @@
+//! The double layer as a matrix on the nodal velocities, and the boundary velocity at a
+//! viscosity ratio λ ≠ 1.
+//!
+//! For a fore-aft symmetric velocity (u_x of the axial class, u_r of the radial class, like the
+//! load), `DL[u](x_i) = (1/8π) PV∫_C Q_αβγ(x_i, y) u_β(y) n_γ(y) dl(y)` is linear in the nodal
+//! values: the panel integrator's traversal ([`crate::bim::panel`]) gives every quadrature
+//! contribution `w · Q·n` at a sample, and the interpolation from the nodes to that sample is a
+//! fixed row of the spectral evaluation matrix. The matrix costs one pass of the kernel, like
+//! one single-layer evaluation, plus O(M² · samples) multiply-adds.
+//!
+//! The boundary velocity at λ (Pozrikidis 1992, §6.2; the project's reference notes §5.2,
+//! multiplied by (1 + λ)/2), with the right-hand side the λ = 1 velocity `v∞ + S[q]/Ω`:
+//!
+//! ```text
+//! (1 + λ)/2 · u − (1 − λ) · DL[u] = v∞ + (1/8πΩ) ∫ M·q dl
+//! ```
+//!
+//! For λ → 0 the operator has the eigenvalue λ on the flux mode (left eigenvector the normal,
+//! weighted by the surface element: `∫ n·DL[u] dS = ½∫ n·u dS`); Wielandt's deflation adds
+//! `(1 − λ) n(x_i) ∫ u·n dS / S`, which moves that eigenvalue to 1 and leaves the others and
+//! every velocity without flux (`∫ u·n dS = 0`, as for any incompressible interior) unchanged
+//! (Pozrikidis 1992, §4.6). Fore-aft symmetric fields have no rigid-body modes, so λ ≫ 1 needs
+//! no deflation.
+
+use crate::bim::discretization::{Discretization, LoadSymmetry};
+use crate::bim::kernels::{Block, Stresslet};
+use crate::bim::panel::{visit, AllSamples, SampleSet, Sink};
+use faer::Mat;
+use rayon::prelude::*;
+use std::f64::consts::PI;
+
+/// Rows of the interpolation from the nodal values (axial class, radial class) to every
+/// sample of each set, `M` columns each.
+#[derive(Debug, Clone)]
+pub struct InterpolationTables {
+    /// Per set (regular, singular, groups): axial-class and radial-class rows, row-major.
+    sets: [[Vec<f64>; 2]; 3],
+    nodes: usize,
+}
+
+impl InterpolationTables {
+    /// The tables of `disc`.
+    pub fn new(disc: &Discretization) -> Self {
+        let nodes = disc.nodes();
+        let sets = [SampleSet::Regular, SampleSet::Singular, SampleSet::Groups].map(|set| {
+            let labels = disc.sample_labels(set);
+            disc.interpolation_rows(&labels)
+        });
+        InterpolationTables { sets, nodes }
+    }
+
+    fn row(&self, set: SampleSet, class: usize, q: usize) -> &[f64] {
+        let k = match set {
+            SampleSet::Regular => 0,
+            SampleSet::Singular => 1,
+            SampleSet::Groups => 2,
+        };
+        &self.sets[k][class][q * self.nodes..(q + 1) * self.nodes]
+    }
+}
+
+/// The sink that accumulates the two rows (α = x, r) of target i.
+struct Rows<'a> {
+    tables: &'a InterpolationTables,
+    s: &'a AllSamples,
+    rows: [Vec<f64>; 2],
+}
+
+impl Sink for Rows<'_> {
+    fn add(&mut self, set: SampleSet, q: usize, weight: f64, block: &Block) {
+        let m = self.tables.nodes;
+        let metric = match set {
+            SampleSet::Regular => self.s.regular.metric[q],
+            SampleSet::Singular => self.s.singular.metric[q],
+            SampleSet::Groups => self.s.groups.metric[q],
+        };
+        let w = weight * metric;
+        for beta in 0..2 {
+            let e = self.tables.row(set, beta, q);
+            for alpha in 0..2 {
+                let c = w * block[alpha][beta];
+                let row = &mut self.rows[alpha][beta * m..(beta + 1) * m];
+                for (r, ej) in row.iter_mut().zip(e) {
+                    *r += c * ej;
+                }
+            }
+        }
+    }
+}
+
+/// The 2M × 2M matrix of `DL[u]` on the nodal velocities `[u_x; u_r]` of the meridian through
+/// the nodes (x, r) (see the module docs). Rows in parallel over the targets.
+pub fn double_layer_matrix(disc: &Discretization, x: &[f64], r: &[f64]) -> Mat<f64> {
+    let m = disc.nodes();
+    let zeros = vec![0.0; m];
+    let samples = AllSamples::of(disc, [x, r, &zeros, &zeros], LoadSymmetry::ForeAft);
+    let tables = disc.interpolation_tables();
+    let rows: Vec<[Vec<f64>; 2]> = (0..m)
+        .into_par_iter()
+        .map(|i| {
+            let mut sink = Rows {
+                tables,
+                s: &samples,
+                rows: [vec![0.0; 2 * m], vec![0.0; 2 * m]],
+            };
+            visit(&Stresslet, disc, &samples, x, r, i, &mut sink);
+            sink.rows
+        })
+        .collect();
+    Mat::from_fn(2 * m, 2 * m, |row, col| {
+        let (alpha, i) = (row / m, row % m);
+        rows[i][alpha][col] / (8.0 * PI)
+    })
+}
