@@ -106,8 +106,9 @@ pub struct ModelArgs {
     /// `0.01,0.02` or a range `start:stop:step`.
     #[arg(long, allow_hyphen_values = true)]
     pub ca: Option<String>,
-    /// Viscosity ratio λ (only 1 is implemented: steady shapes do not depend on it).
-    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
+    /// Viscosity ratio λ (inner over outer) in [0, 1e4]; a capsule's steady shapes do not depend
+    /// on it, its transient and stability do, and a drop's everything.
+    #[arg(long, value_parser = non_negative, allow_hyphen_values = true)]
     pub lambda: Option<f64>,
     /// Material points on the quarter meridian, equator to pole (4–1024).
     #[arg(long, value_parser = node_count, allow_hyphen_values = true)]

@@ -147,7 +147,7 @@ fn numeric_flags() -> Vec<NumericFlag> {
             flag: "--lambda",
             context: &[],
             commands: SOLVERS,
-            bad: &["-1", "0", "2", "1e308"],
+            bad: &["-1", "-1e-9", "1.1e4", "1e308"],
         },
         NumericFlag {
             flag: "--nodes",
@@ -375,7 +375,7 @@ fn config_cases() -> Vec<Case> {
         ("aspect", &["-1.0", "0.0", "11.0", "nan", "inf"][..]),
         ("psi", &["-0.1", "1.5", "nan"][..]),
         ("skalak_c", &["-1.0", "nan", "inf"][..]),
-        ("lambda", &["0.0", "2.0", "nan"][..]),
+        ("lambda", &["-1.0", "2e4", "nan"][..]),
         ("nodes", &["0", "3", "-1", "1025", "1e3", "8.5"][..]),
         ("max_seconds", &["0.0", "-1.0", "nan"][..]),
         ("t_max", &["0.0", "-1.0", "nan", "inf"][..]),

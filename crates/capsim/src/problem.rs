@@ -6,9 +6,12 @@
 //! v(x) = v∞(x) + (1/(8πΩ)) ∫ M(x, y)·q(y) dl(y)
 //! ```
 //! (the paper's kernel J = −M; the sign is fixed by physics: a tensed membrane pulls the fluid
-//! inwards, and a drop in extension stretches along x).
+//! inwards, and a drop in extension stretches along x). At a viscosity ratio λ ≠ 1 this
+//! velocity is the right-hand side of the second-kind equation with the double layer,
+//! `(1+λ)/2 u − (1−λ) DL[u] = v∞ + S[q]/Ω`, solved by [`crate::bim::double_layer`].
 
 use crate::bim::discretization::{Discretization, LoadSymmetry, QuadratureOptions};
+use crate::bim::double_layer::viscosity_ratio_solve;
 use crate::bim::panel::single_layer_velocity;
 use crate::bim::spectral::Parity;
 use crate::error::CapsimError;
@@ -24,6 +27,11 @@ use std::f64::consts::PI;
 pub const MIN_NODES: usize = 4;
 /// Most material points accepted on the quarter meridian.
 pub const MAX_NODES: usize = 1024;
+/// Most material points at λ ≠ 1, where the double layer is a dense 2M × 2M matrix whose
+/// interpolation tables grow like M² (about 60 MB at 256).
+pub const MAX_NODES_DOUBLE_LAYER: usize = 256;
+/// Accepted viscosity ratios λ (inner over outer): from a bubble to a nearly rigid particle.
+pub const VISCOSITY_RATIO_RANGE: std::ops::RangeInclusive<f64> = 0.0..=1e4;
 /// Accepted capillary numbers: below 1e-6 the membrane is so stiff that the deformation
 /// (D ≈ 19Ω) is below the discretisation's accuracy and the transient's stiffness unbounded;
 /// above 1e3 every capsule bursts at once.
@@ -143,7 +151,8 @@ pub struct ProblemSpec {
     pub shape: Shape,
     /// Interface law.
     pub law: LawSpec,
-    /// Viscosity ratio λ (inner/outer); only λ = 1 is implemented (default 1).
+    /// Viscosity ratio λ (inner/outer) in [`VISCOSITY_RATIO_RANGE`] (default 1; nodes at most
+    /// [`MAX_NODES_DOUBLE_LAYER`] when λ ≠ 1).
     pub viscosity_ratio: f64,
     /// Capillary number Ω = μGd/E_s (for a drop μGd/γ), in [`CAPILLARY_NUMBER_RANGE`] (default
     /// 0.05).
@@ -195,19 +204,30 @@ impl ProblemSpec {
         if !CAPILLARY_NUMBER_RANGE.contains(&ca) {
             return Err(CapsimError::invalid("ca", ca, "a number in [1e-6, 1e3]"));
         }
-        if self.viscosity_ratio != 1.0 {
+        let lambda = self.viscosity_ratio;
+        if !VISCOSITY_RATIO_RANGE.contains(&lambda) {
             return Err(CapsimError::invalid(
                 "lambda",
-                self.viscosity_ratio,
-                "1 (λ ≠ 1 is not implemented yet; steady capsule shapes do not depend on λ)",
+                lambda,
+                "a number in [0, 1e4] (inner over outer viscosity)",
             ));
         }
         let nodes = self.discretization.nodes;
-        if !(MIN_NODES..=MAX_NODES).contains(&nodes) {
+        let most = if lambda == 1.0 {
+            MAX_NODES
+        } else {
+            MAX_NODES_DOUBLE_LAYER
+        };
+        if !(MIN_NODES..=most).contains(&nodes) {
+            let also = if lambda == 1.0 {
+                ""
+            } else {
+                " at λ ≠ 1 (the double layer's matrix)"
+            };
             return Err(CapsimError::invalid(
                 "nodes",
                 nodes,
-                &format!("an integer in [{MIN_NODES}, {MAX_NODES}]"),
+                &format!("an integer in [{MIN_NODES}, {most}]{also}"),
             ));
         }
         self.discretization.quadrature.validate()?;
@@ -372,13 +392,27 @@ impl Problem {
     /// problem's own (continuation in Ω); the one assembly of the boundary velocity.
     pub fn evaluate_at(&self, m: &Meridian, ca: f64) -> Evaluation {
         let (geometry, membrane) = self.mechanics(m);
-        let (sx, sr) =
+        let (mut sx, mut sr) =
             single_layer_velocity(&self.disc, &m.x, &m.r, &membrane.load_x, &membrane.load_r);
-        let (mut vx, mut vr) = (vec![0.0; m.len()], vec![0.0; m.len()]);
-        for j in 0..m.len() {
-            let (ux, ur) = self.flow.velocity(m.x[j], m.r[j]);
-            vx[j] = ux + sx[j] / ca;
-            vr[j] = ur + sr[j] / ca;
+        let n = m.len();
+        let (mut fx, mut fr): (Vec<f64>, Vec<f64>) =
+            (0..n).map(|j| self.flow.velocity(m.x[j], m.r[j])).unzip();
+        let lambda = self.spec.viscosity_ratio;
+        if lambda != 1.0 {
+            // The imposed flow and the membrane's single layer through the same operator, so
+            // that v = v∞' + S'/Ω and ∂v/∂Ω = −S'/Ω² as at λ = 1.
+            let rhs = [
+                fx.iter().chain(&fr).copied().collect(),
+                sx.iter().chain(&sr).copied().collect(),
+            ];
+            let u = viscosity_ratio_solve(&self.disc, &m.x, &m.r, &geometry, lambda, &rhs);
+            (fx, fr) = (u[0][..n].to_vec(), u[0][n..].to_vec());
+            (sx, sr) = (u[1][..n].to_vec(), u[1][n..].to_vec());
+        }
+        let (mut vx, mut vr) = (vec![0.0; n], vec![0.0; n]);
+        for j in 0..n {
+            vx[j] = fx[j] + sx[j] / ca;
+            vr[j] = fr[j] + sr[j] / ca;
         }
         Evaluation {
             geometry,

@@ -307,6 +307,16 @@ impl Discretization {
             .map(|p| crate::bim::spectral::evaluation_matrix(p, m, labels, 0).into_data())
     }
 
+    /// Weights `w_j` with `Σ_j w_j f(t_j) = ∫₀^{π/2} f dt` for f of the radial class (SinOdd,
+    /// `sin((2k+1)t)`, exact for the M-term series): `w_j = Σ_k C_kj/(2k+1)`.
+    pub fn radial_class_weights(&self) -> Vec<f64> {
+        let c = &self.coefficients[1];
+        let m = self.nodes;
+        (0..m)
+            .map(|j| (0..m).map(|k| c.get(k, j) / (2 * k + 1) as f64).sum())
+            .collect()
+    }
+
     /// The interpolation tables of the double layer (computed once).
     pub(crate) fn interpolation_tables(&self) -> &crate::bim::double_layer::InterpolationTables {
         self.interpolation

@@ -16,15 +16,17 @@
 //! ```
 //!
 //! For λ → 0 the operator has the eigenvalue λ on the flux mode (left eigenvector the normal,
-//! weighted by the surface element: `∫ n·DL[u] dS = ½∫ n·u dS`); Wielandt's deflation adds
-//! `(1 − λ) n(x_i) ∫ u·n dS / S`, which moves that eigenvalue to 1 and leaves the others and
-//! every velocity without flux (`∫ u·n dS = 0`, as for any incompressible interior) unchanged
-//! (Pozrikidis 1992, §4.6). Fore-aft symmetric fields have no rigid-body modes, so λ ≫ 1 needs
-//! no deflation.
+//! weighted by the surface element: `∫ n·DL[u] dS = ½∫ n·u dS`). Wielandt's deflation replaces
+//! `DL[u]` by `DL[u] − ½ n ∫ u·n dS / S` (S the area), which moves that eigenvalue of the
+//! operator from λ to (1 + λ)/2 and leaves the others, and every velocity without flux
+//! (`∫ u·n dS = 0`, as for any incompressible interior), unchanged (Pozrikidis 1992, §4.6).
+//! Fore-aft symmetric fields have no rigid-body modes, so λ ≫ 1 needs no deflation.
 
 use crate::bim::discretization::{Discretization, LoadSymmetry};
 use crate::bim::kernels::{Block, Stresslet};
 use crate::bim::panel::{visit, AllSamples, SampleSet, Sink};
+use crate::geometry::Geometry;
+use faer::prelude::*;
 use faer::Mat;
 use rayon::prelude::*;
 use std::f64::consts::PI;
@@ -111,4 +113,51 @@ pub fn double_layer_matrix(disc: &Discretization, x: &[f64], r: &[f64]) -> Mat<f
         let (alpha, i) = (row / m, row % m);
         rows[i][alpha][col] / (8.0 * PI)
     })
+}
+
+/// The velocities u solving `(1+λ)/2 u − (1−λ)(DL[u] − ½ n ∫u·n dS/S) = b` for each right-hand
+/// side b (nodal `[b_x; b_r]`, 2M values) on the meridian through the nodes (x, r) with its
+/// geometry (see the module docs), by one LU factorisation.
+pub fn viscosity_ratio_solve(
+    disc: &Discretization,
+    x: &[f64],
+    r: &[f64],
+    geometry: &Geometry,
+    lambda: f64,
+    rhs: &[Vec<f64>],
+) -> Vec<Vec<f64>> {
+    let m = disc.nodes();
+    let k = double_layer_matrix(disc, x, r);
+    // ∫ u·n dS = Σ_j flux_j · u over the whole surface (4π Σ w_j σ_j |x_t|_j n_j·u_j, w_j the
+    // quarter-meridian weights of the radial class).
+    let w = disc.radial_class_weights();
+    let mut flux = vec![0.0; 2 * m];
+    for j in 0..m {
+        let c = 4.0 * PI * w[j] * r[j] * geometry.metric[j];
+        flux[j] = c * geometry.normal[j].0;
+        flux[m + j] = c * geometry.normal[j].1;
+    }
+    let area: f64 = (0..m)
+        .map(|j| flux[j] * geometry.normal[j].0 + flux[m + j] * geometry.normal[j].1)
+        .sum();
+    let normal = |row: usize| {
+        if row < m {
+            geometry.normal[row].0
+        } else {
+            geometry.normal[row - m].1
+        }
+    };
+    let a = Mat::from_fn(2 * m, 2 * m, |row, col| {
+        let identity = if row == col {
+            0.5 * (1.0 + lambda)
+        } else {
+            0.0
+        };
+        identity - (1.0 - lambda) * (k[(row, col)] - 0.5 * normal(row) * flux[col] / area)
+    });
+    let b = Mat::from_fn(2 * m, rhs.len(), |row, c| rhs[c][row]);
+    let u = a.partial_piv_lu().solve(&b);
+    (0..rhs.len())
+        .map(|c| (0..2 * m).map(|row| u[(row, c)]).collect())
+        .collect()
 }

@@ -74,14 +74,12 @@ impl Pair {
         }
     }
 
-    /// `[H0, H1, H2, H3]` by a rule `(ω_j, w_j)` on [0, π] (×2 for the full period).
-    fn integrals_by(&self, rule: impl Iterator<Item = (f64, f64)>) -> [f64; 4] {
+    /// `[H0, H1, H2, H3]` by a rule given as `(u_j, w_j)`, `u = 1 − cos ω` at its nodes on
+    /// [0, π] (×2 for the full period).
+    fn integrals_by(&self, rule: &[(f64, f64)]) -> [f64; 4] {
         let ss = 2.0 * self.s * self.s0;
         let mut acc = [0.0; 4];
-        for (omega, w) in rule {
-            // u = 1 − cos ω = 2 sin²(ω/2), without cancellation at small ω.
-            let half = (0.5 * omega).sin();
-            let u = 2.0 * half * half;
+        for &(u, w) in rule {
             let d = self.rho2 + ss * u;
             let d5 = 2.0 * w / (d * d * d.sqrt());
             acc[0] += d5;
@@ -94,14 +92,9 @@ impl Pair {
 
     fn integrals(&self) -> [f64; 4] {
         if self.rho2 / self.den >= CLOSE_M1 {
-            let n = AZIMUTHAL_INTERVALS;
-            let h = PI / n as f64;
-            self.integrals_by((0..=n).map(|j| {
-                let w = if j == 0 || j == n { 0.5 * h } else { h };
-                (j as f64 * h, w)
-            }))
+            self.integrals_by(trapezoid_rule())
         } else {
-            self.integrals_by(tanh_sinh_on_0_pi())
+            self.integrals_by(tanh_sinh_rule())
         }
     }
 
@@ -159,18 +152,42 @@ fn c_j(j: usize) -> f64 {
     (0..j).fold(1.0, |c, i| c * (i as f64 + 0.5) / (i as f64 + 1.0))
 }
 
-/// Nodes and weights of the tanh-sinh rule on [0, π].
-fn tanh_sinh_on_0_pi() -> impl Iterator<Item = (f64, f64)> {
-    let n = (TANH_SINH_HALF_WIDTH / TANH_SINH_STEP) as i64;
-    (-n..=n).map(|i| {
-        let t = i as f64 * TANH_SINH_STEP;
-        let (sh, ch) = (t.sinh(), t.cosh());
-        let arg = 0.5 * PI * sh;
-        // x = (π/2)(1 + tanh(arg)), computed near 0 as π/(1 + e^{2 arg}) without cancellation.
-        let x = PI / (1.0 + (2.0 * arg).exp());
-        let sech = 1.0 / arg.cosh();
-        let w = TANH_SINH_STEP * 0.5 * PI * 0.5 * PI * ch * sech * sech;
-        (x, w)
+/// `(1 − cos ω_j, w_j)` with `1 − cos ω = 2 sin²(ω/2)` (no cancellation at small ω).
+fn with_u(omega: f64, w: f64) -> (f64, f64) {
+    let half = (0.5 * omega).sin();
+    (2.0 * half * half, w)
+}
+
+/// The trapezoidal rule on [0, π] as `(u_j, w_j)`, computed once.
+fn trapezoid_rule() -> &'static [(f64, f64)] {
+    static RULE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
+    RULE.get_or_init(|| {
+        let n = AZIMUTHAL_INTERVALS;
+        let h = PI / n as f64;
+        (0..=n)
+            .map(|j| with_u(j as f64 * h, if j == 0 || j == n { 0.5 * h } else { h }))
+            .collect()
+    })
+}
+
+/// The tanh-sinh rule on [0, π] as `(u_j, w_j)`, computed once.
+fn tanh_sinh_rule() -> &'static [(f64, f64)] {
+    static RULE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
+    RULE.get_or_init(|| {
+        let n = (TANH_SINH_HALF_WIDTH / TANH_SINH_STEP) as i64;
+        (-n..=n)
+            .map(|i| {
+                let t = i as f64 * TANH_SINH_STEP;
+                let arg = 0.5 * PI * t.sinh();
+                // ω = (π/2)(1 + tanh(arg)) = π/(1 + e^{−2 arg}), without cancellation near 0.
+                let omega = PI / (1.0 + (-2.0 * arg).exp());
+                let sech = 1.0 / arg.cosh();
+                with_u(
+                    omega,
+                    TANH_SINH_STEP * 0.25 * PI * PI * t.cosh() * sech * sech,
+                )
+            })
+            .collect()
     })
 }
 
@@ -198,12 +215,8 @@ mod tests {
         for (x0, s0, x, s) in [(0.0, 0.5, 0.23, 0.5), (0.1, 0.3, 0.2, 0.38)] {
             let pair = Pair::new(x0, s0, x, s);
             let m1 = pair.rho2 / pair.den;
-            let n = AZIMUTHAL_INTERVALS;
-            let h = PI / n as f64;
-            let trapezoid = pair.integrals_by(
-                (0..=n).map(|j| (j as f64 * h, if j == 0 || j == n { 0.5 * h } else { h })),
-            );
-            let tanh_sinh = pair.integrals_by(tanh_sinh_on_0_pi());
+            let trapezoid = pair.integrals_by(trapezoid_rule());
+            let tanh_sinh = pair.integrals_by(tanh_sinh_rule());
             println!("m1 = {m1:.3}: {trapezoid:?} vs {tanh_sinh:?}");
             for k in 0..4 {
                 assert!(

@@ -1,0 +1,123 @@
+//! The boundary velocity at a viscosity ratio λ ≠ 1 (the second-kind equation with the double
+//! layer) against independent truths:
+//! - at λ = 1 the operator is the identity: the solve returns its right-hand side;
+//! - drop small deformation: Taylor's `D = 3(19λ+16)/(16λ+16) · Ca` (physics.md §3.1 in the
+//!   project's flow), from steady drops at two small Ca extrapolated to Ca → 0;
+//! - relaxation of a slightly deformed drop at rest: Cox's time constant
+//!   `τ = (2λ+3)(19λ+16)/(40(λ+1))` (units μa/γ);
+//! - a capsule's steady shape does not depend on λ (at rest the membrane load balances the
+//!   flow whatever the viscosities).
+
+mod common;
+
+use capsim::bim::double_layer::viscosity_ratio_solve;
+use capsim::geometry::meridian::Geometry;
+use capsim::geometry::shape::{Shape, ShapeKind};
+use capsim::observables::Observables;
+use capsim::problem::{FlowSpec, LawSpec, ProblemSpec};
+use capsim::solve::newton::NewtonOptions;
+use capsim::solve::steady::solve_steady;
+use capsim::solve::transient::{run_transient, TransientOptions};
+
+#[test]
+fn at_lambda_one_the_solve_returns_its_right_hand_side() {
+    let shape = Shape::isovolumic(ShapeKind::Spheroid, 1.5).unwrap();
+    let p = ProblemSpec::new(shape, LawSpec::NeoHookean, 0.05)
+        .with_nodes(12)
+        .build()
+        .unwrap();
+    let m = p.reference_meridian();
+    let g = Geometry::new(p.discretization(), &m.x, &m.r);
+    let b: Vec<f64> = (0..24).map(|i| (i as f64 * 0.37).sin()).collect();
+    let u = viscosity_ratio_solve(p.discretization(), &m.x, &m.r, &g, 1.0, &[b.clone()]);
+    let worst = u[0]
+        .iter()
+        .zip(&b)
+        .fold(0.0f64, |e, (a, b)| e.max((a - b).abs()));
+    assert!(worst < 1e-15, "{worst:e}");
+}
+
+fn steady_drop_deformation(lambda: f64, ca: f64, nodes: usize) -> f64 {
+    let spec = ProblemSpec {
+        viscosity_ratio: lambda,
+        ..ProblemSpec::new(Shape::unit_sphere(), LawSpec::Drop, ca).with_nodes(nodes)
+    };
+    let p = spec.build().unwrap();
+    let s = solve_steady(&p, p.reference_meridian(), &NewtonOptions::default()).unwrap();
+    Observables::of(&p, s.meridian()).deformation
+}
+
+#[test]
+fn a_drop_deforms_as_taylor_says_at_every_viscosity_ratio() {
+    for lambda in [0.0, 0.1, 1.0, 10.0] {
+        // D/Ca = s + a·Ca + b·Ca² + O(Ca³) at Ca = c, 2c, 4c: s = (8f₁ − 6f₂ + f₄)/3.
+        let c = 0.001;
+        let f = [1.0, 2.0, 4.0].map(|k| steady_drop_deformation(lambda, k * c, 12) / (k * c));
+        let slope = (8.0 * f[0] - 6.0 * f[1] + f[2]) / 3.0;
+        let taylor = 3.0 * (19.0 * lambda + 16.0) / (16.0 * lambda + 16.0);
+        let e = (slope - taylor).abs() / taylor;
+        println!(
+            "λ = {lambda}: D/Ca → {slope:.7}, Taylor {taylor:.7}, relative difference {e:.1e}"
+        );
+        // Reached: 4e-7 (λ = 0) to 6e-6 (λ = 10).
+        assert!(e < 6e-5, "λ = {lambda}");
+    }
+}
+
+#[test]
+fn a_capsule_steady_shape_does_not_depend_on_lambda() {
+    let d = |lambda: f64| {
+        let spec = ProblemSpec {
+            viscosity_ratio: lambda,
+            ..ProblemSpec::new(Shape::unit_sphere(), LawSpec::NeoHookean, 0.05).with_nodes(12)
+        };
+        let p = spec.build().unwrap();
+        let s = solve_steady(&p, p.reference_meridian(), &NewtonOptions::default()).unwrap();
+        Observables::of(&p, s.meridian()).deformation
+    };
+    let reference = d(1.0);
+    for lambda in [0.1, 10.0] {
+        let e = (d(lambda) - reference).abs();
+        println!("λ = {lambda}: |D − D(λ = 1)| = {e:.1e}");
+        assert!(e < 1e-9);
+    }
+}
+
+#[test]
+fn a_deformed_drop_relaxes_with_cox_time_constant() {
+    for lambda in [0.0, 0.1, 1.0, 10.0] {
+        let shape = Shape::isovolumic(ShapeKind::Spheroid, 1.02).unwrap();
+        let spec = ProblemSpec {
+            viscosity_ratio: lambda,
+            flow: FlowSpec::Quiescent,
+            ..ProblemSpec::new(shape, LawSpec::Drop, 1.0).with_nodes(10)
+        };
+        let p = spec.build().unwrap();
+        let cox = (2.0 * lambda + 3.0) * (19.0 * lambda + 16.0) / (40.0 * (lambda + 1.0));
+        let opts = TransientOptions {
+            t_max: 5.05 * cox,
+            tol: 1e-14,
+            ..Default::default()
+        };
+        let r = run_transient(&p, &opts, &mut |_| {});
+        // D (measured from the initial semi-axes A, B) tends to (B − A)/(B + A), the sphere's,
+        // like exp(−t/τ) once the faster modes are gone: the rate between 2τ and 5τ.
+        let d_sphere = (shape.b - shape.a) / (shape.b + shape.a);
+        let at = |t: f64| {
+            r.history
+                .iter()
+                .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()))
+                .map(|h| (h.t, h.deformation - d_sphere))
+                .unwrap()
+        };
+        let ((t1, d1), (t2, d2)) = (at(2.0 * cox), at(5.0 * cox));
+        let tau = (t2 - t1) / (d1 / d2).ln();
+        let e = (tau - cox).abs() / cox;
+        println!(
+            "λ = {lambda}: τ = {tau:.5}, Cox {cox:.5}, relative difference {e:.1e} ({:?})",
+            r.status
+        );
+        // Reached: 6e-4 to 7e-4 (the 2 % amplitude's nonlinearity and the faster modes).
+        assert!(e < 5e-3, "λ = {lambda}");
+    }
+}
