@@ -141,7 +141,9 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
         converged: estimate.is_some_and(|e| e.converged),
         deformation_at_critical: fold.map(|f| f.deformation),
         max_stretch_at_critical: fold.map(|f| f.max_stretch),
-        equator_tension_at_critical: fold.map(|f| f.equator_tension),
+        equator_tension_at_critical: fold
+            .filter(|_| !spec.law.is_fluid())
+            .map(|f| f.equator_tension),
         nodes: nodes.clone(),
         ca_critical_by_nodes: folds.clone(),
         orders_observed: estimate.and_then(|e| e.order).into_iter().collect(),
@@ -220,14 +222,18 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
                     "  D at Ω_c         {:.6}",
                     report.deformation_at_critical.unwrap_or(f64::NAN)
                 );
+                let stretch = if spec.law.is_fluid() {
+                    "a/A at Ω_c     "
+                } else {
+                    "max λ_s at Ω_c "
+                };
                 outln!(
-                    "  max λ_s at Ω_c   {:.6}",
+                    "  {stretch}   {:.6}",
                     report.max_stretch_at_critical.unwrap_or(f64::NAN)
                 );
-                outln!(
-                    "  σ_ss(eq) at Ω_c  {:.6}",
-                    report.equator_tension_at_critical.unwrap_or(f64::NAN)
-                );
+                if let Some(t) = report.equator_tension_at_critical {
+                    outln!("  σ_ss(eq) at Ω_c  {t:.6}");
+                }
                 if !report.converged {
                     outln!("  {}", report.note);
                 }

@@ -29,7 +29,14 @@ fn at_lambda_one_the_solve_returns_its_right_hand_side() {
     let m = p.reference_meridian();
     let g = Geometry::new(p.discretization(), &m.x, &m.r);
     let b: Vec<f64> = (0..24).map(|i| (i as f64 * 0.37).sin()).collect();
-    let u = viscosity_ratio_solve(p.discretization(), &m.x, &m.r, &g, 1.0, &[b.clone()]);
+    let u = viscosity_ratio_solve(
+        p.discretization(),
+        &m.x,
+        &m.r,
+        &g,
+        1.0,
+        std::slice::from_ref(&b),
+    );
     let worst = u[0]
         .iter()
         .zip(&b)
