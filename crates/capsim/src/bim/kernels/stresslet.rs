@@ -41,14 +41,23 @@ use std::f64::consts::PI;
 
 /// Below this m₁ a pair is close: the tanh-sinh rule replaces the trapezoidal one.
 pub const CLOSE_M1: f64 = 0.05;
-/// Trapezoidal intervals on [0, π] for pairs that are not close: the Fourier coefficients of
-/// D^{−5/2} decay like qⁿ with q = ε/(1 + √(1 − ε²)), ε = m/(2 − m) ≤ 0.905 (m₁ ≥ 0.05), so
-/// q ≤ 0.64 and 96 intervals (192 on the period) leave below 1e-30.
-const AZIMUTHAL_INTERVALS: usize = 96;
-/// tanh-sinh rule on [0, π]: step and half-width in the transformed variable.
-/// (The values converge to 1e-15 at m₁ ≥ 1e-12 with this step; 1/16 leaves 1e-7.)
-const TANH_SINH_STEP: f64 = 1.0 / 64.0;
-const TANH_SINH_HALF_WIDTH: f64 = 4.5;
+/// Trapezoidal intervals on [0, π] for pairs that are not close, by the parameter m: the Fourier
+/// coefficients of `D^{−5/2} ∝ (1 − ε cos ω)^{−5/2}`, `ε = m/(2 − m)`, decay like qⁿ with
+/// `q = ε/(1 + √(1 − ε²))`, and the rule with n intervals (2n on the period) is exact up to the
+/// coefficient 2n − 3 (the u^k factors have degree ≤ 3): n is chosen so that q^{2n−3} < 1e-18
+/// at the largest m of its band (m ≤ 0.95 when m₁ ≥ [`CLOSE_M1`]).
+const TRAPEZOID_BANDS: [(f64, usize); 5] = [(0.1, 8), (0.3, 12), (0.6, 20), (0.8, 32), (1.0, 56)];
+/// tanh-sinh rules on [0, π] for close pairs, by m₁: (largest m₁ of the band, step in the
+/// transformed variable). Half-width 3.2 reaches ω ≈ 1e-16. (Checked against half the step at
+/// the top of each band and at 1/100 of it to 3e-13; a step of 1/16 leaves 1e-7 at m₁ = 1e-7.)
+/// Pairs closer than m₁ = 1e-10 (a sample within 1e-5 of the target) do not occur below N = 512.
+const TANH_SINH_BANDS: [(f64, f64); 4] = [
+    (1e-10, 1.0 / 128.0),
+    (1e-8, 1.0 / 64.0),
+    (1e-4, 1.0 / 40.0),
+    (1.0, 1.0 / 24.0),
+];
+const TANH_SINH_HALF_WIDTH: f64 = 3.2;
 
 /// Geometry of a target/source pair with the source normal.
 #[derive(Debug, Clone, Copy)]
@@ -92,9 +101,13 @@ impl Pair {
 
     fn integrals(&self) -> [f64; 4] {
         if self.rho2 / self.den >= CLOSE_M1 {
-            self.integrals_by(trapezoid_rule())
+            let m = 4.0 * self.s * self.s0 / self.den;
+            let band = TRAPEZOID_BANDS.iter().position(|b| m <= b.0).unwrap_or(4);
+            self.integrals_by(&trapezoid_rules()[band])
         } else {
-            self.integrals_by(tanh_sinh_rule())
+            let m1 = self.rho2 / self.den;
+            let band = TANH_SINH_BANDS.iter().position(|b| m1 <= b.0).unwrap_or(3);
+            self.integrals_by(&tanh_sinh_rules()[band])
         }
     }
 
@@ -158,37 +171,41 @@ fn with_u(omega: f64, w: f64) -> (f64, f64) {
     (2.0 * half * half, w)
 }
 
-/// The trapezoidal rule on [0, π] as `(u_j, w_j)`, computed once.
-fn trapezoid_rule() -> &'static [(f64, f64)] {
-    static RULE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
-    RULE.get_or_init(|| {
-        let n = AZIMUTHAL_INTERVALS;
-        let h = PI / n as f64;
-        (0..=n)
-            .map(|j| with_u(j as f64 * h, if j == 0 || j == n { 0.5 * h } else { h }))
+/// The trapezoidal rules on [0, π] of the bands, as `(u_j, w_j)`, computed once.
+fn trapezoid_rules() -> &'static [Vec<(f64, f64)>] {
+    static RULES: std::sync::OnceLock<Vec<Vec<(f64, f64)>>> = std::sync::OnceLock::new();
+    RULES.get_or_init(|| {
+        TRAPEZOID_BANDS
+            .iter()
+            .map(|&(_, n)| {
+                let h = PI / n as f64;
+                (0..=n)
+                    .map(|j| with_u(j as f64 * h, if j == 0 || j == n { 0.5 * h } else { h }))
+                    .collect()
+            })
             .collect()
     })
 }
 
-/// The tanh-sinh rule on [0, π] as `(u_j, w_j)`, computed once.
-fn tanh_sinh_rule() -> &'static [(f64, f64)] {
-    static RULE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
-    RULE.get_or_init(|| {
-        let n = (TANH_SINH_HALF_WIDTH / TANH_SINH_STEP) as i64;
-        (-n..=n)
-            .map(|i| {
-                let t = i as f64 * TANH_SINH_STEP;
-                let arg = 0.5 * PI * t.sinh();
-                // ω = (π/2)(1 + tanh(arg)) = π/(1 + e^{−2 arg}), without cancellation near 0.
-                let omega = PI / (1.0 + (-2.0 * arg).exp());
-                let sech = 1.0 / arg.cosh();
-                with_u(
-                    omega,
-                    TANH_SINH_STEP * 0.25 * PI * PI * t.cosh() * sech * sech,
-                )
-            })
-            .collect()
-    })
+/// The tanh-sinh rule on [0, π] with the given step, as `(u_j, w_j)`.
+fn tanh_sinh(step: f64) -> Vec<(f64, f64)> {
+    let n = (TANH_SINH_HALF_WIDTH / step).ceil() as i64;
+    (-n..=n)
+        .map(|i| {
+            let t = i as f64 * step;
+            let arg = 0.5 * PI * t.sinh();
+            // ω = (π/2)(1 + tanh(arg)) = π/(1 + e^{−2 arg}), without cancellation near 0.
+            let omega = PI / (1.0 + (-2.0 * arg).exp());
+            let sech = 1.0 / arg.cosh();
+            with_u(omega, step * 0.25 * PI * PI * t.cosh() * sech * sech)
+        })
+        .collect()
+}
+
+/// The tanh-sinh rules of the bands, computed once.
+fn tanh_sinh_rules() -> &'static [Vec<(f64, f64)>] {
+    static RULES: std::sync::OnceLock<Vec<Vec<(f64, f64)>>> = std::sync::OnceLock::new();
+    RULES.get_or_init(|| TANH_SINH_BANDS.iter().map(|&(_, h)| tanh_sinh(h)).collect())
 }
 
 /// Ring stresslet contracted with the source normal, `[[Q_xβγ n_γ], [Q_σβγ n_γ]]` (rows α, columns
@@ -215,14 +232,65 @@ mod tests {
         for (x0, s0, x, s) in [(0.0, 0.5, 0.23, 0.5), (0.1, 0.3, 0.2, 0.38)] {
             let pair = Pair::new(x0, s0, x, s);
             let m1 = pair.rho2 / pair.den;
-            let trapezoid = pair.integrals_by(trapezoid_rule());
-            let tanh_sinh = pair.integrals_by(tanh_sinh_rule());
+            let trapezoid = pair.integrals_by(&trapezoid_rules()[4]);
+            let tanh_sinh = pair.integrals_by(&tanh_sinh_rules()[2]);
             println!("m1 = {m1:.3}: {trapezoid:?} vs {tanh_sinh:?}");
             for k in 0..4 {
                 assert!(
                     (trapezoid[k] - tanh_sinh[k]).abs() < 1e-13 * trapezoid[k].abs(),
                     "H{k}"
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn each_band_is_as_accurate_as_the_finest_rule() {
+        // Pairs at the top of each band, against 256 intervals.
+        let fine: Vec<(f64, f64)> = (0..=256)
+            .map(|j| {
+                let h = PI / 256.0;
+                with_u(j as f64 * h, if j == 0 || j == 256 { 0.5 * h } else { h })
+            })
+            .collect();
+        for (band, &(m_top, _)) in TRAPEZOID_BANDS.iter().enumerate() {
+            // σ = σ₀ = 1, x̂ from m = 4/(x̂² + 4) (capped at m₁ = CLOSE_M1 for the last band).
+            let m = if band == 4 {
+                4.0 / (4.0 + 4.0 * CLOSE_M1 / (1.0 - CLOSE_M1))
+            } else {
+                m_top
+            };
+            let xh = (4.0 / m - 4.0).sqrt();
+            let pair = Pair::new(0.0, 1.0, xh, 1.0);
+            let (a, b) = (
+                pair.integrals_by(&trapezoid_rules()[band]),
+                pair.integrals_by(&fine),
+            );
+            for k in 0..4 {
+                assert!(
+                    (a[k] - b[k]).abs() <= 1e-14 * b[k].abs(),
+                    "band {band}, H{k}: {a:?} {b:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn each_close_band_is_as_accurate_as_the_finest_rule() {
+        for (band, &(m1_top, step)) in TANH_SINH_BANDS.iter().enumerate() {
+            let fine = tanh_sinh(0.5 * step);
+            // Band 0 is open below; pairs that close do not occur at N ≤ 256.
+            let lower = if band == 0 { 1.0 } else { 1e-2 };
+            for m1 in [m1_top.min(CLOSE_M1), m1_top.min(CLOSE_M1) * lower] {
+                // σ = σ₀ = 1: m₁ = x̂²/(x̂² + 4).
+                let xh = (4.0 * m1 / (1.0 - m1)).sqrt();
+                let pair = Pair::new(0.0, 1.0, xh, 1.0);
+                let a = pair.integrals_by(&tanh_sinh_rules()[band]);
+                let b = pair.integrals_by(&fine);
+                for k in 0..4 {
+                    let e = (a[k] - b[k]).abs() / b[k].abs();
+                    assert!(e <= 5e-13, "band {band}, m1 {m1:e}, H{k}: {e:e}");
+                }
             }
         }
     }
