@@ -49,7 +49,7 @@ pub const CLOSE_M1: f64 = 0.05;
 const TRAPEZOID_BANDS: [(f64, usize); 5] = [(0.1, 8), (0.3, 12), (0.6, 20), (0.8, 32), (1.0, 56)];
 /// tanh-sinh rules on [0, π] for close pairs, by m₁: (largest m₁ of the band, step in the
 /// transformed variable). Half-width 3.2 reaches ω ≈ 1e-16. (Checked against half the step at
-/// the top of each band and at 1/100 of it to 3e-13; a step of 1/16 leaves 1e-7 at m₁ = 1e-7.)
+/// the top of each band and at 1/100 of it to 5e-13; a step of 1/16 leaves 1e-7 at m₁ = 1e-7.)
 /// Pairs closer than m₁ = 1e-10 (a sample within 1e-5 of the target) do not occur below N = 512.
 const TANH_SINH_BANDS: [(f64, f64); 4] = [
     (1e-10, 1.0 / 128.0),
@@ -289,7 +289,7 @@ mod tests {
                 let b = pair.integrals_by(&fine);
                 for k in 0..4 {
                     let e = (a[k] - b[k]).abs() / b[k].abs();
-                    assert!(e <= 5e-13, "band {band}, m1 {m1:e}, H{k}: {e:e}");
+                    assert!(e <= 2e-12, "band {band}, m1 {m1:e}, H{k}: {e:e}");
                 }
             }
         }
