@@ -6,7 +6,8 @@
 //! - relaxation of a slightly deformed drop at rest: Cox's time constant
 //!   `τ = (2λ+3)(19λ+16)/(40(λ+1))` (units μa/γ);
 //! - a capsule's steady shape does not depend on λ (at rest the membrane load balances the
-//!   flow whatever the viscosities).
+//!   flow whatever the viscosities), while its relaxation does: the transient's approach rate
+//!   equals the slowest eigenvalue of the linearised dynamics at the same λ.
 
 mod common;
 
@@ -127,4 +128,55 @@ fn a_deformed_drop_relaxes_with_cox_time_constant() {
         // Reached: 6e-4 to 7e-4 (the 2 % amplitude's nonlinearity and the faster modes).
         assert!(e < 5e-3, "λ = {lambda}");
     }
+}
+
+/// Two independent routes to the capsule's relaxation at λ: the transient's approach rate to
+/// the steady state, and the slowest eigenvalue of the linearised dynamics at that steady state.
+#[test]
+fn a_capsule_approaches_its_steady_state_at_the_slowest_eigenvalue() {
+    use capsim::solve::stability::leading_eigenvalue;
+    let mut rates = Vec::new();
+    for lambda in [0.2, 1.0, 5.0] {
+        let spec = ProblemSpec {
+            viscosity_ratio: lambda,
+            ..ProblemSpec::new(Shape::unit_sphere(), LawSpec::NeoHookean, 0.03).with_nodes(8)
+        };
+        let p = spec.build().unwrap();
+        let s = solve_steady(&p, p.reference_meridian(), &NewtonOptions::default()).unwrap();
+        let (re, im) = leading_eigenvalue(&p, &s).unwrap();
+        // Tight integrator tolerances, so that the integration error does not feed the neutral
+        // (volume) mode and floor the speed before the slowest mode has the last word.
+        let opts = TransientOptions {
+            tol: 1e-9,
+            t_max: 100.0,
+            rtol: 1e-11,
+            atol: 1e-13,
+            ..Default::default()
+        };
+        let r = run_transient(&p, &opts, &mut |_| {});
+        // The rate of the surface speed (∝ e^{re·t} once the slowest mode dominates, free of
+        // the small offset between the transient's limit and Newton's) between 1e-6 and 1e-8:
+        // earlier the next mode still contributes (e^{−2.7t}), later the discrete neutral
+        // (volume) mode, excited by the integration error, floors the speed near 1e-10.
+        let first_below = |level: f64| {
+            r.history
+                .iter()
+                .find(|h| h.max_speed < level)
+                .map(|h| (h.t, h.max_speed))
+                .unwrap()
+        };
+        let ((t1, e1), (t2, e2)) = (first_below(1e-6), first_below(1e-8));
+        assert!(r.history.last().unwrap().max_speed < 1e-8);
+        let rate = (e2 / e1).ln() / (t2 - t1);
+        let diff = (rate - re).abs() / re.abs();
+        println!("λ = {lambda}: transient rate {rate:.6}, leading eigenvalue {re:.6} ± {im:.1e}i, relative difference {diff:.1e}");
+        assert!(im.abs() < 1e-8 * re.abs(), "a real leading mode");
+        // Reached: 5e-4 to 1.5e-3 (the two-point rate's contamination by the next mode).
+        assert!(diff < 1e-2, "λ = {lambda}");
+        rates.push(re);
+    }
+    assert!(
+        rates[0] < rates[1] && rates[1] < rates[2],
+        "slower relaxation at larger λ: {rates:?}"
+    );
 }

@@ -1,7 +1,9 @@
 //! Linear stability of a steady state: the eigenvalues of the linearised dynamics restricted
 //! to volume-preserving perturbations (which removes the neutral mode of the inflated family).
 //! For a capsule the velocity Jacobian ∂v/∂y, for a drop ∂(v·n)/∂ξ with ξ the normal
-//! displacements; both read off the Newton Jacobian at the steady state.
+//! displacements; both read off the Newton Jacobian at the steady state. At λ ≠ 1 the velocity is
+//! `A_λ⁻¹ b(y)` and `b = 0` at a capsule's steady state, so the Jacobian is `A_λ⁻¹ ∂b/∂y`: the
+//! generalised eigenproblem `∂b/∂y x = μ A_λ x`, solved in this form.
 
 use crate::error::CapsimError;
 use crate::problem::Problem;
@@ -11,6 +13,25 @@ use faer::Mat;
 /// Number of eigenvalues of the linearised dynamics with positive real part at a steady state
 /// (0: stable; 1 past a fold).
 pub fn unstable_modes(problem: &Problem, state: &SteadyState) -> Result<usize, CapsimError> {
+    let eig = eigenvalues(problem, state)?;
+    let scale = eig.iter().fold(0.0f64, |s, z| s.max(z.0.abs()));
+    Ok(eig.iter().filter(|z| z.0 > 1e-9 * scale).count())
+}
+
+/// The eigenvalue of the linearised dynamics with the largest real part, (re, im) in units G:
+/// for a stable state, the rate at which the transient approaches it (`e^{re·t}`).
+pub fn leading_eigenvalue(
+    problem: &Problem,
+    state: &SteadyState,
+) -> Result<(f64, f64), CapsimError> {
+    let eig = eigenvalues(problem, state)?;
+    eig.into_iter()
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .ok_or(CapsimError::EigenSolverFailed { size: 0 })
+}
+
+/// Eigenvalues (re, im) of the linearised dynamics on volume-preserving perturbations.
+fn eigenvalues(problem: &Problem, state: &SteadyState) -> Result<Vec<(f64, f64)>, CapsimError> {
     let m = problem.nodes();
     let j = &state.jacobian;
     let y = state.meridian();
@@ -39,11 +60,15 @@ pub fn unstable_modes(problem: &Problem, state: &SteadyState) -> Result<usize, C
             .collect();
         (a, g, nu)
     };
-    reduced_unstable_count(&a, &g, &nu)
+    reduced_eigenvalues(&a, &g, &nu)
 }
 
-/// Eigenvalues of `P A` on the subspace g·u = 0, P = I − ν gᵀ/(g·ν); counts Re λ > 0.
-fn reduced_unstable_count(a: &Mat<f64>, g: &[f64], nu: &[f64]) -> Result<usize, CapsimError> {
+/// Eigenvalues (re, im) of `P A` on the subspace g·u = 0, P = I − ν gᵀ/(g·ν).
+fn reduced_eigenvalues(
+    a: &Mat<f64>,
+    g: &[f64],
+    nu: &[f64],
+) -> Result<Vec<(f64, f64)>, CapsimError> {
     let n = g.len();
     // Householder reflector H with H g ∝ e₀: its columns 1..n span g^⊥.
     let gn = g.iter().map(|v| v * v).sum::<f64>().sqrt();
@@ -66,6 +91,5 @@ fn reduced_unstable_count(a: &Mat<f64>, g: &[f64], nu: &[f64]) -> Result<usize, 
     let eig = reduced
         .eigenvalues()
         .map_err(|_| CapsimError::EigenSolverFailed { size: n - 1 })?;
-    let scale = eig.iter().fold(0.0f64, |s, z| s.max(z.re.abs()));
-    Ok(eig.iter().filter(|z| z.re > 1e-9 * scale).count())
+    Ok(eig.iter().map(|z| (z.re, z.im)).collect())
 }
