@@ -1,6 +1,7 @@
 //! Benchmarks (divan): one boundary-integral velocity evaluation of a deformed neo-Hookean
-//! capsule at N = 16 … 256 material points on the quarter meridian, and one transient run to
-//! steady state (neo-Hookean sphere, Ω = 0.05, tol 1e-6).
+//! capsule at N = 16 … 256 material points on the quarter meridian, the same at λ = 5 (double
+//! layer assembled and solved) at N = 32 and 64, and one transient run to steady state
+//! (neo-Hookean sphere, Ω = 0.05, tol 1e-6) at λ = 1 and λ = 5.
 //!
 //! Run: `cargo bench --bench velocity` (set `RAYON_NUM_THREADS=1` for one-core figures).
 
@@ -13,19 +14,29 @@ fn main() {
     divan::main();
 }
 
+fn sphere_at(n: usize, lambda: f64) -> Problem {
+    ProblemSpec {
+        viscosity_ratio: lambda,
+        ..ProblemSpec::new(Shape::unit_sphere(), LawSpec::NeoHookean, 0.05).with_nodes(n)
+    }
+    .build()
+    .unwrap()
+}
+
 fn sphere(n: usize) -> Problem {
-    ProblemSpec::new(Shape::unit_sphere(), LawSpec::NeoHookean, 0.05)
-        .with_nodes(n)
-        .build()
-        .unwrap()
+    sphere_at(n, 1.0)
 }
 
 /// A deformed state: the isovolumic 1.5 spheroid seen from the sphere's reference.
-fn deformed_state(n: usize) -> (Problem, Meridian) {
-    let problem = sphere(n);
+fn deformed_state_at(n: usize, lambda: f64) -> (Problem, Meridian) {
+    let problem = sphere_at(n, lambda);
     let s = Shape::isovolumic(ShapeKind::Spheroid, 1.5).unwrap();
     let (x, r) = s.node_positions(problem.discretization().labels());
     (problem, Meridian::new(x, r))
+}
+
+fn deformed_state(n: usize) -> (Problem, Meridian) {
+    deformed_state_at(n, 1.0)
 }
 
 #[divan::bench(args = [16, 32, 64, 128, 256], sample_count = 20)]
@@ -37,5 +48,17 @@ fn velocity_evaluation(bencher: divan::Bencher, n: usize) {
 #[divan::bench(sample_count = 3)]
 fn transient_to_steady_state(bencher: divan::Bencher) {
     let problem = sphere(32);
+    bencher.bench(|| run_transient(&problem, &TransientOptions::default(), &mut |_| {}));
+}
+
+#[divan::bench(args = [32, 64], sample_count = 10)]
+fn velocity_evaluation_at_lambda_5(bencher: divan::Bencher, n: usize) {
+    let (problem, m) = deformed_state_at(n, 5.0);
+    bencher.bench(|| problem.evaluate(divan::black_box(&m)));
+}
+
+#[divan::bench(sample_count = 2)]
+fn transient_to_steady_state_at_lambda_5(bencher: divan::Bencher) {
+    let problem = sphere_at(32, 5.0);
     bencher.bench(|| run_transient(&problem, &TransientOptions::default(), &mut |_| {}));
 }

@@ -140,17 +140,23 @@ impl Pair {
         let pre = 4.0 / (ss4 * ss4 * ss4.sqrt());
         let mut out = [0.0; 4];
         for (k, o) in out.iter_mut().enumerate() {
-            // Σ_{l ≥ max(0, k−2)} c_{l+2−k} binom(−5/2, l) β^{2l}.
-            let mut sum = 0.0;
+            // Σ_{l ≥ max(0, k−2)} c_{l+2−k} binom(−5/2, l) β^{2l}, c_j advanced with l.
+            let first = k.saturating_sub(2);
             let (mut binom, mut power) = (1.0, 1.0); // binom(−5/2, l), β^{2l}
-            for l in 0..400usize {
-                if l + 2 >= k {
-                    let term = c_j(l + 2 - k) * binom * power;
-                    sum += term;
-                    if term.abs() <= 1e-17 * sum.abs() {
-                        break;
-                    }
+            for l in 0..first {
+                binom *= (-2.5 - l as f64) / (l as f64 + 1.0);
+                power *= beta2;
+            }
+            let mut c = c_j(first + 2 - k);
+            let mut sum = 0.0;
+            for l in first..first + 400 {
+                let term = c * binom * power;
+                sum += term;
+                if term.abs() <= 1e-17 * sum.abs() {
+                    break;
                 }
+                let j = (l + 2 - k) as f64;
+                c *= (j + 0.5) / (j + 1.0);
                 binom *= (-2.5 - l as f64) / (l as f64 + 1.0);
                 power *= beta2;
             }
