@@ -13,8 +13,9 @@ use capsim::solve::newton::NewtonOptions;
 use capsim::solve::steady::solve_steady;
 use capsim::solve::transient::{run_transient, Status, TransientOptions};
 use capsim::validation::checks::{
-    max_speed, rigid_spheroid_residual, rigid_spheroid_traction_error, ring_stokeslet_error,
-    small_deformation_limit, translating_sphere_error,
+    double_layer_identity_error, max_speed, rigid_spheroid_residual, rigid_spheroid_traction_error,
+    ring_stokeslet_error, small_deformation_limit, small_deformation_limit_at,
+    translating_sphere_error,
 };
 use capsim::validation::exact::small_deformation_slope;
 use serde::Serialize;
@@ -159,6 +160,53 @@ fn convergence_checks() -> Result<Vec<Check>> {
     ])
 }
 
+/// The checks of the double layer (λ ≠ 1).
+fn viscosity_ratio_checks() -> Result<Vec<Check>> {
+    let identity = double_layer_identity_error(&Shape::unit_sphere(), 16);
+    let d = |lambda: f64| -> Result<f64> {
+        let p = ProblemSpec {
+            viscosity_ratio: lambda,
+            ..sphere(LawSpec::NeoHookean, 0.05).with_nodes(12)
+        }
+        .build()?;
+        let st = solve_steady(&p, p.reference_meridian(), &NewtonOptions::default())?;
+        Ok(deformation(&p, st.meridian()))
+    };
+    let d1 = d(1.0)?;
+    let spread = [0.1, 10.0]
+        .iter()
+        .map(|&l| d(l).map(|v| (v - d1).abs()))
+        .collect::<Result<Vec<_>>>()?
+        .into_iter()
+        .fold(0.0, f64::max);
+    let lambda = 5.0;
+    let taylor = 3.0 * (19.0 * lambda + 16.0) / (16.0 * lambda + 16.0);
+    let slope = small_deformation_limit_at(LawSpec::Drop, lambda, 1e-3, 12)?;
+    Ok(vec![
+        check(
+            "double layer: (1/8π)PV∫Q·e_x·n dl on the sphere (N = 16), max error",
+            "the identity ∫Q_αxγ n_γ dl = −4π δ_αx on the contour",
+            identity,
+            identity,
+            1e-10,
+        ),
+        check(
+            "capsule steady D at λ = 0.1, 10 against λ = 1 (NH sphere, Ω = 0.05)",
+            "a capsule's steady shape does not depend on λ",
+            d1,
+            spread,
+            1e-9,
+        ),
+        check(
+            "small deformation, drop λ = 5: lim D/Ca",
+            &format!("Taylor: 3(19λ+16)/(16λ+16) = {taylor:.5}"),
+            slope,
+            (slope - taylor).abs() / taylor,
+            2e-4,
+        ),
+    ])
+}
+
 /// Runs the command.
 pub fn validate(args: &ValidateArgs) -> Result<()> {
     let start = Instant::now();
@@ -194,14 +242,7 @@ pub fn validate(args: &ValidateArgs) -> Result<()> {
         2.5e-3,
     )?);
     rows.extend(convergence_checks()?);
-    rows.push(Check {
-        check: "steady shapes identical for λ = 0.1, 1, 10".into(),
-        truth: "a capsule's steady shape does not depend on λ".into(),
-        value: None,
-        error: None,
-        tolerance: None,
-        result: "n/a (λ ≠ 1 not implemented)",
-    });
+    rows.extend(viscosity_ratio_checks()?);
     let failed = rows.iter().filter(|r| r.result == "FAIL").count();
     if args.json {
         out!("{}", String::from_utf8(json_text(&rows)?)?);

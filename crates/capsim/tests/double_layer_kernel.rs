@@ -151,36 +151,13 @@ fn the_log_split_makes_panels_at_the_target_converge_spectrally() {
 /// velocity reproduces itself), for a sphere and a 2:1 spheroid, converging with N.
 #[test]
 fn a_uniform_axial_velocity_reproduces_itself() {
-    use capsim::bim::discretization::LoadSymmetry;
-    use capsim::bim::kernels::Stresslet;
-    use capsim::bim::panel::integrate;
     use capsim::geometry::shape::{Shape, ShapeKind};
-    use capsim::problem::{LawSpec, ProblemSpec};
+    use capsim::validation::checks::double_layer_identity_error;
     for shape in [
         Shape::unit_sphere(),
         Shape::isovolumic(ShapeKind::Spheroid, 2.0).unwrap(),
     ] {
-        let mut errors = Vec::new();
-        for nodes in [8, 16, 32] {
-            let p = ProblemSpec::new(shape, LawSpec::NeoHookean, 0.05)
-                .with_nodes(nodes)
-                .build()
-                .unwrap();
-            let m = p.reference_meridian();
-            let ones = vec![1.0; nodes];
-            let zeros = vec![0.0; nodes];
-            let (ux, ur) = integrate(
-                &Stresslet,
-                p.discretization(),
-                &m.x,
-                &m.r,
-                &ones,
-                &zeros,
-                LoadSymmetry::Antisymmetric,
-            );
-            let e = (0..nodes).fold(0.0f64, |e, j| e.max((ux[j] + 0.5).abs()).max(ur[j].abs()));
-            errors.push(e);
-        }
+        let errors = [8, 16, 32].map(|n| double_layer_identity_error(&shape, n));
         println!(
             "A/B = {}: max error at N = 8, 16, 32: {errors:?}",
             shape.aspect()

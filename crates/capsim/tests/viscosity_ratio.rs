@@ -19,6 +19,7 @@ use capsim::problem::{FlowSpec, LawSpec, ProblemSpec};
 use capsim::solve::newton::NewtonOptions;
 use capsim::solve::steady::solve_steady;
 use capsim::solve::transient::{run_transient, TransientOptions};
+use capsim::validation::checks::small_deformation_limit_at;
 
 #[test]
 fn at_lambda_one_the_solve_returns_its_right_hand_side() {
@@ -45,23 +46,11 @@ fn at_lambda_one_the_solve_returns_its_right_hand_side() {
     assert!(worst < 1e-15, "{worst:e}");
 }
 
-fn steady_drop_deformation(lambda: f64, ca: f64, nodes: usize) -> f64 {
-    let spec = ProblemSpec {
-        viscosity_ratio: lambda,
-        ..ProblemSpec::new(Shape::unit_sphere(), LawSpec::Drop, ca).with_nodes(nodes)
-    };
-    let p = spec.build().unwrap();
-    let s = solve_steady(&p, p.reference_meridian(), &NewtonOptions::default()).unwrap();
-    Observables::of(&p, s.meridian()).deformation
-}
-
 #[test]
 fn a_drop_deforms_as_taylor_says_at_every_viscosity_ratio() {
     for lambda in [0.0, 0.1, 1.0, 10.0] {
-        // D/Ca = s + a·Ca + b·Ca² + O(Ca³) at Ca = c, 2c, 4c: s = (8f₁ − 6f₂ + f₄)/3.
-        let c = 0.001;
-        let f = [1.0, 2.0, 4.0].map(|k| steady_drop_deformation(lambda, k * c, 12) / (k * c));
-        let slope = (8.0 * f[0] - 6.0 * f[1] + f[2]) / 3.0;
+        // D/Ca at Ca = h, 2h, 4h extrapolated quadratically to Ca → 0.
+        let slope = small_deformation_limit_at(LawSpec::Drop, lambda, 0.001, 12).unwrap();
         let taylor = 3.0 * (19.0 * lambda + 16.0) / (16.0 * lambda + 16.0);
         let e = (slope - taylor).abs() / taylor;
         println!(

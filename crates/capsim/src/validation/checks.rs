@@ -179,6 +179,17 @@ pub fn small_deformation_limit(
     h: f64,
     nodes: usize,
 ) -> Result<f64, crate::CapsimError> {
+    small_deformation_limit_at(law, 1.0, h, nodes)
+}
+
+/// [`small_deformation_limit`] at the viscosity ratio λ (which a capsule's steady shape does
+/// not depend on, and a drop's does).
+pub fn small_deformation_limit_at(
+    law: crate::problem::LawSpec,
+    lambda: f64,
+    h: f64,
+    nodes: usize,
+) -> Result<f64, crate::CapsimError> {
     use crate::observables::deformation;
     use crate::problem::ProblemSpec;
     use crate::solve::newton::NewtonOptions;
@@ -190,11 +201,33 @@ pub fn small_deformation_limit(
     };
     let mut s = vec![];
     for k in [1.0, 2.0, 4.0] {
-        let p = ProblemSpec::new(Shape::unit_sphere(), law, k * h)
-            .with_nodes(nodes)
-            .build()?;
+        let p = ProblemSpec {
+            viscosity_ratio: lambda,
+            ..ProblemSpec::new(Shape::unit_sphere(), law, k * h).with_nodes(nodes)
+        }
+        .build()?;
         let st = solve_steady(&p, p.reference_meridian(), &opts)?;
         s.push(deformation(&p, st.meridian()) / (k * h));
     }
     Ok((8.0 * s[0] - 6.0 * s[1] + s[2]) / 3.0)
+}
+
+/// Largest error of the discrete identity `(1/8π) PV∫ Q_αxγ n_γ dl = −δ_αx/2` (a uniform axial
+/// velocity reproduces itself through the double layer) at the nodes of `shape` with M nodes.
+pub fn double_layer_identity_error(shape: &Shape, m: usize) -> f64 {
+    use crate::bim::discretization::LoadSymmetry;
+    use crate::bim::kernels::Stresslet;
+    let disc = Discretization::new(m, &QuadratureOptions::default());
+    let (x, r) = shape.node_positions(disc.labels());
+    let (ones, zeros) = (vec![1.0; m], vec![0.0; m]);
+    let (ux, ur) = crate::bim::panel::integrate(
+        &Stresslet,
+        &disc,
+        &x,
+        &r,
+        &ones,
+        &zeros,
+        LoadSymmetry::Antisymmetric,
+    );
+    (0..m).fold(0.0f64, |e, j| e.max((ux[j] + 0.5).abs()).max(ur[j].abs()))
 }
