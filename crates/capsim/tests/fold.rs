@@ -187,3 +187,37 @@ fn printed_tangential_load_contradicts_table_2() {
     assert!(printed < 0.05, "{printed}");
     assert!((0.080..0.083).contains(&ours), "{ours}");
 }
+
+/// Mesh convergence of the drop's critical capillary number at λ = 0.1, 1, 10 (a convergence
+/// study: the changes between N = 16, 20, 24 shrink with an observed order above 1).
+#[test]
+#[ignore = "convergence study, about two minutes: cargo test --release -- --ignored drop_critical"]
+fn drop_critical_ca_converges_at_every_viscosity_ratio() {
+    for lambda in [0.1, 1.0, 10.0] {
+        let spec = ProblemSpec {
+            viscosity_ratio: lambda,
+            ..ProblemSpec::new(
+                capsim::geometry::shape::Shape::unit_sphere(),
+                LawSpec::Drop,
+                0.05,
+            )
+        };
+        let study = critical_study(
+            &spec,
+            &CRITICAL_NODES,
+            &ContinuationOptions::default(),
+            &mut |_, _| {},
+        )
+        .unwrap();
+        let e = study.estimate.clone().expect("a fold at every resolution");
+        println!(
+            "λ = {lambda}: Ca_c = {:.9} ± {:.1e} (order {:?}, by N: {:?})",
+            e.value,
+            e.error,
+            e.order,
+            study.folds()
+        );
+        assert!(e.converged, "λ = {lambda}");
+        assert!(e.order.is_some_and(|p| p > 1.0));
+    }
+}
