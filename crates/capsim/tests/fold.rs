@@ -189,9 +189,11 @@ fn printed_tangential_load_contradicts_table_2() {
 }
 
 /// Mesh convergence of the drop's critical capillary number at λ = 0.1, 1, 10 (a convergence
-/// study: the changes between N = 16, 20, 24 shrink with an observed order above 1).
+/// study: the changes between N = 16, 20, 24 shrink with an observed order above 1). Reached:
+/// 0.086890025 ± 2e-10, 0.060154372 ± 6e-11, 0.050986303 ± 7e-12 (but see docs/roadmap.md:
+/// the fold refinement of a drop is biased, issue 11).
 #[test]
-#[ignore = "convergence study, about two minutes: cargo test --release -- --ignored drop_critical"]
+#[ignore = "convergence study, about a minute: cargo test --release -- --ignored drop_critical"]
 fn drop_critical_ca_converges_at_every_viscosity_ratio() {
     for lambda in [0.1, 1.0, 10.0] {
         let spec = ProblemSpec {
