@@ -228,7 +228,7 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
                     "max λ_s at Ω_c "
                 };
                 outln!(
-                    "  {stretch}   {:.6}",
+                    "  {stretch}  {:.6}",
                     report.max_stretch_at_critical.unwrap_or(f64::NAN)
                 );
                 if let Some(t) = report.equator_tension_at_critical {
