@@ -10,7 +10,8 @@
 //! 3. the marker (summary.json, sweep.json, report.md) is written last: its presence means that
 //!    every other file of the command is complete and from the same run.
 //!
-//! Elsewhere than Linux the file is written under a temporary name and renamed.
+//! Elsewhere than Linux, and on file systems without unnamed files, the file is written under a
+//! temporary name and renamed; the next run removes such names left by a kill.
 
 use super::InputError;
 use anyhow::{Context, Result};
@@ -44,8 +45,7 @@ impl OutputDir {
             )));
         }
         std::fs::create_dir_all(path).map_err(|e| refuse("cannot create the directory", e))?;
-        let probe = write_unnamed(path, b"").map_err(|e| refuse("cannot write in it", e))?;
-        drop(probe);
+        probe(path).map_err(|e| refuse("cannot write in it", e))?;
         remove_stale_temporaries(path);
         for name in previous {
             match std::fs::remove_file(path.join(name)) {
@@ -123,6 +123,15 @@ fn write_unnamed(dir: &Path, bytes: &[u8]) -> std::io::Result<std::fs::File> {
     Ok(f)
 }
 
+/// True when the file system does not offer unnamed files (then the rename protocol is used).
+#[cfg(target_os = "linux")]
+fn unnamed_unsupported(e: &std::io::Error) -> bool {
+    matches!(
+        e.raw_os_error(),
+        Some(libc::EOPNOTSUPP) | Some(libc::EISDIR) | Some(libc::EINVAL)
+    )
+}
+
 /// Gives the unnamed file `f` the name `path` (`linkat` through `/proc/self/fd`).
 #[cfg(target_os = "linux")]
 fn link_unnamed(f: &std::fs::File, path: &Path) -> std::io::Result<()> {
@@ -148,10 +157,27 @@ fn link_unnamed(f: &std::fs::File, path: &Path) -> std::io::Result<()> {
     }
 }
 
+/// Checks that files can be written in `dir` without leaving one.
+fn probe(dir: &Path) -> std::io::Result<()> {
+    #[cfg(target_os = "linux")]
+    match write_unnamed(dir, b"") {
+        Ok(_) => return Ok(()),
+        Err(e) if !unnamed_unsupported(&e) => return Err(e),
+        Err(_) => {}
+    }
+    let p = dir.join(format!(".probe.{}.tmp", std::process::id()));
+    std::fs::File::create(&p)?;
+    std::fs::remove_file(&p)
+}
+
 #[cfg(target_os = "linux")]
 fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let dir = path.parent().unwrap_or(Path::new("."));
-    let f = write_unnamed(dir, bytes)?;
+    let f = match write_unnamed(dir, bytes) {
+        Ok(f) => f,
+        Err(e) if unnamed_unsupported(&e) => return write_renamed(path, bytes),
+        Err(e) => return Err(e),
+    };
     match link_unnamed(&f, path) {
         Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
             // A file of this run rewritten (or one not removed by `prepare`): between the
@@ -164,28 +190,12 @@ fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
 }
 
 #[cfg(not(target_os = "linux"))]
-fn write_unnamed(dir: &Path, _bytes: &[u8]) -> std::io::Result<templess::Probe> {
-    templess::probe(dir)
-}
-
-#[cfg(not(target_os = "linux"))]
-mod templess {
-    use std::path::{Path, PathBuf};
-    pub struct Probe(PathBuf);
-    impl Drop for Probe {
-        fn drop(&mut self) {
-            let _ = std::fs::remove_file(&self.0);
-        }
-    }
-    pub fn probe(dir: &Path) -> std::io::Result<Probe> {
-        let p = dir.join(format!(".probe.{}.tmp", std::process::id()));
-        std::fs::File::create(&p)?;
-        Ok(Probe(p))
-    }
-}
-
-#[cfg(not(target_os = "linux"))]
 fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    write_renamed(path, bytes)
+}
+
+/// The rename protocol: the whole file under a temporary name, then renamed onto `path`.
+fn write_renamed(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let dir = path.parent().unwrap_or(Path::new("."));
     let name = path.file_name().unwrap_or_default().to_string_lossy();
     let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
@@ -222,4 +232,38 @@ pub fn json_text<T: Serialize>(value: &T) -> Result<Vec<u8>> {
     let mut v = serde_json::to_vec_pretty(value)?;
     v.push(b'\n');
     Ok(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(dir: &Path) -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .flatten()
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn both_protocols_leave_the_whole_file_and_nothing_else() {
+        let dir = std::env::temp_dir().join(format!("capsim-output-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let out = OutputDir::prepare(&dir, &["a.txt"]).unwrap();
+        out.write("a.txt", b"first").unwrap();
+        out.write("a.txt", b"second").unwrap();
+        write_renamed(&dir.join("b.txt"), b"third").unwrap();
+        write_renamed(&dir.join("b.txt"), b"fourth").unwrap();
+        assert_eq!(std::fs::read(dir.join("a.txt")).unwrap(), b"second");
+        assert_eq!(std::fs::read(dir.join("b.txt")).unwrap(), b"fourth");
+        assert_eq!(names(&dir), ["a.txt", "b.txt"]);
+        // A stale temporary of the rename protocol is removed by the next run.
+        std::fs::write(dir.join(".c.txt.1.tmp"), b"stale").unwrap();
+        OutputDir::prepare(&dir, &["a.txt"]).unwrap();
+        assert_eq!(names(&dir), ["b.txt"]);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
