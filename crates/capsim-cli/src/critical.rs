@@ -12,7 +12,6 @@ use capsim::solve::bounds::TransientBounds;
 use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::ContinuationOptions;
 use capsim::solve::fold::{critical_study, mesh_study_nodes, CRITICAL_NODES};
-use capsim::solve::newton::NewtonOptions;
 use capsim::solve::transient::TransientOptions;
 use serde::Serialize;
 use std::time::Instant;
@@ -94,14 +93,7 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
     let max_seconds = args.model.max_seconds(&file)?;
     let deadline = Deadline::after_seconds(max_seconds);
     let start = Instant::now();
-    let opts = ContinuationOptions {
-        ca_max: ca_max.unwrap_or(0.5),
-        newton: NewtonOptions {
-            deadline,
-            ..Default::default()
-        },
-        ..Default::default()
-    };
+    let opts = ContinuationOptions::bounded(ca_max.unwrap_or(0.5), deadline);
     let pb = progress_bar(args.json);
     let study = critical_study(&spec, &nodes, &opts, &mut |n, p| {
         pb.set_message(format!(

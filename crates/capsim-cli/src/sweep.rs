@@ -484,14 +484,7 @@ fn trace(
     deadline: Deadline,
     max_seconds: f64,
 ) -> Result<bool> {
-    let opts = ContinuationOptions {
-        ca_max: ca_max.unwrap_or(0.5),
-        newton: NewtonOptions {
-            deadline,
-            ..Default::default()
-        },
-        ..Default::default()
-    };
+    let opts = ContinuationOptions::bounded(ca_max.unwrap_or(0.5), deadline);
     let problem = problem_at(spec, opts.ca_start)?;
     let pb = progress_bar(json);
     let traced = trace_branch(&problem, &opts, &mut |p| {

@@ -36,6 +36,20 @@ pub struct ContinuationOptions {
     pub newton: NewtonOptions,
 }
 
+impl ContinuationOptions {
+    /// The default options searching up to `ca_max`, every Newton solve under `deadline`.
+    pub fn bounded(ca_max: f64, deadline: crate::solve::budget::Deadline) -> Self {
+        ContinuationOptions {
+            ca_max,
+            newton: NewtonOptions {
+                deadline,
+                ..Default::default()
+            },
+            ..Default::default()
+        }
+    }
+}
+
 impl Default for ContinuationOptions {
     fn default() -> Self {
         ContinuationOptions {
