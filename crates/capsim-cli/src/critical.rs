@@ -11,7 +11,9 @@ use anyhow::Result;
 use capsim::solve::bounds::TransientBounds;
 use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::ContinuationOptions;
-use capsim::solve::fold::{critical_study, mesh_study_nodes, CRITICAL_NODES};
+use capsim::solve::fold::{
+    critical_study, mesh_study_nodes, CriticalStudy, Fold, BRACKET_TOLERANCE, CRITICAL_NODES,
+};
 use capsim::solve::transient::TransientOptions;
 use serde::Serialize;
 use std::time::Instant;
@@ -23,11 +25,17 @@ struct CriticalReport {
     ca_critical_error: Option<f64>,
     ca_critical_richardson: Option<f64>,
     converged: bool,
+    /// The resolutions agreed within the accuracy floor (no order observable).
+    converged_at_floor: bool,
     deformation_at_critical: Option<f64>,
     max_stretch_at_critical: Option<f64>,
     equator_tension_at_critical: Option<f64>,
     nodes: Vec<usize>,
     ca_critical_by_nodes: Vec<Option<f64>>,
+    /// Estimated Ω_max − Ω_c at each resolution's fold (the last parabola of the maximisation).
+    fold_gap_by_nodes: Vec<Option<f64>>,
+    /// Whether the maximisation of Ω over the pole position converged at each resolution.
+    fold_converged_by_nodes: Vec<Option<bool>>,
     orders_observed: Vec<f64>,
     ca_max_reached: Option<f64>,
     transient_bounds: Option<[f64; 2]>,
@@ -50,6 +58,15 @@ pub fn exit_status(converged: bool, found: bool) -> u8 {
         (false, true) => 3,
         (false, false) => 4,
     }
+}
+
+/// A property of each resolution's fold (`None` where there is no fold).
+fn fold_records<T>(study: &CriticalStudy, property: impl Fn(&Fold) -> T) -> Vec<Option<T>> {
+    study
+        .branches
+        .iter()
+        .map(|b| b.fold.as_ref().map(&property))
+        .collect()
 }
 
 /// `capsim critical`.
@@ -131,6 +148,7 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
         ca_critical_error: estimate.map(|e| e.error),
         ca_critical_richardson: estimate.map(|e| e.richardson),
         converged: estimate.is_some_and(|e| e.converged),
+        converged_at_floor: estimate.is_some_and(|e| e.converged && e.at_floor),
         deformation_at_critical: fold.map(|f| f.deformation),
         max_stretch_at_critical: fold.map(|f| f.max_stretch),
         equator_tension_at_critical: fold
@@ -138,6 +156,8 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
             .map(|f| f.equator_tension),
         nodes: nodes.clone(),
         ca_critical_by_nodes: folds.clone(),
+        fold_gap_by_nodes: fold_records(&study, |f| f.ca_gap),
+        fold_converged_by_nodes: fold_records(&study, |f| f.refined),
         orders_observed: estimate.and_then(|e| e.order).into_iter().collect(),
         ca_max_reached: None,
         transient_bounds: None,
@@ -148,8 +168,25 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
         provenance: Provenance::current(),
     };
     report.note = match estimate {
-        Some(e) if e.converged => "fold of the steady branch (pseudo-arclength continuation, refined by maximising Ω over the pole position); error bar = the larger of the last change and the distance to the Richardson estimate".into(),
-        Some(_) => "NOT CONVERGED: the changes between resolutions do not shrink or a fold refinement stopped early; Ω_c is the finest value, its error bar is not reliable".into(),
+        Some(e) if e.converged => format!(
+            "fold of the steady branch (pseudo-arclength continuation, then the maximum of Ω \
+             over the pole position a by Brent's method to a bracket of {BRACKET_TOLERANCE:e}·a); {}",
+            if e.at_floor {
+                "the resolutions agree within the accuracy floor: error bar = the larger of the \
+                 changes and the floor (1e-8 relative)"
+            } else {
+                "error bar = the larger of the last change and the distance to the Richardson \
+                 estimate"
+            }
+        ),
+        Some(_) if report.fold_converged_by_nodes.contains(&Some(false)) => {
+            "NOT CONVERGED: the maximisation of Ω at the fold did not converge at some resolution \
+             (see fold_converged_by_nodes); Ω_c is the finest value, its error bar is not reliable"
+                .into()
+        }
+        Some(_) => "NOT CONVERGED: the changes between resolutions do not shrink; Ω_c is the \
+                    finest value, its error bar is not reliable"
+            .into(),
         None => {
             report.ca_max_reached = finest.points.iter().map(|p| p.ca).reduce(f64::max);
             format!(
@@ -204,6 +241,9 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
                     by_n.join(", ")
                 );
                 match report.orders_observed.first() {
+                    _ if report.converged_at_floor => outln!(
+                        "  Richardson       — (the resolutions agree within the accuracy floor)"
+                    ),
                     Some(p) => outln!(
                         "  Richardson       {:.7} (observed order {p:.2})",
                         report.ca_critical_richardson.unwrap_or(f64::NAN)

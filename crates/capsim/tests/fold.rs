@@ -10,6 +10,8 @@ mod common;
 use capsim::problem::{LawSpec, ProblemSpec};
 use capsim::solve::continuation::{trace_branch, ContinuationOptions};
 use capsim::solve::fold::{critical_study, MeshEstimate, CRITICAL_NODES};
+use capsim::solve::newton::NewtonOptions;
+use capsim::solve::steady::{newton, SteadyUnknowns};
 use capsim::solve::transient::{run_transient, Status, TransientOptions};
 
 fn fold_of(law: LawSpec, n: usize, opts: &ContinuationOptions) -> f64 {
@@ -30,8 +32,12 @@ fn fold_slope_sign_change_and_one_eigenvalue_crosses() {
         "Ω_c = {:.8}, D = {:.5}, λ_s = {:.4}, refined: {}",
         fold.ca, fold.deformation, fold.max_stretch, fold.refined
     );
-    let before: Vec<_> = b.points.iter().filter(|p| p.ca_slope > 0.0).collect();
-    let after: Vec<_> = b.points.iter().filter(|p| p.ca_slope < 0.0).collect();
+    // Before and after the fold along the branch (by the pole half-length: the secant slope of
+    // the first point past the fold can still be positive).
+    let pole = |q: &&capsim::solve::continuation::BranchPoint| p.semi_axes(&q.meridian).0;
+    let before: Vec<_> = b.points.iter().filter(|q| pole(q) < fold.pole).collect();
+    let after: Vec<_> = b.points.iter().filter(|q| pole(q) > fold.pole).collect();
+    assert!(after.iter().any(|q| q.ca_slope < 0.0), "dΩ/ds changes sign");
     assert!(!before.is_empty() && !after.is_empty());
     assert!(
         before.iter().all(|p| p.unstable_modes == Some(0)),
@@ -45,6 +51,92 @@ fn fold_slope_sign_change_and_one_eigenvalue_crosses() {
         b.points.iter().all(|p| p.ca <= fold.ca + 1e-9),
         "Ω_c is the largest Ω on the branch"
     );
+}
+
+/// The fold is the largest Ω of the branch: along the branch parametrised by the pole
+/// half-length a (Newton with `x_pole = a`, an independent solve), Ω(a_c ± δ) lies below Ω_c
+/// by about |Ω''| δ²/2 for δ = 1e-3 and 1e-2, and no branch point lies above it. For the drop,
+/// Newton at a fixed Ω from the last point before the fold converges at Ω_c − 1e-9 and not at
+/// Ω_c + 1e-9 (for a capsule the fold is too flat for a fixed-Ω Newton to tell: |Ω''| ≈ 4e-3
+/// against 0.1 for the drop). The parabolic refinement that the extended system replaced
+/// stopped on a clamped vertex and put the drop's fold 3e-7 below steady states Newton finds.
+#[test]
+fn no_steady_state_beyond_the_reported_fold() {
+    for law in [LawSpec::Drop, LawSpec::NeoHookean] {
+        let p = common::sphere(law, 0.002, 16);
+        let b = trace_branch(&p, &ContinuationOptions::default(), &mut |_| {}).unwrap();
+        let fold = b.fold.expect("a fold");
+        assert!(fold.refined, "{fold:?}");
+        assert!(b.points.iter().all(|q| q.ca <= fold.ca + 1e-12));
+        let nearest = b
+            .points
+            .iter()
+            .min_by(|q, r| {
+                let d = |q: &&capsim::solve::continuation::BranchPoint| {
+                    (p.semi_axes(&q.meridian).0 - fold.pole).abs()
+                };
+                d(q).total_cmp(&d(r))
+            })
+            .expect("points");
+        let (m, disc) = (p.nodes(), p.discretization());
+        let at_pole = |a: f64| {
+            let pole = move |w: &[f64]| disc.semi_axes(&w[..m], &w[m..2 * m]).0 - a;
+            newton(
+                &p,
+                &nearest.unknowns(),
+                Some(&pole),
+                &NewtonOptions::default(),
+            )
+            .expect("a steady state at the pole position")
+            .capillary_number()
+        };
+        let below: Vec<f64> = [-1e-2, -1e-3, 1e-3, 1e-2]
+            .iter()
+            .map(|d| fold.ca - at_pole(fold.pole + d))
+            .collect();
+        println!(
+            "{}: Ω_c = {:.12} at a = {:.6} (bracket {:.1e}); Ω_c − Ω(a_c ± δ) for δ = \
+             −1e-2, −1e-3, 1e-3, 1e-2: {:?}",
+            law.name(),
+            fold.ca,
+            fold.pole,
+            fold.bracket,
+            below,
+        );
+        // Ω_c − Ω(a_c ± δ) = κ (δ ∓ ε)²/2 with κ = |Ω''| and ε the offset of the true vertex
+        // from a_c: positive on both sides, and the offset measured at δ = 1e-3 costs less than
+        // 3e-12 in Ω (reached: ε = 1.3e-6 for the drop, 1.3e-5 for the capsule; Ω error 1e-13,
+        // 3e-13; the tangent-based extended system it replaced left 1.7e-11 on the capsule at
+        // N = 16 and 4e-6 at N = 48).
+        assert!(below.iter().all(|&d| d > 0.0), "{below:?}");
+        let (fm, fp, delta) = (below[1], below[2], 1e-3);
+        let kappa = (fm + fp) / (delta * delta);
+        let offset = delta * (fm - fp) / (2.0 * (fm + fp));
+        let omega_error = 0.5 * kappa * offset * offset;
+        println!("κ = {kappa:.2e}, vertex offset {offset:.1e}, Ω error {omega_error:.1e}");
+        assert!(omega_error < 3e-12, "{omega_error:e}");
+        if law.is_fluid() {
+            let before = b
+                .points
+                .iter()
+                .rfind(|q| q.ca_slope > 0.0)
+                .expect("points before the fold");
+            let fixed = |ca: f64| {
+                let start = SteadyUnknowns {
+                    capillary_number: ca,
+                    ..before.unknowns()
+                };
+                newton(
+                    &p.with_capillary_number(ca),
+                    &start,
+                    None,
+                    &NewtonOptions::default(),
+                )
+            };
+            assert!(fixed(fold.ca - 1e-9).is_ok());
+            assert!(fixed(fold.ca + 1e-9).is_err());
+        }
+    }
 }
 
 #[test]
@@ -64,8 +156,8 @@ fn critical_ca_does_not_depend_on_the_step() {
 }
 
 /// Ω_c of the neo-Hookean sphere from the convergence study at N = 32, 40, 48 (run with
-/// `cargo test --release -- --ignored converged_critical`): 0.0818911297, 0.0818907481,
-/// 0.0818907526, error bar 4.5e-9.
+/// `cargo test --release -- --ignored converged_critical`): 0.0818911297, 0.0818907496,
+/// 0.0818907526, error bar 3.0e-9.
 const NEO_HOOKEAN_CRITICAL: f64 = 0.081_890_75;
 
 /// The mesh study of the neo-Hookean sphere's fold at the resolutions `nodes`.
@@ -105,7 +197,8 @@ fn mesh_study_error_bar_covers_the_converged_critical_ca() {
         "error bar {:.1e} < actual error {off:.1e}",
         e.error
     );
-    // Reached: |Ω_c(24) − converged| = 1.2e-6 under an error bar of 2.2e-6.
+    // Reached: |Ω_c(24) − converged| = 1.2e-6 under an error bar of 2.2e-6 (the same as before
+    // Brent: the capsule's parabolic refinement happened to converge).
     assert!(e.error < 1e-5, "error bar {:.1e}", e.error);
 }
 
@@ -190,8 +283,9 @@ fn printed_tangential_load_contradicts_table_2() {
 
 /// Mesh convergence of the drop's critical capillary number at λ = 0.1, 1, 10 (a convergence
 /// study: the changes between N = 16, 20, 24 shrink with an observed order above 1). Reached:
-/// 0.086890025 ± 2e-10, 0.060154372 ± 6e-11, 0.050986303 ± 7e-12 (but see docs/roadmap.md:
-/// the fold refinement of a drop is biased, issue 11).
+/// 0.086890062 ± 2.0e-10, 0.060154697 ± 6.3e-11, 0.050986948 ± 5.1e-10 (the parabolic
+/// refinement before Brent's maximisation gave 0.086890025, 0.060154372, 0.050986303: below
+/// the maximum).
 #[test]
 #[ignore = "convergence study, about a minute: cargo test --release -- --ignored drop_critical"]
 fn drop_critical_ca_converges_at_every_viscosity_ratio() {

@@ -1,6 +1,6 @@
 //! The steady branch by pseudo-arclength continuation in Ω, with the stability of every point
 //! and the fold (the critical capillary number Ω_c beyond which no steady shape exists: the
-//! paper's burst), refined by [`crate::solve::fold`].
+//! paper's burst), solved as an extended system by [`crate::solve::fold`].
 //!
 //! Unknowns `w = (y, μ, Ω)` ([`SteadyUnknowns`]); the corrector adds the arclength equation
 //! `⟨w − w_pred, τ⟩ = 0` with the secant tangent τ in the metric
@@ -14,7 +14,7 @@ use crate::problem::Problem;
 use crate::solve::fold::{refine_fold, Fold};
 use crate::solve::newton::NewtonOptions;
 use crate::solve::stability::unstable_modes;
-use crate::solve::steady::{newton, solve_steady, SteadyState, SteadyUnknowns};
+use crate::solve::steady::{newton_near, solve_steady, SteadyState, SteadyUnknowns};
 
 /// Settings of the continuation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -204,6 +204,8 @@ pub fn trace_branch(
     let mut points = vec![point_from(problem, &first, tangent[2 * m + 1])];
     observe(&points[0]);
     let mut current = wa;
+    // The Jacobian of the last converged point: the corrector's first, Broyden-updated one.
+    let mut near = second.jacobian.clone();
     let mut fold_index: Option<usize> = None;
     let end = loop {
         let predicted: Vec<f64> = current
@@ -218,7 +220,8 @@ pub fn trace_branch(
             metric_dot(&d, &t_fixed, w.len() / 2 - 1)
         };
         let start = SteadyUnknowns::from_vector(&predicted, m);
-        let state = match newton(problem, &start, Some(&arclength), &opts.newton) {
+        let state = match newton_near(problem, &start, Some(&arclength), Some(&near), &opts.newton)
+        {
             Ok(state) => state,
             Err(e) if e.is_budget() => return Err(e),
             Err(_) => {
@@ -241,6 +244,7 @@ pub fn trace_branch(
         }
         current = w;
         tangent = new_tangent;
+        near = state.jacobian;
         if state.residuals.len() <= 4 {
             step = (step * 1.5).min(opts.max_step);
         }

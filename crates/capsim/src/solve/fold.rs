@@ -1,8 +1,22 @@
 //! The fold of the steady branch (the critical capillary number Ω_c) and its mesh study.
 //!
-//! Refinement: near the detected fold, Ω is maximised over the pole half-length a (a regular
-//! parameter through the fold): each Ω(a) is a Newton solve with `x_pole(y) = a`, and
-//! successive parabolic interpolation converges to the maximum.
+//! The branch is parametrised by the pole half-length a (a regular parameter through the
+//! fold): Ω(a) is the Ω of the steady state with `x_pole(y) = a` (Newton on the steady
+//! equations plus that one, a well-conditioned system), and Ω_c is its maximum, located by
+//! Brent's method (parabolic steps safeguarded by golden sections) inside the bracket of
+//! branch points around the fold: every iterate stays inside a bracket whose middle point has
+//! the largest Ω, so the refinement cannot stop on a point that is not a maximum. Each Ω(a) is
+//! started from the nearest point already solved, along its tangent. Converged when the
+//! bracket is narrower than [`BRACKET_TOLERANCE`] × a; the gap estimate
+//! [`Fold::ca_gap`] (the parabola through the last three points) is then at the level of the
+//! solves' accuracy.
+//!
+//! Why not the extended system `F = 0, dΩ/da = 0` with dΩ/da the Ω component of the tangent
+//! `[∂F/∂w; ∇x_pole] t = e_Ω`: with finite-difference Jacobians that test function is biased.
+//! For the neo-Hookean sphere at N = 48 it is off by −4e-4 (forward differences) and +2e-4
+//! (central) against the differences of Ω(a), which puts its root 0.045 away from the maximum
+//! and Ω_c 4e-6 low: the capsule's fold is flat (|d²Ω/da²| ≈ 4e-3). It needs the analytic
+//! Jacobian (docs/roadmap.md).
 //!
 //! Mesh study: the fold at three or more increasing resolutions N₁ < N₂ < N₃, and the one
 //! error-bar rule of the project, [`MeshEstimate::from_sequence`].
@@ -12,7 +26,20 @@ use crate::observables::Observables;
 use crate::problem::{Problem, ProblemSpec};
 use crate::solve::continuation::{trace_branch, Branch, BranchPoint, ContinuationOptions};
 use crate::solve::newton::NewtonOptions;
-use crate::solve::steady::{newton, SteadyUnknowns};
+use crate::solve::steady::{newton_near, SteadyUnknowns};
+use faer::prelude::*;
+use faer::Mat;
+
+/// Relative width of the final bracket in a. The Ω of the best point then lies within
+/// `κ (w a)²/8` of the maximum (κ = |d²Ω/da²|: 0.12 for the drop, 4e-3 for the neo-Hookean
+/// sphere): below 1e-10, and in practice far below (the parabolic steps converge on it).
+pub const BRACKET_TOLERANCE: f64 = 4e-5;
+
+/// Most Brent steps.
+const MAX_FOLD_STEPS: usize = 60;
+
+/// The golden-section ratio of Brent's method, (3 − √5)/2.
+const GOLDEN: f64 = 0.381_966_011_250_105_1;
 
 /// The refined fold.
 #[derive(Debug, Clone)]
@@ -27,91 +54,265 @@ pub struct Fold {
     pub equator_tension: f64,
     /// Pole half-length at Ω_c.
     pub pole: f64,
-    /// True when the parabolic refinement converged (its step fell below 1e-10); false when it
-    /// stopped on a failed solve, a degenerate parabola or its iteration limit, and the fold is
-    /// then only the best point found.
+    /// Width of the final bracket in a.
+    pub bracket: f64,
+    /// Estimated Ω_max − Ω_c from the parabola through the last three points (≥ 0).
+    pub ca_gap: f64,
+    /// True when the maximisation converged (bracket below [`BRACKET_TOLERANCE`] × a); false
+    /// when a solve failed, the branch points did not bracket a maximum, or the steps ran out:
+    /// the fold is then only the best point found and no mesh study built on it converges.
     pub refined: bool,
 }
 
-/// Ω at a given pole half-length a, from the warm start (Newton with `x_pole(y) = a`).
-fn ca_at_pole(
+/// A steady state at a fixed pole half-length, with the branch tangent there.
+#[derive(Debug, Clone)]
+struct PolePoint {
+    a: f64,
+    unknowns: SteadyUnknowns,
+    /// dw/da along the branch, w = (y, μ, Ω) (from the forward-difference Jacobian: a
+    /// predictor).
+    tangent: Vec<f64>,
+    /// The Jacobian of the steady equations there (the next solve's first Jacobian).
+    jacobian: Mat<f64>,
+}
+
+impl PolePoint {
+    fn ca(&self) -> f64 {
+        self.unknowns.capillary_number
+    }
+
+    /// The start for pole position `a`: the tangent predictor.
+    fn predict(&self, a: f64, m: usize) -> SteadyUnknowns {
+        let w: Vec<f64> = self
+            .unknowns
+            .to_vector()
+            .iter()
+            .zip(&self.tangent)
+            .map(|(w, t)| w + (a - self.a) * t)
+            .collect();
+        SteadyUnknowns::from_vector(&w, m)
+    }
+}
+
+/// The steady state with `x_pole(y) = a` from the start `start`, and its tangent.
+fn solve_at_pole(
     problem: &Problem,
     a: f64,
     start: &SteadyUnknowns,
+    near: Option<&Mat<f64>>,
     opts: &NewtonOptions,
-) -> Result<SteadyUnknowns, CapsimError> {
+) -> Result<PolePoint, CapsimError> {
     let m = problem.nodes();
     let disc = problem.discretization();
     let pole = move |w: &[f64]| disc.semi_axes(&w[..m], &w[m..2 * m]).0 - a;
-    Ok(newton(problem, start, Some(&pole), opts)?.unknowns)
+    let state = newton_near(problem, start, Some(&pole), near, opts)?;
+    // [∂F/∂w; ∇x_pole] t = e_Ω; x_pole is linear in x, its gradient its unit responses.
+    let j = &state.jacobian;
+    let size = j.ncols();
+    let zero = vec![0.0; m];
+    let mut bordered = Mat::<f64>::zeros(size, size);
+    for i in 0..j.nrows() {
+        for k in 0..size {
+            bordered[(i, k)] = j[(i, k)];
+        }
+    }
+    for k in 0..m {
+        let mut e = zero.clone();
+        e[k] = 1.0;
+        bordered[(size - 1, k)] = disc.semi_axes(&e, &zero).0;
+    }
+    let rhs = Mat::<f64>::from_fn(size, 1, |i, _| if i == size - 1 { 1.0 } else { 0.0 });
+    let t = bordered.partial_piv_lu().solve(&rhs);
+    let mut tangent: Vec<f64> = (0..size).map(|i| t[(i, 0)]).collect();
+    if tangent.iter().any(|v| !v.is_finite()) {
+        tangent = vec![0.0; size];
+    }
+    Ok(PolePoint {
+        a,
+        unknowns: state.unknowns,
+        tangent,
+        jacobian: state.jacobian,
+    })
 }
 
-/// Maximises Ω over the pole half-length near the detected fold at index `f` of `points`
-/// (successive parabolic interpolation on three bracketing branch points).
+/// The points solved so far, each new one started from the nearest.
+struct Solved<'a> {
+    problem: &'a Problem,
+    opts: &'a NewtonOptions,
+    points: Vec<PolePoint>,
+}
+
+impl Solved<'_> {
+    /// Index of the point solved at `a`.
+    fn solve(&mut self, a: f64) -> Result<usize, CapsimError> {
+        let near = self
+            .points
+            .iter()
+            .min_by(|p, q| (p.a - a).abs().total_cmp(&(q.a - a).abs()))
+            .expect("seeded with the bracket");
+        let start = near.predict(a, self.problem.nodes());
+        let p = solve_at_pole(self.problem, a, &start, Some(&near.jacobian), self.opts)?;
+        self.points.push(p);
+        Ok(self.points.len() - 1)
+    }
+}
+
+/// Ω_max − Ω(x) from the parabola through (x, w, v) (0 when it is not concave).
+fn parabola_gap(x: (f64, f64), w: (f64, f64), v: (f64, f64)) -> f64 {
+    let (dw, dv) = (w.0 - x.0, v.0 - x.0);
+    let den = dw * dv * (dw - dv);
+    if den == 0.0 {
+        return 0.0;
+    }
+    // f(x + d) = fx + b d + c d², through the other two points.
+    let c = ((w.1 - x.1) * dv - (v.1 - x.1) * dw) / den;
+    let b = ((v.1 - x.1) * dw * dw - (w.1 - x.1) * dv * dv) / den;
+    if c < 0.0 {
+        (-b * b / (4.0 * c)).max(0.0)
+    } else {
+        0.0
+    }
+}
+
+/// The fold near index `f` of `points` (the first point past the sign change of dΩ/ds): the
+/// maximum of Ω(a) by Brent's method (see the module docs).
 pub fn refine_fold(
     problem: &Problem,
     points: &[BranchPoint],
     f: usize,
     opts: &NewtonOptions,
 ) -> Result<Fold, CapsimError> {
-    // The point of largest Ω around the fold and its neighbours.
+    // The point of largest Ω around the fold; the maximum lies between its neighbours.
     let best = (f.saturating_sub(2)..(f + 2).min(points.len()))
         .max_by(|&a, &b| points[a].ca.total_cmp(&points[b].ca))
         .expect("non-empty");
-    let lo = best.saturating_sub(1);
-    let hi = (best + 1).min(points.len() - 1);
-    let mut samples: Vec<(f64, f64, SteadyUnknowns)> = [lo, best, hi]
-        .iter()
-        .map(|&i| {
-            let a = problem.semi_axes(&points[i].meridian).0;
-            (a, points[i].ca, points[i].unknowns())
-        })
-        .collect();
-    let mut refined = false;
-    for _ in 0..40 {
-        samples.sort_by(|p, q| p.0.total_cmp(&q.0));
-        let [(a0, f0), (a1, f1), (a2, f2)] = [0, 1, 2].map(|i| (samples[i].0, samples[i].1));
-        // Vertex of the parabola through the three points.
-        let num = (a1 - a0).powi(2) * (f1 - f2) - (a1 - a2).powi(2) * (f1 - f0);
-        let den = (a1 - a0) * (f1 - f2) - (a1 - a2) * (f1 - f0);
-        if den == 0.0 {
-            break;
+    let mut solved = Solved {
+        problem,
+        opts,
+        points: vec![],
+    };
+    for i in [
+        best.saturating_sub(1),
+        best,
+        (best + 1).min(points.len() - 1),
+    ] {
+        let a = problem.semi_axes(&points[i].meridian).0;
+        match solve_at_pole(problem, a, &points[i].unknowns(), None, opts) {
+            Ok(p) => solved.points.push(p),
+            Err(e) if e.is_budget() => return Err(e),
+            Err(_) if i == best => {
+                return Err(CapsimError::NewtonNotConverged {
+                    iterations: 0,
+                    residual: f64::NAN,
+                    tolerance: opts.tol,
+                })
+            }
+            Err(_) => {}
         }
-        let a_new = (a1 - 0.5 * num / den).clamp(a0, a2);
-        let nearest = samples
-            .iter()
-            .min_by(|p, q| (p.0 - a_new).abs().total_cmp(&(q.0 - a_new).abs()))
-            .expect("three samples");
-        if (nearest.0 - a_new).abs() < 1e-10 {
+    }
+    let centre = solved
+        .points
+        .iter()
+        .position(|p| (p.a - problem.semi_axes(&points[best].meridian).0).abs() == 0.0)
+        .expect("the centre was solved");
+    let fx0 = solved.points[centre].ca();
+    let bracketed = solved.points.len() == 3
+        && solved.points.iter().all(|p| p.ca() <= fx0)
+        && solved.points[0].a < solved.points[1].a
+        && solved.points[1].a < solved.points[2].a;
+    if !bracketed {
+        return Ok(fold_at(problem, &solved.points[centre], 0.0, 0.0, false));
+    }
+    // Brent's minimisation of −Ω(a) on [lo, hi] from x (Brent 1973, ch. 5).
+    let (mut lo, mut hi) = (solved.points[0].a, solved.points[2].a);
+    let (mut x, mut w, mut v) = (1usize, 1usize, 1usize);
+    let value = |s: &Solved, i: usize| -s.points[i].ca();
+    let (mut d, mut e) = (0.0f64, 0.0f64);
+    let mut refined = false;
+    for _ in 0..MAX_FOLD_STEPS {
+        let xa = solved.points[x].a;
+        let mid = 0.5 * (lo + hi);
+        let tol = 0.25 * BRACKET_TOLERANCE * xa.abs();
+        if (xa - mid).abs() <= 2.0 * tol - 0.5 * (hi - lo) {
             refined = true;
             break;
         }
-        let u = match ca_at_pole(problem, a_new, &nearest.2.clone(), opts) {
+        let (fx, fw, fv) = (value(&solved, x), value(&solved, w), value(&solved, v));
+        let (wa, va) = (solved.points[w].a, solved.points[v].a);
+        let mut golden = true;
+        if e.abs() > tol {
+            let r = (xa - wa) * (fx - fv);
+            let q = (xa - va) * (fx - fw);
+            let mut p = (xa - va) * q - (xa - wa) * r;
+            let mut q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            }
+            q = q.abs();
+            let previous = e;
+            if p.abs() < (0.5 * q * previous).abs() && p > q * (lo - xa) && p < q * (hi - xa) {
+                e = d;
+                d = p / q;
+                let u = xa + d;
+                if u - lo < 2.0 * tol || hi - u < 2.0 * tol {
+                    d = tol.copysign(mid - xa);
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if xa >= mid { lo - xa } else { hi - xa };
+            d = GOLDEN * e;
+        }
+        let ua = if d.abs() >= tol {
+            xa + d
+        } else {
+            xa + tol.copysign(d)
+        };
+        let u = match solved.solve(ua) {
             Ok(u) => u,
             Err(e) if e.is_budget() => return Err(e),
             Err(_) => break,
         };
-        let ca = u.capillary_number;
-        // Replace the sample of lowest Ω.
-        let worst = (0..3)
-            .min_by(|&i, &k| samples[i].1.total_cmp(&samples[k].1))
-            .expect("three");
-        samples[worst] = (a_new, ca, u);
+        let fu = value(&solved, u);
+        if fu <= fx {
+            if ua >= xa {
+                lo = xa;
+            } else {
+                hi = xa;
+            }
+            (v, w, x) = (w, x, u);
+        } else {
+            if ua < xa {
+                lo = ua;
+            } else {
+                hi = ua;
+            }
+            if fu <= fw || w == x {
+                (v, w) = (w, u);
+            } else if fu <= fv || v == x || v == w {
+                v = u;
+            }
+        }
     }
-    let (a, ca, u) = samples
-        .iter()
-        .max_by(|p, q| p.1.total_cmp(&q.1))
-        .cloned()
-        .expect("three samples");
-    let o = Observables::of(problem, &u.meridian);
-    Ok(Fold {
-        ca,
+    let pt = |i: usize| (solved.points[i].a, solved.points[i].ca());
+    let gap = parabola_gap(pt(x), pt(w), pt(v));
+    Ok(fold_at(problem, &solved.points[x], hi - lo, gap, refined))
+}
+
+/// The fold reported at the pole point `p`.
+fn fold_at(problem: &Problem, p: &PolePoint, bracket: f64, ca_gap: f64, refined: bool) -> Fold {
+    let o = Observables::of(problem, &p.unknowns.meridian);
+    Fold {
+        ca: p.ca(),
         deformation: o.deformation,
         max_stretch: o.max_stretch,
         equator_tension: o.equator_tension,
-        pole: a,
+        pole: p.a,
+        bracket,
+        ca_gap,
         refined,
-    })
+    }
 }
 
 /// A value computed at increasing resolutions, with the error bar of the finest.
@@ -128,20 +329,33 @@ pub struct MeshEstimate {
     /// Observed order of convergence from the last three resolutions, when the changes are
     /// nonzero.
     pub order: Option<f64>,
-    /// True when the observed order exceeds 1 (the changes contract faster than first order, so
-    /// the last change bounds the error of the finest value) and every value was computed
-    /// properly (see [`MeshEstimate::from_sequence`]).
+    /// True when every value was computed properly (see [`MeshEstimate::from_sequence`]) and
+    /// either the observed order exceeds 1 (the changes contract faster than first order, so
+    /// the last change bounds the error of the finest value) or the values agree within the
+    /// accuracy floor ([`MeshEstimate::at_floor`]).
     pub converged: bool,
+    /// True when the last two changes are both below [`ACCURACY_FLOOR`] × |value|: the values
+    /// have converged in N to the accuracy of one computation, where their changes are noise
+    /// and no order can be observed; the error bar is then at least the floor.
+    pub at_floor: bool,
 }
+
+/// The relative accuracy of one computed value independent of the resolution (Newton's
+/// tolerance 1e-10, finite-difference Jacobians, Gauss order 8 per panel: the steady D of the
+/// sphere at N = 16 carries 2.2e-10 from the quadrature). Three resolutions agreeing within it
+/// have converged to it; their error bar is never below it.
+pub const ACCURACY_FLOOR: f64 = 1e-8;
 
 impl MeshEstimate {
     /// The error-bar rule of capsim, used by every mesh study. `nodes` strictly increasing
     /// (at least three), `values` the results there. With the last two changes
     /// `d₁ = |w₂ − w₁|`, `d₂ = |w₃ − w₂|` and ratio ρ = N₃/N₂: order `p = ln(d₁/d₂)/ln ρ`,
     /// Richardson `w₃ + (w₃ − w₂)/(ρᵖ − 1)`, error `max(d₂, |Richardson − w₃|)`. Converged when
-    /// `p > 1` and `proper` (e.g. every fold refinement converged): two resolutions agreeing
+    /// `proper` (e.g. every fold refinement converged) and `p > 1`: two resolutions agreeing
     /// exactly (no order), changes that do not shrink or shrink only algebraically slowly are
-    /// reported as not converged. Returns `None` with fewer than three values or
+    /// reported as not converged — unless both changes are below the accuracy floor
+    /// `F = ACCURACY_FLOOR·|w₃|`: then converged at the floor, no extrapolation (Richardson =
+    /// w₃) and error `max(d₁, d₂, F)`. Returns `None` with fewer than three values or
     /// non-increasing nodes.
     pub fn from_sequence(nodes: &[usize], values: &[f64], proper: bool) -> Option<MeshEstimate> {
         let n = values.len();
@@ -152,17 +366,29 @@ impl MeshEstimate {
         let (d1, d2) = ((w2 - w1).abs(), (w3 - w2).abs());
         let ratio = nodes[n - 1] as f64 / nodes[n - 2] as f64;
         let order = (d1 > 0.0 && d2 > 0.0).then(|| (d1 / d2).ln() / ratio.ln());
+        let finite = values.iter().all(|v| v.is_finite());
+        let floor = ACCURACY_FLOOR * w3.abs();
+        if finite && d1 <= floor && d2 <= floor {
+            return Some(MeshEstimate {
+                value: w3,
+                error: d1.max(d2).max(floor),
+                richardson: w3,
+                order,
+                converged: proper,
+                at_floor: true,
+            });
+        }
         let richardson = match order {
             Some(p) if p.is_finite() && p > 0.0 => w3 + (w3 - w2) / (ratio.powf(p) - 1.0),
             _ => w3,
         };
-        let finite = values.iter().all(|v| v.is_finite());
         Some(MeshEstimate {
             value: w3,
             error: d2.max((richardson - w3).abs()),
             richardson,
             order,
             converged: finite && proper && order.is_some_and(|p| p > 1.0),
+            at_floor: false,
         })
     }
 }
@@ -257,13 +483,11 @@ mod tests {
     }
 
     #[test]
-    fn equal_values_or_growing_changes_are_not_converged() {
+    fn growing_changes_are_not_converged_and_equal_values_carry_the_floor() {
         let nodes = [16, 20, 24];
-        assert!(
-            !MeshEstimate::from_sequence(&nodes, &[1.0, 1.0, 1.0], true)
-                .unwrap()
-                .converged
-        );
+        // Three resolutions agreeing exactly: at the floor, never a zero error bar.
+        let equal = MeshEstimate::from_sequence(&nodes, &[1.0, 1.0, 1.0], true).unwrap();
+        assert!(equal.at_floor && equal.error == ACCURACY_FLOOR);
         assert!(
             !MeshEstimate::from_sequence(&nodes, &[1.0, 1.1, 1.3], true)
                 .unwrap()
@@ -281,5 +505,21 @@ mod tests {
                 .converged
         );
         assert!(MeshEstimate::from_sequence(&[16, 16, 24], &[1.0, 1.1, 1.15], true).is_none());
+    }
+
+    #[test]
+    fn values_agreeing_within_the_floor_are_converged_with_the_floor_as_error() {
+        let nodes = [16, 20, 24];
+        // Changes 5e-10 then 5e-10 (noise) on a value of 0.06: the floor is 6e-10.
+        let e = MeshEstimate::from_sequence(&nodes, &[0.06, 0.0600000005, 0.06], true).unwrap();
+        assert!(e.converged && e.at_floor);
+        assert_eq!(e.richardson, 0.06);
+        assert!((e.error - 6e-10).abs() < 1e-20);
+        // Changes above the floor that do not shrink are still not converged.
+        let e = MeshEstimate::from_sequence(&nodes, &[0.06, 0.06000001, 0.06], true).unwrap();
+        assert!(!e.converged && !e.at_floor);
+        // Nor is a study with an improper value.
+        let e = MeshEstimate::from_sequence(&nodes, &[0.06, 0.06, 0.06], false).unwrap();
+        assert!(!e.converged && e.at_floor);
     }
 }

@@ -4,6 +4,11 @@
 //! Step: `J(w) δ = −F(w)` by LU with partial pivoting (faer), then `w ← w + α δ` with α halved
 //! from 1 until the residual's 2-norm decreases (or, for a full step while far from the
 //! solution, the max norm less than doubles); converged when `‖F‖_∞ < tol`.
+//!
+//! [`broyden_newton`] starts instead from a Jacobian computed elsewhere (a neighbouring point
+//! of a branch) and updates it after every step by Broyden's rank-one formula
+//! `J ← J + (ΔF − J Δw) Δwᵀ / (Δwᵀ Δw)`; a fresh Jacobian replaces it whenever a step with the
+//! updated one fails to halve the residual. The solution satisfies the same `‖F‖_∞ < tol`.
 
 use crate::error::CapsimError;
 use crate::solve::budget::Deadline;
@@ -78,6 +83,50 @@ pub fn damped_newton(
     w0: &[f64],
     opts: &NewtonOptions,
 ) -> Result<NewtonReport, CapsimError> {
+    solve(residual, jacobian, admissible, w0, None, opts)
+}
+
+/// Solves `F(w) = 0` from `w0` starting from the approximate Jacobian `first` (of a nearby
+/// point) with Broyden updates (see the module docs); `jacobian` supplies a fresh one when the
+/// updated Jacobian stops halving the residual.
+pub fn broyden_newton(
+    residual: Residual,
+    jacobian: Jacobian,
+    admissible: &dyn Fn(&[f64]) -> bool,
+    w0: &[f64],
+    first: Mat<f64>,
+    opts: &NewtonOptions,
+) -> Result<NewtonReport, CapsimError> {
+    solve(residual, jacobian, admissible, w0, Some(first), opts)
+}
+
+/// Broyden's rank-one update of `a` after the step `dw` changed the residual by `df`.
+fn broyden_update(a: &mut Mat<f64>, dw: &[f64], df: &[f64]) {
+    let n = dw.len();
+    let dw2: f64 = dw.iter().map(|v| v * v).sum();
+    if dw2 == 0.0 {
+        return;
+    }
+    let defect: Vec<f64> = (0..n)
+        .map(|i| df[i] - (0..n).map(|k| a[(i, k)] * dw[k]).sum::<f64>())
+        .collect();
+    for i in 0..n {
+        for k in 0..n {
+            a[(i, k)] += defect[i] * dw[k] / dw2;
+        }
+    }
+}
+
+/// Newton (`approximate` = None) or Broyden from `approximate`.
+fn solve(
+    residual: Residual,
+    jacobian: Jacobian,
+    admissible: &dyn Fn(&[f64]) -> bool,
+    w0: &[f64],
+    mut approximate: Option<Mat<f64>>,
+    opts: &NewtonOptions,
+) -> Result<NewtonReport, CapsimError> {
+    let broyden = approximate.is_some();
     let mut w = w0.to_vec();
     let mut res = residual(&w);
     let mut history = vec![max_norm(&res)];
@@ -91,10 +140,28 @@ pub fn damped_newton(
             break;
         }
         opts.deadline.check("Newton's method")?;
-        let a = jacobian(&w, &res);
-        opts.deadline.check("Newton's method")?;
         let size = w.len();
         let b = Mat::<f64>::from_fn(size, 1, |i, _| -res[i]);
+        if let Some(a) = approximate.as_mut() {
+            // A full step with the updated Jacobian, kept when it halves the residual.
+            let delta = a.partial_piv_lu().solve(&b);
+            let dw: Vec<f64> = (0..size).map(|k| delta[(k, 0)]).collect();
+            let trial: Vec<f64> = (0..size).map(|k| w[k] + dw[k]).collect();
+            if admissible(&trial) {
+                let rt = residual(&trial);
+                let rn = max_norm(&rt);
+                if rn.is_finite() && rn < 0.5 * r0 {
+                    let df: Vec<f64> = rt.iter().zip(&res).map(|(a, b)| a - b).collect();
+                    broyden_update(a, &dw, &df);
+                    w = trial;
+                    res = rt;
+                    history.push(rn);
+                    continue;
+                }
+            }
+        }
+        let a = jacobian(&w, &res);
+        opts.deadline.check("Newton's method")?;
         let delta = a.partial_piv_lu().solve(&b);
         let mut alpha = 1.0;
         loop {
@@ -109,6 +176,13 @@ pub fn damped_newton(
                 if accept {
                     if alpha < 1.0 {
                         damped_steps += 1;
+                    }
+                    if broyden {
+                        let mut fresh = a;
+                        let dw: Vec<f64> = (0..size).map(|k| alpha * delta[(k, 0)]).collect();
+                        let df: Vec<f64> = rt.iter().zip(&res).map(|(a, b)| a - b).collect();
+                        broyden_update(&mut fresh, &dw, &df);
+                        approximate = Some(fresh);
                     }
                     w = trial;
                     res = rt;

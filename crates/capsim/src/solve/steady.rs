@@ -19,7 +19,7 @@ use crate::geometry::meridian::Meridian;
 use crate::geometry::redistribute::arclength_fractions;
 use crate::problem::Problem;
 use crate::solve::budget::Deadline;
-use crate::solve::newton::{damped_newton, NewtonOptions, NewtonReport};
+use crate::solve::newton::{broyden_newton, damped_newton, NewtonOptions, NewtonReport};
 use faer::Mat;
 use rayon::prelude::*;
 
@@ -169,6 +169,21 @@ pub fn newton(
     extra: Option<Extra>,
     opts: &NewtonOptions,
 ) -> Result<SteadyState, CapsimError> {
+    newton_near(problem, start, extra, None, opts)
+}
+
+/// [`newton`] with the Jacobian `near` of a neighbouring steady state (its
+/// [`SteadyState::jacobian`]) as the first, Broyden-updated Jacobian
+/// ([`crate::solve::newton::broyden_newton`]): a continuation step then costs a few residuals
+/// instead of a finite-difference Jacobian per iteration. The converged state's Jacobian is
+/// computed afresh either way.
+pub fn newton_near(
+    problem: &Problem,
+    start: &SteadyUnknowns,
+    extra: Option<Extra>,
+    near: Option<&Mat<f64>>,
+    opts: &NewtonOptions,
+) -> Result<SteadyState, CapsimError> {
     let m = problem.nodes();
     let n = 2 * m + 1;
     let size = if extra.is_some() { n + 1 } else { n };
@@ -206,10 +221,9 @@ pub fn newton(
         r.truncate(size);
         r
     };
-    let square_jacobian = |v: &[f64], _res: &[f64]| -> Mat<f64> {
-        let w = expand(v);
-        let r = full(&w);
-        let jw = jacobian(problem, &w, &r[..n], &r[size..], &opts.deadline);
+    // The square Jacobian of Newton's variables from a (2M+1)×(2M+2) one of the steady
+    // equations, with the extra equation's row by differences (it is cheap).
+    let square = |w: &[f64], r: &[f64], jw: &Mat<f64>| -> Mat<f64> {
         let mut a = Mat::<f64>::zeros(size, size);
         for i in 0..n {
             for k in 0..size {
@@ -220,12 +234,18 @@ pub fn newton(
             let e0 = r[n];
             for k in 0..size {
                 let h = 1e-7 * w[k].abs().max(1e-3);
-                let mut wp = w.clone();
+                let mut wp = w.to_vec();
                 wp[k] += h;
                 a[(n, k)] = (e(&wp) - e0) / h;
             }
         }
         a
+    };
+    let square_jacobian = |v: &[f64], _res: &[f64]| -> Mat<f64> {
+        let w = expand(v);
+        let r = full(&w);
+        let jw = jacobian(problem, &w, &r[..n], &r[size..], &opts.deadline);
+        square(&w, &r, &jw)
     };
     let admissible = |v: &[f64]| {
         v[..2 * m].iter().all(|x| x.is_finite())
@@ -233,8 +253,20 @@ pub fn newton(
             && (extra.is_none() || v[2 * m + 1] > 0.0)
     };
     let w0 = start.to_vector();
-    let report: NewtonReport =
-        damped_newton(&value, &square_jacobian, &admissible, &w0[..size], opts)?;
+    let report: NewtonReport = match near {
+        Some(jw) => {
+            let first = square(&w0, &full(&w0), jw);
+            broyden_newton(
+                &value,
+                &square_jacobian,
+                &admissible,
+                &w0[..size],
+                first,
+                opts,
+            )?
+        }
+        None => damped_newton(&value, &square_jacobian, &admissible, &w0[..size], opts)?,
+    };
     let w = expand(&report.solution);
     let r = full(&w);
     // The converged state's Jacobian (for its stability) is completed whatever the deadline.
