@@ -67,7 +67,7 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
         .map(|(v, n)| format!("{n} {v}"))
         .collect();
     outln!(
-        "capsim reproduce{}: {} figures, 3 tables, {} claims of the paper ({}) in {:.0} s",
+        "capsim reproduce{}: {} figures, 5 tables, {} claims of the paper ({}) in {:.0} s",
         if args.quick { " --quick" } else { "" },
         report.figures,
         report.claims,

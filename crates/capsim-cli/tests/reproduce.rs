@@ -47,7 +47,7 @@ fn quick_report_has_every_table_and_figure() {
 
     let figures = [
         "fig02", "fig03", "fig04a", "fig04b", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10",
-        "fig11", "fig12", "fig13",
+        "fig11", "fig12", "fig13", "fig14", "fig15",
     ];
     for f in figures {
         let svg = std::fs::read_to_string(dir.join(format!("{f}.svg"))).expect(f);
@@ -67,6 +67,13 @@ fn quick_report_has_every_table_and_figure() {
     }
     for t in ["Table 1", "Table 2", "Table 3"] {
         assert!(md.contains(&format!("## {t}")), "{t} section");
+    }
+    assert!(md.contains("## Beyond the paper: the viscosity ratio λ (Tables 4 and 5"));
+    for n in [14, 15] {
+        assert!(
+            md.contains(&format!("Figure {n} (beyond the paper")),
+            "caption of figure {n}"
+        );
     }
     assert_eq!(
         html.matches("<svg").count(),
@@ -101,6 +108,31 @@ fn quick_report_has_every_table_and_figure() {
     for row in &t3 {
         assert!(row[1..row.len() - 1].iter().all(|f| numeric(f)), "{row:?}");
     }
+    // Table 4: the drop's fold at λ = 0.1, 1, 10 (quick: N = 6, 9, 12); each error bar covers
+    // the converged Ca_c of the N = 16, 20, 24 study (typed: `tests/fold.rs`).
+    let t4 = csv_rows(&dir.join("table4.csv"));
+    assert_eq!(t4.len(), 3);
+    for (row, converged) in t4.iter().zip([0.086890062, 0.060154697, 0.050986948]) {
+        let value: f64 = row[1].parse().expect("Ca_c");
+        let error: f64 = row[2].parse().expect("error bar");
+        assert!((value - converged).abs() <= error, "{row:?}");
+    }
+    // Table 5: the capsule's steady D does not depend on λ (to Newton's tolerance); the
+    // transient ends on it (within 5e-5 at the quick tolerance 1e-4), later at larger λ.
+    let t5 = csv_rows(&dir.join("table5.csv"));
+    assert_eq!(t5.len(), 3);
+    let col = |i: usize| -> Vec<f64> { t5.iter().map(|r| r[i].parse().unwrap()).collect() };
+    let (time, transient, steady) = (col(2), col(3), col(4));
+    assert!(t5.iter().all(|r| r[1] == "steady"), "{t5:?}");
+    assert!(
+        steady.iter().all(|d| (d - steady[0]).abs() < 1e-10),
+        "{steady:?}"
+    );
+    assert!(
+        transient.iter().all(|d| (d - steady[0]).abs() < 5e-4),
+        "{transient:?}"
+    );
+    assert!(time[0] < time[1] && time[1] < time[2], "{time:?}");
     let claims = csv_rows(&dir.join("claims.csv"));
     assert!(claims.len() >= 20, "{} claims", claims.len());
     let verdicts = [

@@ -390,3 +390,28 @@ pub fn fig13(study: &Study) -> Result<Figure> {
     );
     figure(13, frame, &curves, "Influence of the membrane properties on the local area change for an oblate ellipsoidal capsule with aspect ratio A/B = 0.75. λ_s λ_φ measures the local area dilatation and S is the initial arclength on the meridian of the capsule.", "steady shapes with D = 0.6 (the value of the paper's figure 12), ψ' = 0 and 1.")
 }
+
+/// Figure 14 (beyond the paper): the drop's Ca_c and D at the fold against λ.
+pub fn fig14(study: &Study) -> Result<Figure> {
+    Ok(Figure {
+        file: "fig14.svg".into(),
+        svg: crate::viscosity::fold_figure(&study.drops)?,
+        caption: format!(
+            "Figure 14 (beyond the paper, which has λ = 1 only). capsim: the drop's critical capillary number Ca_c (×10) and its deformation D at the fold against the viscosity ratio λ, each from a mesh study at N = {:?} (Table 4).",
+            study.res.study_nodes
+        ),
+    })
+}
+
+/// Figure 15 (beyond the paper): D(t) of the neo-Hookean sphere for λ = 0.2, 1, 5.
+pub fn fig15(study: &Study) -> Result<Figure> {
+    Ok(Figure {
+        file: "fig15.svg".into(),
+        svg: crate::viscosity::history_figure(&study.capsules)?,
+        caption: format!(
+            "Figure 15 (beyond the paper). capsim: D(t) of the neo-Hookean sphere at Ω = {} from rest for λ = 0.2, 1, 5 (N = {}): the same steady D, reached later at larger λ (Table 5).",
+            crate::viscosity::CAPSULE_CA,
+            study.res.nodes
+        ),
+    })
+}

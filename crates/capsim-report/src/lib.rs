@@ -13,6 +13,7 @@ pub mod figures;
 pub mod plot;
 mod report;
 pub mod tables;
+pub mod viscosity;
 
 use anyhow::{anyhow, Result};
 use capsim::geometry::shape::ShapeKind;
@@ -53,6 +54,10 @@ pub struct Study {
     pub fig3: Vec<Judged>,
     /// Steady states at a prescribed D, by key.
     states: HashMap<String, SteadyShape>,
+    /// The drop's fold against λ.
+    pub drops: Vec<viscosity::DropRow>,
+    /// The capsule's approach to steady state against λ.
+    pub capsules: Vec<viscosity::CapsuleRow>,
     /// Wall time of each computed item (label, seconds).
     pub timings: Vec<(String, f64)>,
 }
@@ -102,8 +107,20 @@ impl Study {
             jobs.push((Case::capsule(kind, aspect, psi)?, false));
         }
         jobs.push((table2_cases[1].clone().with_paper_qs_factor(), false));
-        // Items: Table 1, the branches, the transient bounds, 2 transients, the steady shapes.
-        pb.set_length((1 + jobs.len() + table2_cases.len() + 2 + wanted.len()) as u64);
+        // Items: Table 1, the branches, the transient bounds, 2 transients, the steady shapes,
+        // the λ study.
+        let (drop_lambdas, capsule_lambdas) = (
+            viscosity::drop_lambdas(&res),
+            viscosity::capsule_lambdas(&res),
+        );
+        pb.set_length(
+            (1 + jobs.len()
+                + table2_cases.len()
+                + 2
+                + wanted.len()
+                + drop_lambdas.len()
+                + capsule_lambdas.len()) as u64,
+        );
         let table1 = timed(
             pb,
             &mut timings,
@@ -132,6 +149,8 @@ impl Study {
             bounds: vec![],
             fig3: vec![],
             states: HashMap::new(),
+            drops: vec![],
+            capsules: vec![],
             timings: vec![],
         };
         let bound_jobs = table2_cases
@@ -167,6 +186,24 @@ impl Study {
         for ((key, ..), s) in wanted.into_iter().zip(states) {
             study.states.insert(key.into(), s);
         }
+        let lambda_jobs = |what: &str, lambdas: &[f64]| -> Vec<(String, f64)> {
+            lambdas
+                .iter()
+                .map(|&l| (format!("{what} at λ = {l}"), l))
+                .collect()
+        };
+        study.drops = timed(
+            pb,
+            &mut timings,
+            lambda_jobs("drop fold (mesh study)", &drop_lambdas),
+            |l| viscosity::drop_row(l, &res),
+        )?;
+        study.capsules = timed(
+            pb,
+            &mut timings,
+            lambda_jobs("capsule transient and stability", &capsule_lambdas),
+            |l| viscosity::capsule_row(l, &res),
+        )?;
         study.timings = timings;
         Ok(study)
     }
@@ -245,6 +282,8 @@ pub fn reproduce(res: Resolution, pb: &dyn Progress, provenance: &[String]) -> R
         &study.bounds,
     ))?);
     let t3 = commented(csv_text(&tables::table3()?)?);
+    let t4 = commented(csv_text(&study.drops)?);
+    let t5 = commented(csv_text(&study.capsules)?);
     let claims = claims::claims(&study);
     let claims_csv = commented(csv_text(&claims)?);
     let wall = start.elapsed().as_secs_f64();
@@ -256,6 +295,8 @@ pub fn reproduce(res: Resolution, pb: &dyn Progress, provenance: &[String]) -> R
     files.push(("table1.csv".into(), t1));
     files.push(("table2.csv".into(), t2));
     files.push(("table3.csv".into(), t3));
+    files.push(("table4.csv".into(), t4));
+    files.push(("table5.csv".into(), t5));
     files.push(("claims.csv".into(), claims_csv));
     let title = "capsim: Li, Barthès-Biesel & Helmy (1988) reproduced";
     files.push(("report.html".into(), doc.html_page(title).into_bytes()));
@@ -308,5 +349,7 @@ fn figures_of(study: &Study) -> Result<Vec<figures::Figure>> {
         figures::fig11(study)?,
         figures::fig12(study)?,
         figures::fig13(study)?,
+        figures::fig14(study)?,
+        figures::fig15(study)?,
     ])
 }

@@ -178,6 +178,60 @@ fn claims_section(doc: &mut Doc, claims: &[Claim]) {
     doc.table(&["where", "claim", "capsim", "verdict", "reason"], &rows);
 }
 
+fn viscosity_section(doc: &mut Doc, study: &Study) {
+    doc.heading(
+        2,
+        "Beyond the paper: the viscosity ratio λ (Tables 4 and 5, Figures 14 and 15)",
+    );
+    doc.para(&format!("The paper has λ = 1, where the boundary velocity is the single layer. At λ ≠ 1 it solves the second-kind equation with the double layer (Wielandt-deflated). Table 4: a drop's fold, from a mesh study at N = {:?} at each λ (error bar by the same rule as Table 2; \"at the floor\" estimates are converged when three resolutions agree within 1e-8 relative). Small-deformation limits checked by the tests: Taylor's D = 3(19λ+16)/(16λ+16)·Ca and Cox's relaxation time.", study.res.study_nodes));
+    let rows: Vec<Vec<String>> = study
+        .drops
+        .iter()
+        .map(|r| {
+            vec![
+                format!("{}", r.lambda),
+                opt(r.ca_critical, 9),
+                r.ca_critical_error.map(e).unwrap_or_else(|| "–".into()),
+                if r.converged { "yes" } else { "no" }.into(),
+                opt(r.deformation_at_critical, 4),
+                opt(r.pole_stretch_at_critical, 4),
+            ]
+        })
+        .collect();
+    doc.table(
+        &["λ", "Ca_c", "±", "converged", "D at Ca_c", "a/A at Ca_c"],
+        &rows,
+    );
+    doc.para(&format!("Table 5: the neo-Hookean sphere at Ω = {} from rest (N = {}). A capsule's steady shape does not depend on λ (its membrane is at rest: the inner and outer viscous stresses balance the load whatever λ), its transient does: the time until max |v| < {:.0e}, and the slowest decay rate −Re μ₁ of the linearised dynamics at the steady state (the generalised eigenproblem at that λ). Their product is nearly constant when one mode dominates the approach.", crate::viscosity::CAPSULE_CA, study.res.nodes, study.res.strict_tol));
+    let rows: Vec<Vec<String>> = study
+        .capsules
+        .iter()
+        .map(|r| {
+            vec![
+                format!("{}", r.lambda),
+                r.status.clone(),
+                format!("{:.3}", r.time_to_steady),
+                format!("{:.6}", r.transient_deformation),
+                format!("{:.6}", r.steady_deformation),
+                format!("{:.4}", r.slowest_rate),
+                format!("{:.2}", r.rate_times_time),
+            ]
+        })
+        .collect();
+    doc.table(
+        &[
+            "λ",
+            "transient",
+            "time to steady (1/G)",
+            "D (transient)",
+            "D (Newton)",
+            "−Re μ₁ (G)",
+            "product",
+        ],
+        &rows,
+    );
+}
+
 /// The whole report.
 pub fn report(
     study: &Study,
@@ -222,6 +276,7 @@ pub fn report(
     table1_section(&mut doc, study);
     table2_section(&mut doc, study);
     table3_section(&mut doc)?;
+    viscosity_section(&mut doc, study);
     doc.heading(2, "Figures");
     for f in figs {
         doc.figure(&f.file, &f.svg, &f.caption);
