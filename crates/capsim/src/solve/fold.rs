@@ -200,13 +200,7 @@ pub fn refine_fold(
         match solve_at_pole(problem, a, &points[i].unknowns(), None, opts) {
             Ok(p) => solved.points.push(p),
             Err(e) if e.is_budget() => return Err(e),
-            Err(_) if i == best => {
-                return Err(CapsimError::NewtonNotConverged {
-                    iterations: 0,
-                    residual: f64::NAN,
-                    tolerance: opts.tol,
-                })
-            }
+            Err(_) if i == best => return Ok(unrefined(problem, &points[best])),
             Err(_) => {}
         }
     }
@@ -298,6 +292,20 @@ pub fn refine_fold(
     let pt = |i: usize| (solved.points[i].a, solved.points[i].ca());
     let gap = parabola_gap(pt(x), pt(w), pt(v));
     Ok(fold_at(problem, &solved.points[x], hi - lo, gap, refined))
+}
+
+/// The branch point `p` reported as an unrefined fold (its pole solve failed).
+fn unrefined(problem: &Problem, p: &BranchPoint) -> Fold {
+    Fold {
+        ca: p.ca,
+        deformation: p.deformation,
+        max_stretch: p.max_stretch,
+        equator_tension: p.equator_tension,
+        pole: problem.semi_axes(&p.meridian).0,
+        bracket: f64::NAN,
+        ca_gap: f64::NAN,
+        refined: false,
+    }
 }
 
 /// The fold reported at the pole point `p`.
