@@ -203,6 +203,10 @@ pub struct ReproduceArgs {
     /// Coarse resolution (under a minute; marked as such in the report).
     #[arg(long)]
     pub quick: bool,
+    /// Viscosity ratio λ of the paper's study in [0, 1e4] (default 1, the paper's; the report's
+    /// λ section has its own values).
+    #[arg(long, value_parser = non_negative, allow_hyphen_values = true)]
+    pub lambda: Option<f64>,
 }
 
 /// `capsim validate` flags.

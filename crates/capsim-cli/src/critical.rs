@@ -110,7 +110,11 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
     let max_seconds = args.model.max_seconds(&file)?;
     let deadline = Deadline::after_seconds(max_seconds);
     let start = Instant::now();
-    let opts = ContinuationOptions::bounded(ca_max.unwrap_or(0.5), deadline);
+    // The study reports folds, not the stability of the branch points.
+    let opts = ContinuationOptions {
+        stability: false,
+        ..ContinuationOptions::bounded(ca_max.unwrap_or(0.5), deadline)
+    };
     let pb = progress_bar(args.json);
     let study = critical_study(&spec, &nodes, &opts, &mut |n, p| {
         pb.set_message(format!(

@@ -4,6 +4,7 @@
 use super::args::ReproduceArgs;
 use super::output::OutputDir;
 use super::provenance::Provenance;
+use super::InputError;
 use anyhow::Result;
 use capsim_report::compute::Resolution;
 use capsim_report::Progress;
@@ -43,12 +44,19 @@ const MARKERS: [&str; 2] = ["report.md", "report.html"];
 
 /// Runs the command.
 pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
-    // Refuse an unusable output directory before minutes of computing.
+    // Refuse a bad λ and an unusable output directory before minutes of computing.
+    let lambda = args.lambda.unwrap_or(1.0);
+    if !capsim::problem::VISCOSITY_RATIO_RANGE.contains(&lambda) {
+        return Err(InputError(format!(
+            "invalid lambda = {lambda}: expected a number in [0, 1e4] (inner over outer viscosity)"
+        ))
+        .into());
+    }
     let out = OutputDir::prepare(&args.out, &MARKERS)?;
     let bar = Bar(progress());
     let provenance = Provenance::current();
     let lines = vec![provenance.one_line()];
-    let report = capsim_report::reproduce(Resolution::new(args.quick), &bar, &lines)?;
+    let report = capsim_report::reproduce(Resolution::new(args.quick), lambda, &bar, &lines)?;
     let (markers, others): (Vec<_>, Vec<_>) = report
         .files
         .iter()
@@ -67,8 +75,13 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
         .map(|(v, n)| format!("{n} {v}"))
         .collect();
     outln!(
-        "capsim reproduce{}: {} figures, 5 tables, {} claims of the paper ({}) in {:.0} s",
+        "capsim reproduce{}{}: {} figures, 5 tables, {} claims of the paper ({}) in {:.0} s",
         if args.quick { " --quick" } else { "" },
+        if lambda != 1.0 {
+            format!(" --lambda {lambda}")
+        } else {
+            String::new()
+        },
         report.figures,
         report.claims,
         tally.join(", "),

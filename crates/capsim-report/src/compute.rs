@@ -70,6 +70,8 @@ pub struct Case {
     pub law: LawSpec,
     /// The paper's printed (3.10a), q_s/λ_s².
     pub paper_qs_factor: bool,
+    /// Viscosity ratio λ (the paper's 1 unless `reproduce --lambda`).
+    pub viscosity_ratio: f64,
 }
 
 impl Case {
@@ -98,6 +100,7 @@ impl Case {
             shape,
             law,
             paper_qs_factor: false,
+            viscosity_ratio: 1.0,
         })
     }
 
@@ -109,7 +112,17 @@ impl Case {
             shape: Shape::unit_sphere(),
             law: LawSpec::Drop,
             paper_qs_factor: false,
+            viscosity_ratio: 1.0,
         }
+    }
+
+    /// The same case at the viscosity ratio λ (the drop's label says it).
+    pub fn with_viscosity_ratio(mut self, lambda: f64) -> Self {
+        self.viscosity_ratio = lambda;
+        if self.law.is_fluid() {
+            self.label = format!("drop, λ = {lambda}");
+        }
+        self
     }
 
     /// The same case with the paper's printed tangential load q_s/λ_s² (3.10a).
@@ -124,6 +137,7 @@ impl Case {
     pub fn spec(&self, ca: f64) -> ProblemSpec {
         ProblemSpec {
             paper_qs_factor: self.paper_qs_factor,
+            viscosity_ratio: self.viscosity_ratio,
             ..ProblemSpec::new(self.shape, self.law, ca)
         }
     }

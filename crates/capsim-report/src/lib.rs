@@ -44,6 +44,8 @@ impl Progress for Silent {}
 pub struct Study {
     /// Resolution used.
     pub res: Resolution,
+    /// Viscosity ratio of the paper's study (1 in the paper; the λ section has its own).
+    pub viscosity_ratio: f64,
     /// Table 1.
     pub table1: tables::Table1,
     /// Traced branches by key.
@@ -76,8 +78,9 @@ impl Study {
         &self.states[key]
     }
 
-    /// Runs every computation, reporting progress on `pb`.
-    pub fn compute(res: Resolution, pb: &dyn Progress) -> Result<Self> {
+    /// Runs every computation at the viscosity ratio `lambda` (the paper's: 1), reporting
+    /// progress on `pb`.
+    pub fn compute(res: Resolution, lambda: f64, pb: &dyn Progress) -> Result<Self> {
         let mut timings: Vec<(String, f64)> = vec![];
         let wanted = vec![
             ("oblate_d0.4", "spheroid_0.75", 0.4),
@@ -92,10 +95,12 @@ impl Study {
         ];
         let table2_cases: Vec<Case> = tables::TABLE2_PRINTED
             .iter()
-            .map(|&(kind, aspect, ..)| Case::capsule(kind, aspect, 0.0))
+            .map(|&(kind, aspect, ..)| {
+                Case::capsule(kind, aspect, 0.0).map(|c| c.with_viscosity_ratio(lambda))
+            })
             .collect::<Result<_>>()?;
         let mut jobs: Vec<(Case, bool)> = table2_cases.iter().map(|c| (c.clone(), true)).collect();
-        jobs.push((Case::drop(), false));
+        jobs.push((Case::drop().with_viscosity_ratio(lambda), false));
         for (kind, aspect, psi) in [
             (ShapeKind::Spheroid, 0.78, 0.0),
             (ShapeKind::Spheroid, 4.0, 0.0),
@@ -104,7 +109,10 @@ impl Study {
             (ShapeKind::Spheroid, 1.33, figures::PSI_VALUES[2]),
             (ShapeKind::Spheroid, 0.75, 1.0),
         ] {
-            jobs.push((Case::capsule(kind, aspect, psi)?, false));
+            jobs.push((
+                Case::capsule(kind, aspect, psi)?.with_viscosity_ratio(lambda),
+                false,
+            ));
         }
         jobs.push((table2_cases[1].clone().with_paper_qs_factor(), false));
         // Items: Table 1, the branches, the transient bounds, 2 transients, the steady shapes,
@@ -144,6 +152,7 @@ impl Study {
         })?;
         let mut study = Study {
             res,
+            viscosity_ratio: lambda,
             table1,
             traced,
             bounds: vec![],
@@ -258,14 +267,21 @@ pub struct Report {
     pub wall_seconds: f64,
 }
 
-/// Computes the study at the resolution `res` and renders every file of the report.
+/// Computes the study at the resolution `res` and the viscosity ratio `lambda` (the paper's
+/// is 1; `lambda` must lie in [`capsim::problem::VISCOSITY_RATIO_RANGE`]) and renders every
+/// file of the report.
 ///
 /// `provenance`: lines saying where the report comes from (program version and commit, command
 /// line, machine), written at the head of every CSV table as `# ` comments and as the report's
 /// last section.
-pub fn reproduce(res: Resolution, pb: &dyn Progress, provenance: &[String]) -> Result<Report> {
+pub fn reproduce(
+    res: Resolution,
+    lambda: f64,
+    pb: &dyn Progress,
+    provenance: &[String],
+) -> Result<Report> {
     let start = Instant::now();
-    let study = Study::compute(res, pb)?;
+    let study = Study::compute(res, lambda, pb)?;
     pb.message("figures and report".into());
     let figs = figures_of(&study)?;
     let commented = |csv: Vec<u8>| -> Vec<u8> {

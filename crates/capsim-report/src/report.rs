@@ -259,6 +259,9 @@ pub fn report(
         study.res.nodes,
         env!("CARGO_PKG_VERSION"),
     ));
+    if study.viscosity_ratio != 1.0 {
+        doc.para(&format!("**Viscosity ratio λ = {} (`reproduce --lambda`): the paper's study at another λ. The paper's numbers are for λ = 1: the capsules' steady branches and Ω_c do not depend on λ, their transients (Table 2's bounds, Figure 3) and the drop (Figure 2, against Taylor's λ = 1 slope) do, so the claims about them are not expected to agree.**", study.viscosity_ratio));
+    }
     let differ: Vec<String> = claims
         .iter()
         .filter(|c| c.verdict != "agrees")

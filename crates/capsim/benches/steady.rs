@@ -1,6 +1,8 @@
 //! Benchmarks (divan) of the steady solvers: one Newton steady state (neo-Hookean sphere,
-//! Ω = 0.05, from the reference shape), the whole branch to the refined fold, and the mesh study
-//! of `capsim critical` (branches at N = 16, 20, 24).
+//! Ω = 0.05, from the reference shape), the whole branch to the refined fold, the mesh study
+//! of `capsim critical` (branches at N = 16, 20, 24, without the points' stability as the
+//! command does), and at the viscosity ratio λ = 5: the drop's fold with its mesh study and the
+//! capsule's transient from rest to steady state (N = 16, tolerance 1e-6).
 //!
 //! Run: `cargo bench --bench steady`.
 
@@ -10,6 +12,7 @@ use capsim::solve::continuation::{trace_branch, ContinuationOptions};
 use capsim::solve::fold::{critical_study, CRITICAL_NODES};
 use capsim::solve::newton::NewtonOptions;
 use capsim::solve::steady::solve_steady;
+use capsim::solve::transient::{run_transient, Status, TransientOptions};
 
 fn main() {
     divan::main();
@@ -35,15 +38,53 @@ fn branch_to_refined_fold(bencher: divan::Bencher, n: usize) {
     bencher.bench(|| trace_branch(&p, &ContinuationOptions::default(), &mut |_| {}).unwrap());
 }
 
+/// The continuation settings of `capsim critical`.
+fn critical_options() -> ContinuationOptions {
+    ContinuationOptions {
+        stability: false,
+        ..Default::default()
+    }
+}
+
 #[divan::bench(sample_count = 2)]
 fn critical_mesh_study(bencher: divan::Bencher) {
     bencher.bench(|| {
         critical_study(
             &spec(0.01),
             &CRITICAL_NODES,
-            &ContinuationOptions::default(),
+            &critical_options(),
             &mut |_, _| {},
         )
         .unwrap()
+    });
+}
+
+#[divan::bench(sample_count = 2)]
+fn drop_critical_mesh_study_at_lambda_5(bencher: divan::Bencher) {
+    let drop = ProblemSpec {
+        viscosity_ratio: 5.0,
+        ..ProblemSpec::new(Shape::unit_sphere(), LawSpec::Drop, 0.002)
+    };
+    bencher.bench(|| {
+        critical_study(&drop, &CRITICAL_NODES, &critical_options(), &mut |_, _| {}).unwrap()
+    });
+}
+
+#[divan::bench(sample_count = 3)]
+fn capsule_transient_at_lambda_5(bencher: divan::Bencher) {
+    let p = ProblemSpec {
+        viscosity_ratio: 5.0,
+        ..spec(0.05)
+    }
+    .with_nodes(16)
+    .build()
+    .unwrap();
+    let opts = TransientOptions {
+        tol: 1e-6,
+        ..Default::default()
+    };
+    bencher.bench(|| {
+        let run = run_transient(&p, &opts, &mut |_| {});
+        assert_eq!(run.status, Status::Steady);
     });
 }

@@ -121,9 +121,14 @@ fn a_deformed_drop_relaxes_with_cox_time_constant() {
 
 /// Two independent routes to the capsule's relaxation at λ: the transient's approach rate to
 /// the steady state, and the slowest eigenvalue of the linearised dynamics at that steady state.
+/// The transient starts from the steady state displaced by 1e-4 along the slowest mode's
+/// eigenvector (inverse iteration), so that the faster modes are not excited (started from rest
+/// they contaminated a two-point rate by 5e-4…2e-3).
 #[test]
 fn a_capsule_approaches_its_steady_state_at_the_slowest_eigenvalue() {
-    use capsim::solve::stability::leading_eigenvalue;
+    use capsim::geometry::meridian::Meridian;
+    use capsim::solve::stability::slowest_mode;
+    use capsim::solve::transient::run_transient_from;
     let mut rates = Vec::new();
     for lambda in [0.2, 1.0, 5.0] {
         let spec = ProblemSpec {
@@ -132,7 +137,16 @@ fn a_capsule_approaches_its_steady_state_at_the_slowest_eigenvalue() {
         };
         let p = spec.build().unwrap();
         let s = solve_steady(&p, p.reference_meridian(), &NewtonOptions::default()).unwrap();
-        let (re, im) = leading_eigenvalue(&p, &s).unwrap();
+        let (re, mode) = slowest_mode(&p, &s).unwrap();
+        let m = p.nodes();
+        let w: Vec<f64> = s
+            .meridian()
+            .to_vector()
+            .iter()
+            .zip(&mode)
+            .map(|(y, u)| y + 1e-4 * u)
+            .collect();
+        let start = Meridian::from_vector(&w, m);
         // Tight integrator tolerances, so that the integration error does not feed the neutral
         // (volume) mode and floor the speed before the slowest mode has the last word.
         let opts = TransientOptions {
@@ -142,11 +156,7 @@ fn a_capsule_approaches_its_steady_state_at_the_slowest_eigenvalue() {
             atol: 1e-13,
             ..Default::default()
         };
-        let r = run_transient(&p, &opts, &mut |_| {});
-        // The rate of the surface speed (∝ e^{re·t} once the slowest mode dominates, free of
-        // the small offset between the transient's limit and Newton's) between 1e-6 and 1e-8:
-        // earlier the next mode still contributes (e^{−2.7t}), later the discrete neutral
-        // (volume) mode, excited by the integration error, floors the speed near 1e-10.
+        let r = run_transient_from(&p, &start, &opts, &mut |_| {});
         let first_below = |level: f64| {
             r.history
                 .iter()
@@ -154,14 +164,21 @@ fn a_capsule_approaches_its_steady_state_at_the_slowest_eigenvalue() {
                 .map(|h| (h.t, h.max_speed))
                 .unwrap()
         };
-        let ((t1, e1), (t2, e2)) = (first_below(1e-6), first_below(1e-8));
         assert!(r.history.last().unwrap().max_speed < 1e-8);
+        // The rate of the surface speed ∝ e^{re·t} over the decade below half the initial speed.
+        // Amplitude 1e-4: at 1e-3 the nonlinearity shifts the rate by 3e-4 (λ = 5); at 1e-5 the
+        // speed nears its floor (the discrete flux of the single layer: the steady state's
+        // multiplier), which slows the rate by 1e-4 per decade and more.
+        let v0 = r.history[0].max_speed;
+        let ((t1, e1), (t2, e2)) = (first_below(0.5 * v0), first_below(0.05 * v0));
         let rate = (e2 / e1).ln() / (t2 - t1);
         let diff = (rate - re).abs() / re.abs();
-        println!("λ = {lambda}: transient rate {rate:.6}, leading eigenvalue {re:.6} ± {im:.1e}i, relative difference {diff:.1e}");
-        assert!(im.abs() < 1e-8 * re.abs(), "a real leading mode");
-        // Reached: 5e-4 to 1.5e-3 (the two-point rate's contamination by the next mode).
-        assert!(diff < 1e-2, "λ = {lambda}");
+        println!(
+            "λ = {lambda}: initial speed {v0:.1e}, transient rate {rate:.7}, slowest \
+             eigenvalue {re:.7}: relative difference {diff:.1e}"
+        );
+        // Reached: 2.0e-5 (λ = 0.2), 2.4e-5 (1), 5.8e-5 (5); the issue asks 1e-4.
+        assert!(diff < 1e-4, "λ = {lambda}");
         rates.push(re);
     }
     assert!(

@@ -14,7 +14,7 @@ use crate::problem::Problem;
 use crate::solve::fold::{refine_fold, Fold};
 use crate::solve::newton::NewtonOptions;
 use crate::solve::stability::unstable_modes;
-use crate::solve::steady::{newton_near, solve_steady, SteadyState, SteadyUnknowns};
+use crate::solve::steady::{newton_near, solve_steady, FinalJacobian, SteadyState, SteadyUnknowns};
 
 /// Settings of the continuation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -32,6 +32,11 @@ pub struct ContinuationOptions {
     pub max_step: f64,
     /// Most points on the branch (default 400).
     pub max_points: usize,
+    /// Compute the stability (number of unstable modes) of every point (default true). It
+    /// costs a finite-difference Jacobian per point; without it the correctors carry their
+    /// Broyden-updated Jacobians and `unstable_modes` is `None` (the fold needs only the sign
+    /// of dΩ/ds).
+    pub stability: bool,
     /// Newton settings of the corrector.
     pub newton: NewtonOptions,
 }
@@ -59,6 +64,7 @@ impl Default for ContinuationOptions {
             points_after_fold: 4,
             max_step: 0.08,
             max_points: 400,
+            stability: true,
             newton: NewtonOptions::default(),
         }
     }
@@ -76,7 +82,7 @@ pub struct BranchPoint {
     /// σ_ss at the equator.
     pub equator_tension: f64,
     /// Number of eigenvalues of the linearised dynamics with positive real part (`None` when
-    /// the eigenvalue solver failed).
+    /// the eigenvalue solver failed or [`ContinuationOptions::stability`] is off).
     pub unstable_modes: Option<usize>,
     /// Volume multiplier (error indicator).
     pub multiplier: f64,
@@ -163,7 +169,7 @@ fn secant(w1: &[f64], w0: &[f64], m: usize) -> (Vec<f64>, f64) {
     (d.iter().map(|v| v / n).collect(), n)
 }
 
-fn point_from(problem: &Problem, state: &SteadyState, slope: f64) -> BranchPoint {
+fn point_from(problem: &Problem, state: &SteadyState, slope: f64, stability: bool) -> BranchPoint {
     let u = &state.unknowns;
     let o = Observables::of(problem, &u.meridian);
     BranchPoint {
@@ -171,7 +177,11 @@ fn point_from(problem: &Problem, state: &SteadyState, slope: f64) -> BranchPoint
         deformation: o.deformation,
         max_stretch: o.max_stretch,
         equator_tension: o.equator_tension,
-        unstable_modes: unstable_modes(problem, state).ok(),
+        unstable_modes: if stability {
+            unstable_modes(problem, state).ok()
+        } else {
+            None
+        },
         multiplier: u.multiplier,
         ca_slope: slope,
         meridian: u.meridian.clone(),
@@ -193,15 +203,34 @@ pub fn trace_branch(
         reference,
         &opts.newton,
     )?;
-    let second = solve_steady(
-        &problem.with_capillary_number(2.0 * opts.ca_start),
-        first.meridian(),
+    // The second from the first, with its Jacobian as the Broyden seed (the robust solver if
+    // that fails).
+    let second_problem = problem.with_capillary_number(2.0 * opts.ca_start);
+    let from_first = SteadyUnknowns {
+        capillary_number: 2.0 * opts.ca_start,
+        ..first.unknowns.clone()
+    };
+    let second = match newton_near(
+        &second_problem,
+        &from_first,
+        None,
+        Some(&first.jacobian),
+        FinalJacobian::Exact,
         &opts.newton,
-    )?;
+    ) {
+        Ok(s) => s,
+        Err(e) if e.is_budget() => return Err(e),
+        Err(_) => solve_steady(&second_problem, first.meridian(), &opts.newton)?,
+    };
     let wa = first.unknowns.to_vector();
     let wb = second.unknowns.to_vector();
     let (mut tangent, mut step) = secant(&wb, &wa, m);
-    let mut points = vec![point_from(problem, &first, tangent[2 * m + 1])];
+    let mut points = vec![point_from(
+        problem,
+        &first,
+        tangent[2 * m + 1],
+        opts.stability,
+    )];
     observe(&points[0]);
     let mut current = wa;
     // The Jacobian of the last converged point: the corrector's first, Broyden-updated one.
@@ -220,8 +249,19 @@ pub fn trace_branch(
             metric_dot(&d, &t_fixed, w.len() / 2 - 1)
         };
         let start = SteadyUnknowns::from_vector(&predicted, m);
-        let state = match newton_near(problem, &start, Some(&arclength), Some(&near), &opts.newton)
-        {
+        let last = if opts.stability {
+            FinalJacobian::Exact
+        } else {
+            FinalJacobian::Updated
+        };
+        let state = match newton_near(
+            problem,
+            &start,
+            Some(&arclength),
+            Some(&near),
+            last,
+            &opts.newton,
+        ) {
             Ok(state) => state,
             Err(e) if e.is_budget() => return Err(e),
             Err(_) => {
@@ -234,7 +274,7 @@ pub fn trace_branch(
         };
         let w = state.unknowns.to_vector();
         let (new_tangent, _) = secant(&w, &current, m);
-        let point = point_from(problem, &state, new_tangent[2 * m + 1]);
+        let point = point_from(problem, &state, new_tangent[2 * m + 1], opts.stability);
         observe(&point);
         let passed_fold =
             fold_index.is_none() && new_tangent[2 * m + 1] < 0.0 && tangent[2 * m + 1] > 0.0;

@@ -26,7 +26,7 @@ use crate::observables::Observables;
 use crate::problem::{Problem, ProblemSpec};
 use crate::solve::continuation::{trace_branch, Branch, BranchPoint, ContinuationOptions};
 use crate::solve::newton::NewtonOptions;
-use crate::solve::steady::{newton_near, SteadyUnknowns};
+use crate::solve::steady::{newton_near, FinalJacobian, SteadyUnknowns};
 use faer::prelude::*;
 use faer::Mat;
 
@@ -105,7 +105,14 @@ fn solve_at_pole(
     let m = problem.nodes();
     let disc = problem.discretization();
     let pole = move |w: &[f64]| disc.semi_axes(&w[..m], &w[m..2 * m]).0 - a;
-    let state = newton_near(problem, start, Some(&pole), near, opts)?;
+    let state = newton_near(
+        problem,
+        start,
+        Some(&pole),
+        near,
+        FinalJacobian::Updated,
+        opts,
+    )?;
     // [∂F/∂w; ∇x_pole] t = e_Ω; x_pole is linear in x, its gradient its unit responses.
     let j = &state.jacobian;
     let size = j.ncols();
@@ -191,23 +198,33 @@ pub fn refine_fold(
         opts,
         points: vec![],
     };
-    for i in [
-        best.saturating_sub(1),
-        best,
-        (best + 1).min(points.len() - 1),
-    ] {
-        let a = problem.semi_axes(&points[i].meridian).0;
-        match solve_at_pole(problem, a, &points[i].unknowns(), None, opts) {
+    // The centre with a finite-difference Jacobian, its neighbours seeded with it.
+    let pole_of = |i: usize| problem.semi_axes(&points[i].meridian).0;
+    let centre = match solve_at_pole(problem, pole_of(best), &points[best].unknowns(), None, opts) {
+        Ok(p) => p,
+        Err(e) if e.is_budget() => return Err(e),
+        Err(_) => return Ok(unrefined(problem, &points[best])),
+    };
+    let seed = centre.jacobian.clone();
+    solved.points.push(centre);
+    for i in [best.saturating_sub(1), (best + 1).min(points.len() - 1)] {
+        match solve_at_pole(
+            problem,
+            pole_of(i),
+            &points[i].unknowns(),
+            Some(&seed),
+            opts,
+        ) {
             Ok(p) => solved.points.push(p),
             Err(e) if e.is_budget() => return Err(e),
-            Err(_) if i == best => return Ok(unrefined(problem, &points[best])),
             Err(_) => {}
         }
     }
+    solved.points.sort_by(|p, q| p.a.total_cmp(&q.a));
     let centre = solved
         .points
         .iter()
-        .position(|p| (p.a - problem.semi_axes(&points[best].meridian).0).abs() == 0.0)
+        .position(|p| p.a == pole_of(best))
         .expect("the centre was solved");
     let fx0 = solved.points[centre].ca();
     let bracketed = solved.points.len() == 3
@@ -445,6 +462,8 @@ impl CriticalStudy {
 
 /// Traces the branch of `spec` at each resolution of `nodes` and estimates Ω_c with
 /// [`MeshEstimate::from_sequence`]; `observe` sees (N, point) as the branches are traced.
+/// The stability of the points is computed only at the finest resolution, and only when
+/// `opts.stability` asks for it (the coarser branches serve the error bar).
 pub fn critical_study(
     spec: &ProblemSpec,
     nodes: &[usize],
@@ -459,7 +478,12 @@ pub fn critical_study(
         }
         .with_nodes(n)
         .build()?;
-        branches.push(trace_branch(&problem, opts, &mut |p| observe(n, p))?);
+        let finest = Some(&n) == nodes.last();
+        let opts = ContinuationOptions {
+            stability: opts.stability && finest,
+            ..*opts
+        };
+        branches.push(trace_branch(&problem, &opts, &mut |p| observe(n, p))?);
     }
     let folds: Option<Vec<&Fold>> = branches.iter().map(|b| b.fold.as_ref()).collect();
     let estimate = folds.and_then(|f| {

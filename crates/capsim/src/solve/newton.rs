@@ -50,6 +50,9 @@ pub struct NewtonReport {
     pub residuals: Vec<f64>,
     /// Damped (α < 1) steps taken.
     pub damped_steps: usize,
+    /// The last Jacobian used, Broyden-updated through the last step ([`broyden_newton`]
+    /// only): an approximation of the Jacobian at the solution.
+    pub updated_jacobian: Option<Mat<f64>>,
 }
 
 impl NewtonReport {
@@ -202,6 +205,7 @@ fn solve(
             solution: w,
             residuals: history,
             damped_steps,
+            updated_jacobian: approximate,
         });
     }
     Err(CapsimError::NewtonNotConverged {

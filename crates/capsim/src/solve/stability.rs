@@ -8,6 +8,7 @@
 use crate::error::CapsimError;
 use crate::problem::Problem;
 use crate::solve::steady::SteadyState;
+use faer::prelude::*;
 use faer::Mat;
 
 /// Number of eigenvalues of the linearised dynamics with positive real part at a steady state
@@ -30,14 +31,53 @@ pub fn leading_eigenvalue(
         .ok_or(CapsimError::EigenSolverFailed { size: 0 })
 }
 
+/// The slowest mode of a stable capsule's linearised dynamics: its real eigenvalue μ₁ (units G)
+/// and eigenvector as node displacements `(δx₀..δx_{M−1}, δr₀..δr_{M−1})`, volume-preserving,
+/// scaled to a max norm of 1. By inverse iteration on the reduced matrix with the shift
+/// μ₁(1 + 1e-9). Capsules only (a drop's modes are normal displacements).
+pub fn slowest_mode(
+    problem: &Problem,
+    state: &SteadyState,
+) -> Result<(f64, Vec<f64>), CapsimError> {
+    let (re, _) = leading_eigenvalue(problem, state)?;
+    let (a, g, nu) = dynamics(problem, state);
+    let (q, reduced) = reduced_matrix(&a, &g, &nu);
+    let k = reduced.nrows();
+    let shift = re * (1.0 + 1e-9);
+    let shifted = Mat::<f64>::from_fn(k, k, |i, j| {
+        reduced[(i, j)] - if i == j { shift } else { 0.0 }
+    });
+    let lu = shifted.partial_piv_lu();
+    let mut x = Mat::<f64>::from_fn(k, 1, |i, _| 1.0 + 0.1 * i as f64);
+    for _ in 0..4 {
+        x = lu.solve(&x);
+        let norm = (0..k).fold(0.0f64, |s, i| s.max(x[(i, 0)].abs()));
+        if !norm.is_finite() || norm == 0.0 {
+            return Err(CapsimError::EigenSolverFailed { size: k });
+        }
+        x = Mat::<f64>::from_fn(k, 1, |i, _| x[(i, 0)] / norm);
+    }
+    let u = &q * &x;
+    let n = u.nrows();
+    let norm = (0..n).fold(0.0f64, |s, i| s.max(u[(i, 0)].abs()));
+    Ok((re, (0..n).map(|i| u[(i, 0)] / norm).collect()))
+}
+
 /// Eigenvalues (re, im) of the linearised dynamics on volume-preserving perturbations.
 fn eigenvalues(problem: &Problem, state: &SteadyState) -> Result<Vec<(f64, f64)>, CapsimError> {
+    let (a, g, nu) = dynamics(problem, state);
+    reduced_eigenvalues(&a, &g, &nu)
+}
+
+/// The dynamics Jacobian A, the volume gradient g and the multiplier direction ν of a steady
+/// state in its coordinates (positions for a capsule, normal displacements for a drop).
+fn dynamics(problem: &Problem, state: &SteadyState) -> (Mat<f64>, Vec<f64>, Vec<f64>) {
     let m = problem.nodes();
     let j = &state.jacobian;
     let y = state.meridian();
     let geom = crate::geometry::Geometry::new(problem.discretization(), &y.x, &y.r);
     // Dynamics Jacobian A, volume gradient g and multiplier direction ν in the chosen coordinates.
-    let (a, g, nu) = if problem.is_fluid() {
+    if problem.is_fluid() {
         // Normal displacements ξ_j: y = y₀ + ξ_j n_j.
         let a = Mat::<f64>::from_fn(m, m, |i, k| {
             j[(i, k)] * geom.normal[k].0 + j[(i, m + k)] * geom.normal[k].1
@@ -59,8 +99,7 @@ fn eigenvalues(problem: &Problem, state: &SteadyState) -> Result<Vec<(f64, f64)>
             })
             .collect();
         (a, g, nu)
-    };
-    reduced_eigenvalues(&a, &g, &nu)
+    }
 }
 
 /// Eigenvalues (re, im) of `P A` on the subspace g·u = 0, P = I − ν gᵀ/(g·ν).
@@ -69,6 +108,16 @@ fn reduced_eigenvalues(
     g: &[f64],
     nu: &[f64],
 ) -> Result<Vec<(f64, f64)>, CapsimError> {
+    let (_, reduced) = reduced_matrix(a, g, nu);
+    let n = reduced.nrows();
+    let eig = reduced
+        .eigenvalues()
+        .map_err(|_| CapsimError::EigenSolverFailed { size: n })?;
+    Ok(eig.iter().map(|z| (z.re, z.im)).collect())
+}
+
+/// A basis Q of g^⊥ and `Qᵀ P A Q`, the dynamics on it.
+fn reduced_matrix(a: &Mat<f64>, g: &[f64], nu: &[f64]) -> (Mat<f64>, Mat<f64>) {
     let n = g.len();
     // Householder reflector H with H g ∝ e₀: its columns 1..n span g^⊥.
     let gn = g.iter().map(|v| v * v).sum::<f64>().sqrt();
@@ -88,8 +137,5 @@ fn reduced_eigenvalues(
         }
     }
     let reduced = q.transpose() * &paq;
-    let eig = reduced
-        .eigenvalues()
-        .map_err(|_| CapsimError::EigenSolverFailed { size: n - 1 })?;
-    Ok(eig.iter().map(|z| (z.re, z.im)).collect())
+    (q, reduced)
 }

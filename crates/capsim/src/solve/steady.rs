@@ -169,19 +169,30 @@ pub fn newton(
     extra: Option<Extra>,
     opts: &NewtonOptions,
 ) -> Result<SteadyState, CapsimError> {
-    newton_near(problem, start, extra, None, opts)
+    newton_near(problem, start, extra, None, FinalJacobian::Exact, opts)
+}
+
+/// Which Jacobian a steady state carries.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FinalJacobian {
+    /// Finite differences at the solution (2M residuals): for its stability.
+    Exact,
+    /// The Broyden-updated one of the last step, when the solve had one and an extra equation
+    /// (so that it has the Ω column); exact otherwise: a predictor and the next solve's seed.
+    Updated,
 }
 
 /// [`newton`] with the Jacobian `near` of a neighbouring steady state (its
 /// [`SteadyState::jacobian`]) as the first, Broyden-updated Jacobian
 /// ([`crate::solve::newton::broyden_newton`]): a continuation step then costs a few residuals
-/// instead of a finite-difference Jacobian per iteration. The converged state's Jacobian is
-/// computed afresh either way.
+/// instead of a finite-difference Jacobian per iteration. `last` says whether the state's
+/// Jacobian is computed afresh or is the updated one.
 pub fn newton_near(
     problem: &Problem,
     start: &SteadyUnknowns,
     extra: Option<Extra>,
     near: Option<&Mat<f64>>,
+    last: FinalJacobian,
     opts: &NewtonOptions,
 ) -> Result<SteadyState, CapsimError> {
     let m = problem.nodes();
@@ -269,8 +280,14 @@ pub fn newton_near(
     };
     let w = expand(&report.solution);
     let r = full(&w);
-    // The converged state's Jacobian (for its stability) is completed whatever the deadline.
-    let jw = jacobian(problem, &w, &r[..n], &r[size..], &Deadline::none());
+    let jw = match (last, report.updated_jacobian) {
+        (FinalJacobian::Updated, Some(a)) if size == n + 1 => {
+            Mat::<f64>::from_fn(n, n + 1, |i, k| a[(i, k)])
+        }
+        // The converged state's Jacobian (for its stability) is completed whatever the
+        // deadline.
+        _ => jacobian(problem, &w, &r[..n], &r[size..], &Deadline::none()),
+    };
     Ok(SteadyState {
         unknowns: SteadyUnknowns::from_vector(&w, m),
         residuals: report.residuals,

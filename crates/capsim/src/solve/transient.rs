@@ -217,9 +217,21 @@ pub fn run_transient(
     opts: &TransientOptions,
     observe: &mut dyn FnMut(&HistoryPoint),
 ) -> TransientResult {
+    run_transient_from(problem, problem.reference_meridian(), opts, observe)
+}
+
+/// [`run_transient`] from the node positions `start` instead of the reference shape (the
+/// membrane's reference state stays the problem's): e.g. a steady state displaced along an
+/// eigenvector, to watch one mode relax.
+pub fn run_transient_from(
+    problem: &Problem,
+    start: &Meridian,
+    opts: &TransientOptions,
+    observe: &mut dyn FnMut(&HistoryPoint),
+) -> TransientResult {
     let m = problem.nodes();
     let f = |y: &[f64]| rate(problem, y).0;
-    let mut y: Vec<f64> = problem.reference_meridian().to_vector();
+    let mut y: Vec<f64> = start.to_vector();
     let (mut f0, mut speed, mut point) = rate(problem, &y);
     let mut evaluations = 1;
     let mut history = vec![point];
