@@ -410,3 +410,21 @@ pub fn transient_bounds(
         &transient_options(res),
     )?)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_viscosity_ratio_reaches_every_problem_of_a_case() {
+        let capsule = Case::capsule(ShapeKind::Spheroid, 0.75, 0.0)
+            .unwrap()
+            .with_viscosity_ratio(5.0);
+        assert_eq!(capsule.spec(0.05).viscosity_ratio, 5.0);
+        assert_eq!(capsule.problem(0.05, 8).unwrap().spec().viscosity_ratio, 5.0);
+        let drop = Case::drop().with_viscosity_ratio(0.2);
+        assert_eq!(drop.spec(0.05).viscosity_ratio, 0.2);
+        assert_eq!(drop.label, "drop, λ = 0.2");
+        assert_eq!(Case::drop().spec(0.05).viscosity_ratio, 1.0);
+    }
+}
