@@ -421,7 +421,10 @@ mod tests {
             .unwrap()
             .with_viscosity_ratio(5.0);
         assert_eq!(capsule.spec(0.05).viscosity_ratio, 5.0);
-        assert_eq!(capsule.problem(0.05, 8).unwrap().spec().viscosity_ratio, 5.0);
+        assert_eq!(
+            capsule.problem(0.05, 8).unwrap().spec().viscosity_ratio,
+            5.0
+        );
         let drop = Case::drop().with_viscosity_ratio(0.2);
         assert_eq!(drop.spec(0.05).viscosity_ratio, 0.2);
         assert_eq!(drop.label, "drop, λ = 0.2");

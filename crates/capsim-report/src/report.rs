@@ -202,7 +202,7 @@ fn viscosity_section(doc: &mut Doc, study: &Study) {
         &["λ", "Ca_c", "±", "converged", "D at Ca_c", "a/A at Ca_c"],
         &rows,
     );
-    doc.para(&format!("Table 5: the neo-Hookean sphere at Ω = {} from rest (N = {}). A capsule's steady shape does not depend on λ (its membrane is at rest: the inner and outer viscous stresses balance the load whatever λ), its transient does: the time until max |v| < {:.0e}, and the slowest decay rate −Re μ₁ of the linearised dynamics at the steady state (the generalised eigenproblem at that λ). Their product is nearly constant when one mode dominates the approach.", crate::viscosity::CAPSULE_CA, study.res.nodes, study.res.strict_tol));
+    doc.para(&format!("Table 5: the neo-Hookean sphere at Ω = {} from rest (N = {}). A capsule's steady shape does not depend on λ (its membrane is at rest: the inner and outer viscous stresses balance the load whatever λ), its transient does: the time until max |v| < {:.0e}, and the slowest decay rate −Re μ₁ of the linearised dynamics at the steady state (the generalised eigenproblem at that λ). Their product is about ln(v₀/tol) when one mode dominates the approach (v₀ the initial speed, which falls like 2/(1 + λ) at large λ, so the product decreases there).", crate::viscosity::CAPSULE_CA, study.res.nodes, study.res.strict_tol));
     let rows: Vec<Vec<String>> = study
         .capsules
         .iter()

@@ -63,12 +63,12 @@ pub fn drop_row(lambda: f64, res: &Resolution) -> Result<DropRow> {
         viscosity_ratio: lambda,
         ..ProblemSpec::new(Shape::unit_sphere(), LawSpec::Drop, 0.002)
     };
-    let study = critical_study(
-        &spec,
-        &res.study_nodes,
-        &ContinuationOptions::default(),
-        &mut |_, _| {},
-    )?;
+    // The table needs the folds, not the stability of the branch points.
+    let opts = ContinuationOptions {
+        stability: false,
+        ..Default::default()
+    };
+    let study = critical_study(&spec, &res.study_nodes, &opts, &mut |_, _| {})?;
     let fold = study.finest_fold();
     let e = study.estimate.as_ref();
     Ok(DropRow {
@@ -96,7 +96,8 @@ pub struct CapsuleRow {
     pub steady_deformation: f64,
     /// Slowest decay rate −Re μ₁ of the linearised dynamics at the steady state (units G).
     pub slowest_rate: f64,
-    /// `time_to_steady × slowest_rate` (≈ ln(v₀/tol) when one mode dominates the approach).
+    /// `time_to_steady × slowest_rate` (≈ ln(v₀/tol) when one mode dominates the approach, v₀
+    /// the initial speed, which falls like 2/(1 + λ) at large λ).
     pub rate_times_time: f64,
     /// (t, D) of the transient.
     #[serde(skip)]

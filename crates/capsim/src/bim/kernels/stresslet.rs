@@ -46,16 +46,27 @@ pub const CLOSE_M1: f64 = 0.05;
 /// `q = ε/(1 + √(1 − ε²))`, and the rule with n intervals (2n on the period) is exact up to the
 /// coefficient 2n − 3 (the u^k factors have degree ≤ 3): n is chosen so that q^{2n−3} < 1e-18
 /// at the largest m of its band (m ≤ 0.95 when m₁ ≥ [`CLOSE_M1`]).
-const TRAPEZOID_BANDS: [(f64, usize); 5] = [(0.1, 8), (0.3, 12), (0.6, 20), (0.8, 32), (1.0, 56)];
+const TRAPEZOID_BANDS: [(f64, usize); 6] = [
+    (0.1, 8),
+    (0.3, 12),
+    (0.6, 20),
+    (0.8, 32),
+    (0.9, 36),
+    (1.0, 50),
+];
 /// tanh-sinh rules on [0, π] for close pairs, by m₁: (largest m₁ of the band, step in the
 /// transformed variable). Half-width 3.2 reaches ω ≈ 1e-16. (Checked against half the step at
-/// the top of each band and at 1/100 of it to 5e-13; a step of 1/16 leaves 1e-7 at m₁ = 1e-7.)
+/// the top and the bottom of each band to 2e-12; a step of 1/16 leaves 1e-7 at m₁ = 1e-7, a step
+/// of 1/12 leaves 1.7e-9 at m₁ = 3e-3. Most close pairs have m₁ in (1e-2, 0.05]: 91 points
+/// instead of 155 with one step of 1/24 down to 1e-4.)
 /// Pairs closer than m₁ = 1e-10 (a sample within 1e-5 of the target) do not occur below N = 512.
-const TANH_SINH_BANDS: [(f64, f64); 4] = [
+const TANH_SINH_BANDS: [(f64, f64); 6] = [
     (1e-10, 1.0 / 128.0),
     (1e-8, 1.0 / 64.0),
     (1e-4, 1.0 / 40.0),
-    (1.0, 1.0 / 24.0),
+    (3e-3, 1.0 / 24.0),
+    (1e-2, 1.0 / 16.0),
+    (1.0, 1.0 / 14.0),
 ];
 const TANH_SINH_HALF_WIDTH: f64 = 3.2;
 
@@ -102,11 +113,19 @@ impl Pair {
     fn integrals(&self) -> [f64; 4] {
         if self.rho2 / self.den >= CLOSE_M1 {
             let m = 4.0 * self.s * self.s0 / self.den;
-            let band = TRAPEZOID_BANDS.iter().position(|b| m <= b.0).unwrap_or(4);
+            let last = TRAPEZOID_BANDS.len() - 1;
+            let band = TRAPEZOID_BANDS
+                .iter()
+                .position(|b| m <= b.0)
+                .unwrap_or(last);
             self.integrals_by(&trapezoid_rules()[band])
         } else {
             let m1 = self.rho2 / self.den;
-            let band = TANH_SINH_BANDS.iter().position(|b| m1 <= b.0).unwrap_or(3);
+            let band = TANH_SINH_BANDS.len() - 1;
+            let band = TANH_SINH_BANDS
+                .iter()
+                .position(|b| m1 <= b.0)
+                .unwrap_or(band);
             self.integrals_by(&tanh_sinh_rules()[band])
         }
     }
@@ -238,7 +257,7 @@ mod tests {
         for (x0, s0, x, s) in [(0.0, 0.5, 0.23, 0.5), (0.1, 0.3, 0.2, 0.38)] {
             let pair = Pair::new(x0, s0, x, s);
             let m1 = pair.rho2 / pair.den;
-            let trapezoid = pair.integrals_by(&trapezoid_rules()[4]);
+            let trapezoid = pair.integrals_by(&trapezoid_rules()[TRAPEZOID_BANDS.len() - 1]);
             let tanh_sinh = pair.integrals_by(&tanh_sinh_rules()[2]);
             println!("m1 = {m1:.3}: {trapezoid:?} vs {tanh_sinh:?}");
             for k in 0..4 {
@@ -261,7 +280,7 @@ mod tests {
             .collect();
         for (band, &(m_top, _)) in TRAPEZOID_BANDS.iter().enumerate() {
             // σ = σ₀ = 1, x̂ from m = 4/(x̂² + 4) (capped at m₁ = CLOSE_M1 for the last band).
-            let m = if band == 4 {
+            let m = if band == TRAPEZOID_BANDS.len() - 1 {
                 4.0 / (4.0 + 4.0 * CLOSE_M1 / (1.0 - CLOSE_M1))
             } else {
                 m_top
@@ -285,9 +304,14 @@ mod tests {
     fn each_close_band_is_as_accurate_as_the_finest_rule() {
         for (band, &(m1_top, step)) in TANH_SINH_BANDS.iter().enumerate() {
             let fine = tanh_sinh(0.5 * step);
-            // Band 0 is open below; pairs that close do not occur at N ≤ 256.
-            let lower = if band == 0 { 1.0 } else { 1e-2 };
-            for m1 in [m1_top.min(CLOSE_M1), m1_top.min(CLOSE_M1) * lower] {
+            // At the top and the bottom of the band (band 0 is open below; pairs that close do
+            // not occur at N ≤ 256).
+            let bottom = if band == 0 {
+                m1_top
+            } else {
+                TANH_SINH_BANDS[band - 1].0
+            };
+            for m1 in [m1_top.min(CLOSE_M1), bottom] {
                 // σ = σ₀ = 1: m₁ = x̂²/(x̂² + 4).
                 let xh = (4.0 * m1 / (1.0 - m1)).sqrt();
                 let pair = Pair::new(0.0, 1.0, xh, 1.0);
