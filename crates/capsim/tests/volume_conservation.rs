@@ -44,3 +44,20 @@ fn drop_volume_is_conserved() {
 const CAPSULE: f64 = 1e-6;
 const OBLATE: f64 = 1e-6;
 const DROP: f64 = 1e-6;
+
+/// A run whose volume drifts past `max_volume_drift` fails at once and says why (the default
+/// limit, 5e-3, sits far above the drift of these runs and caught a run at N = 128 that lost
+/// 1.7 % while reporting steady).
+#[test]
+fn a_volume_drift_past_the_limit_fails_the_run() {
+    let p = common::sphere(LawSpec::NeoHookean, 0.05, 12);
+    let opts = TransientOptions {
+        max_volume_drift: 1e-14,
+        ..Default::default()
+    };
+    let res = run_transient(&p, &opts, &mut |_| {});
+    println!("{:?}: {}", res.status, res.reason);
+    assert_eq!(res.status, Status::Failed);
+    assert!(res.reason.contains("volume drift"), "{}", res.reason);
+    assert!(res.steps < 10, "{} steps", res.steps);
+}

@@ -16,7 +16,7 @@
 
 use crate::geometry::meridian::Meridian;
 use crate::geometry::redistribute::redistribute;
-use crate::observables::{deformation, equator_tension, max_stretch};
+use crate::observables::{deformation, equator_tension, max_stretch, volume_drift};
 use crate::problem::Problem;
 use crate::solve::budget::Deadline;
 use crate::solve::rkc::{rkc_step, spectral_radius, stages_for, MAX_STAGES};
@@ -65,6 +65,9 @@ pub struct TransientOptions {
     pub atol: f64,
     /// Most accepted time steps (default [`MAX_STEPS`]); the run fails with its reason beyond.
     pub max_steps: usize,
+    /// The run fails when the relative volume change |V − V₀|/V₀ exceeds this (default
+    /// [`MAX_VOLUME_DRIFT`]).
+    pub max_volume_drift: f64,
     /// Wall-clock limit, checked every step (default none).
     #[cfg_attr(feature = "serde", serde(skip))]
     pub deadline: Deadline,
@@ -73,6 +76,12 @@ pub struct TransientOptions {
 /// Default budget of accepted time steps: the default problems take a few hundred; a run that
 /// needs more is too stiff for explicit stepping at this resolution and Ω.
 pub const MAX_STEPS: usize = 100_000;
+
+/// Default limit of the relative volume drift of a transient. The boundary velocity has zero
+/// flux, so volume changes only through the discretisation and the time integration: 1e-6 and
+/// below for smooth shapes at N ≤ 64, up to 1e-3 for the C¹ disk and slug at N = 32 (their flux
+/// error); a run at N = 128 lost 1.7 % before this limit made it fail (issue 11).
+pub const MAX_VOLUME_DRIFT: f64 = 5e-3;
 
 /// Smallest time step that the RKC stability bound may impose (units 1/G) before the run is
 /// refused as too stiff for explicit time stepping.
@@ -87,6 +96,7 @@ impl Default for TransientOptions {
             rtol: 1e-8,
             atol: 1e-10,
             max_steps: MAX_STEPS,
+            max_volume_drift: MAX_VOLUME_DRIFT,
             deadline: Deadline::none(),
         }
     }
@@ -358,6 +368,16 @@ fn stopping(
 ) -> Option<(Status, String)> {
     if !speed.is_finite() {
         let reason = format!("non-finite surface velocity (NaN or inf) at t = {t:.4}");
+        return Some((Status::Failed, reason));
+    }
+    let drift = volume_drift(problem, &Meridian::from_vector(y, problem.nodes()));
+    if drift.is_nan() || drift.abs() > opts.max_volume_drift {
+        let reason = format!(
+            "volume drift {drift:.2e} passed the limit {:.0e} at t = {t:.4}: the time \
+             integration does not conserve volume at N = {} (`steady` imposes it)",
+            opts.max_volume_drift,
+            problem.nodes()
+        );
         return Some((Status::Failed, reason));
     }
     if speed < opts.tol {
