@@ -214,3 +214,54 @@ fn solve(
         tolerance: opts.tol,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    /// F(w) = (w₀² + w₁ − 2, w₀ − w₁²), root (1, 1), Jacobian [[2w₀, 1], [1, −2w₁]].
+    fn residual(w: &[f64]) -> Vec<f64> {
+        vec![w[0] * w[0] + w[1] - 2.0, w[0] - w[1] * w[1]]
+    }
+
+    fn exact(w: &[f64]) -> Mat<f64> {
+        Mat::from_fn(2, 2, |i, k| match (i, k) {
+            (0, 0) => 2.0 * w[0],
+            (0, 1) | (1, 0) => 1.0,
+            _ => -2.0 * w[1],
+        })
+    }
+
+    #[test]
+    fn broyden_from_a_nearby_jacobian_reaches_the_root_with_fewer_jacobians() {
+        let calls = AtomicUsize::new(0);
+        let jacobian = |w: &[f64], _: &[f64]| {
+            calls.fetch_add(1, Ordering::Relaxed);
+            exact(w)
+        };
+        let opts = NewtonOptions {
+            tol: 1e-13,
+            ..Default::default()
+        };
+        let start = [1.1, 0.95];
+        let newton = damped_newton(&residual, &jacobian, &|_| true, &start, &opts).unwrap();
+        let newton_calls = calls.swap(0, Ordering::Relaxed);
+        // The Jacobian of a neighbouring point, (1.2, 0.9), as the seed.
+        let seed = exact(&[1.2, 0.9]);
+        let broyden = broyden_newton(&residual, &jacobian, &|_| true, &start, seed, &opts).unwrap();
+        let broyden_calls = calls.load(Ordering::Relaxed);
+        println!(
+            "Newton: {newton_calls} Jacobians, residuals {:?}; Broyden: {broyden_calls}, {:?}",
+            newton.residuals, broyden.residuals
+        );
+        for r in [&newton.solution, &broyden.solution] {
+            assert!(
+                (r[0] - 1.0).abs() < 1e-13 && (r[1] - 1.0).abs() < 1e-13,
+                "{r:?}"
+            );
+        }
+        assert!(broyden_calls < newton_calls);
+        assert!(broyden.updated_jacobian.is_some() && newton.updated_jacobian.is_none());
+    }
+}
