@@ -192,7 +192,11 @@ fn viscosity_section(doc: &mut Doc, study: &Study) {
                 format!("{}", r.lambda),
                 opt(r.ca_critical, 9),
                 r.ca_critical_error.map(e).unwrap_or_else(|| "–".into()),
-                if r.converged { "yes" } else { "no" }.into(),
+                match (r.converged, r.failure.is_empty()) {
+                    (true, _) => "yes".into(),
+                    (false, true) => "no".into(),
+                    (false, false) => format!("no ({})", r.failure),
+                },
                 opt(r.deformation_at_critical, 4),
                 opt(r.pole_stretch_at_critical, 4),
             ]

@@ -55,6 +55,8 @@ pub struct DropRow {
     pub deformation_at_critical: Option<f64>,
     /// a/A at the fold.
     pub pole_stretch_at_critical: Option<f64>,
+    /// Why the study gave no fold (empty when it did).
+    pub failure: String,
 }
 
 /// The drop's fold at λ by the mesh study of the report's resolutions.
@@ -68,7 +70,22 @@ pub fn drop_row(lambda: f64, res: &Resolution) -> Result<DropRow> {
         stability: false,
         ..Default::default()
     };
-    let study = critical_study(&spec, &res.study_nodes, &opts, &mut |_, _| {})?;
+    // A failed study is a row of the table (with its reason), not the end of the report.
+    let study = match critical_study(&spec, &res.study_nodes, &opts, &mut |_, _| {}) {
+        Ok(study) => study,
+        Err(e) if e.is_budget() => return Err(e.into()),
+        Err(e) => {
+            return Ok(DropRow {
+                lambda,
+                ca_critical: None,
+                ca_critical_error: None,
+                converged: false,
+                deformation_at_critical: None,
+                pole_stretch_at_critical: None,
+                failure: e.to_string(),
+            })
+        }
+    };
     let fold = study.finest_fold();
     let e = study.estimate.as_ref();
     Ok(DropRow {
@@ -78,6 +95,11 @@ pub fn drop_row(lambda: f64, res: &Resolution) -> Result<DropRow> {
         converged: e.is_some_and(|e| e.converged),
         deformation_at_critical: fold.map(|f| f.deformation),
         pole_stretch_at_critical: fold.map(|f| f.max_stretch),
+        failure: if e.is_none() {
+            "no fold at some resolution".into()
+        } else {
+            String::new()
+        },
     })
 }
 

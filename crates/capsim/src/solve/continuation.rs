@@ -1,6 +1,6 @@
 //! The steady branch by pseudo-arclength continuation in Ω, with the stability of every point
 //! and the fold (the critical capillary number Ω_c beyond which no steady shape exists: the
-//! paper's burst), solved as an extended system by [`crate::solve::fold`].
+//! paper's burst), refined by [`crate::solve::fold`] (the maximum of Ω over the pole position).
 //!
 //! Unknowns `w = (y, μ, Ω)` ([`SteadyUnknowns`]); the corrector adds the arclength equation
 //! `⟨w − w_pred, τ⟩ = 0` with the secant tangent τ in the metric
