@@ -24,9 +24,25 @@
 //!
 //! (the same as the `I_5n` forms of Pozrikidis 1992, §2.4, re-derived in the project's reference
 //! notes, but without their cancellation: near the target each term here is O(1), whereas the
-//! `I_5n` are O(ρ⁻⁴) and cancel to O(1)). The `H_k` are computed by the trapezoidal rule in ω
-//! (geometric convergence) when the pair is not close (`m₁ = ρ²/(x̂² + (σ+σ₀)²)` ≥ [`CLOSE_M1`]),
-//! and by a tanh-sinh rule that resolves the peak of width ρ/σ₀ at ω = 0 otherwise.
+//! `I_5n` are O(ρ⁻⁴) and cancel to O(1)).
+//!
+//! With `J_p = ∫₀^{2π} D^{−p/2} dω` and `D = den (1 − m cos²(ω/2))`, `den = x̂² + (σ+σ₀)²`,
+//! `m = 4σσ₀/den = 1 − m₁`, `m₁ = ρ²/den`: `J₋₁ = 4 den^{1/2} E`, `J₁ = 4 den^{−1/2} K`,
+//! `J₃ = 4 den^{−3/2} E/m₁`, `J₅ = 4 den^{−5/2} [2(1+m₁)E − m₁K]/(3m₁²)` (K = K(m), E = E(m)),
+//! and `u = (D − ρ²)/(2σσ₀)` turns each `H_k` into a combination of them. Collected, with
+//! `P = 4 den^{−5/2}`:
+//!
+//! ```text
+//! H0 = P [2(1+m₁)E − m₁K] / (3m₁²)
+//! H1 = 2P [(1−2m₁)E + m₁K] / (3m₁m)
+//! H2 = 4P [(3−m₁)K − (4−2m₁)E] / (3m²)
+//! H3 = 8P [(3 + 7m₁ − 2m₁²)E − (9−m₁)m₁K] / (3m³)
+//! ```
+//!
+//! None of them cancels as m₁ → 0 (close pairs: the leading terms are E ≈ 1 and K ≈ ln(4/√m₁)
+//! with coefficients of one sign), so near the target they are as accurate as K and E; they
+//! cancel as m → 0 (H3 loses a factor ≈ 1/m³), so far pairs (m₁ ≥ [`CLOSED_FORM_M1`], m ≤ 0.3)
+//! use the trapezoidal rule in ω, which converges geometrically there.
 //!
 //! Near the target `Q·n = S + L ln|t − t₀|` along a smooth source curve, S smooth. With
 //! `s = sin(ω/2)`, `β² = ρ²/(4σσ₀)`: `H_k = 4·2^k (4σσ₀)^{−5/2} ∫₀¹ s^{2k} (β² + s²)^{−5/2}
@@ -37,38 +53,18 @@
 //! ([`ring_stresslet_log_part`]; the series converges for β < 1).
 
 use super::stokeslet::Block;
+use crate::bim::elliptic::complete_elliptic_from_m1;
 use std::f64::consts::PI;
 
-/// Below this m₁ a pair is close: the tanh-sinh rule replaces the trapezoidal one.
-pub const CLOSE_M1: f64 = 0.05;
-/// Trapezoidal intervals on [0, π] for pairs that are not close, by the parameter m: the Fourier
-/// coefficients of `D^{−5/2} ∝ (1 − ε cos ω)^{−5/2}`, `ε = m/(2 − m)`, decay like qⁿ with
+/// Below this m₁ the closed forms in K and E give the `H_k` (checked against 40-digit
+/// quadratures to 1e-13; H3 loses 5e-14 at m₁ = 0.7, 1e-12 at 0.9), above it the trapezoidal rule.
+pub const CLOSED_FORM_M1: f64 = 0.7;
+/// Trapezoidal intervals on [0, π] for pairs that are far (m ≤ 0.3): the Fourier coefficients of
+/// `D^{−5/2} ∝ (1 − ε cos ω)^{−5/2}`, `ε = m/(2 − m)`, decay like qⁿ with
 /// `q = ε/(1 + √(1 − ε²))`, and the rule with n intervals (2n on the period) is exact up to the
 /// coefficient 2n − 3 (the u^k factors have degree ≤ 3): n is chosen so that q^{2n−3} < 1e-18
-/// at the largest m of its band (m ≤ 0.95 when m₁ ≥ [`CLOSE_M1`]).
-const TRAPEZOID_BANDS: [(f64, usize); 6] = [
-    (0.1, 8),
-    (0.3, 12),
-    (0.6, 20),
-    (0.8, 32),
-    (0.9, 36),
-    (1.0, 50),
-];
-/// tanh-sinh rules on [0, π] for close pairs, by m₁: (largest m₁ of the band, step in the
-/// transformed variable). Half-width 3.2 reaches ω ≈ 1e-16. (Checked against half the step at
-/// the top and the bottom of each band to 2e-12; a step of 1/16 leaves 1e-7 at m₁ = 1e-7, a step
-/// of 1/12 leaves 1.7e-9 at m₁ = 3e-3. Most close pairs have m₁ in (1e-2, 0.05]: 91 points
-/// instead of 155 with one step of 1/24 down to 1e-4.)
-/// Pairs closer than m₁ = 1e-10 (a sample within 1e-5 of the target) do not occur below N = 512.
-const TANH_SINH_BANDS: [(f64, f64); 6] = [
-    (1e-10, 1.0 / 128.0),
-    (1e-8, 1.0 / 64.0),
-    (1e-4, 1.0 / 40.0),
-    (3e-3, 1.0 / 24.0),
-    (1e-2, 1.0 / 16.0),
-    (1.0, 1.0 / 14.0),
-];
-const TANH_SINH_HALF_WIDTH: f64 = 3.2;
+/// at the largest m of its band.
+const TRAPEZOID_BANDS: [(f64, usize); 2] = [(0.1, 8), (0.3, 12)];
 
 /// Geometry of a target/source pair with the source normal.
 #[derive(Debug, Clone, Copy)]
@@ -110,24 +106,29 @@ impl Pair {
         acc
     }
 
+    /// `[H0, H1, H2, H3]` in closed form (see the module docs), accurate while m₁ ≤
+    /// [`CLOSED_FORM_M1`].
+    fn integrals_closed(&self) -> [f64; 4] {
+        let m1 = self.rho2 / self.den;
+        let (k, e) = complete_elliptic_from_m1(m1);
+        let p = 4.0 / (self.den * self.den * self.den.sqrt());
+        let m = 1.0 - m1;
+        [
+            p * (2.0 * (1.0 + m1) * e - m1 * k) / (3.0 * m1 * m1),
+            2.0 * p * ((1.0 - 2.0 * m1) * e + m1 * k) / (3.0 * m1 * m),
+            4.0 * p * ((3.0 - m1) * k - (4.0 - 2.0 * m1) * e) / (3.0 * m * m),
+            8.0 * p * ((3.0 + 7.0 * m1 - 2.0 * m1 * m1) * e - (9.0 - m1) * m1 * k)
+                / (3.0 * m * m * m),
+        ]
+    }
+
     fn integrals(&self) -> [f64; 4] {
-        if self.rho2 / self.den >= CLOSE_M1 {
-            let m = 4.0 * self.s * self.s0 / self.den;
-            let last = TRAPEZOID_BANDS.len() - 1;
-            let band = TRAPEZOID_BANDS
-                .iter()
-                .position(|b| m <= b.0)
-                .unwrap_or(last);
-            self.integrals_by(&trapezoid_rules()[band])
-        } else {
-            let m1 = self.rho2 / self.den;
-            let band = TANH_SINH_BANDS.len() - 1;
-            let band = TANH_SINH_BANDS
-                .iter()
-                .position(|b| m1 <= b.0)
-                .unwrap_or(band);
-            self.integrals_by(&tanh_sinh_rules()[band])
+        if self.rho2 / self.den < CLOSED_FORM_M1 {
+            return self.integrals_closed();
         }
+        let m = 4.0 * self.s * self.s0 / self.den;
+        let band = usize::from(m > TRAPEZOID_BANDS[0].0);
+        self.integrals_by(&trapezoid_rules()[band])
     }
 
     /// The block `Q_αβγ n_γ` from `h = [H0, H1, H2, H3]`.
@@ -212,27 +213,6 @@ fn trapezoid_rules() -> &'static [Vec<(f64, f64)>] {
     })
 }
 
-/// The tanh-sinh rule on [0, π] with the given step, as `(u_j, w_j)`.
-fn tanh_sinh(step: f64) -> Vec<(f64, f64)> {
-    let n = (TANH_SINH_HALF_WIDTH / step).ceil() as i64;
-    (-n..=n)
-        .map(|i| {
-            let t = i as f64 * step;
-            let arg = 0.5 * PI * t.sinh();
-            // ω = (π/2)(1 + tanh(arg)) = π/(1 + e^{−2 arg}), without cancellation near 0.
-            let omega = PI / (1.0 + (-2.0 * arg).exp());
-            let sech = 1.0 / arg.cosh();
-            with_u(omega, step * 0.25 * PI * PI * t.cosh() * sech * sech)
-        })
-        .collect()
-}
-
-/// The tanh-sinh rules of the bands, computed once.
-fn tanh_sinh_rules() -> &'static [Vec<(f64, f64)>] {
-    static RULES: std::sync::OnceLock<Vec<Vec<(f64, f64)>>> = std::sync::OnceLock::new();
-    RULES.get_or_init(|| TANH_SINH_BANDS.iter().map(|&(_, h)| tanh_sinh(h)).collect())
-}
-
 /// Ring stresslet contracted with the source normal, `[[Q_xβγ n_γ], [Q_σβγ n_γ]]` (rows α, columns
 /// β), at a non-coincident pair with σ₀ > 0; `(nx, ns)` the outward unit normal at the source.
 /// On the axis (σ = 0) the kernel vanishes with its factor σ.
@@ -253,20 +233,9 @@ mod tests {
     use super::*;
 
     #[test]
-    fn both_rules_agree_at_the_switch() {
-        for (x0, s0, x, s) in [(0.0, 0.5, 0.23, 0.5), (0.1, 0.3, 0.2, 0.38)] {
-            let pair = Pair::new(x0, s0, x, s);
-            let m1 = pair.rho2 / pair.den;
-            let trapezoid = pair.integrals_by(&trapezoid_rules()[TRAPEZOID_BANDS.len() - 1]);
-            let tanh_sinh = pair.integrals_by(&tanh_sinh_rules()[2]);
-            println!("m1 = {m1:.3}: {trapezoid:?} vs {tanh_sinh:?}");
-            for k in 0..4 {
-                assert!(
-                    (trapezoid[k] - tanh_sinh[k]).abs() < 1e-13 * trapezoid[k].abs(),
-                    "H{k}"
-                );
-            }
-        }
+    fn the_trapezoid_bands_meet_the_closed_forms() {
+        let top = TRAPEZOID_BANDS[TRAPEZOID_BANDS.len() - 1].0;
+        assert!((top - (1.0 - CLOSED_FORM_M1)).abs() < 1e-15);
     }
 
     #[test]
@@ -279,13 +248,8 @@ mod tests {
             })
             .collect();
         for (band, &(m_top, _)) in TRAPEZOID_BANDS.iter().enumerate() {
-            // σ = σ₀ = 1, x̂ from m = 4/(x̂² + 4) (capped at m₁ = CLOSE_M1 for the last band).
-            let m = if band == TRAPEZOID_BANDS.len() - 1 {
-                4.0 / (4.0 + 4.0 * CLOSE_M1 / (1.0 - CLOSE_M1))
-            } else {
-                m_top
-            };
-            let xh = (4.0 / m - 4.0).sqrt();
+            // σ = σ₀ = 1, x̂ from m = 4/(x̂² + 4); the last band ends at m = 1 − CLOSED_FORM_M1.
+            let xh = (4.0 / m_top - 4.0).sqrt();
             let pair = Pair::new(0.0, 1.0, xh, 1.0);
             let (a, b) = (
                 pair.integrals_by(&trapezoid_rules()[band]),
@@ -301,27 +265,89 @@ mod tests {
     }
 
     #[test]
-    fn each_close_band_is_as_accurate_as_the_finest_rule() {
-        for (band, &(m1_top, step)) in TANH_SINH_BANDS.iter().enumerate() {
-            let fine = tanh_sinh(0.5 * step);
-            // At the top and the bottom of the band (band 0 is open below; pairs that close do
-            // not occur at N ≤ 256).
-            let bottom = if band == 0 {
-                m1_top
-            } else {
-                TANH_SINH_BANDS[band - 1].0
-            };
-            for m1 in [m1_top.min(CLOSE_M1), bottom] {
-                // σ = σ₀ = 1: m₁ = x̂²/(x̂² + 4).
-                let xh = (4.0 * m1 / (1.0 - m1)).sqrt();
-                let pair = Pair::new(0.0, 1.0, xh, 1.0);
-                let a = pair.integrals_by(&tanh_sinh_rules()[band]);
-                let b = pair.integrals_by(&fine);
-                for k in 0..4 {
-                    let e = (a[k] - b[k]).abs() / b[k].abs();
-                    assert!(e <= 2e-12, "band {band}, m1 {m1:e}, H{k}: {e:e}");
-                }
+    fn integrals_agree_with_high_precision_quadrature() {
+        // H_k by adaptive quadrature at 40 digits (mpmath, split at the peak's width × 2^j and
+        // at 20 points of [0, π]; equal to the closed forms evaluated at 40 digits to 1e-31), for pairs from m₁ = 1e-12 (closed forms) to 0.82 (trapezoid).
+        let cases = [
+            (
+                (0.0, 1.0, 2e-6, 1.0),
+                [
+                    8.333_333_333_335_417e22,
+                    83_333_333_335.004_4,
+                    6.934_235_792_866_873,
+                    0.999_999_999_964_578_8,
+                ],
+            ),
+            (
+                (0.0, 1.0, 3e-3, 1.0001),
+                [
+                    16_423_574_526.388_73,
+                    36_991.138_402_432_62,
+                    3.276_544_831_495_529,
+                    0.999_711_456_534_236_6,
+                ],
+            ),
+            (
+                (0.1, 0.3, 0.2, 0.38),
+                [
+                    14_825.504_148_437_726,
+                    560.074_463_231_902_5,
+                    188.078_143_827_824_74,
+                    187.602_635_732_078_5,
+                ],
+            ),
+            (
+                (0.0, 0.5, 0.23, 0.5),
+                [
+                    966.750_209_169_646,
+                    54.045_932_341_871_57,
+                    23.055_504_390_729_215,
+                    24.551_268_392_463_47,
+                ],
+            ),
+            (
+                (0.0, 0.7, 0.9, 0.2),
+                [
+                    3.332_295_882_835_225_4,
+                    2.470_188_292_659_310_2,
+                    3.353_367_130_733_883,
+                    5.329_003_239_291_247,
+                ],
+            ),
+            (
+                (0.2, 0.05, -0.3, 0.6),
+                [
+                    21.856_011_971_236_37,
+                    19.185_376_661_929_797,
+                    27.557_306_367_989_78,
+                    44.964_609_350_664_35,
+                ],
+            ),
+        ];
+        for ((x0, s0, x, s), truth) in cases {
+            let h = Pair::new(x0, s0, x, s).integrals();
+            for k in 0..4 {
+                let e = (h[k] - truth[k]).abs() / truth[k];
+                assert!(e < 1e-13, "({x0}, {s0}; {x}, {s}) H{k}: {e:e}");
             }
+        }
+    }
+
+    #[test]
+    fn closed_forms_and_quadratures_agree_at_the_switch() {
+        // σ = σ₀ = 1: m₁ = x̂²/(x̂² + 4).
+        let xh = (4.0 * CLOSED_FORM_M1 / (1.0 - CLOSED_FORM_M1)).sqrt();
+        let pair = Pair::new(0.0, 1.0, xh, 1.0);
+        let band = TRAPEZOID_BANDS.len() - 1;
+        let (a, b) = (
+            pair.integrals_closed(),
+            pair.integrals_by(&trapezoid_rules()[band]),
+        );
+        for k in 0..4 {
+            assert!(
+                (a[k] - b[k]).abs() < 1e-13 * b[k].abs(),
+                "H{k}: {a:?} {b:?}"
+            );
         }
     }
 
