@@ -134,7 +134,8 @@ pub fn report_summary(json: bool, summary: &Summary, out: &Path) -> Result<()> {
     Ok(())
 }
 
-/// history.csv: t, D, σ_ss at the equator (capsules only), max speed.
+/// history.csv: t, D, σ_ss at the equator and the smallest principal tension (capsules only),
+/// max speed.
 fn history_table(problem: &Problem, result: &TransientResult) -> Vec<u8> {
     let h = &result.history;
     let mut columns = vec![
@@ -146,6 +147,7 @@ fn history_table(problem: &Problem, result: &TransientResult) -> Vec<u8> {
             "equator_tension",
             h.iter().map(|p| p.equator_tension).collect(),
         ));
+        columns.push(("min_tension", h.iter().map(|p| p.min_tension).collect()));
     }
     columns.push(("max_speed", h.iter().map(|p| p.max_speed).collect()));
     csv_columns(&provenance_comments(problem), &columns)

@@ -80,7 +80,22 @@ pub const MAX_STEPS: usize = 100_000;
 /// Default limit of the relative volume drift of a transient. The boundary velocity has zero
 /// flux, so volume changes only through the discretisation and the time integration: 1e-6 and
 /// below for smooth shapes at N ≤ 64, up to 1e-3 for the C¹ disk and slug at N = 32 (their flux
-/// error); a run at N = 128 lost 1.7 % before this limit made it fail (issue 11).
+/// error).
+///
+/// Beyond it, the usual cause is wrinkling: a membrane without bending stiffness under
+/// compression (σ < 0) is unstable to short waves, the normal displacement of wavenumber k
+/// growing at the rate `|σ| k / (4Ω)` (a planar membrane between two fluids of equal viscosity),
+/// without bound as k grows, so the transient is ill-posed while the compression lasts and the
+/// finest grid waves (k ≈ π/Δs) grow fastest. The sphere in elongational flow starts that way:
+/// its poles are compressed isotropically during the first tenth of a time unit (σ ≈ −0.07 at
+/// t = 0.1, Ω = 0.05), where the semi-discrete dynamics has dozens of real positive eigenvalues
+/// peaked at the polar nodes, up to 121 at N = 48 and 254 at N = 96 against the estimate 138 and
+/// 277 with k = π/Δs at the pole (`cargo run --release --example transient_spectrum -- N T`). The waves grown from
+/// round-off reach 1e-8 of the radius at N = 48, 1e-5 at N = 64 and O(1) at N ≥ 96, where the
+/// far-field quadrature no longer resolves them and their spurious flux drains the volume (a
+/// run at N = 128 lost 1.7 % and ended "steady"; without the far-field groups the volume holds
+/// but the wrinkles grow the same). Steady states are not affected (tensions positive, no
+/// unstable mode at N = 64…128).
 pub const MAX_VOLUME_DRIFT: f64 = 5e-3;
 
 /// Smallest time step that the RKC stability bound may impose (units 1/G) before the run is
@@ -115,6 +130,10 @@ pub struct HistoryPoint {
     pub max_speed: f64,
     /// Largest meridional stretch.
     pub max_stretch: f64,
+    /// The smallest principal tension min(σ_ss, σ_φφ) over the nodes (capsules; NaN for a drop).
+    /// Negative: the membrane is compressed there, and without bending stiffness a compressed
+    /// membrane wrinkles (see [`MAX_VOLUME_DRIFT`]).
+    pub min_tension: f64,
     /// The paper's convergence measure (§4): max over the nodes of |v| / |v∞| (the node speed
     /// relative to the local undisturbed velocity; normal speeds for a drop). The paper calls
     /// a shape steady when it falls below 2.5 %.
@@ -180,6 +199,15 @@ fn rate(problem: &Problem, y: &[f64]) -> (Vec<f64>, f64, HistoryPoint) {
         max_speed: speed,
         max_stretch: max_stretch(problem, &meridian, &ev.membrane),
         max_relative_speed: relative,
+        min_tension: if problem.is_fluid() {
+            f64::NAN
+        } else {
+            ev.membrane
+                .tension_s
+                .iter()
+                .chain(&ev.membrane.tension_phi)
+                .fold(f64::INFINITY, |a, &b| a.min(b))
+        },
     };
     (dy, speed, point)
 }
@@ -374,9 +402,10 @@ fn stopping(
     if drift.is_nan() || drift.abs() > opts.max_volume_drift {
         let reason = format!(
             "volume drift {drift:.2e} passed the limit {:.0e} at t = {t:.4}: the time \
-             integration does not conserve volume at N = {} (`steady` imposes it)",
+             integration does not conserve volume at N = {} (`steady` imposes it){}",
             opts.max_volume_drift,
-            problem.nodes()
+            problem.nodes(),
+            compression_note(history)
         );
         return Some((Status::Failed, reason));
     }
@@ -401,6 +430,24 @@ fn stopping(
         ));
     }
     None
+}
+
+/// Why a run may have lost volume, from its history: the most compressive tension met, if any
+/// (see [`MAX_VOLUME_DRIFT`]).
+fn compression_note(history: &[HistoryPoint]) -> String {
+    let worst = history
+        .iter()
+        .filter(|p| p.min_tension < 0.0)
+        .min_by(|a, b| a.min_tension.total_cmp(&b.min_tension));
+    match worst {
+        Some(p) => format!(
+            "; the membrane was compressed (min tension {:.3} at t = {:.3}), and without \
+             bending stiffness it wrinkles there at a rate that grows with N: use fewer nodes \
+             (N ≤ 64)",
+            p.min_tension, p.t
+        ),
+        None => String::new(),
+    }
 }
 
 /// At t_max: when the deformation still grows over the last tenth of the run, burst unless
