@@ -272,7 +272,10 @@ fn a_run_writes_all_files_and_the_summary_keys() {
     );
     assert_eq!(profile.lines().filter(|l| !l.starts_with('#')).count(), 13);
     let history = std::fs::read_to_string(out.join("history.csv")).unwrap();
-    assert_eq!(header(&history), "t,deformation,equator_tension,max_speed");
+    assert_eq!(
+        header(&history),
+        "t,deformation,equator_tension,min_tension,max_speed"
+    );
     assert_eq!(summary["solver"]["t_max"], 50.0);
     assert_eq!(summary["solver"]["max_seconds"], 900.0);
     assert_eq!(summary["problem"]["discretization"]["nodes"], 12);

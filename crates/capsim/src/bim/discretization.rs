@@ -23,6 +23,7 @@
 
 use crate::bim::quadrature::GaussRule;
 use crate::bim::spectral::{coefficient_matrix, evaluation_matrix, node_labels, Matrix, Parity};
+use crate::bim::tables::InterpolationTables;
 use std::f64::consts::PI;
 
 /// The quadrature parameters of the boundary integral, with their defaults (a
@@ -211,8 +212,8 @@ pub struct Discretization {
     ends_cos_even: Matrix,
     ends_cos_odd: Matrix,
     ends_sin_odd: Matrix,
-    /// Interpolation rows to every sample (the double layer's matrix), built on first use.
-    interpolation: std::sync::OnceLock<crate::bim::double_layer::InterpolationTables>,
+    /// Interpolation rows to every sample (values, label derivatives), built on first use.
+    interpolation: [std::sync::OnceLock<InterpolationTables>; 2],
 }
 
 impl Discretization {
@@ -274,7 +275,7 @@ impl Discretization {
             group_labels,
             group_weights,
             coefficients,
-            interpolation: std::sync::OnceLock::new(),
+            interpolation: Default::default(),
         }
     }
 
@@ -299,12 +300,12 @@ impl Discretization {
         }
     }
 
-    /// Rows of the interpolation from the M nodal values to the labels, for the axial class
-    /// (CosOdd) and the radial class (SinOdd) of a fore-aft symmetric field, row-major.
-    pub(crate) fn interpolation_rows(&self, labels: &[f64]) -> [Vec<f64>; 2] {
+    /// Rows of the interpolation (d = 0) or of its d-th label derivative from the M nodal values
+    /// to the labels, for the axial class (CosOdd) and the radial class (SinOdd) of a fore-aft
+    /// symmetric field, row-major.
+    pub(crate) fn interpolation_rows(&self, labels: &[f64], d: usize) -> [Vec<f64>; 2] {
         let m = self.nodes;
-        [Parity::CosOdd, Parity::SinOdd]
-            .map(|p| crate::bim::spectral::evaluation_matrix(p, m, labels, 0).into_data())
+        [Parity::CosOdd, Parity::SinOdd].map(|p| evaluation_matrix(p, m, labels, d).into_data())
     }
 
     /// Weights `w_j` with `Σ_j w_j f(t_j) = ∫₀^{π/2} f dt` for f of the radial class (SinOdd,
@@ -317,10 +318,10 @@ impl Discretization {
             .collect()
     }
 
-    /// The interpolation tables of the double layer (computed once).
-    pub(crate) fn interpolation_tables(&self) -> &crate::bim::double_layer::InterpolationTables {
-        self.interpolation
-            .get_or_init(|| crate::bim::double_layer::InterpolationTables::new(self))
+    /// The interpolation tables to every sample of the values (d = 0) or of the label
+    /// derivatives (d = 1), computed once.
+    pub(crate) fn interpolation_tables(&self, d: usize) -> &InterpolationTables {
+        self.interpolation[d].get_or_init(|| InterpolationTables::new(self, d))
     }
 
     /// Number of material points on the quarter meridian, M.

@@ -25,41 +25,12 @@
 use crate::bim::discretization::{Discretization, LoadSymmetry};
 use crate::bim::kernels::{Block, Stresslet};
 use crate::bim::panel::{visit, AllSamples, SampleSet, Sink};
+use crate::bim::tables::InterpolationTables;
 use crate::geometry::Geometry;
 use faer::prelude::*;
 use faer::Mat;
 use rayon::prelude::*;
 use std::f64::consts::PI;
-
-/// Rows of the interpolation from the nodal values (axial class, radial class) to every
-/// sample of each set, `M` columns each.
-#[derive(Debug, Clone)]
-pub struct InterpolationTables {
-    /// Per set (regular, singular, groups): axial-class and radial-class rows, row-major.
-    sets: [[Vec<f64>; 2]; 3],
-    nodes: usize,
-}
-
-impl InterpolationTables {
-    /// The tables of `disc`.
-    pub fn new(disc: &Discretization) -> Self {
-        let nodes = disc.nodes();
-        let sets = [SampleSet::Regular, SampleSet::Singular, SampleSet::Groups].map(|set| {
-            let labels = disc.sample_labels(set);
-            disc.interpolation_rows(&labels)
-        });
-        InterpolationTables { sets, nodes }
-    }
-
-    fn row(&self, set: SampleSet, class: usize, q: usize) -> &[f64] {
-        let k = match set {
-            SampleSet::Regular => 0,
-            SampleSet::Singular => 1,
-            SampleSet::Groups => 2,
-        };
-        &self.sets[k][class][q * self.nodes..(q + 1) * self.nodes]
-    }
-}
 
 /// The sink that accumulates the two rows (α = x, r) of target i.
 struct Rows<'a> {
@@ -70,7 +41,7 @@ struct Rows<'a> {
 
 impl Sink for Rows<'_> {
     fn add(&mut self, set: SampleSet, q: usize, weight: f64, block: &Block) {
-        let m = self.tables.nodes;
+        let m = self.tables.nodes();
         let metric = match set {
             SampleSet::Regular => self.s.regular.metric[q],
             SampleSet::Singular => self.s.singular.metric[q],
@@ -96,7 +67,7 @@ pub fn double_layer_matrix(disc: &Discretization, x: &[f64], r: &[f64]) -> Mat<f
     let m = disc.nodes();
     let zeros = vec![0.0; m];
     let samples = AllSamples::of(disc, [x, r, &zeros, &zeros], LoadSymmetry::ForeAft);
-    let tables = disc.interpolation_tables();
+    let tables = disc.interpolation_tables(0);
     let rows: Vec<[Vec<f64>; 2]> = (0..m)
         .into_par_iter()
         .map(|i| {
@@ -115,6 +86,66 @@ pub fn double_layer_matrix(disc: &Discretization, x: &[f64], r: &[f64]) -> Mat<f
     })
 }
 
+/// The flux weights `c_j` with `∫ u·n dS = Σ_j c_j · u` over the whole surface (2M values on
+/// `[u_x; u_r]`: `4π w_j σ_j |x_t|_j n_j`, w_j the quarter-meridian weights of the radial class)
+/// and the area `Σ_j c_j · n_j`.
+fn flux_weights(disc: &Discretization, r: &[f64], geometry: &Geometry) -> (Vec<f64>, f64) {
+    let m = disc.nodes();
+    let w = disc.radial_class_weights();
+    let mut flux = vec![0.0; 2 * m];
+    for j in 0..m {
+        let c = 4.0 * PI * w[j] * r[j] * geometry.metric[j];
+        flux[j] = c * geometry.normal[j].0;
+        flux[m + j] = c * geometry.normal[j].1;
+    }
+    let area = (0..m)
+        .map(|j| flux[j] * geometry.normal[j].0 + flux[m + j] * geometry.normal[j].1)
+        .sum();
+    (flux, area)
+}
+
+fn normal_component(geometry: &Geometry, row: usize) -> f64 {
+    let m = geometry.normal.len();
+    if row < m {
+        geometry.normal[row].0
+    } else {
+        geometry.normal[row - m].1
+    }
+}
+
+/// Wielandt's deflation term `½ n ∫ u·n dS / S` at the nodes for the nodal velocity u (see the
+/// module docs).
+pub fn deflation(disc: &Discretization, r: &[f64], geometry: &Geometry, u: &[f64]) -> Vec<f64> {
+    let (flux, area) = flux_weights(disc, r, geometry);
+    let outflow: f64 = flux.iter().zip(u).map(|(c, v)| c * v).sum();
+    (0..u.len())
+        .map(|row| 0.5 * normal_component(geometry, row) * outflow / area)
+        .collect()
+}
+
+/// The matrix `A = (1+λ)/2 I − (1−λ)(DL − ½ n ∫·n dS/S)` of the boundary velocity at λ on the
+/// meridian through the nodes (x, r) with its geometry (see the module docs), 2M × 2M.
+pub fn viscosity_ratio_operator(
+    disc: &Discretization,
+    x: &[f64],
+    r: &[f64],
+    geometry: &Geometry,
+    lambda: f64,
+) -> Mat<f64> {
+    let m = disc.nodes();
+    let k = double_layer_matrix(disc, x, r);
+    let (flux, area) = flux_weights(disc, r, geometry);
+    Mat::from_fn(2 * m, 2 * m, |row, col| {
+        let identity = if row == col {
+            0.5 * (1.0 + lambda)
+        } else {
+            0.0
+        };
+        let deflated = k[(row, col)] - 0.5 * normal_component(geometry, row) * flux[col] / area;
+        identity - (1.0 - lambda) * deflated
+    })
+}
+
 /// The velocities u solving `(1+λ)/2 u − (1−λ)(DL[u] − ½ n ∫u·n dS/S) = b` for each right-hand
 /// side b (nodal `[b_x; b_r]`, 2M values) on the meridian through the nodes (x, r) with its
 /// geometry (see the module docs), by one LU factorisation.
@@ -127,34 +158,7 @@ pub fn viscosity_ratio_solve(
     rhs: &[Vec<f64>],
 ) -> Vec<Vec<f64>> {
     let m = disc.nodes();
-    let k = double_layer_matrix(disc, x, r);
-    // ∫ u·n dS = Σ_j flux_j · u over the whole surface (4π Σ w_j σ_j |x_t|_j n_j·u_j, w_j the
-    // quarter-meridian weights of the radial class).
-    let w = disc.radial_class_weights();
-    let mut flux = vec![0.0; 2 * m];
-    for j in 0..m {
-        let c = 4.0 * PI * w[j] * r[j] * geometry.metric[j];
-        flux[j] = c * geometry.normal[j].0;
-        flux[m + j] = c * geometry.normal[j].1;
-    }
-    let area: f64 = (0..m)
-        .map(|j| flux[j] * geometry.normal[j].0 + flux[m + j] * geometry.normal[j].1)
-        .sum();
-    let normal = |row: usize| {
-        if row < m {
-            geometry.normal[row].0
-        } else {
-            geometry.normal[row - m].1
-        }
-    };
-    let a = Mat::from_fn(2 * m, 2 * m, |row, col| {
-        let identity = if row == col {
-            0.5 * (1.0 + lambda)
-        } else {
-            0.0
-        };
-        identity - (1.0 - lambda) * (k[(row, col)] - 0.5 * normal(row) * flux[col] / area)
-    });
+    let a = viscosity_ratio_operator(disc, x, r, geometry, lambda);
     let b = Mat::from_fn(2 * m, rhs.len(), |row, c| rhs[c][row]);
     let u = a.partial_piv_lu().solve(&b);
     (0..rhs.len())

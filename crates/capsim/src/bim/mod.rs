@@ -1,13 +1,16 @@
 //! The boundary-integral machinery: complete elliptic integrals, Gauss rules with the
 //! logarithmic correction, spectral interpolation on the material labels, the discretisation of
-//! the meridian, the ring kernels, the panel integrator, the double layer as a matrix (λ ≠ 1), and
-//! the paper's low-order scheme.
+//! the meridian, the ring kernels, the panel integrator, the double layer as a matrix (λ ≠ 1), the
+//! linearisation of the single layer in the geometry (Newton's Jacobian), and the paper's
+//! low-order scheme.
 
 pub mod discretization;
 pub mod double_layer;
 pub mod elliptic;
 pub mod kernels;
+pub mod linearisation;
 pub mod low_order;
 pub mod panel;
 pub mod quadrature;
 pub mod spectral;
+pub mod tables;

@@ -46,7 +46,7 @@ impl AllSamples {
         }
     }
 
-    fn set(&self, set: SampleSet) -> &Samples {
+    pub(crate) fn set(&self, set: SampleSet) -> &Samples {
         match set {
             SampleSet::Regular => &self.regular,
             SampleSet::Singular => &self.singular,
@@ -59,6 +59,11 @@ impl AllSamples {
 /// the density there, which the samples hold times the metric).
 pub(crate) trait Sink {
     fn add(&mut self, set: SampleSet, q: usize, weight: f64, block: &Block);
+    /// The log-correction contribution `weight · L` at sample q (L the kernel's
+    /// [`RingKernel::log_part`]); a sink that needs to know it is the log part overrides this.
+    fn add_log(&mut self, set: SampleSet, q: usize, weight: f64, block: &Block) {
+        self.add(set, q, weight, block);
+    }
 }
 
 /// The traversal of the meridian seen from target i at (x0, r0): every quadrature contribution
@@ -90,7 +95,7 @@ impl<K: RingKernel> Traversal<'_, K> {
                 if side == near_side {
                     let c = rule.log_correction[if p == self.i { n - 1 - j } else { j }];
                     let l = self.kernel.log_part(self.x0, self.r0, x, r, nrm);
-                    sink.add(SampleSet::Singular, q, half * c, &l);
+                    sink.add_log(SampleSet::Singular, q, half * c, &l);
                 }
             }
         }

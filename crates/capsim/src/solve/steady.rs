@@ -10,9 +10,9 @@
 //!
 //! Unknowns [`SteadyUnknowns`] `(y, μ, Ω)`. At fixed Ω the system is square; for continuation
 //! one more equation (pseudo-arclength, or a fixed pole position) makes Ω an unknown. The
-//! Jacobian is built by forward differences in the positions (one velocity evaluation per
-//! column, columns in parallel), exactly in μ, and exactly in Ω (`∂v/∂Ω = −S[q]/Ω²`, `S[q]` the
-//! single layer of the load at Ω = 1).
+//! Jacobian in the positions comes from the linearised velocity ([`crate::solve::jacobian`],
+//! λ = 1) or by forward differences (one velocity evaluation per column, columns in parallel);
+//! it is exact in μ and in Ω (`∂v/∂Ω = −S[q]/Ω²`, `S[q]` the single layer of the load at Ω = 1).
 
 use crate::error::CapsimError;
 use crate::geometry::meridian::Meridian;
@@ -83,39 +83,91 @@ impl SteadyState {
 pub fn residual(problem: &Problem, w: &[f64]) -> (Vec<f64>, Vec<f64>) {
     let m = problem.nodes();
     let u = SteadyUnknowns::from_vector(w, m);
-    let (mu, ca) = (u.multiplier, u.capillary_number);
-    let y = &u.meridian;
-    let ev = problem.evaluate_at(y, ca);
-    let (vx, vr) = (&ev.velocity_x, &ev.velocity_r);
+    let ev = problem.evaluate_at(&u.meridian, u.capillary_number);
+    let velocity: Vec<f64> = ev
+        .velocity_x
+        .iter()
+        .chain(&ev.velocity_r)
+        .copied()
+        .collect();
+    let c2 = -1.0 / (u.capillary_number * u.capillary_number);
     let (sx, sr) = &ev.membrane_velocity;
-    let mut res = vec![0.0; 2 * m + 1];
-    let mut dca = vec![0.0; 2 * m + 1];
-    let c2 = -1.0 / (ca * ca);
+    let dv_dca: Vec<f64> = sx.iter().chain(sr).map(|v| c2 * v).collect();
+    let geometry = &ev.geometry;
+    let res = equations(problem, &u.meridian, geometry, u.multiplier, &velocity);
+    let dca = equations_velocity_part(problem, geometry, &dv_dca);
+    (res, dca)
+}
+
+/// The steady equations at the nodes y with multiplier μ, given the nodal velocity
+/// `[v_x; v_r]` (the cheap, local part of the residual: normals, gauge and volume).
+pub(crate) fn equations(
+    problem: &Problem,
+    y: &Meridian,
+    geometry: &crate::geometry::Geometry,
+    mu: f64,
+    velocity: &[f64],
+) -> Vec<f64> {
+    let m = problem.nodes();
+    let mut res = equations_velocity_part(problem, geometry, velocity);
     if problem.is_fluid() {
         let (frac, target) = arclength_fractions(problem, y);
         for j in 0..m {
-            let (nx, nr) = ev.geometry.normal[j];
-            res[j] = vx[j] * nx + vr[j] * nr + mu;
-            dca[j] = c2 * (sx[j] * nx + sr[j] * nr);
+            res[j] += mu;
             res[m + j] = frac[j] - target[j];
         }
     } else {
         for j in 0..m {
-            let (nx, nr) = ev.geometry.normal[j];
-            res[j] = vx[j] + mu * nx;
-            res[m + j] = vr[j] + mu * nr;
-            dca[j] = c2 * sx[j];
-            dca[m + j] = c2 * sr[j];
+            let (nx, nr) = geometry.normal[j];
+            res[j] += mu * nx;
+            res[m + j] += mu * nr;
         }
     }
     let v0 = problem.reference_volume();
     res[2 * m] = (problem.volume(y) - v0) / v0;
-    (res, dca)
+    res
 }
 
-/// Jacobian of the steady equations w.r.t. (y, μ, Ω): (2M+1) × (2M+2).
-/// Once `deadline` has passed the remaining columns are NaN (Newton then stops on the deadline).
+/// The rows of the steady equations that are linear in the velocity, applied to a nodal
+/// velocity field `[v_x; v_r]`: v itself (capsule) or v·n (drop), zero elsewhere.
+pub(crate) fn equations_velocity_part(
+    problem: &Problem,
+    geometry: &crate::geometry::Geometry,
+    velocity: &[f64],
+) -> Vec<f64> {
+    let m = problem.nodes();
+    let mut rows = vec![0.0; 2 * m + 1];
+    if problem.is_fluid() {
+        for j in 0..m {
+            let (nx, nr) = geometry.normal[j];
+            rows[j] = velocity[j] * nx + velocity[m + j] * nr;
+        }
+    } else {
+        rows[..2 * m].copy_from_slice(velocity);
+    }
+    rows
+}
+
+/// Jacobian of the steady equations w.r.t. (y, μ, Ω): (2M+1) × (2M+2), from the linearised
+/// velocity where the problem has one ([`crate::solve::jacobian`]), by forward differences of
+/// the whole residual otherwise. Once `deadline` has passed the remaining columns of the
+/// differences are NaN (Newton then stops on the deadline).
 fn jacobian(
+    problem: &Problem,
+    w: &[f64],
+    res: &[f64],
+    dca: &[f64],
+    deadline: &Deadline,
+) -> Mat<f64> {
+    match crate::solve::jacobian::steady_jacobian(problem, w, dca) {
+        Some(j) => j,
+        None => difference_jacobian(problem, w, res, dca, deadline),
+    }
+}
+
+/// [`jacobian`] by forward differences of the residual in the positions (one velocity
+/// evaluation per column, columns in parallel), exact in μ and Ω.
+pub(crate) fn difference_jacobian(
     problem: &Problem,
     w: &[f64],
     res: &[f64],
@@ -137,14 +189,25 @@ fn jacobian(
             rp.iter().zip(res).map(|(a, b)| (a - b) / h).collect()
         })
         .collect();
-    // μ column: exact.
-    let geom = crate::geometry::Geometry::new(problem.discretization(), &w[..m], &w[m..2 * m]);
     let mut j = Mat::<f64>::zeros(n, n + 1);
     for (k, col) in columns.iter().enumerate() {
         for i in 0..n {
             j[(i, k)] = col[i];
         }
     }
+    multiplier_and_ca_columns(problem, w, dca, &mut j);
+    j
+}
+
+/// The exact μ and Ω columns of the steady Jacobian (the last two).
+pub(crate) fn multiplier_and_ca_columns(
+    problem: &Problem,
+    w: &[f64],
+    dca: &[f64],
+    j: &mut Mat<f64>,
+) {
+    let m = problem.nodes();
+    let geom = crate::geometry::Geometry::new(problem.discretization(), &w[..m], &w[m..2 * m]);
     for i in 0..m {
         if problem.is_fluid() {
             j[(i, 2 * m)] = 1.0;
@@ -153,10 +216,9 @@ fn jacobian(
             j[(m + i, 2 * m)] = geom.normal[i].1;
         }
     }
-    for i in 0..n {
-        j[(i, 2 * m + 1)] = dca[i];
+    for (i, d) in dca.iter().enumerate() {
+        j[(i, 2 * m + 1)] = *d;
     }
-    j
 }
 
 /// An extra scalar equation `e(w) = 0` that frees Ω (continuation).

@@ -1,0 +1,113 @@
+//! Newton's Jacobian from the linearised velocity (`solve::jacobian`), for capsules and drops at
+//! λ = 1 and λ ≠ 1, against fourth-order central differences of the velocity evaluation (the truth: the same discrete operator, differenced
+//! with a step where truncation and round-off are both below 1e-9), and the quadratic
+//! convergence it gives Newton.
+
+mod common;
+
+use capsim::geometry::meridian::Meridian;
+use capsim::geometry::shape::{Shape, ShapeKind};
+use capsim::problem::{LawSpec, Problem, ProblemSpec};
+use capsim::solve::jacobian::velocity_jacobian;
+use capsim::solve::newton::NewtonOptions;
+use capsim::solve::steady::{newton, steady_without_transient, SteadyUnknowns};
+
+/// Step of the differences, relative to max(|y_k|, 0.1): fourth-order central differences at
+/// 1e-5 agree with those at 3e-5 to 3e-9 (at 1e-3 truncation dominates: 3e-4).
+const STEP: f64 = 1e-5;
+
+/// max |J − J_fd| / max |J_fd| at the nodes of a 1.4:1 prolate spheroid (the problem's own
+/// reference shape stays its own, so the membrane is loaded).
+fn jacobian_error(problem: &Problem) -> f64 {
+    let ca = problem.capillary_number();
+    let shape = Shape::isovolumic(ShapeKind::Spheroid, 1.4).unwrap();
+    let (x, r) = shape.node_positions(problem.discretization().labels());
+    let y = Meridian::new(x, r);
+    let m = problem.nodes();
+    let analytic = velocity_jacobian(problem, &y, ca).expect("λ = 1");
+    let v = |w: &[f64]| {
+        let ev = problem.evaluate_at(&Meridian::from_vector(w, m), ca);
+        ev.velocity_x
+            .into_iter()
+            .chain(ev.velocity_r)
+            .collect::<Vec<f64>>()
+    };
+    let base = y.to_vector();
+    let (mut worst, mut scale) = (0.0f64, 0.0f64);
+    for k in 0..2 * m {
+        let h = STEP * base[k].abs().max(0.1);
+        let at = |d: f64| {
+            let mut w = base.clone();
+            w[k] += d;
+            v(&w)
+        };
+        let (p1, n1, p2, n2) = (at(h), at(-h), at(2.0 * h), at(-2.0 * h));
+        for i in 0..2 * m {
+            // Fourth-order central difference.
+            let fd = (8.0 * (p1[i] - n1[i]) - (p2[i] - n2[i])) / (12.0 * h);
+            worst = worst.max((analytic[(i, k)] - fd).abs());
+            scale = scale.max(fd.abs());
+        }
+    }
+    worst / scale
+}
+
+#[test]
+fn the_linearised_velocity_is_the_derivative_of_the_evaluation() {
+    for (law, nodes) in [
+        (LawSpec::NeoHookean, 16),
+        (LawSpec::NeoHookean, 32),
+        (LawSpec::Mooney { psi: 1.0 }, 24),
+        (LawSpec::Skalak { c: 10.0 }, 24),
+        (LawSpec::Drop, 24),
+    ] {
+        let e = jacobian_error(&common::sphere(law, 0.05, nodes));
+        println!("{} N = {nodes}: relative error {e:.1e}", law.name());
+        // Reached: 1.7e-10 … 1.3e-9 (the differences' own accuracy).
+        assert!(e < 1e-8, "{} N = {nodes}: {e:e}", law.name());
+    }
+}
+
+#[test]
+fn at_any_viscosity_ratio_too() {
+    for (law, lambda) in [
+        (LawSpec::Drop, 5.0),
+        (LawSpec::Drop, 0.0),
+        (LawSpec::NeoHookean, 0.2),
+        (LawSpec::NeoHookean, 100.0),
+    ] {
+        let p = ProblemSpec {
+            viscosity_ratio: lambda,
+            ..ProblemSpec::new(Shape::unit_sphere(), law, 0.05)
+        }
+        .with_nodes(20)
+        .build()
+        .unwrap();
+        let e = jacobian_error(&p);
+        println!("{} λ = {lambda}: relative error {e:.1e}", law.name());
+        // Reached: 2.4e-10 … 2.7e-9.
+        assert!(e < 1e-8, "{} λ = {lambda}: {e:e}", law.name());
+    }
+}
+
+#[test]
+fn newton_converges_quadratically_with_it() {
+    // From the steady state at Ω = 0.04 to the one at Ω = 0.05 (N = 32).
+    let p = common::sphere(LawSpec::NeoHookean, 0.04, 32);
+    let opts = NewtonOptions::default();
+    let first = steady_without_transient(&p, p.reference_meridian(), &opts).unwrap();
+    let start = SteadyUnknowns {
+        capillary_number: 0.05,
+        ..first.unknowns.clone()
+    };
+    let s = newton(&p.with_capillary_number(0.05), &start, None, &opts).unwrap();
+    let r = &s.residuals;
+    println!("residuals {r:?}");
+    // Quadratic: r_{k+1} ≤ C r_k² with one C from the first full step to round-off.
+    for k in 1..r.len() - 1 {
+        if r[k + 1] > 1e-12 {
+            assert!(r[k + 1] < 20.0 * r[k] * r[k], "{r:?}");
+        }
+    }
+    assert!(r.len() <= 6, "{r:?}");
+}
