@@ -34,8 +34,21 @@ struct CriticalReport {
     ca_critical_by_nodes: Vec<Option<f64>>,
     /// Estimated Ω_max − Ω_c at each resolution's fold (the last parabola of the maximisation).
     fold_gap_by_nodes: Vec<Option<f64>>,
-    /// Whether the maximisation of Ω over the pole position converged at each resolution.
+    /// Whether the fold converged at each resolution (the maximisation of Ω over the pole
+    /// position, then the extended system to the same point).
     fold_converged_by_nodes: Vec<Option<bool>>,
+    /// The extended system's final residual at each resolution's fold (None: not solved).
+    fold_residual_by_nodes: Vec<Option<f64>>,
+    /// Why a resolution's fold did not converge (empty when it did).
+    fold_failure_by_nodes: Vec<Option<String>>,
+    /// D at the fold at each resolution, and its error bar by the same rule as Ω_c.
+    deformation_at_critical_by_nodes: Vec<Option<f64>>,
+    deformation_at_critical_error: Option<f64>,
+    /// The shape δb/δa of the fold's null vector at each resolution.
+    fold_mode_by_nodes: Vec<Option<f64>>,
+    /// Why the resolutions are not the same fold, when Ω_c converges but D or the null vector
+    /// do not (then `converged` is false).
+    same_fold_disagreement: Option<String>,
     orders_observed: Vec<f64>,
     ca_max_reached: Option<f64>,
     transient_bounds: Option<[f64; 2]>,
@@ -162,6 +175,18 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
         ca_critical_by_nodes: folds.clone(),
         fold_gap_by_nodes: fold_records(&study, |f| f.ca_gap),
         fold_converged_by_nodes: fold_records(&study, |f| f.refined),
+        fold_residual_by_nodes: fold_records(&study, |f| f.residual)
+            .into_iter()
+            .map(Option::flatten)
+            .collect(),
+        fold_failure_by_nodes: fold_records(&study, |f| f.failure.clone()),
+        deformation_at_critical_by_nodes: fold_records(&study, |f| f.deformation),
+        deformation_at_critical_error: study.deformation.as_ref().map(|e| e.error),
+        fold_mode_by_nodes: fold_records(&study, |f| f.mode)
+            .into_iter()
+            .map(Option::flatten)
+            .collect(),
+        same_fold_disagreement: study.disagreement.clone(),
         orders_observed: estimate.and_then(|e| e.order).into_iter().collect(),
         ca_max_reached: None,
         transient_bounds: None,
@@ -173,8 +198,10 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
     };
     report.note = match estimate {
         Some(e) if e.converged => format!(
-            "fold of the steady branch (pseudo-arclength continuation, then the maximum of Ω \
-             over the pole position a by Brent's method to a bracket of {BRACKET_TOLERANCE:e}·a); {}",
+            "fold of the steady branch (pseudo-arclength continuation, the maximum of Ω over the \
+             pole position a by Brent's method to a bracket of {BRACKET_TOLERANCE:e}·a, then \
+             Newton on the extended system of the fold from there, residual in \
+             fold_residual_by_nodes); {}",
             if e.at_floor {
                 "the resolutions agree within the accuracy floor: error bar = the larger of the \
                  changes and the floor (1e-8 relative)"
@@ -183,10 +210,25 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
                  estimate"
             }
         ),
+        Some(_) if study.disagreement.is_some() => format!(
+            "NOT CONVERGED: {}; Ω_c is the finest value, its error bar is not reliable",
+            study.disagreement.as_deref().unwrap_or_default()
+        ),
         Some(_) if report.fold_converged_by_nodes.contains(&Some(false)) => {
-            "NOT CONVERGED: the maximisation of Ω at the fold did not converge at some resolution \
-             (see fold_converged_by_nodes); Ω_c is the finest value, its error bar is not reliable"
-                .into()
+            format!(
+                "NOT CONVERGED: the fold did not converge at some resolution ({}); Ω_c is the \
+                 finest value, its error bar is not reliable",
+                report
+                    .fold_failure_by_nodes
+                    .iter()
+                    .zip(&nodes)
+                    .filter_map(|(f, n)| f
+                        .as_ref()
+                        .filter(|f| !f.is_empty())
+                        .map(|f| format!("N = {n}: {f}")))
+                    .collect::<Vec<_>>()
+                    .join("; ")
+            )
         }
         Some(_) => "NOT CONVERGED: the changes between resolutions do not shrink; Ω_c is the \
                     finest value, its error bar is not reliable"

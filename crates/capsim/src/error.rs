@@ -32,6 +32,14 @@ pub enum CapsimError {
         /// Residual at the failing iterate.
         residual: f64,
     },
+    /// Newton converged to a root of the steady equations whose volume multiplier is not
+    /// zero: the nodes move along the normal at the speed μ, which is not a steady state (a
+    /// spurious root of the coarse discrete system).
+    #[error("Newton converged to a spurious root (volume multiplier {multiplier:.2e}, not a steady state)")]
+    SpuriousRoot {
+        /// The multiplier μ at the root.
+        multiplier: f64,
+    },
     /// No steady state was reached at the requested capillary number.
     #[error("no steady state reached at Ω = {target} (continuation stalled at Ω = {reached:.6}: {cause})")]
     NoSteadyState {

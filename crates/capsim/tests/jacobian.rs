@@ -63,8 +63,8 @@ fn the_linearised_velocity_is_the_derivative_of_the_evaluation() {
     ] {
         let e = jacobian_error(&common::sphere(law, 0.05, nodes));
         println!("{} N = {nodes}: relative error {e:.1e}", law.name());
-        // Reached: 1.7e-10 … 1.3e-9 (the differences' own accuracy).
-        assert!(e < 1e-8, "{} N = {nodes}: {e:e}", law.name());
+        // Reached: 1.7e-11 … 1.2e-10 (near the differences' own accuracy).
+        assert!(e < 1e-9, "{} N = {nodes}: {e:e}", law.name());
     }
 }
 
@@ -85,7 +85,7 @@ fn at_any_viscosity_ratio_too() {
         .unwrap();
         let e = jacobian_error(&p);
         println!("{} λ = {lambda}: relative error {e:.1e}", law.name());
-        // Reached: 2.4e-10 … 2.7e-9.
+        // Reached: 8.8e-11 … 2.8e-9 (the drops: the double layer's part, not traced further).
         assert!(e < 1e-8, "{} λ = {lambda}: {e:e}", law.name());
     }
 }

@@ -39,17 +39,21 @@ fn the_mooney_fold_is_the_same_from_n_16_to_48() {
     let (ca_spread, d_spread) = (spread(|f| f.1), spread(|f| f.2));
     let spec = ProblemSpec::new(Shape::unit_sphere(), LAW, opts.ca_start);
     let study = critical_study(&spec, &CRITICAL_NODES, &opts, &mut |_, _| {}).unwrap();
-    let e = study.estimate.expect("folds at every resolution");
+    let e = study.estimate.clone().expect("folds at every resolution");
     println!("spread: Ω_c {ca_spread:.1e}, D {d_spread:.1e}; default study {e:?}");
     assert!(e.converged, "{e:?}");
     // Reached: the five folds agree to 4e-11 in Ω_c (the accuracy floor gives the error bar
-    // 3.8e-10) and to 4e-8 in D (D is first-order in the fold's position along the branch, Ω
-    // second-order). Converged value (N = 24, 36, 48): 0.0381411058.
+    // 3.8e-10) and to 1.8e-9 in D (D is first-order in the fold's position along the branch, Ω
+    // second-order; Brent's maximisation alone gave 4e-8, 1.6e-6 below the extended system's
+    // D). Converged value (N = 24, 36, 48): 0.0381411058.
     assert!(
         ca_spread <= e.error,
         "spread {ca_spread:e} > error bar {:e}",
         e.error
     );
     assert!((e.value - 0.038_141_105_8).abs() <= e.error);
-    assert!(d_spread < 4e-7, "D at the fold: spread {d_spread:e}");
+    assert!(d_spread < 2e-8, "D at the fold: spread {d_spread:e}");
+    assert!(study.disagreement.is_none(), "{:?}", study.disagreement);
+    assert!(study.deformation.is_some_and(|d| d.converged));
+    assert!(study.mode.is_some_and(|d| d.converged));
 }

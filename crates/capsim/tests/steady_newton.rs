@@ -83,3 +83,18 @@ fn newton_converges_quadratically() {
         }
     }
 }
+
+/// A root of the steady equations with a volume multiplier μ ≠ 0 is not a steady state (the
+/// nodes move along the normal at speed μ): at N = 8, Ω = 0.03 Newton from the sphere can reach
+/// one (μ = −2.2e-2, with an unstable mode); the solver refuses it and finds the true one.
+#[test]
+fn a_root_with_a_nonzero_multiplier_is_not_accepted() {
+    let p = common::sphere(LawSpec::NeoHookean, 0.03, 8);
+    let s = solve_steady(&p, p.reference_meridian(), &NewtonOptions::default()).unwrap();
+    // Reached: 6.3e-11.
+    assert!(
+        s.unknowns.multiplier.abs() < 1e-9,
+        "{}",
+        s.unknowns.multiplier
+    );
+}

@@ -164,7 +164,12 @@ fn a_capsule_approaches_its_steady_state_at_the_slowest_eigenvalue() {
                 .map(|h| (h.t, h.max_speed))
                 .unwrap()
         };
-        assert!(r.history.last().unwrap().max_speed < 1e-8);
+        assert!(
+            r.history.last().unwrap().max_speed < 1e-8,
+            "{:?}: {}",
+            r.status,
+            r.reason
+        );
         // The rate of the surface speed ∝ e^{re·t} over the decade below half the initial speed.
         // Amplitude 1e-4: at 1e-3 the nonlinearity shifts the rate by 3e-4 (λ = 5); at 1e-5 the
         // speed nears its floor (the discrete flux of the single layer: the steady state's
@@ -177,7 +182,7 @@ fn a_capsule_approaches_its_steady_state_at_the_slowest_eigenvalue() {
             "λ = {lambda}: initial speed {v0:.1e}, transient rate {rate:.7}, slowest \
              eigenvalue {re:.7}: relative difference {diff:.1e}"
         );
-        // Reached: 2.0e-5 (λ = 0.2), 2.4e-5 (1), 5.8e-5 (5); the issue asks 1e-4.
+        // Reached: 2.6e-5 (λ = 0.2), 3.0e-5 (1), 6.5e-5 (5); the issue asks 1e-4.
         assert!(diff < 1e-4, "λ = {lambda}");
         rates.push(re);
     }

@@ -11,12 +11,13 @@
 //! [`Fold::ca_gap`] (the parabola through the last three points) is then at the level of the
 //! solves' accuracy.
 //!
-//! Why not the extended system `F = 0, dΩ/da = 0` with dΩ/da the Ω component of the tangent
-//! `[∂F/∂w; ∇x_pole] t = e_Ω`: with finite-difference Jacobians that test function is biased.
-//! For the neo-Hookean sphere at N = 48 it is off by −4e-4 (forward differences) and +2e-4
-//! (central) against the differences of Ω(a), which puts its root 0.045 away from the maximum
-//! and Ω_c 4e-6 low: the capsule's fold is flat (|d²Ω/da²| ≈ 4e-3). It needs the analytic
-//! Jacobian (docs/roadmap.md).
+//! Brent's best point then starts Newton on the extended system of the fold
+//! ([`crate::solve::fold_system`]), which converges quadratically to the fold itself: Ω_c is
+//! reported from it with its residual, and only when it agrees with Brent's maximum to
+//! [`FOLD_AGREEMENT`] (two routes to the same point). Without the linearised-velocity Jacobian
+//! (N > 256) Brent's maximum is reported alone: with difference Jacobians the extended system's
+//! test function is biased (for the neo-Hookean sphere at N = 48 a tangent-based one put Ω_c 4e-6
+//! low; the capsule's fold is flat, |d²Ω/da²| ≈ 4e-3).
 //!
 //! Mesh study: the fold at three or more increasing resolutions N₁ < N₂ < N₃, and the one
 //! error-bar rule of the project, [`MeshEstimate::from_sequence`].
@@ -25,6 +26,8 @@ use crate::error::CapsimError;
 use crate::observables::Observables;
 use crate::problem::{Problem, ProblemSpec};
 use crate::solve::continuation::{trace_branch, Branch, BranchPoint, ContinuationOptions};
+use crate::solve::fold_system::solve_fold_system;
+use crate::solve::jacobian::velocity_jacobian;
 use crate::solve::newton::NewtonOptions;
 use crate::solve::steady::{newton_near, FinalJacobian, SteadyUnknowns};
 use faer::prelude::*;
@@ -34,6 +37,11 @@ use faer::Mat;
 /// `κ (w a)²/8` of the maximum (κ = |d²Ω/da²|: 0.12 for the drop, 4e-3 for the neo-Hookean
 /// sphere): below 1e-10, and in practice far below (the parabolic steps converge on it).
 pub const BRACKET_TOLERANCE: f64 = 4e-5;
+
+/// Largest relative difference between the extended system's Ω_c and Brent's maximum of
+/// Ω(a) for the two to be the same fold (Brent's best point lies within 1e-10 of the maximum;
+/// reached: 3e-12 … 6e-11 relative).
+pub const FOLD_AGREEMENT: f64 = 1e-9;
 
 /// Most Brent steps.
 const MAX_FOLD_STEPS: usize = 60;
@@ -46,6 +54,9 @@ const GOLDEN: f64 = 0.381_966_011_250_105_1;
 pub struct Fold {
     /// Ω_c.
     pub ca: f64,
+    /// The largest Ω(a) the maximisation found (Ω_c by Brent's method alone; `ca` comes from
+    /// the extended system when it converged).
+    pub maximum: f64,
     /// D at Ω_c.
     pub deformation: f64,
     /// [`crate::observables::max_stretch`] at Ω_c.
@@ -58,10 +69,22 @@ pub struct Fold {
     pub bracket: f64,
     /// Estimated Ω_max − Ω_c from the parabola through the last three points (≥ 0).
     pub ca_gap: f64,
-    /// True when the maximisation converged (bracket below [`BRACKET_TOLERANCE`] × a); false
-    /// when a solve failed, the branch points did not bracket a maximum, or the steps ran out:
-    /// the fold is then only the best point found and no mesh study built on it converges.
+    /// True when the maximisation converged (bracket below [`BRACKET_TOLERANCE`] × a) and, where
+    /// the linearised-velocity Jacobian exists, the extended system converged to the same fold;
+    /// false when a solve failed, the branch points did not bracket a maximum, the steps ran
+    /// out, or the extended system failed or disagreed: the fold is then only the best point
+    /// found and no mesh study built on it converges.
     pub refined: bool,
+    /// The extended system's final residual (max |F| and the last Newton step, see
+    /// [`crate::solve::fold_system`]) when it gave the fold; None when it was not solved
+    /// (N above [`crate::solve::jacobian::MAX_LINEARISED_NODES`], or the maximisation failed).
+    pub residual: Option<f64>,
+    /// The shape of the fold's null vector φ (the direction in which the steady state leaves
+    /// the fold): `δb/δa`, the change of the equatorial radius over that of the pole
+    /// half-length along φ (resolution-independent; None without the extended system).
+    pub mode: Option<f64>,
+    /// Why the fold is not refined, in words (empty when it is).
+    pub failure: String,
 }
 
 /// A steady state at a fixed pole half-length, with the branch tangent there.
@@ -232,7 +255,14 @@ pub fn refine_fold(
         && solved.points[0].a < solved.points[1].a
         && solved.points[1].a < solved.points[2].a;
     if !bracketed {
-        return Ok(fold_at(problem, &solved.points[centre], 0.0, 0.0, false));
+        let failure = "the branch points around the fold do not bracket a maximum of Ω(a)";
+        return Ok(fold_at(
+            problem,
+            &solved.points[centre].unknowns,
+            0.0,
+            0.0,
+            failure,
+        ));
     }
     // Brent's minimisation of −Ω(a) on [lo, hi] from x (Brent 1973, ch. 5).
     let (mut lo, mut hi) = (solved.points[0].a, solved.points[2].a);
@@ -308,13 +338,19 @@ pub fn refine_fold(
     }
     let pt = |i: usize| (solved.points[i].a, solved.points[i].ca());
     let gap = parabola_gap(pt(x), pt(w), pt(v));
-    Ok(fold_at(problem, &solved.points[x], hi - lo, gap, refined))
+    let best = &solved.points[x].unknowns;
+    if !refined {
+        let failure = "the maximisation of Ω(a) stopped before its bracket converged";
+        return Ok(fold_at(problem, best, hi - lo, gap, failure));
+    }
+    polished(problem, best, hi - lo, gap)
 }
 
 /// The branch point `p` reported as an unrefined fold (its pole solve failed).
 fn unrefined(problem: &Problem, p: &BranchPoint) -> Fold {
     Fold {
         ca: p.ca,
+        maximum: p.ca,
         deformation: p.deformation,
         max_stretch: p.max_stretch,
         equator_tension: p.equator_tension,
@@ -322,21 +358,79 @@ fn unrefined(problem: &Problem, p: &BranchPoint) -> Fold {
         bracket: f64::NAN,
         ca_gap: f64::NAN,
         refined: false,
+        residual: None,
+        mode: None,
+        failure: "the steady solve at the pole position of the branch's best point failed".into(),
     }
 }
 
-/// The fold reported at the pole point `p`.
-fn fold_at(problem: &Problem, p: &PolePoint, bracket: f64, ca_gap: f64, refined: bool) -> Fold {
-    let o = Observables::of(problem, &p.unknowns.meridian);
+/// The fold reported at the steady state `u`, with the maximisation's outcome.
+fn fold_at(
+    problem: &Problem,
+    u: &SteadyUnknowns,
+    bracket: f64,
+    ca_gap: f64,
+    failure: &str,
+) -> Fold {
+    let o = Observables::of(problem, &u.meridian);
     Fold {
-        ca: p.ca(),
+        ca: u.capillary_number,
+        maximum: u.capillary_number,
         deformation: o.deformation,
         max_stretch: o.max_stretch,
         equator_tension: o.equator_tension,
-        pole: p.a,
+        pole: o.semi_axes.0,
         bracket,
         ca_gap,
-        refined,
+        refined: failure.is_empty(),
+        residual: None,
+        mode: None,
+        failure: failure.into(),
+    }
+}
+
+/// Brent's fold polished by the extended system from its best point `best` (see
+/// [`crate::solve::fold_system`]), when the linearised Jacobian exists: refined when it
+/// converges to Ω within [`FOLD_AGREEMENT`] of Brent's maximum.
+fn polished(
+    problem: &Problem,
+    best: &SteadyUnknowns,
+    bracket: f64,
+    ca_gap: f64,
+) -> Result<Fold, CapsimError> {
+    let brent = fold_at(problem, best, bracket, ca_gap, "");
+    if velocity_jacobian(problem, &best.meridian, best.capillary_number).is_none() {
+        return Ok(brent);
+    }
+    match solve_fold_system(problem, best) {
+        Ok(s) => {
+            let ca = s.unknowns.capillary_number;
+            let off = (ca - brent.ca) / brent.ca;
+            let failure = if off.abs() <= FOLD_AGREEMENT {
+                String::new()
+            } else {
+                format!(
+                    "the extended system converged to Ω = {ca:.10}, {off:.1e} (relative) from \
+                     the maximum of Ω(a) {:.10}",
+                    brent.ca
+                )
+            };
+            let mut fold = fold_at(problem, &s.unknowns, bracket, ca_gap, &failure);
+            fold.maximum = brent.ca;
+            fold.residual = s.residuals.last().copied();
+            let m = problem.nodes();
+            let (da, db) = problem
+                .discretization()
+                .semi_axes(&s.null_vector[..m], &s.null_vector[m..2 * m]);
+            fold.mode = Some(db / da);
+            Ok(fold)
+        }
+        Err(e) if e.is_budget() => Err(e),
+        Err(e) => Ok(Fold {
+            refined: false,
+            failure: format!("the extended system did not converge: {e}"),
+            ..brent
+        }),
     }
 }
 
@@ -383,6 +477,17 @@ impl MeshEstimate {
     /// w₃) and error `max(d₁, d₂, F)`. Returns `None` with fewer than three values or
     /// non-increasing nodes.
     pub fn from_sequence(nodes: &[usize], values: &[f64], proper: bool) -> Option<MeshEstimate> {
+        Self::with_floor(nodes, values, proper, ACCURACY_FLOOR)
+    }
+
+    /// [`MeshEstimate::from_sequence`] with the accuracy floor `floor` (relative) instead of
+    /// [`ACCURACY_FLOOR`], for a quantity computed less accurately than Ω_c.
+    pub fn with_floor(
+        nodes: &[usize],
+        values: &[f64],
+        proper: bool,
+        floor: f64,
+    ) -> Option<MeshEstimate> {
         let n = values.len();
         if n < 3 || nodes.len() != n || nodes.windows(2).any(|w| w[1] <= w[0]) {
             return None;
@@ -392,7 +497,7 @@ impl MeshEstimate {
         let ratio = nodes[n - 1] as f64 / nodes[n - 2] as f64;
         let order = (d1 > 0.0 && d2 > 0.0).then(|| (d1 / d2).ln() / ratio.ln());
         let finite = values.iter().all(|v| v.is_finite());
-        let floor = ACCURACY_FLOOR * w3.abs();
+        let floor = floor * w3.abs();
         if finite && d1 <= floor && d2 <= floor {
             return Some(MeshEstimate {
                 value: w3,
@@ -441,8 +546,16 @@ pub struct CriticalStudy {
     pub nodes: Vec<usize>,
     /// The branch at each resolution.
     pub branches: Vec<Branch>,
-    /// Ω_c with its error bar, when every branch has a fold.
+    /// Ω_c with its error bar, when every branch has a fold; not converged when the
+    /// resolutions did not find the same fold (see [`CriticalStudy::disagreement`]).
     pub estimate: Option<MeshEstimate>,
+    /// D at the fold by the same rule, when every fold came from the extended system.
+    pub deformation: Option<MeshEstimate>,
+    /// The null vector's shape [`Fold::mode`] by the same rule, when every fold has one.
+    pub mode: Option<MeshEstimate>,
+    /// Why the resolutions are not the same fold, if they are not: Ω_c converges but D at the
+    /// fold or the null vector's shape does not.
+    pub disagreement: Option<String>,
 }
 
 impl CriticalStudy {
@@ -486,15 +599,58 @@ pub fn critical_study(
         branches.push(trace_branch(&problem, &opts, &mut |p| observe(n, p))?);
     }
     let folds: Option<Vec<&Fold>> = branches.iter().map(|b| b.fold.as_ref()).collect();
-    let estimate = folds.and_then(|f| {
-        let values: Vec<f64> = f.iter().map(|f| f.ca).collect();
-        MeshEstimate::from_sequence(nodes, &values, f.iter().all(|f| f.refined))
-    });
+    let folds = folds.unwrap_or_default();
+    let proper = folds.len() == nodes.len() && folds.iter().all(|f| f.refined);
+    let sequence = |value: &dyn Fn(&Fold) -> Option<f64>, floor: f64| {
+        let values: Option<Vec<f64>> = folds.iter().map(|f| value(f)).collect();
+        values
+            .filter(|v| v.len() == nodes.len())
+            .and_then(|v| MeshEstimate::with_floor(nodes, &v, proper, floor))
+    };
+    let mut estimate = sequence(&|f| Some(f.ca), ACCURACY_FLOOR);
+    let deformation = sequence(&|f| f.residual.map(|_| f.deformation), POINT_FLOOR);
+    let mode = sequence(&|f| f.mode, POINT_FLOOR);
+    let disagreement = same_fold(estimate.as_ref(), deformation.as_ref(), mode.as_ref());
+    if let (Some(e), Some(_)) = (estimate.as_mut(), &disagreement) {
+        e.converged = false;
+    }
     Ok(CriticalStudy {
         nodes: nodes.to_vec(),
         branches,
         estimate,
+        deformation,
+        mode,
+        disagreement,
     })
+}
+
+/// The accuracy floor of D and of the null vector's shape at the fold: the extended system
+/// pins the fold's position along the branch to its step tolerance
+/// ([`crate::solve::fold_system::STEP_TOLERANCE`], 1e-7), and both are first-order in it
+/// (measured: D to 2e-9 across N = 16…48 for the Mooney sphere, the null vector's δb/δa to
+/// 3.5e-8 for the drop at λ = 0.1).
+pub const POINT_FLOOR: f64 = 1e-6;
+
+/// Why a converged Ω_c may still not be one fold: D at the fold or the null vector's shape
+/// not converging with it (item 4 of issue 11: two resolutions can agree on Ω at different
+/// points of a flat maximum).
+fn same_fold(
+    ca: Option<&MeshEstimate>,
+    deformation: Option<&MeshEstimate>,
+    mode: Option<&MeshEstimate>,
+) -> Option<String> {
+    if !ca.is_some_and(|e| e.converged) {
+        return None;
+    }
+    let check = |name: &str, e: Option<&MeshEstimate>| {
+        e.filter(|e| !e.converged).map(|e| {
+            format!(
+                "Ω_c converges but {name} at the fold does not (finest {:.6}, last change {:.1e})",
+                e.value, e.error
+            )
+        })
+    };
+    check("D", deformation).or_else(|| check("the null vector's shape δb/δa", mode))
 }
 
 #[cfg(test)]

@@ -9,8 +9,8 @@
 //!
 //! with `(G, S)` the linearised single layer ([`crate::bim::linearisation`]: one traversal of
 //! the panels) and `∂q/∂y` the Jacobian of the membrane load at the nodes, a local and spectral
-//! function of the positions, by central differences (2 × 2M mechanics evaluations, each
-//! O(M²), against the 2M velocity evaluations of a difference Jacobian); `∂v∞/∂y` by central
+//! function of the positions, by fourth-order central differences (4 × 2M mechanics
+//! evaluations, each O(M²), against the 2M velocity evaluations of a difference Jacobian); `∂v∞/∂y` by central
 //! differences too (exact for the linear imposed flows). The steady equations are a cheap,
 //! local function of (y, v) ([`crate::solve::steady`]): their Jacobian is their difference
 //! quotient at fixed v plus their (linear) v-part applied to ∂v/∂y.
@@ -40,10 +40,15 @@ use rayon::prelude::*;
 /// 8 bytes, 30 MB at N = 256).
 pub const MAX_LINEARISED_NODES: usize = 256;
 
-/// Central difference steps of the local functions, relative to max(|y_k|, 0.1).
-const LOCAL_STEP: f64 = 1e-7;
+/// Step of the differences of the local functions, relative to max(|y_k|, 0.1) and divided by
+/// M (a node displacement acts on the scale of the node spacing, ∝ 1/M), fourth-order central
+/// differences: the velocity Jacobian then agrees with the differences of whole evaluations to
+/// 2e-11 … 1.2e-10 of its largest entry (h·M = 2e-3: 1e-7 … 2e-7, truncation; 2e-6: 3e-10 …
+/// 2e-9, round-off; second-order differences at 1e-7 left 1e-9, which moved the fold's point
+/// along the flat branch of the Mooney sphere by 1e-6 in D).
+const LOCAL_STEP: f64 = 2e-4;
 
-/// Columns `k = 0..2M` of the central differences of `f` in the node positions y.
+/// Columns `k = 0..2M` of the fourth-order central differences of `f` in the node positions y.
 fn position_differences(
     y: &Meridian,
     rows: usize,
@@ -54,14 +59,16 @@ fn position_differences(
     let columns: Vec<Vec<f64>> = (0..2 * m)
         .into_par_iter()
         .map(|k| {
-            let h = LOCAL_STEP * base[k].abs().max(0.1);
+            let h = LOCAL_STEP * base[k].abs().max(0.1) / m as f64;
             let at = |d: f64| {
                 let mut v = base.clone();
                 v[k] += d;
                 f(&Meridian::from_vector(&v, m))
             };
-            let (p, n) = (at(h), at(-h));
-            p.iter().zip(&n).map(|(a, b)| (a - b) / (2.0 * h)).collect()
+            let (p1, n1, p2, n2) = (at(h), at(-h), at(2.0 * h), at(-2.0 * h));
+            (0..p1.len())
+                .map(|i| (8.0 * (p1[i] - n1[i]) - (p2[i] - n2[i])) / (12.0 * h))
+                .collect()
         })
         .collect();
     Mat::from_fn(rows, 2 * m, |i, k| columns[k][i])
@@ -112,7 +119,7 @@ fn right_hand_side_jacobian(problem: &Problem, y: &Meridian, ca: f64) -> Mat<f64
     let flow = problem.flow();
     for i in 0..m {
         let (x, r) = (y.x[i], y.r[i]);
-        let (hx, hr) = (LOCAL_STEP * x.abs().max(0.1), LOCAL_STEP * r.abs().max(0.1));
+        let (hx, hr) = (1e-6 * x.abs().max(0.1), 1e-6 * r.abs().max(0.1));
         let ((px, pr), (nx, nr)) = (flow.velocity(x + hx, r), flow.velocity(x - hx, r));
         j[(i, i)] += (px - nx) / (2.0 * hx);
         j[(m + i, i)] += (pr - nr) / (2.0 * hx);

@@ -6,6 +6,7 @@ pub mod bounds;
 pub mod budget;
 pub mod continuation;
 pub mod fold;
+pub mod fold_system;
 pub mod jacobian;
 pub mod newton;
 pub mod rkc;

@@ -152,7 +152,7 @@ pub(crate) fn equations_velocity_part(
 /// velocity where the problem has one ([`crate::solve::jacobian`]), by forward differences of
 /// the whole residual otherwise. Once `deadline` has passed the remaining columns of the
 /// differences are NaN (Newton then stops on the deadline).
-fn jacobian(
+pub(crate) fn jacobian(
     problem: &Problem,
     w: &[f64],
     res: &[f64],
@@ -220,6 +220,12 @@ pub(crate) fn multiplier_and_ca_columns(
         j[(i, 2 * m + 1)] = *d;
     }
 }
+
+/// Largest volume multiplier |μ| of an accepted steady state. At an exact steady state μ = 0;
+/// the discrete flux of the single layer leaves 1e-12 … 1e-9 on smooth shapes. A converged
+/// root with a larger μ is spurious: at N = 8 (Ω = 0.03) Newton from the sphere can reach one
+/// with μ = −2.2e-2 and an unstable mode.
+pub const MAX_MULTIPLIER: f64 = 1e-3;
 
 /// An extra scalar equation `e(w) = 0` that frees Ω (continuation).
 pub type Extra<'a> = &'a (dyn Fn(&[f64]) -> f64 + Sync);
@@ -350,6 +356,11 @@ pub fn newton_near(
         // deadline.
         _ => jacobian(problem, &w, &r[..n], &r[size..], &Deadline::none()),
     };
+    if w[2 * m].abs() > MAX_MULTIPLIER {
+        return Err(CapsimError::SpuriousRoot {
+            multiplier: w[2 * m],
+        });
+    }
     Ok(SteadyState {
         unknowns: SteadyUnknowns::from_vector(&w, m),
         residuals: report.residuals,
