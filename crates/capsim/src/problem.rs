@@ -10,7 +10,7 @@
 //! velocity is the right-hand side of the second-kind equation with the double layer,
 //! `(1+λ)/2 u − (1−λ) DL[u] = v∞ + S[q]/Ω`, solved by [`crate::bim::double_layer`].
 
-use crate::bim::discretization::{Discretization, LoadSymmetry, QuadratureOptions};
+use crate::bim::discretization::{Discretization, QuadratureOptions};
 use crate::bim::double_layer::viscosity_ratio_solve;
 use crate::bim::panel::single_layer_velocity;
 use crate::bim::spectral::Parity;
@@ -423,20 +423,10 @@ impl Problem {
         }
     }
 
-    /// Enclosed volume `π ∫₀^π r² (−x_t) dt` and surface area `2π ∫₀^π r |x_t| dt` of the
-    /// meridian, by the panel quadrature.
+    /// Enclosed volume and surface area of the meridian
+    /// ([`Discretization::volume_and_area`]).
     pub fn volume_and_area(&self, m: &Meridian) -> (f64, f64) {
-        let zeros = vec![0.0; m.len()];
-        let s = self
-            .disc
-            .regular_samples([&m.x, &m.r, &zeros, &zeros], LoadSymmetry::ForeAft);
-        let w = self.disc.regular_weights();
-        let (mut v, mut a) = (0.0, 0.0);
-        for q in 0..s.x.len() {
-            a += w[q] * s.r[q] * s.metric[q];
-            v += w[q] * s.r[q] * s.r[q] * s.axial_rate[q];
-        }
-        (-PI * v, 2.0 * PI * a)
+        self.disc.volume_and_area(&m.x, &m.r)
     }
 
     /// Enclosed volume.

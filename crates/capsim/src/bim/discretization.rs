@@ -214,6 +214,8 @@ pub struct Discretization {
     ends_sin_odd: Matrix,
     /// Interpolation rows to every sample (values, label derivatives), built on first use.
     interpolation: [std::sync::OnceLock<InterpolationTables>; 2],
+    /// The arclength quadrature of the quarter meridian, built on first use.
+    arclength: std::sync::OnceLock<ArclengthTable>,
 }
 
 impl Discretization {
@@ -276,6 +278,7 @@ impl Discretization {
             group_weights,
             coefficients,
             interpolation: Default::default(),
+            arclength: Default::default(),
         }
     }
 
@@ -322,6 +325,53 @@ impl Discretization {
     /// derivatives (d = 1), computed once.
     pub(crate) fn interpolation_tables(&self, d: usize) -> &InterpolationTables {
         self.interpolation[d].get_or_init(|| InterpolationTables::new(self, d))
+    }
+
+    /// The arclength from the pole at the pole, at each node (pole → equator) and at the
+    /// equator (M + 2 values) of the meridian through the nodes (x, r): a 12-point
+    /// Gauss–Legendre rule on each interval between them applied to the spectral metric
+    /// `|(x_t, r_t)|`.
+    pub fn cumulative_arclength(&self, x: &[f64], r: &[f64]) -> Vec<f64> {
+        let table = self.arclength.get_or_init(|| ArclengthTable::new(self));
+        let (xt, rt) = (table.dx.apply(x), table.dr.apply(r));
+        let mut cumulative = vec![0.0];
+        for interval in 0..=self.nodes {
+            let points = interval * table.points..(interval + 1) * table.points;
+            let length: f64 = points.map(|q| table.weights[q] * xt[q].hypot(rt[q])).sum();
+            cumulative.push(cumulative[interval] + length);
+        }
+        cumulative
+    }
+
+    /// Enclosed volume `2π ∫₀^{π/2} r² (−x_t) dt` and area `4π ∫₀^{π/2} r |(x_t, r_t)| dt` of the
+    /// meridian through the nodes (x, r), by the quadrature of
+    /// [`Discretization::cumulative_arclength`].
+    pub fn volume_and_area(&self, x: &[f64], r: &[f64]) -> (f64, f64) {
+        let table = self.arclength.get_or_init(|| ArclengthTable::new(self));
+        let (xt, rt, rv) = (table.dx.apply(x), table.dr.apply(r), table.r.apply(r));
+        let (mut v, mut a) = (0.0, 0.0);
+        for q in 0..rv.len() {
+            v -= table.weights[q] * rv[q] * rv[q] * xt[q];
+            a += table.weights[q] * rv[q] * xt[q].hypot(rt[q]);
+        }
+        (2.0 * PI * v, 4.0 * PI * a)
+    }
+
+    /// The gradient of [`Discretization::volume_and_area`]'s volume in the nodal positions,
+    /// `[∂V/∂x; ∂V/∂r]` (exact for the quadrature).
+    pub fn volume_gradient(&self, x: &[f64], r: &[f64]) -> Vec<f64> {
+        let table = self.arclength.get_or_init(|| ArclengthTable::new(self));
+        let (xt, rv) = (table.dx.apply(x), table.r.apply(r));
+        let m = self.nodes;
+        let mut g = vec![0.0; 2 * m];
+        for q in 0..rv.len() {
+            let w = 2.0 * PI * table.weights[q];
+            for j in 0..m {
+                g[j] -= w * rv[q] * rv[q] * table.dx.get(q, j);
+                g[m + j] -= 2.0 * w * rv[q] * xt[q] * table.r.get(q, j);
+            }
+        }
+        g
     }
 
     /// Number of material points on the quarter meridian, M.
@@ -418,6 +468,43 @@ impl Discretization {
             self.coefficients(pr, gr),
         ];
         sample(labels, &coef, symmetry)
+    }
+}
+
+/// The arclength quadrature: 12 Gauss points on each of the M + 1 intervals between the pole,
+/// the nodes and the equator, their weights and the label-derivative rows of x and r there.
+#[derive(Debug, Clone)]
+struct ArclengthTable {
+    dx: Matrix,
+    dr: Matrix,
+    /// Value rows of r (for the volume and the area).
+    r: Matrix,
+    weights: Vec<f64>,
+    points: usize,
+}
+
+impl ArclengthTable {
+    fn new(disc: &Discretization) -> Self {
+        let rule = GaussRule::new(12);
+        let mut breaks = vec![0.0];
+        breaks.extend(disc.labels.iter().copied());
+        breaks.push(PI / 2.0);
+        let (mut labels, mut weights) = (vec![], vec![]);
+        for w in breaks.windows(2) {
+            let h = w[1] - w[0];
+            for j in 0..rule.len() {
+                labels.push(w[0] + h * rule.nodes[j]);
+                weights.push(h * rule.weights[j]);
+            }
+        }
+        let m = disc.nodes;
+        ArclengthTable {
+            dx: evaluation_matrix(Parity::CosOdd, m, &labels, 1),
+            dr: evaluation_matrix(Parity::SinOdd, m, &labels, 1),
+            r: evaluation_matrix(Parity::SinOdd, m, &labels, 0),
+            weights,
+            points: rule.len(),
+        }
     }
 }
 

@@ -39,6 +39,15 @@ pub(crate) struct AllSamples {
 
 impl AllSamples {
     pub(crate) fn of(disc: &Discretization, nodal: [&[f64]; 4], symmetry: LoadSymmetry) -> Self {
+        if symmetry == LoadSymmetry::ForeAft && disc.nodes() <= TABULATED_NODES {
+            let sets = [SampleSet::Regular, SampleSet::Singular, SampleSet::Groups];
+            let [regular, singular, groups] = sets.map(|set| tabulated(disc, set, nodal));
+            return AllSamples {
+                regular,
+                singular,
+                groups,
+            };
+        }
         AllSamples {
             regular: disc.regular_samples(nodal, symmetry),
             singular: disc.singular_samples(nodal, symmetry),
@@ -52,6 +61,35 @@ impl AllSamples {
             SampleSet::Singular => &self.singular,
             SampleSet::Groups => &self.groups,
         }
+    }
+}
+
+/// Largest resolution whose samples come from the interpolation tables
+/// ([`crate::bim::tables`]) rather than from summing the series at every sample: the tables
+/// cost O(samples · M²) once and 6 · samples · M multiply-adds per evaluation, the series
+/// 8 · samples · M plus two sine–cosine pairs per sample.
+pub const TABULATED_NODES: usize = 64;
+
+/// The samples of a set through the interpolation tables (a fore-aft symmetric density).
+fn tabulated(disc: &Discretization, set: SampleSet, nodal: [&[f64]; 4]) -> Samples {
+    let [x, r, gx, gr] = nodal;
+    let (values, rates) = (disc.interpolation_tables(0), disc.interpolation_tables(1));
+    let axial_rate = rates.apply(set, 0, x);
+    let radial_rate = rates.apply(set, 1, r);
+    let metric: Vec<f64> = axial_rate
+        .iter()
+        .zip(&radial_rate)
+        .map(|(a, b)| a.hypot(*b))
+        .collect();
+    let scaled = |g: Vec<f64>| g.iter().zip(&metric).map(|(g, l)| g * l).collect();
+    Samples {
+        x: values.apply(set, 0, x),
+        r: values.apply(set, 1, r),
+        fx: scaled(values.apply(set, 0, gx)),
+        fr: scaled(values.apply(set, 1, gr)),
+        metric,
+        axial_rate,
+        radial_rate,
     }
 }
 

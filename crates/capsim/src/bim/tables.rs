@@ -30,6 +30,20 @@ impl InterpolationTables {
         self.nodes
     }
 
+    /// The products of the rows of a set with nodal values of the axial class (0) or the
+    /// radial class (1): the field (or its label derivative) at every sample of the set.
+    pub(crate) fn apply(&self, set: SampleSet, class: usize, values: &[f64]) -> Vec<f64> {
+        let k = match set {
+            SampleSet::Regular => 0,
+            SampleSet::Singular => 1,
+            SampleSet::Groups => 2,
+        };
+        self.sets[k][class]
+            .chunks_exact(self.nodes)
+            .map(|row| row.iter().zip(values).map(|(a, b)| a * b).sum())
+            .collect()
+    }
+
     /// The row of sample q of a set, axial class (0) or radial class (1).
     pub(crate) fn row(&self, set: SampleSet, class: usize, q: usize) -> &[f64] {
         let k = match set {

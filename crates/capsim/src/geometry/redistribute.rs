@@ -59,20 +59,16 @@ impl Series {
             b: disc.coefficients(Parity::SinOdd, &meridian.r),
         }
     }
+}
 
-    /// Breakpoints 0, t_0, …, t_{M−1}, π/2 and the cumulative arclength from the pole at each.
-    fn cumulative(&self, labels: &[f64]) -> (Vec<f64>, Vec<f64>) {
-        let rule = GaussRule::new(12);
-        let mut breaks = vec![0.0];
-        breaks.extend(labels.iter().copied());
-        breaks.push(PI / 2.0);
-        let mut cumulative = vec![0.0];
-        for w in breaks.windows(2) {
-            let last = *cumulative.last().expect("non-empty");
-            cumulative.push(last + self.length(&rule, w[0], w[1]));
-        }
-        (breaks, cumulative)
-    }
+/// Breakpoints 0, t_0, …, t_{M−1}, π/2 and the cumulative arclength from the pole at each
+/// ([`crate::bim::discretization::Discretization::cumulative_arclength`]).
+fn cumulative(problem: &Problem, meridian: &Meridian) -> (Vec<f64>, Vec<f64>) {
+    let disc = problem.discretization();
+    let mut breaks = vec![0.0];
+    breaks.extend(disc.labels().iter().copied());
+    breaks.push(PI / 2.0);
+    (breaks, disc.cumulative_arclength(&meridian.x, &meridian.r))
 }
 
 /// Arclength fractions `s(t_j)/L` of the nodes (s from the pole, L the quarter length) and the
@@ -80,7 +76,7 @@ impl Series {
 /// steady drop.
 pub fn arclength_fractions(problem: &Problem, meridian: &Meridian) -> (Vec<f64>, Vec<f64>) {
     let labels = problem.discretization().labels();
-    let (_, cumulative) = Series::of(problem, meridian).cumulative(labels);
+    let (_, cumulative) = cumulative(problem, meridian);
     let total = *cumulative.last().expect("non-empty");
     let alpha = problem.shape().clustering;
     let target = labels
@@ -96,7 +92,7 @@ pub fn redistribute(problem: &Problem, meridian: &Meridian) -> Meridian {
     let labels = problem.discretization().labels();
     let series = Series::of(problem, meridian);
     let rule = GaussRule::new(12);
-    let (breaks, cumulative) = series.cumulative(labels);
+    let (breaks, cumulative) = cumulative(problem, meridian);
     let total = *cumulative.last().expect("non-empty");
     let alpha = problem.shape().clustering;
     let mut xn = Vec::with_capacity(labels.len());

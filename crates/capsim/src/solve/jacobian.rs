@@ -157,6 +157,12 @@ pub(crate) fn steady_jacobian(problem: &Problem, w: &[f64], dca: &[f64]) -> Opti
             j[(i, k)] = local[(i, k)] + through_v[i];
         }
     }
+    // The volume row: exact.
+    let gradient = disc.volume_gradient(&u.meridian.x, &u.meridian.r);
+    let v0 = problem.reference_volume();
+    for (k, g) in gradient.iter().enumerate() {
+        j[(2 * m, k)] = g / v0;
+    }
     multiplier_and_ca_columns(problem, w, dca, &mut j);
     Some(j)
 }

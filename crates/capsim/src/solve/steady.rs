@@ -94,13 +94,20 @@ pub fn residual(problem: &Problem, w: &[f64]) -> (Vec<f64>, Vec<f64>) {
     let (sx, sr) = &ev.membrane_velocity;
     let dv_dca: Vec<f64> = sx.iter().chain(sr).map(|v| c2 * v).collect();
     let geometry = &ev.geometry;
-    let res = equations(problem, &u.meridian, geometry, u.multiplier, &velocity);
+    let mut res = equations(problem, &u.meridian, geometry, u.multiplier, &velocity);
+    res[2 * m] = relative_volume_change(problem, &u.meridian);
     let dca = equations_velocity_part(problem, geometry, &dv_dca);
     (res, dca)
 }
 
-/// The steady equations at the nodes y with multiplier μ, given the nodal velocity
-/// `[v_x; v_r]` (the cheap, local part of the residual: normals, gauge and volume).
+/// The relative volume change `(V(y) − V₀)/V₀`, the last steady equation.
+pub(crate) fn relative_volume_change(problem: &Problem, y: &Meridian) -> f64 {
+    let v0 = problem.reference_volume();
+    (problem.volume(y) - v0) / v0
+}
+
+/// The steady equations but the volume (left 0) at the nodes y with multiplier μ, given the
+/// nodal velocity `[v_x; v_r]` (the cheap, local part of the residual: normals and gauge).
 pub(crate) fn equations(
     problem: &Problem,
     y: &Meridian,
@@ -123,8 +130,6 @@ pub(crate) fn equations(
             res[m + j] += mu * nr;
         }
     }
-    let v0 = problem.reference_volume();
-    res[2 * m] = (problem.volume(y) - v0) / v0;
     res
 }
 
