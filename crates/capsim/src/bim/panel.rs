@@ -66,9 +66,11 @@ impl AllSamples {
 
 /// Largest resolution whose samples come from the interpolation tables
 /// ([`crate::bim::tables`]) rather than from summing the series at every sample: the tables
-/// cost O(samples · M²) once and 6 · samples · M multiply-adds per evaluation, the series
-/// 8 · samples · M plus two sine–cosine pairs per sample.
-pub const TABULATED_NODES: usize = 64;
+/// cost O(samples · M²) once and 6 · samples · M multiply-adds per evaluation (memory-bound),
+/// the series 8 · samples · M plus two sine–cosine pairs per sample. Measured, one whole
+/// evaluation with tables against series (interleaved, median of 40): 0.84 at N = 16, 0.95 at
+/// 32, 1.09 at 48, 1.18 at 64.
+pub const TABULATED_NODES: usize = 32;
 
 /// The samples of a set through the interpolation tables (a fore-aft symmetric density).
 fn tabulated(disc: &Discretization, set: SampleSet, nodal: [&[f64]; 4]) -> Samples {
