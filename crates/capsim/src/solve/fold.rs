@@ -631,9 +631,17 @@ pub fn critical_study(
 /// 3.5e-8 for the drop at λ = 0.1).
 pub const POINT_FLOOR: f64 = 1e-6;
 
+/// Largest change of D or of the null vector's shape δb/δa at the fold between the two finest
+/// resolutions (relative to max(|value|, 1)) that can still be the same fold when the changes
+/// do not shrink. D and the null vector converge more slowly than Ω_c (first order in the
+/// fold's position, Ω second order): at N = 16, 20, 24 the oblate spheroid 0.75 and the C¹ slug
+/// 1.33 change D by 1.5e-4 and 2.4e-4 and δb/δa by 6e-5 without a clear order while Ω_c
+/// converges; the old refinement's wrong folds (issue 11) differed in the third digit of D.
+pub const SAME_FOLD_TOLERANCE: f64 = 1e-3;
+
 /// Why a converged Ω_c may still not be one fold: D at the fold or the null vector's shape
-/// not converging with it (item 4 of issue 11: two resolutions can agree on Ω at different
-/// points of a flat maximum).
+/// changing by more than [`SAME_FOLD_TOLERANCE`] without converging (item 4 of issue 11: two
+/// resolutions can agree on Ω at different points of a flat maximum).
 fn same_fold(
     ca: Option<&MeshEstimate>,
     deformation: Option<&MeshEstimate>,
@@ -643,9 +651,11 @@ fn same_fold(
         return None;
     }
     let check = |name: &str, e: Option<&MeshEstimate>| {
-        e.filter(|e| !e.converged).map(|e| {
+        let apart = |e: &MeshEstimate| e.error > SAME_FOLD_TOLERANCE * e.value.abs().max(1.0);
+        e.filter(|e| !e.converged && apart(e)).map(|e| {
             format!(
-                "Ω_c converges but {name} at the fold does not (finest {:.6}, last change {:.1e})",
+                "Ω_c converges but {name} at the fold does not (finest {:.6}, last change {:.1e}): \
+                 the resolutions may have found different points",
                 e.value, e.error
             )
         })
@@ -656,6 +666,22 @@ fn same_fold(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_fold_whose_d_wanders_is_not_the_same_fold() {
+        let nodes = [16, 20, 24];
+        let ca = MeshEstimate::from_sequence(&nodes, &[0.0381, 0.038101, 0.0381011], true);
+        // D changing in the third digit without converging: different points.
+        let wandering = MeshEstimate::with_floor(&nodes, &[0.573, 0.575, 0.572], true, 1e-6);
+        let verdict = same_fold(ca.as_ref(), wandering.as_ref(), None);
+        assert!(verdict.is_some_and(|v| v.contains("D at the fold")));
+        // D still changing slowly, by 1.5e-4 (the oblate spheroid at N ≤ 24): the same fold.
+        let slow = MeshEstimate::with_floor(&nodes, &[0.8349, 0.83505, 0.8349], true, 1e-6);
+        assert_eq!(same_fold(ca.as_ref(), slow.as_ref(), None), None);
+        // Ω_c itself not converged: its own verdict says so.
+        let wild = MeshEstimate::from_sequence(&nodes, &[0.03, 0.04, 0.02], true);
+        assert_eq!(same_fold(wild.as_ref(), wandering.as_ref(), None), None);
+    }
 
     #[test]
     fn geometric_convergence_gives_a_contracting_estimate() {
