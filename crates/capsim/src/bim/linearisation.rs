@@ -205,7 +205,7 @@ pub fn single_layer_linearisation(
 
 /// The linearised double layer `DL[u]` ([`crate::bim::double_layer`]) at the meridian through
 /// (x, r) for the nodal velocity (u_x, u_r): `(G, K)` as in [`single_layer_linearisation`]
-/// (`G = ∂DL[u]/∂y` at fixed nodal u, K the matrix of u ↦ DL[u]).
+/// (`G = ∂DL[u]/∂y` at fixed nodal u, K the matrix of `u ↦ DL[u]`).
 pub fn double_layer_linearisation(
     disc: &Discretization,
     x: &[f64],
