@@ -63,8 +63,9 @@ fn the_linearised_velocity_is_the_derivative_of_the_evaluation() {
     ] {
         let e = jacobian_error(&common::sphere(law, 0.05, nodes));
         println!("{} N = {nodes}: relative error {e:.1e}", law.name());
-        // Reached: 1.7e-11 … 1.2e-10 (near the differences' own accuracy).
-        assert!(e < 1e-9, "{} N = {nodes}: {e:e}", law.name());
+        // Reached: 3.6e-11 … 3.0e-10 (near the differences' own accuracy: their stencils
+        // cross the kernels' branch switches, the linearisation's do not).
+        assert!(e < 3e-9, "{} N = {nodes}: {e:e}", law.name());
     }
 }
 
@@ -85,7 +86,8 @@ fn at_any_viscosity_ratio_too() {
         .unwrap();
         let e = jacobian_error(&p);
         println!("{} λ = {lambda}: relative error {e:.1e}", law.name());
-        // Reached: 8.8e-11 … 2.8e-9 (the drops: the double layer's part, not traced further).
+        // Reached: 3.0e-11 … 8.6e-10 (2.8e-9 before the kernels' difference stencils were kept
+        // on one branch).
         assert!(e < 1e-8, "{} λ = {lambda}: {e:e}", law.name());
     }
 }

@@ -16,10 +16,18 @@ const NEAR_SINGULAR_M1: f64 = 0.1;
 /// For `m1 < 1e-100` (only reached at coincident points, which the quadrature never samples)
 /// the asymptotic forms `K ≈ ln(4/√m1)`, `E ≈ 1` are returned.
 pub fn complete_elliptic_from_m1(m1: f64) -> (f64, f64) {
+    complete_elliptic_on_branch(m1, m1 < NEAR_SINGULAR_M1)
+}
+
+/// [`complete_elliptic_from_m1`] with the branch chosen by the caller (`near`: the Bulirsch
+/// routines, else `ellipke`), both accurate on either side of the switch: a difference stencil
+/// that straddles the switch stays on one branch (the two agree to 1e-13, which a step of
+/// 1e-5 would turn into 1e-8 in a derivative).
+pub fn complete_elliptic_on_branch(m1: f64, near: bool) -> (f64, f64) {
     if m1 < 1e-100 {
         return ((4.0 / m1.sqrt()).ln(), 1.0);
     }
-    if m1 < NEAR_SINGULAR_M1 {
+    if near {
         let kc = m1.sqrt();
         let k = ellip::cel1(kc).unwrap_or_else(|_| (4.0 / kc).ln());
         let e = ellip::cel2(kc, 1.0, m1).unwrap_or(1.0);
@@ -27,6 +35,11 @@ pub fn complete_elliptic_from_m1(m1: f64) -> (f64, f64) {
     } else {
         ellip::ellipke(1.0 - m1).unwrap_or((f64::NAN, f64::NAN))
     }
+}
+
+/// The branch [`complete_elliptic_from_m1`] takes at m1.
+pub fn near_branch(m1: f64) -> bool {
+    m1 < NEAR_SINGULAR_M1
 }
 
 /// Coefficients of `ln(1/√m1)` in the expansions of K and E about `m1 = 0`:

@@ -27,8 +27,8 @@
 //! accumulated in one traversal of the panels, like the double layer's matrix.
 
 use crate::bim::discretization::{Discretization, LoadSymmetry};
-use crate::bim::kernels::stokeslet::{ring_stokeslet, ring_stokeslet_log_part};
-use crate::bim::kernels::stresslet::{ring_stresslet, ring_stresslet_log_part};
+use crate::bim::kernels::stokeslet::{self, ring_stokeslet_log_part};
+use crate::bim::kernels::stresslet::{self, ring_stresslet, ring_stresslet_log_part};
 use crate::bim::kernels::{Block, RingKernel, Stokeslet, Stresslet};
 use crate::bim::panel::{visit, AllSamples, SampleSet, Sink};
 use crate::bim::tables::InterpolationTables;
@@ -84,7 +84,13 @@ impl Linearisable for Stokeslet {
         if log {
             central_gradient(|xh, s0, s| ring_stokeslet_log_part(0.0, s0, xh, s), at, h)
         } else {
-            central_gradient(|xh, s0, s| ring_stokeslet(0.0, s0, xh, s), at, h)
+            // The whole stencil on the centre's branch (see `complete_elliptic_on_branch`).
+            let b = stokeslet::branch(x0, s0, x, s);
+            central_gradient(
+                |xh, s0, s| stokeslet::ring_stokeslet_on(0.0, s0, xh, s, b),
+                at,
+                h,
+            )
         }
     }
 
@@ -103,7 +109,12 @@ impl Linearisable for Stresslet {
                 h,
             )
         } else {
-            central_gradient(|xh, s0, s| ring_stresslet(0.0, s0, xh, s, n.0, n.1), at, h)
+            let b = stresslet::branch(x0, s0, x, s);
+            central_gradient(
+                |xh, s0, s| stresslet::ring_stresslet_on(0.0, s0, xh, s, n, b),
+                at,
+                h,
+            )
         }
     }
 

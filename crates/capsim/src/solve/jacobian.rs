@@ -43,7 +43,7 @@ pub const MAX_LINEARISED_NODES: usize = 256;
 /// Step of the differences of the local functions, relative to max(|y_k|, 0.1) and divided by
 /// M (a node displacement acts on the scale of the node spacing, ∝ 1/M), fourth-order central
 /// differences: the velocity Jacobian then agrees with the differences of whole evaluations to
-/// 2e-11 … 1.2e-10 of its largest entry (h·M = 2e-3: 1e-7 … 2e-7, truncation; 2e-6: 3e-10 …
+/// 4e-11 … 3e-10 of its largest entry (h·M = 2e-3: 1e-7 … 2e-7, truncation; 2e-6: 3e-10 …
 /// 2e-9, round-off; second-order differences at 1e-7 left 1e-9, which moved the fold's point
 /// along the flat branch of the Mooney sphere by 1e-6 in D).
 const LOCAL_STEP: f64 = 2e-4;

@@ -146,6 +146,35 @@ fn combine(af: &Block, ae: &Block, f: f64, e: f64) -> Block {
     m
 }
 
+/// Which formula [`ring_stokeslet`] uses at a pair off the axis: the azimuthal quadrature
+/// (small m) or the closed form, and there the branch of the elliptic integrals.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Branch {
+    quadrature: bool,
+    near: bool,
+}
+
+/// The branch of [`ring_stokeslet`] at a pair with σ, σ₀ > 0.
+pub(crate) fn branch(x0: f64, s0: f64, x: f64, s: f64) -> Branch {
+    let pair = Pair::new(x0, s0, x, s);
+    Branch {
+        quadrature: 4.0 * s * s0 / pair.den < SMALL_M,
+        near: crate::bim::elliptic::near_branch(pair.rh2 / pair.den),
+    }
+}
+
+/// [`ring_stokeslet`] at a pair with σ, σ₀ > 0 on the given branch (for difference stencils).
+pub(crate) fn ring_stokeslet_on(x0: f64, s0: f64, x: f64, s: f64, b: Branch) -> Block {
+    let pair = Pair::new(x0, s0, x, s);
+    if b.quadrature {
+        return pair.by_azimuthal_quadrature();
+    }
+    let m1 = pair.rh2 / pair.den;
+    let (f, e) = crate::bim::elliptic::complete_elliptic_on_branch(m1, b.near);
+    let (af, ae) = pair.coefficients();
+    combine(&af, &ae, f, e)
+}
+
 /// Ring Stokeslet `M_αβ(x₀, σ₀; x, σ)` (see the module docs), for any pair with `σ ≥ 0`,
 /// `σ₀ ≥ 0` that is not coincident. Exact axis limit when `σ₀ = 0`.
 pub fn ring_stokeslet(x0: f64, s0: f64, x: f64, s: f64) -> Block {

@@ -53,7 +53,7 @@
 //! ([`ring_stresslet_log_part`]; the series converges for β < 1).
 
 use super::stokeslet::Block;
-use crate::bim::elliptic::complete_elliptic_from_m1;
+use crate::bim::elliptic::complete_elliptic_on_branch;
 use std::f64::consts::PI;
 
 /// Below this m₁ the closed forms in K and E give the `H_k` (checked against 40-digit
@@ -108,9 +108,9 @@ impl Pair {
 
     /// `[H0, H1, H2, H3]` in closed form (see the module docs), accurate while m₁ ≤
     /// [`CLOSED_FORM_M1`].
-    fn integrals_closed(&self) -> [f64; 4] {
+    fn integrals_closed(&self, near: bool) -> [f64; 4] {
         let m1 = self.rho2 / self.den;
-        let (k, e) = complete_elliptic_from_m1(m1);
+        let (k, e) = complete_elliptic_on_branch(m1, near);
         let p = 4.0 / (self.den * self.den * self.den.sqrt());
         let m = 1.0 - m1;
         [
@@ -123,8 +123,22 @@ impl Pair {
     }
 
     fn integrals(&self) -> [f64; 4] {
-        if self.rho2 / self.den < CLOSED_FORM_M1 {
-            return self.integrals_closed();
+        self.integrals_on(self.branch())
+    }
+
+    /// The branch of [`Pair::integrals`]: the closed forms and there the elliptic branch, or
+    /// the trapezoidal rule.
+    fn branch(&self) -> Branch {
+        let m1 = self.rho2 / self.den;
+        Branch {
+            closed: m1 < CLOSED_FORM_M1,
+            near: crate::bim::elliptic::near_branch(m1),
+        }
+    }
+
+    fn integrals_on(&self, b: Branch) -> [f64; 4] {
+        if b.closed {
+            return self.integrals_closed(b.near);
         }
         let m = 4.0 * self.s * self.s0 / self.den;
         let band = usize::from(m > TRAPEZOID_BANDS[0].0);
@@ -211,6 +225,31 @@ fn trapezoid_rules() -> &'static [Vec<(f64, f64)>] {
             })
             .collect()
     })
+}
+
+/// Which formula [`ring_stresslet`] uses at a pair (for difference stencils).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Branch {
+    closed: bool,
+    near: bool,
+}
+
+/// The branch of [`ring_stresslet`] at a pair.
+pub(crate) fn branch(x0: f64, s0: f64, x: f64, s: f64) -> Branch {
+    Pair::new(x0, s0, x, s).branch()
+}
+
+/// [`ring_stresslet`] on the given branch.
+pub(crate) fn ring_stresslet_on(
+    x0: f64,
+    s0: f64,
+    x: f64,
+    s: f64,
+    n: (f64, f64),
+    b: Branch,
+) -> Block {
+    let pair = Pair::new(x0, s0, x, s);
+    pair.contract(pair.integrals_on(b), n.0, n.1)
 }
 
 /// Ring stresslet contracted with the source normal, `[[Q_xβγ n_γ], [Q_σβγ n_γ]]` (rows α, columns
@@ -340,7 +379,7 @@ mod tests {
         let pair = Pair::new(0.0, 1.0, xh, 1.0);
         let band = TRAPEZOID_BANDS.len() - 1;
         let (a, b) = (
-            pair.integrals_closed(),
+            pair.integrals_closed(true),
             pair.integrals_by(&trapezoid_rules()[band]),
         );
         for k in 0..4 {
