@@ -1,13 +1,12 @@
 //! Diagnostic: eigenvalues of the semi-discrete dynamics dy/dt = v(y) of a capsule along its
-//! transient (the default problem), by a forward-difference Jacobian: the unstable ones with the
+//! transient (the default problem), from the linearised velocity: the unstable ones with the
 //! node where their eigenvector peaks.
 //!
 //! Run: `cargo run --release --example transient_spectrum -- N T`
-use capsim::geometry::meridian::Meridian;
 use capsim::geometry::shape::Shape;
 use capsim::problem::{LawSpec, ProblemSpec};
+use capsim::solve::jacobian::velocity_jacobian;
 use capsim::solve::transient::{run_transient, TransientOptions};
-use faer::Mat;
 
 fn main() -> Result<(), capsim::CapsimError> {
     let args: Vec<String> = std::env::args().collect();
@@ -22,25 +21,10 @@ fn main() -> Result<(), capsim::CapsimError> {
     };
     let run = run_transient(&problem, &opts, &mut |_| {});
     let m = problem.nodes();
-    let y = run.meridian.to_vector();
-    let v = |y: &[f64]| {
-        let ev = problem.evaluate(&Meridian::from_vector(y, m));
-        ev.velocity_x
-            .into_iter()
-            .chain(ev.velocity_r)
-            .collect::<Vec<f64>>()
+    let Some(jac) = velocity_jacobian(&problem, &run.meridian, problem.capillary_number()) else {
+        eprintln!("no linearised velocity above N = 256");
+        return Ok(());
     };
-    let v0 = v(&y);
-    let eps = 1e-7;
-    let mut jac = Mat::<f64>::zeros(2 * m, 2 * m);
-    for k in 0..2 * m {
-        let mut yp = y.clone();
-        yp[k] += eps;
-        let vp = v(&yp);
-        for i in 0..2 * m {
-            jac[(i, k)] = (vp[i] - v0[i]) / eps;
-        }
-    }
     let Ok(eig) = jac.eigen() else {
         eprintln!("the eigensolver failed on the {0}×{0} Jacobian", 2 * m);
         return Ok(());

@@ -298,6 +298,17 @@ pub struct Evaluation {
     pub membrane_velocity: (Vec<f64>, Vec<f64>),
 }
 
+impl Evaluation {
+    /// The nodal velocity as one vector `[v_x; v_r]`.
+    pub fn velocity(&self) -> Vec<f64> {
+        self.velocity_x
+            .iter()
+            .chain(&self.velocity_r)
+            .copied()
+            .collect()
+    }
+}
+
 impl Problem {
     /// The specification it was built from.
     pub fn spec(&self) -> &ProblemSpec {

@@ -28,7 +28,8 @@ use crate::bim::double_layer::{deflation, viscosity_ratio_operator};
 use crate::bim::linearisation::{double_layer_linearisation, single_layer_linearisation};
 use crate::geometry::meridian::Meridian;
 use crate::geometry::Geometry;
-use crate::problem::Problem;
+use crate::mechanics::MembraneState;
+use crate::problem::{Evaluation, Problem};
 use crate::solve::steady::{
     equations, equations_velocity_part, multiplier_and_ca_columns, SteadyUnknowns,
 };
@@ -77,23 +78,27 @@ fn position_differences(
 /// ∂v/∂y at the nodes y and capillary number `ca`, 2M × 2M on `[X; R]` (see the module docs),
 /// or `None` where the linearisation does not apply (N > [`MAX_LINEARISED_NODES`]).
 pub fn velocity_jacobian(problem: &Problem, y: &Meridian, ca: f64) -> Option<Mat<f64>> {
-    let m = problem.nodes();
-    if m > MAX_LINEARISED_NODES {
+    if problem.nodes() > MAX_LINEARISED_NODES {
         return None;
     }
-    let right_hand_side = right_hand_side_jacobian(problem, y, ca);
+    Some(linearised_velocity(
+        problem,
+        y,
+        ca,
+        &problem.evaluate_at(y, ca),
+    ))
+}
+
+/// [`velocity_jacobian`] with the evaluation `ev` at (y, ca) already done.
+fn linearised_velocity(problem: &Problem, y: &Meridian, ca: f64, ev: &Evaluation) -> Mat<f64> {
+    let m = problem.nodes();
+    let right_hand_side = right_hand_side_jacobian(problem, y, ca, &ev.membrane);
     let lambda = problem.spec().viscosity_ratio;
     if lambda == 1.0 {
-        return Some(right_hand_side);
+        return right_hand_side;
     }
     let disc = problem.discretization();
-    let ev = problem.evaluate_at(y, ca);
-    let v: Vec<f64> = ev
-        .velocity_x
-        .iter()
-        .chain(&ev.velocity_r)
-        .copied()
-        .collect();
+    let v = ev.velocity();
     let (double_layer, _) =
         double_layer_linearisation(disc, &y.x, &y.r, &ev.velocity_x, &ev.velocity_r);
     let deflated = position_differences(y, 2 * m, |z| {
@@ -101,13 +106,17 @@ pub fn velocity_jacobian(problem: &Problem, y: &Meridian, ca: f64) -> Option<Mat
     });
     let a = viscosity_ratio_operator(disc, &y.x, &y.r, &ev.geometry, lambda);
     let rhs = right_hand_side + (double_layer - deflated) * faer::Scale(1.0 - lambda);
-    Some(a.partial_piv_lu().solve(&rhs))
+    a.partial_piv_lu().solve(&rhs)
 }
 
 /// ∂b/∂y of the λ = 1 velocity `b = v∞ + S[q]/Ω` (see the module docs).
-fn right_hand_side_jacobian(problem: &Problem, y: &Meridian, ca: f64) -> Mat<f64> {
+fn right_hand_side_jacobian(
+    problem: &Problem,
+    y: &Meridian,
+    ca: f64,
+    membrane: &MembraneState,
+) -> Mat<f64> {
     let m = problem.nodes();
-    let (_, membrane) = problem.mechanics(y);
     let disc = problem.discretization();
     let (geometric, operator) =
         single_layer_linearisation(disc, &y.x, &y.r, &membrane.load_x, &membrane.load_r);
@@ -135,14 +144,12 @@ fn right_hand_side_jacobian(problem: &Problem, y: &Meridian, ca: f64) -> Mat<f64
 pub(crate) fn steady_jacobian(problem: &Problem, w: &[f64], dca: &[f64]) -> Option<Mat<f64>> {
     let m = problem.nodes();
     let u = SteadyUnknowns::from_vector(w, m);
-    let dv = velocity_jacobian(problem, &u.meridian, u.capillary_number)?;
+    if m > MAX_LINEARISED_NODES {
+        return None;
+    }
     let ev = problem.evaluate_at(&u.meridian, u.capillary_number);
-    let velocity: Vec<f64> = ev
-        .velocity_x
-        .iter()
-        .chain(&ev.velocity_r)
-        .copied()
-        .collect();
+    let dv = linearised_velocity(problem, &u.meridian, u.capillary_number, &ev);
+    let velocity = ev.velocity();
     let disc = problem.discretization();
     // The local part at fixed velocity, then the velocity part through ∂v/∂y.
     let local = position_differences(&u.meridian, 2 * m + 1, |z| {

@@ -84,12 +84,7 @@ pub fn residual(problem: &Problem, w: &[f64]) -> (Vec<f64>, Vec<f64>) {
     let m = problem.nodes();
     let u = SteadyUnknowns::from_vector(w, m);
     let ev = problem.evaluate_at(&u.meridian, u.capillary_number);
-    let velocity: Vec<f64> = ev
-        .velocity_x
-        .iter()
-        .chain(&ev.velocity_r)
-        .copied()
-        .collect();
+    let velocity = ev.velocity();
     let c2 = -1.0 / (u.capillary_number * u.capillary_number);
     let (sx, sr) = &ev.membrane_velocity;
     let dv_dca: Vec<f64> = sx.iter().chain(sr).map(|v| c2 * v).collect();
