@@ -1,5 +1,6 @@
 //! Benchmarks (divan): one boundary-integral velocity evaluation of a deformed neo-Hookean
-//! capsule at N = 16 … 256 material points on the quarter meridian, the same at λ = 5 (double
+//! capsule at N = 16 … 256 material points on the quarter meridian, its linearisation (Newton's
+//! velocity Jacobian) at N = 16 … 64, the same evaluation at λ = 5 (double
 //! layer assembled and solved) at N = 32 and 64, and one transient run to steady state
 //! (neo-Hookean sphere, Ω = 0.05, tol 1e-6) at λ = 1 and λ = 5.
 //!
@@ -43,6 +44,16 @@ fn deformed_state(n: usize) -> (Problem, Meridian) {
 fn velocity_evaluation(bencher: divan::Bencher, n: usize) {
     let (problem, m) = deformed_state(n);
     bencher.bench(|| problem.evaluate(divan::black_box(&m)));
+}
+
+/// Newton's velocity Jacobian ∂v/∂y by the linearisation (to compare with the 2M evaluations
+/// of a difference Jacobian).
+#[divan::bench(args = [16, 32, 64], sample_count = 10)]
+fn velocity_jacobian(bencher: divan::Bencher, n: usize) {
+    let (problem, m) = deformed_state(n);
+    bencher.bench(|| {
+        capsim::solve::jacobian::velocity_jacobian(&problem, divan::black_box(&m), 0.05).unwrap()
+    });
 }
 
 #[divan::bench(sample_count = 3)]

@@ -27,7 +27,7 @@
 //! accumulated in one traversal of the panels, like the double layer's matrix.
 
 use crate::bim::discretization::{Discretization, LoadSymmetry};
-use crate::bim::kernels::stokeslet::{self, ring_stokeslet_log_part};
+use crate::bim::kernels::stokeslet;
 use crate::bim::kernels::stresslet::{self, ring_stresslet, ring_stresslet_log_part};
 use crate::bim::kernels::{Block, RingKernel, Stokeslet, Stresslet};
 use crate::bim::panel::{visit, AllSamples, SampleSet, Sink};
@@ -80,18 +80,7 @@ pub(crate) trait Linearisable: RingKernel {
 
 impl Linearisable for Stokeslet {
     fn gradient(&self, log: bool, x0: f64, s0: f64, x: f64, s: f64, _: (f64, f64)) -> [Block; 3] {
-        let (at, h) = ([x - x0, s0, s], steps(log, x0, s0, x, s));
-        if log {
-            central_gradient(|xh, s0, s| ring_stokeslet_log_part(0.0, s0, xh, s), at, h)
-        } else {
-            // The whole stencil on the centre's branch (see `complete_elliptic_on_branch`).
-            let b = stokeslet::branch(x0, s0, x, s);
-            central_gradient(
-                |xh, s0, s| stokeslet::ring_stokeslet_on(0.0, s0, xh, s, b),
-                at,
-                h,
-            )
-        }
+        stokeslet::ring_stokeslet_gradient(log, x - x0, s0, s)
     }
 
     fn normal_blocks(&self, _: bool, _: f64, _: f64, _: f64, _: f64) -> Option<[Block; 2]> {

@@ -6,6 +6,7 @@
 
 pub mod discretization;
 pub mod double_layer;
+pub mod dual;
 pub mod elliptic;
 pub mod kernels;
 pub mod linearisation;

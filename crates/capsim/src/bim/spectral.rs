@@ -67,6 +67,27 @@ pub fn node_labels(m: usize) -> Vec<f64> {
         .collect()
 }
 
+/// The dot product `Σ a_i b_i` in eight interleaved partial sums (which the compiler turns
+/// into vector instructions; a single running sum is a chain of dependent additions).
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    debug_assert_eq!(a.len(), b.len());
+    const LANES: usize = 8;
+    let mut acc = [0.0; LANES];
+    let (ca, cb) = (a.chunks_exact(LANES), b.chunks_exact(LANES));
+    let tail: f64 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in ca.zip(cb) {
+        for k in 0..LANES {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    acc.iter().sum::<f64>() + tail
+}
+
 /// Dense row-major matrix of an interpolation or differentiation operator.
 #[derive(Debug, Clone)]
 pub struct Matrix {
@@ -81,7 +102,7 @@ impl Matrix {
         debug_assert_eq!(v.len(), self.cols);
         self.data
             .chunks_exact(self.cols)
-            .map(|row| row.iter().zip(v).map(|(a, b)| a * b).sum())
+            .map(|row| dot(row, v))
             .collect()
     }
 

@@ -40,7 +40,7 @@ impl InterpolationTables {
         };
         self.sets[k][class]
             .chunks_exact(self.nodes)
-            .map(|row| row.iter().zip(values).map(|(a, b)| a * b).sum())
+            .map(|row| crate::bim::spectral::dot(row, values))
             .collect()
     }
 

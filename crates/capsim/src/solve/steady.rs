@@ -20,6 +20,7 @@ use crate::geometry::redistribute::arclength_fractions;
 use crate::problem::Problem;
 use crate::solve::budget::Deadline;
 use crate::solve::newton::{broyden_newton, damped_newton, NewtonOptions, NewtonReport};
+use faer::prelude::*;
 use faer::Mat;
 use rayon::prelude::*;
 
@@ -245,8 +246,9 @@ pub fn newton(
 pub enum FinalJacobian {
     /// Finite differences at the solution (2M residuals): for its stability.
     Exact,
-    /// The Broyden-updated one of the last step, when the solve had one and an extra equation
-    /// (so that it has the Ω column); exact otherwise: a predictor and the next solve's seed.
+    /// The Broyden-updated one of the last step when the solve had one (its Ω column, at
+    /// fixed Ω, the residual's exact Ω-derivative); exact otherwise: a predictor and the next
+    /// solve's seed.
     Updated,
 }
 
@@ -349,8 +351,19 @@ pub fn newton_near(
     let w = expand(&report.solution);
     let r = full(&w);
     let jw = match (last, report.updated_jacobian) {
-        (FinalJacobian::Updated, Some(a)) if size == n + 1 => {
-            Mat::<f64>::from_fn(n, n + 1, |i, k| a[(i, k)])
+        // At fixed Ω the Ω column is the residual's exact Ω-derivative.
+        (FinalJacobian::Updated, Some(a)) => {
+            Mat::<f64>::from_fn(
+                n,
+                n + 1,
+                |i, k| {
+                    if k < size {
+                        a[(i, k)]
+                    } else {
+                        r[size + i]
+                    }
+                },
+            )
         }
         // The converged state's Jacobian (for its stability) is completed whatever the
         // deadline.
@@ -417,14 +430,26 @@ pub fn steady_without_transient(
     opts: &NewtonOptions,
 ) -> Result<SteadyState, CapsimError> {
     let target = problem.capillary_number();
-    match newton(problem, &at(start, target), None, opts) {
+    // Far from the branch the line search damps to nothing: give that up early.
+    let direct = NewtonOptions {
+        min_damping: opts.min_damping.max(DIRECT_MIN_DAMPING),
+        ..*opts
+    };
+    match newton(problem, &at(start, target), None, &direct) {
         Ok(s) => Ok(s),
         Err(e) if e.is_budget() => Err(e),
         Err(_) => natural_continuation(problem, start, opts),
     }
 }
 
-/// Natural continuation in Ω from a small value up to the problem's Ω.
+/// Smallest damping of the first, direct Newton solve of [`steady_without_transient`] (from
+/// the reference sphere at Ω = 0.05 its first step is damped to 1/256 and it then stalls).
+const DIRECT_MIN_DAMPING: f64 = 1.0 / 16.0;
+
+/// Natural continuation in Ω from a small value up to the problem's Ω: each step predicts
+/// along the branch's tangent `dw/dΩ = −J_w⁻¹ ∂F/∂Ω` (from the last state's Jacobian) and
+/// corrects by Newton started from that Jacobian with Broyden updates; the increment grows by
+/// [`CONTINUATION_GROWTH`] after a step and halves after a failure.
 fn natural_continuation(
     problem: &Problem,
     start: &Meridian,
@@ -432,31 +457,33 @@ fn natural_continuation(
 ) -> Result<SteadyState, CapsimError> {
     let target = problem.capillary_number();
     let mut ca = (0.1 * target).min(0.005);
-    let mut prev: Option<SteadyUnknowns> = None;
-    let mut current = newton(problem, &at(start, ca), None, opts)?.unknowns;
-    let mut step = ca;
+    let first = at(start, ca);
+    let w = first.to_vector();
+    let (res, dca) = residual(problem, &w);
+    let j = jacobian(problem, &w, &res, &dca, &opts.deadline);
+    let mut state = newton_near(problem, &first, None, Some(&j), FinalJacobian::Exact, opts)?;
+    let mut step = ca * CONTINUATION_GROWTH;
     loop {
-        let next_ca = (ca + step).min(target);
-        // Secant predictor in Ω.
-        let mut guess = match &prev {
-            Some(p) if p.capillary_number < ca => {
-                let f = (next_ca - ca) / (ca - p.capillary_number);
-                let c = current.to_vector();
-                let q = p.to_vector();
-                let g: Vec<f64> = c.iter().zip(&q).map(|(c, q)| c + f * (c - q)).collect();
-                SteadyUnknowns::from_vector(&g, problem.nodes())
-            }
-            _ => current.clone(),
-        };
-        guess.capillary_number = next_ca;
-        match newton(problem, &guess, None, opts) {
+        let mut next_ca = ca + step;
+        if next_ca > target * (1.0 - 1e-9) {
+            next_ca = target;
+        }
+        let guess = tangent_predictor(&state, next_ca - ca);
+        match newton_near(
+            problem,
+            &guess,
+            None,
+            Some(&state.jacobian),
+            FinalJacobian::Exact,
+            opts,
+        ) {
             Ok(s) => {
-                if next_ca >= target {
+                if next_ca == target {
                     return Ok(s);
                 }
-                prev = Some(std::mem::replace(&mut current, s.unknowns));
+                state = s;
                 ca = next_ca;
-                step *= 1.5;
+                step *= CONTINUATION_GROWTH;
             }
             Err(e) if e.is_budget() => return Err(e),
             Err(e) => {
@@ -471,4 +498,25 @@ fn natural_continuation(
             }
         }
     }
+}
+
+/// Factor of the continuation's increment in Ω after a successful step.
+const CONTINUATION_GROWTH: f64 = 4.0;
+
+/// The state predicted at Ω + `dca` along the tangent of the branch at `state` (from its
+/// Jacobian; the state itself where that system is singular).
+fn tangent_predictor(state: &SteadyState, dca: f64) -> SteadyUnknowns {
+    let j = &state.jacobian;
+    let n = j.nrows();
+    let a = Mat::<f64>::from_fn(n, n, |i, k| j[(i, k)]);
+    let b = Mat::<f64>::from_fn(n, 1, |i, _| -j[(i, n)]);
+    let t = a.partial_piv_lu().solve(&b);
+    let mut w = state.unknowns.to_vector();
+    if (0..n).all(|k| t[(k, 0)].is_finite()) {
+        for (k, wk) in w.iter_mut().take(n).enumerate() {
+            *wk += dca * t[(k, 0)];
+        }
+    }
+    w[n] += dca;
+    SteadyUnknowns::from_vector(&w, state.unknowns.meridian.len())
 }

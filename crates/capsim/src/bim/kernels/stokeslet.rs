@@ -31,7 +31,10 @@
 //! proportional to the logarithm; [`ring_stokeslet_log_part`] gives the coefficient matrix of
 //! `ln|t − t₀|` in a parametrisation where `m₁ ∝ (t − t₀)²`.
 
-use crate::bim::elliptic::{complete_elliptic_from_m1, log_coefficients};
+use crate::bim::dual::{Dual3, Scalar};
+use crate::bim::elliptic::{
+    complete_elliptic_scalar, log_coefficients, log_coefficients_scalar, near_branch,
+};
 use std::f64::consts::PI;
 
 /// A 2×2 kernel block, `[[M_xx, M_xσ], [M_σx, M_σσ]]`.
@@ -56,18 +59,18 @@ const AZIMUTHAL_RULE: [(f64, f64); AZIMUTHAL_INTERVALS + 1] = [
     (0.5, -1.0),
 ];
 
-/// Geometric invariants of a target/source pair.
-struct Pair {
-    xh: f64,
-    s0: f64,
-    s: f64,
-    rh2: f64,
-    den: f64,
+/// Geometric invariants of a target/source pair (values, or values with derivatives).
+struct Pair<T> {
+    xh: T,
+    s0: T,
+    s: T,
+    rh2: T,
+    den: T,
 }
 
-impl Pair {
-    fn new(x0: f64, s0: f64, x: f64, s: f64) -> Self {
-        let xh = x - x0;
+impl<T: Scalar> Pair<T> {
+    /// The pair at x̂ = x − x₀, σ₀, σ.
+    fn from_offset(xh: T, s0: T, s: T) -> Self {
         let rh2 = xh * xh + (s - s0) * (s - s0);
         let den = xh * xh + (s + s0) * (s + s0);
         Pair {
@@ -80,7 +83,7 @@ impl Pair {
     }
 
     /// Coefficient matrices (A_F, A_E) with M = A_F F + A_E E.
-    fn coefficients(&self) -> (Block, Block) {
+    fn coefficients(&self) -> ([[T; 2]; 2], [[T; 2]; 2]) {
         let Pair {
             xh,
             s0,
@@ -91,37 +94,38 @@ impl Pair {
         let sq = den.sqrt();
         let xh2 = xh * xh;
         let (s02, s2) = (s0 * s0, s * s);
-        let cxx = 2.0 * 2.0 * s / sq; // 2k (σ/σ₀)^{1/2}
-        let cxs = 2.0 / sq * xh; // k x̂ (σσ₀)^{-1/2}
-        let csx = -2.0 * s / (s0 * sq) * xh; // −k x̂ σ^{1/2} σ₀^{-3/2}
-        let css = 2.0 / (s0 * sq); // k σ^{-1/2} σ₀^{-3/2}
-        let af = [[cxx, cxs], [csx, css * (2.0 * xh2 + s02 + s2)]];
+        let cxx = (s * 4.0) / sq; // 2k (σ/σ₀)^{1/2}
+        let cxs = T::constant(2.0) / sq * xh; // k x̂ (σσ₀)^{-1/2}
+        let csx = (s * -2.0) / (s0 * sq) * xh; // −k x̂ σ^{1/2} σ₀^{-3/2}
+        let css = T::constant(2.0) / (s0 * sq); // k σ^{-1/2} σ₀^{-3/2}
+        let af = [[cxx, cxs], [csx, css * (xh2 * 2.0 + s02 + s2)]];
         let d = s02 - s2;
         let ae = [
             [cxx * xh2 / rh2, -cxs * (xh2 + s02 - s2) / rh2],
             [
                 -csx * (xh2 + s2 - s02) / rh2,
-                -css * (2.0 * xh2 * xh2 + 3.0 * xh2 * (s02 + s2) + d * d) / rh2,
+                -css * ((xh2 * 2.0) * xh2 + (xh2 * 3.0) * (s02 + s2) + d * d) / rh2,
             ],
         ];
         (af, ae)
     }
 
     /// Kernel from the azimuthal integrals I_mn summed by the trapezoidal rule.
-    fn by_azimuthal_quadrature(&self) -> Block {
+    fn by_azimuthal_quadrature(&self) -> [[T; 2]; 2] {
         let Pair { xh, s0, s, .. } = *self;
         let p = xh * xh + s * s + s0 * s0;
-        let (mut i10, mut i11, mut i30, mut i31, mut i32) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        let zero = T::constant(0.0);
+        let (mut i10, mut i11, mut i30, mut i31, mut i32) = (zero, zero, zero, zero, zero);
         let n = AZIMUTHAL_INTERVALS;
         for &(w, c) in &AZIMUTHAL_RULE {
-            let d = p - 2.0 * s * s0 * c;
-            let d1 = 1.0 / d.sqrt();
+            let d = p - s * 2.0 * s0 * c;
+            let d1 = T::constant(1.0) / d.sqrt();
             let d3 = d1 / d;
-            i10 += w * d1;
-            i11 += w * c * d1;
-            i30 += w * d3;
-            i31 += w * c * d3;
-            i32 += w * c * c * d3;
+            i10 = i10 + d1 * w;
+            i11 = i11 + d1 * (w * c);
+            i30 = i30 + d3 * w;
+            i31 = i31 + d3 * (w * c);
+            i32 = i32 + d3 * (w * c * c);
         }
         // ∫₀^{2π} = 2 ∫₀^π, trapezoid step π/n.
         let h = 2.0 * PI / n as f64;
@@ -134,10 +138,23 @@ impl Pair {
             ],
         ]
     }
+
+    /// The closed form (σ, σ₀ > 0) with the elliptic integrals on the branch `near`.
+    fn closed_form(&self, near: bool) -> [[T; 2]; 2] {
+        let (f, e) = complete_elliptic_scalar(self.rh2 / self.den, near);
+        let (af, ae) = self.coefficients();
+        combine(&af, &ae, f, e)
+    }
 }
 
-fn combine(af: &Block, ae: &Block, f: f64, e: f64) -> Block {
-    let mut m = [[0.0; 2]; 2];
+impl Pair<f64> {
+    fn new(x0: f64, s0: f64, x: f64, s: f64) -> Self {
+        Pair::from_offset(x - x0, s0, s)
+    }
+}
+
+fn combine<T: Scalar>(af: &[[T; 2]; 2], ae: &[[T; 2]; 2], f: T, e: T) -> [[T; 2]; 2] {
+    let mut m = [[T::constant(0.0); 2]; 2];
     for a in 0..2 {
         for b in 0..2 {
             m[a][b] = af[a][b] * f + ae[a][b] * e;
@@ -146,33 +163,33 @@ fn combine(af: &Block, ae: &Block, f: f64, e: f64) -> Block {
     m
 }
 
-/// Which formula [`ring_stokeslet`] uses at a pair off the axis: the azimuthal quadrature
-/// (small m) or the closed form, and there the branch of the elliptic integrals.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) struct Branch {
-    quadrature: bool,
-    near: bool,
-}
-
-/// The branch of [`ring_stokeslet`] at a pair with σ, σ₀ > 0.
-pub(crate) fn branch(x0: f64, s0: f64, x: f64, s: f64) -> Branch {
-    let pair = Pair::new(x0, s0, x, s);
-    Branch {
-        quadrature: 4.0 * s * s0 / pair.den < SMALL_M,
-        near: crate::bim::elliptic::near_branch(pair.rh2 / pair.den),
+/// `[∂/∂x̂, ∂/∂σ₀, ∂/∂σ]` of the ring Stokeslet `M(x₀ = 0, σ₀; x̂, σ)` at a pair with σ, σ₀ > 0
+/// (of its log coefficient [`ring_stokeslet_log_part`] when `log`), by forward-mode
+/// differentiation of the same formulas ([`crate::bim::dual`]).
+pub(crate) fn ring_stokeslet_gradient(log: bool, xh: f64, s0: f64, s: f64) -> [Block; 3] {
+    let pair = Pair::from_offset(
+        Dual3::variable(xh, 0),
+        Dual3::variable(s0, 1),
+        Dual3::variable(s, 2),
+    );
+    let m = if log {
+        let (ck, ce) = log_coefficients_scalar(pair.rh2 / pair.den);
+        let (af, ae) = pair.coefficients();
+        combine(&af, &ae, -ck, -ce)
+    } else if (s * s0 * 4.0) / pair.den.v < SMALL_M {
+        pair.by_azimuthal_quadrature()
+    } else {
+        pair.closed_form(near_branch(pair.rh2.v / pair.den.v))
+    };
+    let mut out = [[[0.0; 2]; 2]; 3];
+    for (k, o) in out.iter_mut().enumerate() {
+        for a in 0..2 {
+            for b in 0..2 {
+                o[a][b] = m[a][b].d[k];
+            }
+        }
     }
-}
-
-/// [`ring_stokeslet`] at a pair with σ, σ₀ > 0 on the given branch (for difference stencils).
-pub(crate) fn ring_stokeslet_on(x0: f64, s0: f64, x: f64, s: f64, b: Branch) -> Block {
-    let pair = Pair::new(x0, s0, x, s);
-    if b.quadrature {
-        return pair.by_azimuthal_quadrature();
-    }
-    let m1 = pair.rh2 / pair.den;
-    let (f, e) = crate::bim::elliptic::complete_elliptic_on_branch(m1, b.near);
-    let (af, ae) = pair.coefficients();
-    combine(&af, &ae, f, e)
+    out
 }
 
 /// Ring Stokeslet `M_αβ(x₀, σ₀; x, σ)` (see the module docs), for any pair with `σ ≥ 0`,
@@ -197,10 +214,7 @@ pub fn ring_stokeslet(x0: f64, s0: f64, x: f64, s: f64) -> Block {
     if m < SMALL_M {
         return pair.by_azimuthal_quadrature();
     }
-    let m1 = pair.rh2 / pair.den;
-    let (f, e) = complete_elliptic_from_m1(m1);
-    let (af, ae) = pair.coefficients();
-    combine(&af, &ae, f, e)
+    pair.closed_form(near_branch(pair.rh2 / pair.den))
 }
 
 /// Coefficient block `L` of `ln|t − t₀|` in `M` along a smooth parametrised source curve
@@ -225,6 +239,53 @@ mod tests {
     fn azimuthal_rule_table_is_cos_of_nodes() {
         for (j, &(_, c)) in AZIMUTHAL_RULE.iter().enumerate() {
             assert!((c - (PI * j as f64 / AZIMUTHAL_INTERVALS as f64).cos()).abs() < 1e-15);
+        }
+    }
+
+    /// The forward-mode gradient against fourth-order central differences of the kernel (and
+    /// of its log coefficient) at pairs on each branch: the azimuthal quadrature (m < 0.1), the
+    /// closed form far (m₁ ≥ 0.1) and near (m₁ < 0.1) the singularity (reached 1.3e-11).
+    #[test]
+    fn gradient_agrees_with_differences_of_the_kernel() {
+        let pairs = [
+            (0.0, 0.2, 1.2, 0.3, false),   // m = 0.1: quadrature side
+            (0.0, 0.8, 0.5, 0.6, false),   // closed form, m₁ = 0.13
+            (0.0, 0.8, 0.05, 0.78, false), // near the singularity, m₁ = 1.4e-3
+            (0.0, 0.8, 0.05, 0.78, true),  // the log coefficient there
+            (0.0, 0.1, 0.3, 0.9, true),
+        ];
+        for (x0, s0, x, s, log) in pairs {
+            let k = |xh: f64, s0: f64, s: f64| {
+                if log {
+                    ring_stokeslet_log_part(0.0, s0, xh, s)
+                } else {
+                    ring_stokeslet(0.0, s0, xh, s)
+                }
+            };
+            let g = ring_stokeslet_gradient(log, x - x0, s0, s);
+            let at = [x - x0, s0, s];
+            let rho = (x - x0).hypot(s - s0);
+            for (d, gd) in g.iter().enumerate() {
+                let h = 1e-3 * rho.min(s0).min(s);
+                let shifted = |t: f64| {
+                    let mut p = at;
+                    p[d] += t;
+                    k(p[0], p[1], p[2])
+                };
+                let (p1, n1, p2, n2) =
+                    (shifted(h), shifted(-h), shifted(2.0 * h), shifted(-2.0 * h));
+                for a in 0..2 {
+                    for b in 0..2 {
+                        let fd = (8.0 * (p1[a][b] - n1[a][b]) - (p2[a][b] - n2[a][b])) / (12.0 * h);
+                        let scale = 1.0 + gd[a][b].abs();
+                        assert!(
+                            (gd[a][b] - fd).abs() < 1e-10 * scale,
+                            "pair ({x0}, {s0}, {x}, {s}) log {log}, d{d}, [{a}][{b}]: {} vs {fd}",
+                            gd[a][b]
+                        );
+                    }
+                }
+            }
         }
     }
 
