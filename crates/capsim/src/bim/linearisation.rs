@@ -169,11 +169,14 @@ impl<K: Linearisable> Linearisation<'_, K> {
             let (kx, kr) = (weight * block[a][0] * metric, weight * block[a][1] * metric);
             let (geo_x, geo_r) = self.geometric[a].split_at_mut(m);
             let (op_x, op_r) = self.operator[a].split_at_mut(m);
-            for j in 0..m {
-                geo_x[j] += cx * ex[j] + (kg * tx + kx_t) * dx[j];
-                geo_r[j] += cr * er[j] + (kg * tr + kr_t) * dr[j];
-                op_x[j] += kx * ex[j];
-                op_r[j] += kr * er[j];
+            let (ax, ar) = (kg * tx + kx_t, kg * tr + kr_t);
+            for (((g, o), e), d) in geo_x.iter_mut().zip(op_x.iter_mut()).zip(ex).zip(dx) {
+                *g += cx * e + ax * d;
+                *o += kx * e;
+            }
+            for (((g, o), e), d) in geo_r.iter_mut().zip(op_r.iter_mut()).zip(er).zip(dr) {
+                *g += cr * e + ar * d;
+                *o += kr * e;
             }
         }
     }
