@@ -146,6 +146,10 @@ pub struct RunArgs {
     /// Print the summary as JSON on stdout (and no progress bar).
     #[arg(long)]
     pub json: bool,
+    /// Also write the final surface for ParaView (surface.vtp: VTK XML PolyData with the
+    /// stretches, tensions and normal load as point data).
+    #[arg(long)]
+    pub vtk: bool,
 }
 
 /// `capsim sweep` flags.

@@ -26,6 +26,7 @@ mod shapes;
 mod steady;
 mod sweep;
 mod validate;
+mod vtk;
 
 use args::{Cli, Command};
 use clap::Parser;

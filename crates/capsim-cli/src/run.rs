@@ -9,6 +9,7 @@ use capsim::observables::Observables;
 use capsim::problem::{Problem, ProblemSpec};
 use capsim::solve::budget::Deadline;
 use capsim::solve::transient::{run_transient, HistoryPoint, TransientResult};
+use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
 use capsim_report::plot::{closed_profile, line_chart, to_scale, Curve, Frame, PALETTE};
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::style::RGBColor;
@@ -22,13 +23,14 @@ pub const DEFAULT_OUT: &str = "out/run";
 
 /// The files that `run` and `steady` write, the completeness marker first (removed first and
 /// written last; see [`crate::output`]).
-pub const RESULT_FILES: [&str; 6] = [
+pub const RESULT_FILES: [&str; 7] = [
     "summary.json",
     "history.csv",
     "history.svg",
     "residuals.csv",
     "profile.csv",
     "profile.svg",
+    "surface.vtp",
 ];
 
 /// summary.json: the result's observables, the full problem and solver settings, and where it
@@ -109,7 +111,8 @@ pub fn run(args: &RunArgs) -> Result<String> {
     let summary = summarize(&problem, &outcome, start.elapsed().as_secs_f64());
     let history = history_table(&problem, &result);
     let plot = history_plot(&result, summary.ca)?;
-    let files = [("history.csv", history), ("history.svg", plot.into_bytes())];
+    let mut files = vec![("history.csv", history), ("history.svg", plot.into_bytes())];
+    files.extend(surface_file(args.vtk, &problem, &result.meridian));
     write_results(&out, &problem, &result.meridian, &summary, &files)?;
     report_summary(args.json, &summary, out.path())?;
     Ok(summary.status)
@@ -323,6 +326,18 @@ pub fn write_results(
     out.write("profile.svg", profile_svg.as_bytes())?;
     out.write("summary.json", &json_text(summary)?)?;
     Ok(())
+}
+
+/// surface.vtp, the revolved final surface for ParaView ([`crate::vtk`]), when `wanted`.
+pub fn surface_file(
+    wanted: bool,
+    problem: &Problem,
+    meridian: &Meridian,
+) -> Option<(&'static str, Vec<u8>)> {
+    wanted.then(|| {
+        let surface = revolved_surface(problem, meridian, DEFAULT_AZIMUTHS);
+        ("surface.vtp", crate::vtk::polydata(&surface).into_bytes())
+    })
 }
 
 /// residuals.csv of a steady solve: Newton iteration, max-norm residual.

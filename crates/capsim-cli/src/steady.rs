@@ -3,8 +3,8 @@
 use super::args::{read_config, refuse_other_keys, refuse_run_settings, RunArgs};
 use super::output::OutputDir;
 use super::run::{
-    report_summary, residuals_table, solver_settings, summarize, write_results, Outcome,
-    RESULT_FILES,
+    report_summary, residuals_table, solver_settings, summarize, surface_file, write_results,
+    Outcome, RESULT_FILES,
 };
 use anyhow::Result;
 use capsim::solve::budget::Deadline;
@@ -59,7 +59,8 @@ pub fn steady(args: &RunArgs) -> Result<String> {
         solver: solver_settings(&opts, max_seconds),
     };
     let summary = summarize(&problem, &outcome, start.elapsed().as_secs_f64());
-    let files = [("residuals.csv", residuals_table(&problem, &residuals))];
+    let mut files = vec![("residuals.csv", residuals_table(&problem, &residuals))];
+    files.extend(surface_file(args.vtk, &problem, &meridian));
     write_results(&out, &problem, &meridian, &summary, &files)?;
     report_summary(args.json, &summary, out.path())?;
     Ok(summary.status)

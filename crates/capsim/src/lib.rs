@@ -69,6 +69,7 @@ pub mod membrane;
 pub mod observables;
 pub mod problem;
 pub mod solve;
+pub mod surface;
 pub mod validation;
 
 pub use error::CapsimError;
