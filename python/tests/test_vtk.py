@@ -10,7 +10,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 CAPSIM = os.environ.get("CAPSIM_BIN", "target/release/capsim")
-FIELDS = ["stretch_s", "stretch_phi", "tension_ss", "tension_phiphi", "load_n", "area_dilatation"]
+FIELDS = ["lambda_s", "lambda_phi", "tension_s", "tension_phi", "q_n", "area_dilatation"]
 
 
 def read(path):
@@ -32,7 +32,7 @@ def test_steady_surface_reads_back_with_its_fields_and_volume(tmp_path):
     data = surface.GetPointData()
     assert [data.GetArrayName(i) for i in range(data.GetNumberOfArrays())] == FIELDS
     # The stretches are the summary's: its max stretch is the equator's.
-    stretch = vtk_to_numpy(data.GetArray("stretch_s"))
+    stretch = vtk_to_numpy(data.GetArray("lambda_s"))
     assert abs(stretch.max() - summary["max_stretch"]) < 1e-12
     # The axis of revolution is x: the extent in x is the length 2a, in y and z 2b.
     x0, x1, y0, y1, z0, z1 = surface.GetBounds()

@@ -72,11 +72,11 @@ mod tests {
         let surface = Surface {
             points: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
             faces: vec![vec![0, 1, 2]],
-            fields: vec![("load_n", vec![0.5, -1.0, 1e-300])],
+            fields: vec![("q_n", vec![0.5, -1.0, 1e-300])],
         };
         let text = polydata(&surface);
         assert!(text.contains("NumberOfPoints=\"3\" NumberOfPolys=\"1\""));
-        assert!(text.contains("Name=\"load_n\""));
+        assert!(text.contains("Name=\"q_n\""));
         assert!(text.contains("0.5 -1.0 1e-300 "));
         assert!(text.contains("0.0 0.0 0.0 1.0 0.0 0.0 0.0 1.0 0.0 "));
         assert!(text.contains("\n0 1 2 \n"));

@@ -27,10 +27,11 @@ pub struct Surface {
 pub const DEFAULT_AZIMUTHS: usize = 64;
 
 /// The revolved surface of the meridian through the nodes `m` of `problem`, with `azimuths ≥ 3`
-/// points per ring. Fields, dimensionless as everywhere in capsim (tensions in units of E_s,
-/// load in E_s/d): capsules `stretch_s` λ_s, `stretch_phi` λ_φ, `tension_ss` σ_ss,
-/// `tension_phiphi` σ_φφ, `load_n` q_n (outward), `area_dilatation` λ_sλ_φ (area ratio, as in profile.csv); a drop only
-/// `load_n` (the normal load of the interface tension, in units of γ/d).
+/// points per ring. Fields, named as the columns of the CLI's profile.csv and dimensionless as
+/// everywhere in capsim (tensions in units of E_s, load in E_s/d): capsules `lambda_s` λ_s,
+/// `lambda_phi` λ_φ, `tension_s` σ_ss, `tension_phi` σ_φφ, `q_n` (outward), `area_dilatation`
+/// λ_sλ_φ (area ratio); a drop only `q_n` (the normal load of the interface tension, in units
+/// of γ/d).
 pub fn revolved_surface(problem: &Problem, m: &Meridian, azimuths: usize) -> Surface {
     let azimuths = azimuths.max(3);
     let disc = problem.discretization();
@@ -57,14 +58,14 @@ pub fn revolved_surface(problem: &Problem, m: &Meridian, azimuths: usize) -> Sur
         .map(|j| state.stretch_s[j] * state.stretch_phi[j])
         .collect();
     let fields = if problem.is_fluid() {
-        vec![("load_n", field(&state.load_n))]
+        vec![("q_n", field(&state.load_n))]
     } else {
         vec![
-            ("stretch_s", field(&state.stretch_s)),
-            ("stretch_phi", field(&state.stretch_phi)),
-            ("tension_ss", field(&state.tension_s)),
-            ("tension_phiphi", field(&state.tension_phi)),
-            ("load_n", field(&state.load_n)),
+            ("lambda_s", field(&state.stretch_s)),
+            ("lambda_phi", field(&state.stretch_phi)),
+            ("tension_s", field(&state.tension_s)),
+            ("tension_phi", field(&state.tension_phi)),
+            ("q_n", field(&state.load_n)),
             ("area_dilatation", field(&dilatation)),
         ]
     };
