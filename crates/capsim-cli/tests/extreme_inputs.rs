@@ -103,7 +103,7 @@ fn long_computations_stop_at_the_time_limit() {
         "max_seconds",
     );
     ends(
-        &["critical", "--nodes", "64", "--max-seconds", "2"],
+        &["critical", "--nodes", "128", "--max-seconds", "2"],
         4,
         "failed",
         "max_seconds",

@@ -7,35 +7,105 @@
 use crate::bim::dual::Scalar;
 use std::f64::consts::PI;
 
-/// Below this complementary parameter the Bulirsch routines (taking `k_c = √m₁`) are used.
+/// Below this complementary parameter the expansions about m₁ = 0 are summed.
 const NEAR_SINGULAR_M1: f64 = 0.1;
 
 /// `(K, E)` at parameter `m = 1 − m1`, given `m1 ∈ (0, 1]` directly.
 ///
-/// Near the logarithmic singularity (`m1 < 0.1`) uses `ellip::cel1(√m1)` and
-/// `ellip::cel2(√m1, 1, m1)`, otherwise `ellip::ellipke(1 − m1)` (exact there: no cancellation).
-/// For `m1 < 1e-100` (only reached at coincident points, which the quadrature never samples)
-/// the asymptotic forms `K ≈ ln(4/√m1)`, `E ≈ 1` are returned.
+/// Near the logarithmic singularity (`m1 < 0.1`) sums the expansions about m₁ = 0
+/// ([`near_singular`]), otherwise uses `ellip::ellipke(1 − m1)` (piecewise polynomials there:
+/// no cancellation). For `m1 < 1e-100` (only reached at coincident points, which the quadrature
+/// never samples) the asymptotic forms `K ≈ ln(4/√m1)`, `E ≈ 1` are returned.
 pub fn complete_elliptic_from_m1(m1: f64) -> (f64, f64) {
     complete_elliptic_on_branch(m1, m1 < NEAR_SINGULAR_M1)
 }
 
-/// [`complete_elliptic_from_m1`] with the branch chosen by the caller (`near`: the Bulirsch
-/// routines, else `ellipke`), both accurate on either side of the switch: a difference stencil
-/// that straddles the switch stays on one branch (the two agree to 1e-13, which a step of
-/// 1e-5 would turn into 1e-8 in a derivative).
+/// [`complete_elliptic_from_m1`] with the branch chosen by the caller (`near`: the expansions
+/// about m₁ = 0, else `ellipke`), both accurate on either side of the switch: a difference
+/// stencil that straddles the switch stays on one branch.
 pub fn complete_elliptic_on_branch(m1: f64, near: bool) -> (f64, f64) {
     if m1 < 1e-100 {
         return ((4.0 / m1.sqrt()).ln(), 1.0);
     }
-    if near {
+    if near && m1 < SERIES_MAX_M1 {
+        near_singular(m1)
+    } else if near {
+        // A caller holding a stencil on this branch past the series' range (or asking for
+        // it anywhere): the Bulirsch routines, accurate for every m₁.
         let kc = m1.sqrt();
-        let k = ellip::cel1(kc).unwrap_or_else(|_| (4.0 / kc).ln());
-        let e = ellip::cel2(kc, 1.0, m1).unwrap_or(1.0);
+        let k = ellip::cel1(kc).unwrap_or(f64::NAN);
+        let e = ellip::cel2(kc, 1.0, m1).unwrap_or(f64::NAN);
         (k, e)
     } else {
-        ellip::ellipke(1.0 - m1).unwrap_or((f64::NAN, f64::NAN))
+        ellipke_or_nan(1.0 - m1)
     }
+}
+
+fn ellipke_or_nan(m: f64) -> (f64, f64) {
+    ellip::ellipke(m).unwrap_or((f64::NAN, f64::NAN))
+}
+
+/// Terms kept of the expansions about m₁ = 0: for m₁ < [`SERIES_MAX_M1`] the first neglected
+/// term is below 0.02 · 0.125¹⁶ · 2.5 ≈ 2e-16 (relative to K ≥ 2.3: 8e-17), all terms positive.
+const SERIES_TERMS: usize = 16;
+
+/// Largest m₁ at which the near branch sums the series (a little above the switch
+/// [`NEAR_SINGULAR_M1`], for difference stencils that stay on the near branch); beyond it the
+/// near branch takes the Bulirsch routines.
+const SERIES_MAX_M1: f64 = 0.125;
+
+/// Coefficients of the expansions about m₁ = 0 (DLMF 19.12.1–19.12.2), with
+/// `L = ln(1/√m₁)`, `d_n = ψ(1 + n) − ψ(½ + n)` (`d_0 = 2 ln 2`, `d_n = d_{n−1} − 1/(n(2n − 1))`):
+///
+/// ```text
+/// K = Σ c_n m₁ⁿ (L + d_n),                          c_n = [(½)_n / n!]²
+/// E = 1 + m₁ Σ e_n m₁ⁿ (L + d_n − 1/((2n+1)(2n+2))),  e_n = ½ (½)_n (3/2)_n / (n! (n+1)!)
+/// ```
+///
+/// Per n: `[c_n, c_n d_n, e_n, e_n (d_n − 1/((2n+1)(2n+2)))]`.
+const SERIES: [[f64; 4]; SERIES_TERMS] = series_coefficients();
+
+const fn series_coefficients() -> [[f64; 4]; SERIES_TERMS] {
+    let mut out = [[0.0; 4]; SERIES_TERMS];
+    let (mut c, mut e, mut d) = (1.0, 0.5, 2.0 * std::f64::consts::LN_2);
+    let mut n = 0;
+    while n < SERIES_TERMS {
+        let nf = n as f64;
+        if n > 0 {
+            let ratio = (2.0 * nf - 1.0) / (2.0 * nf);
+            c *= ratio * ratio;
+            e *= (4.0 * nf * nf - 1.0) / (4.0 * nf * (nf + 1.0));
+            d -= 1.0 / (nf * (2.0 * nf - 1.0));
+        }
+        out[n] = [
+            c,
+            c * d,
+            e,
+            e * (d - 1.0 / ((2.0 * nf + 1.0) * (2.0 * nf + 2.0))),
+        ];
+        n += 1;
+    }
+    out
+}
+
+/// The four series of [`SERIES`] at m₁ by Horner's rule: `[Σ c_n m₁ⁿ, Σ c_n d_n m₁ⁿ, …]`.
+fn series_sums(m1: f64) -> [f64; 4] {
+    let mut acc = [0.0; 4];
+    for row in SERIES.iter().rev() {
+        for (a, c) in acc.iter_mut().zip(row) {
+            *a = *a * m1 + c;
+        }
+    }
+    acc
+}
+
+/// `(K, E)` at `m = 1 − m1` for `0 < m1 <` [`SERIES_MAX_M1`] from the expansions of [`SERIES`]: a fixed
+/// number of multiply-adds and one logarithm (the Bulirsch iterations `cel1`, `cel2` cost
+/// several square roots and divisions each).
+pub fn near_singular(m1: f64) -> (f64, f64) {
+    let [ck, dk, ce, de] = series_sums(m1);
+    let l = -0.5 * m1.ln();
+    (dk + l * ck, 1.0 + m1 * (de + l * ce))
 }
 
 /// [`complete_elliptic_on_branch`] for an m1 carrying derivatives: by the chain rule with
@@ -61,7 +131,12 @@ pub fn near_branch(m1: f64) -> bool {
 /// both regular parts being power series in `m1` (DLMF 19.12.1–19.12.2 summed in closed form:
 /// the log coefficients are the hypergeometric series `₂F₁(½,½;1;m1)` and its E counterpart).
 pub fn log_coefficients(m1: f64) -> (f64, f64) {
-    let (k1, e1) = ellip::ellipke(m1).unwrap_or((f64::NAN, f64::NAN));
+    if m1 < NEAR_SINGULAR_M1 {
+        // The same series: (2/π)K(m₁) = Σ c_n m₁ⁿ, (2/π)[K(m₁) − E(m₁)] = m₁ Σ e_n m₁ⁿ.
+        let [ck, _, ce, _] = series_sums(m1);
+        return (ck, m1 * ce);
+    }
+    let (k1, e1) = ellipke_or_nan(m1);
     (2.0 / PI * k1, 2.0 / PI * (k1 - e1))
 }
 
@@ -91,7 +166,7 @@ fn elliptic_derivatives(m: f64, m1: f64, k: f64, e: f64) -> (f64, f64) {
 /// [`log_coefficients`] for an m1 carrying derivatives.
 pub fn log_coefficients_scalar<T: Scalar>(m1: T) -> (T, T) {
     let z = m1.value();
-    let (k1, e1) = ellip::ellipke(z).unwrap_or((f64::NAN, f64::NAN));
+    let (k1, e1) = ellipke_or_nan(z);
     let (dk, de) = elliptic_derivatives(z, 1.0 - z, k1, e1);
     (
         m1.chain(2.0 / PI * k1, 2.0 / PI * dk),
@@ -117,6 +192,29 @@ mod tests {
         let a = complete_elliptic_from_m1(m1);
         let b = ellip::ellipke(1.0 - m1).unwrap();
         assert!((a.0 - b.0).abs() < 1e-13 && (a.1 - b.1).abs() < 1e-13);
+    }
+
+    #[test]
+    fn series_about_the_singularity_agrees_with_bulirsch_and_ellipke() {
+        // The expansions (DLMF 19.12) against the Bulirsch routines cel1, cel2 (an independent
+        // algorithm: Landen/AGM iterations in k_c = √m₁), and their log coefficients against
+        // ellipke(m₁) ((2/π)K(m₁), (2/π)[K(m₁) − E(m₁)]).
+        let (mut worst, mut log_worst): (f64, f64) = (0.0, 0.0);
+        for j in 0..=400 {
+            let m1 = SERIES_MAX_M1 * 10f64.powf(-12.0 * j as f64 / 400.0) * (1.0 - 1e-9);
+            let (k, e) = near_singular(m1);
+            let kc = m1.sqrt();
+            let (kb, eb) = (ellip::cel1(kc).unwrap(), ellip::cel2(kc, 1.0, m1).unwrap());
+            worst = worst.max(((k - kb) / kb).abs()).max(((e - eb) / eb).abs());
+            let (ck, ce) = log_coefficients(m1);
+            let (k1, e1) = ellip::ellipke(m1).unwrap();
+            // Absolute: ellipke's K − E cancels (K(0.1) − E(0.1) ≈ 0.08).
+            log_worst = log_worst
+                .max((ck - 2.0 / PI * k1).abs())
+                .max((ce - 2.0 / PI * (k1 - e1)).abs());
+        }
+        assert!(worst < 2e-15, "{worst:e}");
+        assert!(log_worst < 2e-15, "{log_worst:e}");
     }
 
     #[test]

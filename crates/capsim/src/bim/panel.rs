@@ -81,14 +81,16 @@ fn tabulated(disc: &Discretization, set: SampleSet, nodal: [&[f64]; 4]) -> Sampl
     let metric: Vec<f64> = axial_rate
         .iter()
         .zip(&radial_rate)
-        .map(|(a, b)| a.hypot(*b))
+        .map(|(a, b)| (a * a + b * b).sqrt())
         .collect();
     let scaled = |g: Vec<f64>| g.iter().zip(&metric).map(|(g, l)| g * l).collect();
+    let (x, fx) = values.apply_to_pair(set, 0, [x, gx]);
+    let (r, fr) = values.apply_to_pair(set, 1, [r, gr]);
     Samples {
-        x: values.apply(set, 0, x),
-        r: values.apply(set, 1, r),
-        fx: scaled(values.apply(set, 0, gx)),
-        fr: scaled(values.apply(set, 1, gr)),
+        x,
+        r,
+        fx: scaled(fx),
+        fr: scaled(fr),
         metric,
         axial_rate,
         radial_rate,

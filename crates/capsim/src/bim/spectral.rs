@@ -70,22 +70,41 @@ pub fn node_labels(m: usize) -> Vec<f64> {
 /// The dot product `Σ a_i b_i` in eight interleaved partial sums (which the compiler turns
 /// into vector instructions; a single running sum is a chain of dependent additions).
 pub fn dot(a: &[f64], b: &[f64]) -> f64 {
-    debug_assert_eq!(a.len(), b.len());
+    dots(a, [b])[0]
+}
+
+/// The two dot products `(Σ a_i b_i, Σ a_i c_i)` for `[b, c]`, reading `a` once (each equal to
+/// [`dot`] bitwise).
+pub fn dot_pair(a: &[f64], others: [&[f64]; 2]) -> (f64, f64) {
+    let [b, c] = dots(a, others);
+    (b, c)
+}
+
+/// The dot products of `a` with each of `others`, in eight partial sums each.
+fn dots<const K: usize>(a: &[f64], others: [&[f64]; K]) -> [f64; K] {
     const LANES: usize = 8;
-    let mut acc = [0.0; LANES];
-    let (ca, cb) = (a.chunks_exact(LANES), b.chunks_exact(LANES));
-    let tail: f64 = ca
-        .remainder()
-        .iter()
-        .zip(cb.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    for (x, y) in ca.zip(cb) {
-        for k in 0..LANES {
-            acc[k] += x[k] * y[k];
+    debug_assert!(others.iter().all(|b| b.len() == a.len()));
+    let mut chunks = others.map(|b| b.chunks_exact(LANES));
+    let mut acc = [[0.0; LANES]; K];
+    let ca = a.chunks_exact(LANES);
+    let rest = ca.remainder();
+    for x in ca {
+        for (acc, ys) in acc.iter_mut().zip(chunks.iter_mut()) {
+            if let Some(y) = ys.next() {
+                for k in 0..LANES {
+                    acc[k] += x[k] * y[k];
+                }
+            }
         }
     }
-    acc.iter().sum::<f64>() + tail
+    std::array::from_fn(|j| {
+        let tail: f64 = rest
+            .iter()
+            .zip(chunks[j].remainder())
+            .map(|(x, y)| x * y)
+            .sum();
+        acc[j].iter().sum::<f64>() + tail
+    })
 }
 
 /// Dense row-major matrix of an interpolation or differentiation operator.

@@ -33,24 +33,36 @@ impl InterpolationTables {
     /// The products of the rows of a set with nodal values of the axial class (0) or the
     /// radial class (1): the field (or its label derivative) at every sample of the set.
     pub(crate) fn apply(&self, set: SampleSet, class: usize, values: &[f64]) -> Vec<f64> {
-        let k = match set {
-            SampleSet::Regular => 0,
-            SampleSet::Singular => 1,
-            SampleSet::Groups => 2,
-        };
-        self.sets[k][class]
+        self.sets[set_index(set)][class]
             .chunks_exact(self.nodes)
             .map(|row| crate::bim::spectral::dot(row, values))
             .collect()
     }
 
+    /// [`InterpolationTables::apply`] to two sets of nodal values of the same class, each row
+    /// read once ([`crate::bim::spectral::dot_pair`]).
+    pub(crate) fn apply_to_pair(
+        &self,
+        set: SampleSet,
+        class: usize,
+        values: [&[f64]; 2],
+    ) -> (Vec<f64>, Vec<f64>) {
+        self.sets[set_index(set)][class]
+            .chunks_exact(self.nodes)
+            .map(|row| crate::bim::spectral::dot_pair(row, values))
+            .unzip()
+    }
+
     /// The row of sample q of a set, axial class (0) or radial class (1).
     pub(crate) fn row(&self, set: SampleSet, class: usize, q: usize) -> &[f64] {
-        let k = match set {
-            SampleSet::Regular => 0,
-            SampleSet::Singular => 1,
-            SampleSet::Groups => 2,
-        };
-        &self.sets[k][class][q * self.nodes..(q + 1) * self.nodes]
+        &self.sets[set_index(set)][class][q * self.nodes..(q + 1) * self.nodes]
+    }
+}
+
+fn set_index(set: SampleSet) -> usize {
+    match set {
+        SampleSet::Regular => 0,
+        SampleSet::Singular => 1,
+        SampleSet::Groups => 2,
     }
 }
