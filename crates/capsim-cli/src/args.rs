@@ -1,8 +1,8 @@
 //! Flags and the TOML configuration file (same keys; flags override the file).
 
 use super::InputError;
-use capsim::geometry::shape::{Shape, ShapeKind};
-use capsim::problem::{DiscretizationOptions, LawSpec, ProblemSpec};
+use capsim::keywords::ProblemKeywords;
+use capsim::problem::ProblemSpec;
 use capsim::solve::transient::TransientOptions;
 use clap::{Args, Parser, Subcommand};
 use serde::Deserialize;
@@ -279,10 +279,7 @@ impl CaValue {
 /// Default time limit of a computation (seconds).
 pub const DEFAULT_MAX_SECONDS: f64 = 900.0;
 
-/// Default number of material points on the quarter meridian.
-pub const DEFAULT_NODES: usize = 32;
-/// Default capillary number.
-pub const DEFAULT_CA: f64 = 0.05;
+pub use capsim::keywords::{DEFAULT_CA, DEFAULT_NODES};
 
 /// Refuses the transient's settings (`tol`, `t_max`, `burst_stretch`) in a command that does
 /// not use them, whether given as flags (`flags`, in that order) or in the file: a setting is
@@ -413,40 +410,6 @@ impl ModelArgs {
         file: &FileConfig,
         default_nodes: usize,
     ) -> Result<ProblemSpec, InputError> {
-        let shape_name = self
-            .shape
-            .clone()
-            .or(file.shape.clone())
-            .unwrap_or_else(|| "sphere".into());
-        let kind = ShapeKind::parse(&shape_name)?;
-        let aspect = self.aspect.or(file.aspect);
-        let semi = self.semi_axes.or(file.semi_axes);
-        if let Some(a) = aspect {
-            check_range("aspect", a, a.is_finite() && a > 0.0, "a finite number > 0")?;
-        }
-        let shape = match (semi, aspect) {
-            (Some(_), Some(_)) => {
-                return Err(InputError(
-                    "invalid semi_axes: give either aspect or semi_axes, not both".into(),
-                ))
-            }
-            (Some([a, b]), None) => Shape::with_semi_axes(kind, a, b)?,
-            (None, Some(a)) => Shape::isovolumic(kind, a)?,
-            (None, None) if kind == ShapeKind::Sphere => Shape::unit_sphere(),
-            (None, None) => {
-                return Err(InputError(format!(
-                    "invalid aspect = (missing): shape {shape_name} needs aspect A/B (slug ≥ 1, disk ≤ 1) or semi_axes A,B"
-                )))
-            }
-        };
-        let law_name = self
-            .law
-            .clone()
-            .or(file.law.clone())
-            .unwrap_or_else(|| "neo-hookean".into());
-        let psi = self.psi.or(file.psi);
-        let skalak_c = self.skalak_c.or(file.skalak_c);
-        let law = law_spec(&law_name, psi, skalak_c)?;
         let ca = match &self.ca {
             Some(text) => text.trim().parse::<f64>().map_err(|_| {
                 InputError(format!(
@@ -464,60 +427,20 @@ impl ModelArgs {
                 }
             },
         };
-        let spec = ProblemSpec {
-            shape,
-            law,
-            viscosity_ratio: self.lambda.or(file.lambda).unwrap_or(1.0),
-            capillary_number: ca,
-            discretization: DiscretizationOptions {
-                nodes: self.nodes.or(file.nodes).unwrap_or(default_nodes),
-                ..Default::default()
-            },
+        let keywords = ProblemKeywords {
+            shape: self.shape.clone().or(file.shape.clone()),
+            aspect: self.aspect.or(file.aspect),
+            semi_axes: self.semi_axes.or(file.semi_axes),
+            law: self.law.clone().or(file.law.clone()),
+            psi: self.psi.or(file.psi),
+            skalak_c: self.skalak_c.or(file.skalak_c),
+            ca: Some(ca),
+            lambda: self.lambda.or(file.lambda),
+            nodes: self.nodes.or(file.nodes),
             paper_qs_factor: self.paper_qs_factor || file.paper_qs_factor.unwrap_or(false),
-            ..Default::default()
         };
-        spec.validate()?;
-        Ok(spec)
+        Ok(keywords.resolve(default_nodes)?)
     }
-}
-
-/// The law of a name with its parameters; a parameter of another law is refused rather than
-/// ignored.
-fn law_spec(name: &str, psi: Option<f64>, skalak_c: Option<f64>) -> Result<LawSpec, InputError> {
-    let law = match name {
-        "mooney" => match psi {
-            Some(psi) => LawSpec::Mooney { psi },
-            None => {
-                return Err(InputError(
-                    "invalid psi = (missing): law mooney needs ψ' in [0, 1] (0 is neo-Hookean)"
-                        .into(),
-                ))
-            }
-        },
-        "neo-hookean" | "neohookean" | "nh" => LawSpec::NeoHookean,
-        "skalak" => LawSpec::Skalak {
-            c: skalak_c.unwrap_or(1.0),
-        },
-        "drop" | "laplace" => LawSpec::Drop,
-        _ => {
-            return Err(InputError(format!(
-                "invalid law = {name}: expected one of mooney, neo-hookean, skalak, drop"
-            )))
-        }
-    };
-    if let (Some(p), false) = (psi, matches!(law, LawSpec::Mooney { .. })) {
-        return Err(InputError(format!(
-            "invalid psi = {p}: ψ' belongs to the Mooney law (law = mooney), not {}",
-            law.name()
-        )));
-    }
-    if let (Some(c), None) = (skalak_c, law.skalak_c()) {
-        return Err(InputError(format!(
-            "invalid skalak_c = {c}: C belongs to the Skalak law (law = skalak), not {}",
-            law.name()
-        )));
-    }
-    Ok(law)
 }
 
 impl RunArgs {

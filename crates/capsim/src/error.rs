@@ -16,6 +16,17 @@ pub enum CapsimError {
         /// Accepted range, in words.
         expected: String,
     },
+    /// A value refused for a reason other than its range (a missing or conflicting keyword,
+    /// a parameter of another law).
+    #[error("invalid {field} = {value}: {reason}")]
+    Refused {
+        /// Name of the keyword.
+        field: String,
+        /// The value given, printed (`(missing)` when absent).
+        value: String,
+        /// Why, in words.
+        reason: String,
+    },
     /// Newton's method stopped without reaching the tolerance.
     #[error("Newton did not converge in {iterations} iterations (residual {residual:.3e}, tolerance {tolerance:.1e})")]
     NewtonNotConverged {

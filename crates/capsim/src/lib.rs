@@ -64,6 +64,7 @@ pub mod bim;
 pub mod error;
 pub mod flow;
 pub mod geometry;
+pub mod keywords;
 pub mod mechanics;
 pub mod membrane;
 pub mod observables;

@@ -1,0 +1,185 @@
+//! A problem as its user names it: the keywords shared by the command line's flags, the TOML
+//! configuration file and the Python module (`capsim.Problem(shape=…, law=…, ca=…)`), resolved
+//! into a checked [`ProblemSpec`]. One resolution serves all three, so a bad value is refused
+//! with the same message whichever way it came in.
+
+use crate::error::CapsimError;
+use crate::geometry::shape::{Shape, ShapeKind};
+use crate::problem::{DiscretizationOptions, LawSpec, ProblemSpec};
+
+/// Default number of material points on the quarter meridian.
+pub const DEFAULT_NODES: usize = 32;
+/// Default capillary number Ω.
+pub const DEFAULT_CA: f64 = 0.05;
+
+/// The problem's keywords, each optional (a default or a refusal when absent).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ProblemKeywords {
+    /// Reference shape: `sphere` (default), `spheroid`, `slug` or `disk`.
+    pub shape: Option<String>,
+    /// Aspect ratio A/B of the isovolumic reference shape (V = 4π/3).
+    pub aspect: Option<f64>,
+    /// Explicit reference semi-axes A, B (units d), instead of `aspect`.
+    pub semi_axes: Option<[f64; 2]>,
+    /// Membrane law: `mooney`, `neo-hookean` (default), `skalak` or `drop`.
+    pub law: Option<String>,
+    /// Mooney nonlinearity ψ' in [0, 1] (law `mooney` only, where it is required).
+    pub psi: Option<f64>,
+    /// Skalak area-dilatation parameter C ≥ 0 (law `skalak` only; default 1).
+    pub skalak_c: Option<f64>,
+    /// Capillary number Ω = μGd/E_s (μGd/γ for a drop); default [`DEFAULT_CA`].
+    pub ca: Option<f64>,
+    /// Viscosity ratio λ (inner over outer), default 1.
+    pub lambda: Option<f64>,
+    /// Material points on the quarter meridian; default given to [`ProblemKeywords::resolve`].
+    pub nodes: Option<usize>,
+    /// The tangential load as misprinted in the paper's (3.10a) (only to show its effect).
+    pub paper_qs_factor: bool,
+}
+
+fn refused(field: &str, value: impl std::fmt::Display, reason: &str) -> CapsimError {
+    CapsimError::Refused {
+        field: field.into(),
+        value: value.to_string(),
+        reason: reason.into(),
+    }
+}
+
+impl ProblemKeywords {
+    /// The specification: defaults filled in, every field checked ([`ProblemSpec::validate`]),
+    /// `default_nodes` where `nodes` is absent.
+    pub fn resolve(&self, default_nodes: usize) -> Result<ProblemSpec, CapsimError> {
+        let spec = ProblemSpec {
+            shape: self.shape()?,
+            law: law_spec(self.law.as_deref(), self.psi, self.skalak_c)?,
+            viscosity_ratio: self.lambda.unwrap_or(1.0),
+            capillary_number: self.ca.unwrap_or(DEFAULT_CA),
+            discretization: DiscretizationOptions {
+                nodes: self.nodes.unwrap_or(default_nodes),
+                ..Default::default()
+            },
+            paper_qs_factor: self.paper_qs_factor,
+            ..Default::default()
+        };
+        spec.validate()?;
+        Ok(spec)
+    }
+
+    /// The reference shape of `shape` with `aspect` or `semi_axes` (exactly one, or neither
+    /// for the unit sphere).
+    fn shape(&self) -> Result<Shape, CapsimError> {
+        let name = self.shape.as_deref().unwrap_or("sphere");
+        let kind = ShapeKind::parse(name)?;
+        if let Some(a) = self.aspect {
+            if !(a.is_finite() && a > 0.0) {
+                return Err(CapsimError::invalid("aspect", a, "a finite number > 0"));
+            }
+        }
+        match (self.semi_axes, self.aspect) {
+            (Some([a, b]), Some(_)) => Err(refused(
+                "semi_axes",
+                format!("{a},{b}"),
+                "give either aspect or semi_axes, not both",
+            )),
+            (Some([a, b]), None) => Shape::with_semi_axes(kind, a, b),
+            (None, Some(a)) => Shape::isovolumic(kind, a),
+            (None, None) if kind == ShapeKind::Sphere => Ok(Shape::unit_sphere()),
+            (None, None) => Err(refused(
+                "aspect",
+                "(missing)",
+                &format!("shape {name} needs aspect A/B (slug ≥ 1, disk ≤ 1) or semi_axes A,B"),
+            )),
+        }
+    }
+}
+
+/// The law of a name (default neo-Hookean) with its parameters; a parameter of another law is
+/// refused rather than ignored.
+pub fn law_spec(
+    name: Option<&str>,
+    psi: Option<f64>,
+    skalak_c: Option<f64>,
+) -> Result<LawSpec, CapsimError> {
+    let law = match name.unwrap_or("neo-hookean") {
+        "mooney" => match psi {
+            Some(psi) => LawSpec::Mooney { psi },
+            None => {
+                return Err(refused(
+                    "psi",
+                    "(missing)",
+                    "law mooney needs ψ' in [0, 1] (0 is neo-Hookean)",
+                ))
+            }
+        },
+        "neo-hookean" | "neohookean" | "nh" => LawSpec::NeoHookean,
+        "skalak" => LawSpec::Skalak {
+            c: skalak_c.unwrap_or(1.0),
+        },
+        "drop" | "laplace" => LawSpec::Drop,
+        other => {
+            return Err(CapsimError::invalid(
+                "law",
+                other,
+                "one of mooney, neo-hookean, skalak, drop",
+            ))
+        }
+    };
+    if let (Some(p), false) = (psi, matches!(law, LawSpec::Mooney { .. })) {
+        return Err(refused(
+            "psi",
+            p,
+            &format!(
+                "ψ' belongs to the Mooney law (law = mooney), not {}",
+                law.name()
+            ),
+        ));
+    }
+    if let (Some(c), None) = (skalak_c, law.skalak_c()) {
+        return Err(refused(
+            "skalak_c",
+            c,
+            &format!(
+                "C belongs to the Skalak law (law = skalak), not {}",
+                law.name()
+            ),
+        ));
+    }
+    Ok(law)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_the_papers_sphere_and_bad_keywords_name_their_field() {
+        let spec = ProblemKeywords::default().resolve(DEFAULT_NODES).unwrap();
+        assert_eq!(spec.law, LawSpec::NeoHookean);
+        assert_eq!((spec.capillary_number, spec.viscosity_ratio), (0.05, 1.0));
+        assert_eq!(spec.discretization.nodes, 32);
+        let refuse = |k: ProblemKeywords, field: &str| {
+            let e = k.resolve(DEFAULT_NODES).unwrap_err().to_string();
+            assert!(e.starts_with(&format!("invalid {field} =")), "{e}");
+        };
+        let with = |f: fn(&mut ProblemKeywords)| {
+            let mut k = ProblemKeywords::default();
+            f(&mut k);
+            k
+        };
+        refuse(with(|k| k.law = Some("rubber".into())), "law");
+        refuse(with(|k| k.law = Some("mooney".into())), "psi");
+        refuse(with(|k| k.psi = Some(0.5)), "psi");
+        refuse(with(|k| k.skalak_c = Some(2.0)), "skalak_c");
+        refuse(with(|k| k.shape = Some("slug".into())), "aspect");
+        refuse(with(|k| k.aspect = Some(f64::NAN)), "aspect");
+        refuse(with(|k| k.ca = Some(0.0)), "ca");
+        refuse(with(|k| k.nodes = Some(3)), "nodes");
+        refuse(
+            with(|k| {
+                k.aspect = Some(1.0);
+                k.semi_axes = Some([1.0, 1.0])
+            }),
+            "semi_axes",
+        );
+    }
+}
