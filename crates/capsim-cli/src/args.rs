@@ -276,9 +276,6 @@ impl CaValue {
     }
 }
 
-/// Default time limit of a computation (seconds).
-pub const DEFAULT_MAX_SECONDS: f64 = 900.0;
-
 pub use capsim::keywords::{DEFAULT_CA, DEFAULT_NODES};
 
 /// Refuses the transient's settings (`tol`, `t_max`, `burst_stretch`) in a command that does
@@ -324,15 +321,10 @@ pub fn refuse_other_keys(
     Ok(())
 }
 
-/// The largest Ω of a continuation (flag over file), checked: above the branch's first point
-/// Ω = 0.002 and at most 1e3.
+/// The largest Ω of a continuation (flag over file), checked
+/// ([`capsim::keywords::ca_max`]).
 pub fn ca_max(flag: Option<f64>, file: &FileConfig) -> Result<Option<f64>, InputError> {
-    match flag.or(file.ca_max) {
-        Some(v) if !(v > 0.002 && v <= 1e3) => Err(InputError(format!(
-            "invalid ca_max = {v:?}: expected a number in (0.002, 1e3] (the branch starts at Ω = 0.002)"
-        ))),
-        other => Ok(other),
-    }
+    Ok(capsim::keywords::ca_max(flag.or(file.ca_max))?)
 }
 
 /// Reads and parses a configuration file.
@@ -374,29 +366,12 @@ pub fn read_config(path: &Option<PathBuf>) -> Result<FileConfig, InputError> {
     Ok(config)
 }
 
-fn check_range(field: &str, v: f64, ok: bool, expected: &str) -> Result<f64, InputError> {
-    if ok {
-        Ok(v)
-    } else {
-        Err(InputError(format!(
-            "invalid {field} = {v:?}: expected {expected}"
-        )))
-    }
-}
-
 impl ModelArgs {
-    /// The time limit (flag over file over [`DEFAULT_MAX_SECONDS`]).
+    /// The time limit (flag over file over [`capsim::keywords::DEFAULT_MAX_SECONDS`]).
     pub fn max_seconds(&self, file: &FileConfig) -> Result<f64, InputError> {
-        let v = self
-            .max_seconds
-            .or(file.max_seconds)
-            .unwrap_or(DEFAULT_MAX_SECONDS);
-        check_range(
-            "max_seconds",
-            v,
-            v.is_finite() && v > 0.0,
-            "a finite number of seconds > 0",
-        )
+        Ok(capsim::keywords::max_seconds(
+            self.max_seconds.or(file.max_seconds),
+        )?)
     }
 
     /// Merges flags over the file and checks every field.
@@ -454,36 +429,10 @@ impl RunArgs {
 
     /// Transient options: flags over the file over the defaults.
     pub fn transient_options(&self, file: &FileConfig) -> Result<TransientOptions, InputError> {
-        let d = TransientOptions::default();
-        let t_max = self.t_max.or(file.t_max).unwrap_or(d.t_max);
-        let tol = self.tol.or(file.tol).unwrap_or(d.tol);
-        let burst = self
-            .burst_stretch
-            .or(file.burst_stretch)
-            .unwrap_or(d.burst_stretch);
-        check_range(
-            "t_max",
-            t_max,
-            t_max.is_finite() && t_max > 0.0,
-            "a finite number > 0",
-        )?;
-        check_range(
-            "tol",
-            tol,
-            tol.is_finite() && tol > 0.0,
-            "a finite number > 0",
-        )?;
-        check_range(
-            "burst_stretch",
-            burst,
-            burst.is_finite() && burst > 1.0,
-            "a finite number > 1",
-        )?;
-        Ok(TransientOptions {
-            t_max,
-            tol,
-            burst_stretch: burst,
-            ..d
-        })
+        Ok(capsim::keywords::transient_options(
+            self.t_max.or(file.t_max),
+            self.tol.or(file.tol),
+            self.burst_stretch.or(file.burst_stretch),
+        )?)
     }
 }

@@ -257,32 +257,7 @@ fn profile_files(
     meridian: &Meridian,
     summary: &Summary,
 ) -> Result<(Vec<u8>, String)> {
-    let (_, m) = problem.mechanics(meridian);
-    let order: Vec<usize> = (0..problem.nodes()).rev().collect();
-    let col = |v: &[f64]| order.iter().map(|&j| v[j]).collect::<Vec<f64>>();
-    let columns: Vec<(&str, Vec<f64>)> = if problem.is_fluid() {
-        vec![
-            ("x", col(&meridian.x)),
-            ("r", col(&meridian.r)),
-            ("q_n", col(&m.load_n)),
-        ]
-    } else {
-        let dilatation: Vec<f64> = (0..problem.nodes())
-            .map(|j| m.stretch_s[j] * m.stretch_phi[j])
-            .collect();
-        vec![
-            ("S", col(problem.reference_arclength())),
-            ("x", col(&meridian.x)),
-            ("r", col(&meridian.r)),
-            ("lambda_s", col(&m.stretch_s)),
-            ("lambda_phi", col(&m.stretch_phi)),
-            ("tension_s", col(&m.tension_s)),
-            ("tension_phi", col(&m.tension_phi)),
-            ("q_s", col(&m.load_s)),
-            ("q_n", col(&m.load_n)),
-            ("area_dilatation", col(&dilatation)),
-        ]
-    };
+    let columns = capsim::observables::profile_columns(problem, meridian);
     let reference = closed_profile(&problem.meridian_curve(problem.reference_meridian(), 400));
     let deformed = closed_profile(&problem.meridian_curve(meridian, 400));
     let curves = vec![

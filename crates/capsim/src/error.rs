@@ -69,6 +69,12 @@ pub enum CapsimError {
         /// What was being computed.
         doing: String,
     },
+    /// The computation was interrupted ([`crate::solve::budget::interrupt_all`]; Ctrl-C).
+    #[error("interrupted ({doing})")]
+    Interrupted {
+        /// What was being computed.
+        doing: String,
+    },
     /// The eigenvalue solver of the stability analysis failed.
     #[error("eigenvalue solver failed on the {size}×{size} linearised dynamics")]
     EigenSolverFailed {
@@ -95,9 +101,13 @@ impl CapsimError {
 }
 
 impl CapsimError {
-    /// True for [`CapsimError::BudgetExhausted`]: the computation was stopped, not answered.
+    /// True for [`CapsimError::BudgetExhausted`] and [`CapsimError::Interrupted`]: the
+    /// computation was stopped, not answered.
     pub fn is_budget(&self) -> bool {
-        matches!(self, CapsimError::BudgetExhausted { .. })
+        matches!(
+            self,
+            CapsimError::BudgetExhausted { .. } | CapsimError::Interrupted { .. }
+        )
     }
 }
 

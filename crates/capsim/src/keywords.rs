@@ -6,11 +6,77 @@
 use crate::error::CapsimError;
 use crate::geometry::shape::{Shape, ShapeKind};
 use crate::problem::{DiscretizationOptions, LawSpec, ProblemSpec};
+use crate::solve::transient::TransientOptions;
 
 /// Default number of material points on the quarter meridian.
 pub const DEFAULT_NODES: usize = 32;
 /// Default capillary number Ω.
 pub const DEFAULT_CA: f64 = 0.05;
+
+/// Default time limit of a computation (seconds).
+pub const DEFAULT_MAX_SECONDS: f64 = 900.0;
+
+/// The time limit of a computation in seconds (default [`DEFAULT_MAX_SECONDS`]), finite and > 0.
+pub fn max_seconds(v: Option<f64>) -> Result<f64, CapsimError> {
+    let v = v.unwrap_or(DEFAULT_MAX_SECONDS);
+    check(
+        "max_seconds",
+        v,
+        v.is_finite() && v > 0.0,
+        "a finite number of seconds > 0",
+    )
+}
+
+/// The largest Ω of a continuation, if given: above the branch's first point Ω = 0.002 and at
+/// most 1e3.
+pub fn ca_max(v: Option<f64>) -> Result<Option<f64>, CapsimError> {
+    match v {
+        Some(v) if !(v > 0.002 && v <= 1e3) => Err(CapsimError::invalid(
+            "ca_max",
+            format!("{v:?}"),
+            "a number in (0.002, 1e3] (the branch starts at Ω = 0.002)",
+        )),
+        other => Ok(other),
+    }
+}
+
+/// The transient's options with the user's settings (each default when absent): final time
+/// `t_max` > 0, steady tolerance `tol` > 0 (units Gd), burst stretch > 1.
+pub fn transient_options(
+    t_max: Option<f64>,
+    tol: Option<f64>,
+    burst_stretch: Option<f64>,
+) -> Result<TransientOptions, CapsimError> {
+    let d = TransientOptions::default();
+    let finite_positive = |v: f64| v.is_finite() && v > 0.0;
+    let t_max = t_max.unwrap_or(d.t_max);
+    let tol = tol.unwrap_or(d.tol);
+    let burst = burst_stretch.unwrap_or(d.burst_stretch);
+    Ok(TransientOptions {
+        t_max: check(
+            "t_max",
+            t_max,
+            finite_positive(t_max),
+            "a finite number > 0",
+        )?,
+        tol: check("tol", tol, finite_positive(tol), "a finite number > 0")?,
+        burst_stretch: check(
+            "burst_stretch",
+            burst,
+            burst.is_finite() && burst > 1.0,
+            "a finite number > 1",
+        )?,
+        ..d
+    })
+}
+
+fn check(field: &str, v: f64, ok: bool, expected: &str) -> Result<f64, CapsimError> {
+    if ok {
+        Ok(v)
+    } else {
+        Err(CapsimError::invalid(field, format!("{v:?}"), expected))
+    }
+}
 
 /// The problem's keywords, each optional (a default or a refusal when absent).
 #[derive(Debug, Clone, Default, PartialEq)]

@@ -95,3 +95,36 @@ impl Observables {
         Self::with_mechanics(problem, m, &membrane)
     }
 }
+
+/// The fields along the meridian, equator to pole, as named columns (the vocabulary of
+/// profile.csv and of the Python module's profile): for a capsule S (reference arclength from
+/// the equator), x, r, lambda_s, lambda_phi, tension_s, tension_phi (σ_ss, σ_φφ, units E_s),
+/// q_s, q_n (the load on the fluid, units E_s/d) and area_dilatation λ_sλ_φ; for a drop x, r
+/// and q_n (units γ/d).
+pub fn profile_columns(problem: &Problem, m: &Meridian) -> Vec<(&'static str, Vec<f64>)> {
+    let (_, membrane) = problem.mechanics(m);
+    let order: Vec<usize> = (0..problem.nodes()).rev().collect();
+    let col = |v: &[f64]| order.iter().map(|&j| v[j]).collect::<Vec<f64>>();
+    if problem.is_fluid() {
+        return vec![
+            ("x", col(&m.x)),
+            ("r", col(&m.r)),
+            ("q_n", col(&membrane.load_n)),
+        ];
+    }
+    let dilatation: Vec<f64> = (0..problem.nodes())
+        .map(|j| membrane.stretch_s[j] * membrane.stretch_phi[j])
+        .collect();
+    vec![
+        ("S", col(problem.reference_arclength())),
+        ("x", col(&m.x)),
+        ("r", col(&m.r)),
+        ("lambda_s", col(&membrane.stretch_s)),
+        ("lambda_phi", col(&membrane.stretch_phi)),
+        ("tension_s", col(&membrane.tension_s)),
+        ("tension_phi", col(&membrane.tension_phi)),
+        ("q_s", col(&membrane.load_s)),
+        ("q_n", col(&membrane.load_n)),
+        ("area_dilatation", col(&dilatation)),
+    ]
+}

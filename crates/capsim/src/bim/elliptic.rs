@@ -99,7 +99,7 @@ fn series_sums(m1: f64) -> [f64; 4] {
     acc
 }
 
-/// `(K, E)` at `m = 1 − m1` for `0 < m1 <` [`SERIES_MAX_M1`] from the expansions of [`SERIES`]: a fixed
+/// `(K, E)` at `m = 1 − m1` for `0 < m1 < 0.125` from the expansions about m₁ = 0 (DLMF 19.12): a fixed
 /// number of multiply-adds and one logarithm (the Bulirsch iterations `cel1`, `cel2` cost
 /// several square roots and divisions each).
 pub fn near_singular(m1: f64) -> (f64, f64) {

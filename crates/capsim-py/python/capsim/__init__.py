@@ -1,0 +1,37 @@
+"""capsim: capsules and drops in Stokes elongational flow by a boundary-integral method.
+
+The Python face of the Rust library (Li, Barthès-Biesel & Helmy 1988, J. Fluid Mech. 187, and
+beyond): build a :class:`Problem` from keywords, then ask for its steady state, transient,
+branch or critical capillary number. Results carry numpy arrays; every computation releases
+the GIL and stops at Ctrl-C.
+
+>>> import capsim
+>>> s = capsim.Problem(ca=0.05, nodes=16).steady()
+>>> round(s.deformation, 4)
+0.4651
+
+Units: lengths in d (the radius of the sphere of equal volume), times in 1/G (G the strain
+rate of the elongational flow), tensions in E_s = 3G_s (γ for a drop), loads in E_s/d.
+"""
+
+from ._capsim import (  # noqa: F401
+    Branch,
+    Critical,
+    Problem,
+    State,
+    SteadyState,
+    Transient,
+    __commit__,
+    __version__,
+)
+
+__all__ = [
+    "Problem",
+    "State",
+    "SteadyState",
+    "Transient",
+    "Branch",
+    "Critical",
+    "__version__",
+    "__commit__",
+]

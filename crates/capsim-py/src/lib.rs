@@ -1,0 +1,27 @@
+//! capsim's Python module, `capsim._capsim` (re-exported by the package `capsim`): a problem
+//! built from keywords with the command line's validation ([`capsim::keywords`]), its steady
+//! state, transient, branch and critical capillary number, and the results as objects with
+//! numpy arrays. Every computation runs with the GIL released and stops at Ctrl-C
+//! (`compute::without_gil`).
+//!
+//! Units as everywhere in capsim: lengths in d (the radius of the sphere of equal volume),
+//! times in 1/G, tensions in E_s (γ for a drop), loads in E_s/d.
+
+mod compute;
+mod problem;
+mod results;
+
+use pyo3::prelude::*;
+
+#[pymodule]
+fn _capsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<problem::Problem>()?;
+    m.add_class::<results::State>()?;
+    m.add_class::<results::SteadyState>()?;
+    m.add_class::<results::Transient>()?;
+    m.add_class::<results::Branch>()?;
+    m.add_class::<results::Critical>()?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("__commit__", env!("CAPSIM_COMMIT"))?;
+    Ok(())
+}

@@ -1,0 +1,274 @@
+//! `capsim.Problem`: the problem from keywords, and its computations.
+
+use crate::compute::{value_error, without_gil};
+use crate::results::{
+    json_to_python, solver_record, Branch, Critical, State, SteadyState, Transient,
+};
+use capsim::keywords::{self, ProblemKeywords, DEFAULT_NODES};
+use capsim::problem::ProblemSpec;
+use capsim::solve::budget::Deadline;
+use capsim::solve::continuation::{trace_branch, ContinuationOptions};
+use capsim::solve::fold::{critical_study, mesh_study_nodes, CRITICAL_NODES};
+use capsim::solve::newton::NewtonOptions;
+use capsim::solve::stability::unstable_modes;
+use capsim::solve::steady::solve_steady;
+use capsim::solve::transient::run_transient;
+use pyo3::exceptions::PyRuntimeError;
+use pyo3::prelude::*;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// Default resolution of `critical`'s mesh study when `nodes` is not given: 16, 20, 24
+/// (as `capsim critical`).
+const CRITICAL_DEFAULT_NODES: usize = 24;
+
+/// Default largest Ω of a continuation (as the command line's).
+const DEFAULT_CA_MAX: f64 = 0.5;
+
+/// A capsule (or drop) in elongational Stokes flow, from keywords:
+///
+/// ``Problem(shape="sphere", aspect=None, semi_axes=None, law="neo-hookean", psi=None,
+/// skalak_c=None, ca=0.05, viscosity_ratio=1.0, nodes=32, paper_qs_factor=False)``
+///
+/// - shape: "sphere", "spheroid", "slug" or "disk" (the paper's reference shapes), with
+///   aspect A/B of the isovolumic shape (volume 4π/3) or semi_axes (A, B) in units of d.
+/// - law: "neo-hookean", "mooney" (with psi = ψ' in [0, 1]), "skalak" (skalak_c = C ≥ 0,
+///   default 1) or "drop" (constant tension γ).
+/// - ca: capillary number Ω = μGd/E_s (μGd/γ for a drop), in [1e-6, 1e3].
+/// - viscosity_ratio: λ, inner over outer viscosity, in [0, 1e4].
+/// - nodes: material points on the quarter meridian, equator to pole (4–1024; 256 at λ ≠ 1).
+///
+/// Every keyword is checked as by the command line; a bad value raises ValueError naming the
+/// field and the accepted range. E_s = 3G_s (G_s the surface shear modulus).
+#[pyclass(module = "capsim", frozen)]
+pub struct Problem {
+    keywords: ProblemKeywords,
+    spec: ProblemSpec,
+}
+
+impl Problem {
+    /// The specification with a command's default resolution when `nodes` was not given.
+    fn spec_with_default_nodes(&self, nodes: usize) -> PyResult<ProblemSpec> {
+        self.keywords.resolve(nodes).map_err(value_error)
+    }
+}
+
+fn deadline(max_seconds: Option<f64>) -> PyResult<(Deadline, f64)> {
+    let seconds = keywords::max_seconds(max_seconds).map_err(value_error)?;
+    Ok((Deadline::after_seconds(seconds).interruptible(), seconds))
+}
+
+#[pymethods]
+impl Problem {
+    #[new]
+    #[pyo3(signature = (*, shape=None, aspect=None, semi_axes=None, law=None, psi=None,
+        skalak_c=None, ca=None, viscosity_ratio=None, nodes=None, paper_qs_factor=false))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        shape: Option<String>,
+        aspect: Option<f64>,
+        semi_axes: Option<(f64, f64)>,
+        law: Option<String>,
+        psi: Option<f64>,
+        skalak_c: Option<f64>,
+        ca: Option<f64>,
+        viscosity_ratio: Option<f64>,
+        nodes: Option<i64>,
+        paper_qs_factor: bool,
+    ) -> PyResult<Self> {
+        let nodes = nodes
+            .map(|n| {
+                usize::try_from(n).map_err(|_| {
+                    value_error(capsim::CapsimError::invalid(
+                        "nodes",
+                        n,
+                        &format!(
+                            "an integer in [{}, {}]",
+                            capsim::problem::MIN_NODES,
+                            capsim::problem::MAX_NODES
+                        ),
+                    ))
+                })
+            })
+            .transpose()?;
+        let keywords = ProblemKeywords {
+            shape,
+            aspect,
+            semi_axes: semi_axes.map(|(a, b)| [a, b]),
+            law,
+            psi,
+            skalak_c,
+            ca,
+            lambda: viscosity_ratio,
+            nodes,
+            paper_qs_factor,
+        };
+        let spec = keywords.resolve(DEFAULT_NODES).map_err(value_error)?;
+        Ok(Problem { keywords, spec })
+    }
+
+    /// Capillary number Ω.
+    #[getter]
+    fn ca(&self) -> f64 {
+        self.spec.capillary_number
+    }
+
+    /// Viscosity ratio λ.
+    #[getter]
+    fn viscosity_ratio(&self) -> f64 {
+        self.spec.viscosity_ratio
+    }
+
+    /// Material points on the quarter meridian.
+    #[getter]
+    fn nodes(&self) -> usize {
+        self.spec.discretization.nodes
+    }
+
+    /// The membrane law's name.
+    #[getter]
+    fn law(&self) -> &'static str {
+        self.spec.law.name()
+    }
+
+    /// The full specification as a dict (the `problem` record of summary.json).
+    fn to_dict(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        json_to_python(py, &serde_json::to_value(&self.spec).unwrap_or_default())
+    }
+
+    fn __repr__(&self) -> String {
+        let s = &self.spec;
+        format!(
+            "capsim.Problem(shape={:?}, aspect={}, law={:?}, ca={}, viscosity_ratio={}, nodes={})",
+            s.shape.kind.name(),
+            s.shape.aspect(),
+            s.law.name(),
+            s.capillary_number,
+            s.viscosity_ratio,
+            s.discretization.nodes
+        )
+    }
+
+    /// The steady shape by Newton's method from the reference shape (as `capsim steady`), with
+    /// the number of unstable modes of the linearised dynamics. Raises RuntimeError with the
+    /// reason when no steady state is found (or the time limit max_seconds, default 900, is
+    /// reached); KeyboardInterrupt on Ctrl-C.
+    #[pyo3(signature = (*, max_seconds=None))]
+    fn steady(&self, py: Python<'_>, max_seconds: Option<f64>) -> PyResult<Py<SteadyState>> {
+        let (deadline, seconds) = deadline(max_seconds)?;
+        let problem = Arc::new(self.spec.build().map_err(value_error)?);
+        let opts = NewtonOptions {
+            deadline,
+            ..Default::default()
+        };
+        let start = Instant::now();
+        let (solved, modes) = without_gil(py, || {
+            let solved = solve_steady(&problem, problem.reference_meridian(), &opts);
+            let modes = solved
+                .as_ref()
+                .ok()
+                .and_then(|s| unstable_modes(&problem, s).ok());
+            (solved, modes)
+        })?;
+        let solved = solved.map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+        let state = State::new(
+            problem,
+            solved.unknowns.meridian.clone(),
+            "steady",
+            SteadyState::reason(&solved, modes),
+            solved.residuals.len().saturating_sub(1),
+            0.0,
+            start.elapsed().as_secs_f64(),
+            solver_record(&opts, seconds),
+        );
+        SteadyState::create(py, state, &solved, modes)
+    }
+
+    /// A transient from the reference shape (as `capsim run`): to a steady state (max surface
+    /// speed below tol, units Gd), a burst (max stretch above burst_stretch), the final time
+    /// t_max (units 1/G), or a failure with its reason; the status says which, the history has
+    /// one row per accepted step. KeyboardInterrupt on Ctrl-C.
+    #[pyo3(signature = (*, t_max=None, tol=None, burst_stretch=None, max_seconds=None))]
+    fn run(
+        &self,
+        py: Python<'_>,
+        t_max: Option<f64>,
+        tol: Option<f64>,
+        burst_stretch: Option<f64>,
+        max_seconds: Option<f64>,
+    ) -> PyResult<Py<Transient>> {
+        let mut opts =
+            keywords::transient_options(t_max, tol, burst_stretch).map_err(value_error)?;
+        let (deadline, seconds) = deadline(max_seconds)?;
+        opts.deadline = deadline;
+        let problem = Arc::new(self.spec.build().map_err(value_error)?);
+        let start = Instant::now();
+        let result = without_gil(py, || run_transient(&problem, &opts, &mut |_| {}))?;
+        let state = State::new(
+            problem,
+            result.meridian.clone(),
+            result.status.name(),
+            result.reason.clone(),
+            result.steps,
+            result.time,
+            start.elapsed().as_secs_f64(),
+            solver_record(&opts, seconds),
+        );
+        Transient::create(py, state, result)
+    }
+
+    /// The steady branch from Ω = 0.002 by pseudo-arclength continuation (as `capsim sweep
+    /// --continuation`), up to the fold and a few points past it, or to ca_max (default 0.5);
+    /// with the number of unstable modes of every point when stability is true.
+    #[pyo3(signature = (*, ca_max=None, stability=true, max_seconds=None))]
+    fn branch(
+        &self,
+        py: Python<'_>,
+        ca_max: Option<f64>,
+        stability: bool,
+        max_seconds: Option<f64>,
+    ) -> PyResult<Branch> {
+        let ca_max = keywords::ca_max(ca_max).map_err(value_error)?;
+        let (deadline, seconds) = deadline(max_seconds)?;
+        let opts = ContinuationOptions {
+            stability,
+            ..ContinuationOptions::bounded(ca_max.unwrap_or(DEFAULT_CA_MAX), deadline)
+        };
+        let problem = ProblemSpec {
+            capillary_number: opts.ca_start,
+            ..self.spec.clone()
+        }
+        .build()
+        .map_err(value_error)?;
+        let problem = Arc::new(problem);
+        let traced = without_gil(py, || trace_branch(&problem, &opts, &mut |_| {}))?;
+        let branch = traced.map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+        Ok(Branch::new(problem, branch, solver_record(&opts, seconds)))
+    }
+
+    /// The critical capillary number Ω_c (the fold of the steady branch) by a mesh study (as
+    /// `capsim critical`): resolutions 16, 20, 24, or N/2, 3N/4, N when the problem was given
+    /// nodes = N; the error bar, the observed order and whether it converged.
+    #[pyo3(signature = (*, ca_max=None, max_seconds=None))]
+    fn critical(
+        &self,
+        py: Python<'_>,
+        ca_max: Option<f64>,
+        max_seconds: Option<f64>,
+    ) -> PyResult<Critical> {
+        let ca_max = keywords::ca_max(ca_max).map_err(value_error)?;
+        let (deadline, seconds) = deadline(max_seconds)?;
+        let spec = self.spec_with_default_nodes(CRITICAL_DEFAULT_NODES)?;
+        let nodes = match self.keywords.nodes {
+            Some(n) => mesh_study_nodes(n).map_err(value_error)?,
+            None => CRITICAL_NODES.to_vec(),
+        };
+        let opts = ContinuationOptions {
+            stability: false,
+            ..ContinuationOptions::bounded(ca_max.unwrap_or(DEFAULT_CA_MAX), deadline)
+        };
+        let study = without_gil(py, || critical_study(&spec, &nodes, &opts, &mut |_, _| {}))?;
+        let study = study.map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+        Ok(Critical::new(&spec, study, solver_record(&opts, seconds)))
+    }
+}
