@@ -49,3 +49,13 @@ def test_steady_surface_reads_back_with_its_fields_and_volume(tmp_path):
     mass.Update()
     exact = 4 * math.pi / 3
     assert 0 < exact - mass.GetVolume() < 1e-2 * exact
+
+
+def test_the_python_module_writes_the_same_file(tmp_path):
+    import capsim
+
+    subprocess.run([CAPSIM, "steady", "--nodes", "16", "--vtk", "--out", str(tmp_path)],
+                   check=True, stdout=subprocess.DEVNULL)
+    capsim.Problem(nodes=16).steady().write_vtk(tmp_path / "python.vtp")
+    assert (tmp_path / "python.vtp").read_bytes() == (tmp_path / "surface.vtp").read_bytes()
+    assert not list(tmp_path.glob("*.partial"))

@@ -26,7 +26,6 @@ mod shapes;
 mod steady;
 mod sweep;
 mod validate;
-mod vtk;
 
 use args::{Cli, Command};
 use clap::Parser;

@@ -311,7 +311,10 @@ pub fn surface_file(
 ) -> Option<(&'static str, Vec<u8>)> {
     wanted.then(|| {
         let surface = revolved_surface(problem, meridian, DEFAULT_AZIMUTHS);
-        ("surface.vtp", crate::vtk::polydata(&surface).into_bytes())
+        (
+            "surface.vtp",
+            capsim_report::vtk::polydata(&surface).into_bytes(),
+        )
     })
 }
 

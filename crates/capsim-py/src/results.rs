@@ -8,8 +8,9 @@ use capsim::solve::continuation::Branch as BranchResult;
 use capsim::solve::fold::{CriticalStudy, Fold};
 use capsim::solve::steady::SteadyState as SteadySolution;
 use capsim::solve::transient::TransientResult;
+use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
 use numpy::PyArray1;
-use pyo3::exceptions::PyAttributeError;
+use pyo3::exceptions::{PyAttributeError, PyOSError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use serde_json::{json, Value};
@@ -202,6 +203,30 @@ impl State {
     #[getter]
     fn profile<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         dict_of_columns(py, profile_columns(&self.problem, &self.meridian))
+    }
+    /// Writes the revolved surface for ParaView to `path` (VTK XML PolyData, `.vtp`: the
+    /// meridian revolved at `azimuths` angles with the point data lambda_s, lambda_phi,
+    /// tension_s, tension_phi, q_n, area_dilatation; a drop: q_n), as `--vtk` writes
+    /// surface.vtp. The file appears whole or not at all (written aside, then renamed).
+    #[pyo3(signature = (path, *, azimuths=DEFAULT_AZIMUTHS))]
+    fn write_vtk(&self, path: std::path::PathBuf, azimuths: usize) -> PyResult<()> {
+        if !(3..=4096).contains(&azimuths) {
+            return Err(crate::compute::value_error(capsim::CapsimError::invalid(
+                "azimuths",
+                azimuths,
+                "an integer in [3, 4096]",
+            )));
+        }
+        let surface = revolved_surface(&self.problem, &self.meridian, azimuths);
+        let text = capsim_report::vtk::polydata(&surface);
+        let mut aside = path.clone().into_os_string();
+        aside.push(".partial");
+        std::fs::write(&aside, text)
+            .and_then(|_| std::fs::rename(&aside, &path))
+            .map_err(|e| {
+                let _ = std::fs::remove_file(&aside);
+                PyOSError::new_err(format!("cannot write {}: {e}", path.display()))
+            })
     }
     /// The summary as a dict, with the keys and values of summary.json.
     fn to_dict(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {

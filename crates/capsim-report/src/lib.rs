@@ -14,6 +14,7 @@ pub mod plot;
 mod report;
 pub mod tables;
 pub mod viscosity;
+pub mod vtk;
 
 use anyhow::{anyhow, Result};
 use capsim::geometry::shape::ShapeKind;

@@ -24,6 +24,7 @@ from ._capsim import (  # noqa: F401
     __commit__,
     __version__,
 )
+from .sweep import sweep  # noqa: F401
 
 __all__ = [
     "Problem",
@@ -32,6 +33,7 @@ __all__ = [
     "Transient",
     "Branch",
     "Critical",
+    "sweep",
     "__version__",
     "__commit__",
 ]

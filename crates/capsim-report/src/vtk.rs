@@ -1,4 +1,5 @@
-//! ParaView output: the revolved surface ([`capsim::surface`]) as VTK XML PolyData (`.vtp`,
+//! ParaView output (used by the CLI and the Python module): the revolved surface
+//! ([`capsim::surface`]) as VTK XML PolyData (`.vtp`,
 //! ASCII, 64-bit floats and offsets), the format of VTK's `vtkXMLPolyDataReader`
 //! (<https://docs.vtk.org/en/latest/design_documents/VTKFileFormats.html>).
 

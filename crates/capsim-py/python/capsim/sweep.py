@@ -1,0 +1,125 @@
+"""Steady states over a grid of problems, one task per point, on a dask.distributed cluster
+(or in this process), with results gathered into one table and a store that makes a rerun
+compute only the missing points."""
+
+import hashlib
+import itertools
+import json
+import os
+import time
+from pathlib import Path
+
+from ._capsim import Problem
+
+COLUMNS = ["status", "reason", "deformation", "taylor_deformation", "max_stretch",
+           "equator_tension", "unstable_modes", "wall_seconds", "resumed"]
+
+
+def _points(grid):
+    """The grid as a list of keyword dicts: a dict of lists (their Cartesian product) or an
+    iterable of dicts."""
+    if isinstance(grid, dict):
+        names = list(grid)
+        values = [v if isinstance(v, (list, tuple)) else [v] for v in grid.values()]
+        return [dict(zip(names, combo)) for combo in itertools.product(*values)]
+    return [dict(point) for point in grid]
+
+
+def _key(keywords):
+    text = json.dumps(keywords, sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:20]
+
+
+def solve_point(keywords, max_seconds=None):
+    """The row of one point: its steady state (as `capsim steady`) or why there is none.
+    Status: "steady", "unstable", "stability unknown", "no steady state", "failed" (a time
+    limit) or "invalid" (a keyword refused: the reason names it)."""
+    start = time.perf_counter()
+    row = dict.fromkeys(COLUMNS)
+    try:
+        state = Problem(**keywords).steady(max_seconds=max_seconds)
+    except (ValueError, TypeError) as e:
+        row.update(status="invalid", reason=str(e))
+    except RuntimeError as e:
+        reason = str(e)
+        row.update(status="failed" if reason.startswith(("stopped", "interrupted"))
+                   else "no steady state", reason=reason)
+    else:
+        modes = state.unstable_modes
+        row.update(
+            status="stability unknown" if modes is None else ("steady" if modes == 0
+                                                               else "unstable"),
+            reason=state.reason, deformation=state.deformation,
+            taylor_deformation=state.taylor_deformation, max_stretch=state.max_stretch,
+            equator_tension=state.equator_tension, unstable_modes=modes)
+    row["wall_seconds"] = time.perf_counter() - start
+    row["resumed"] = False
+    return row
+
+
+def _save(store, keywords, row):
+    path = store / f"point-{_key(keywords)}.json"
+    aside = path.with_suffix(".partial")
+    aside.write_text(json.dumps({"keywords": keywords, "row": row}, sort_keys=True))
+    os.replace(aside, path)
+
+
+def _load(store, keywords):
+    path = store / f"point-{_key(keywords)}.json"
+    if not path.exists():
+        return None
+    record = json.loads(path.read_text())
+    if record.get("keywords") != keywords:
+        return None
+    return dict(record["row"], resumed=True)
+
+
+def sweep(grid, *, client=None, store=None, max_seconds=None):
+    """Steady states over a grid; returns a pandas DataFrame, one row per point in grid order:
+    the point's keywords, then status, reason, deformation (the paper's D),
+    taylor_deformation, max_stretch, equator_tension (units E_s; None for a drop),
+    unstable_modes, wall_seconds and resumed (True for a row read from the store).
+
+    grid: a dict of Problem keywords to lists of values (their Cartesian product), e.g.
+        ``{"law": ["neo-hookean", "drop"], "ca": [0.02, 0.04], "nodes": 16}``, or a list of
+        keyword dicts.
+    client: a ``dask.distributed.Client`` (a LocalCluster, or dask-jobqueue's SLURMCluster:
+        the same code); each point is one task. None computes here, point after point.
+    store: a directory; every finished point is saved there as it completes (a file per
+        point, written whole or not at all), and a rerun with the same store computes only
+        the points it lacks. A task that failed (a worker lost) is reported with its reason
+        and not stored, so a rerun retries it.
+    max_seconds: the time limit of each point (default that of Problem.steady, 900 s).
+    """
+    import pandas as pd
+
+    points = _points(grid)
+    store = Path(store) if store is not None else None
+    if store is not None:
+        store.mkdir(parents=True, exist_ok=True)
+    rows = [(_load(store, kw) if store is not None else None) for kw in points]
+    todo = [i for i, row in enumerate(rows) if row is None]
+    if client is None:
+        for i in todo:
+            rows[i] = solve_point(points[i], max_seconds)
+            if store is not None:
+                _save(store, points[i], rows[i])
+    else:
+        from distributed import as_completed
+
+        futures = {client.submit(solve_point, points[i], max_seconds, pure=False): i
+                   for i in todo}
+        for future in as_completed(futures):
+            i = futures[future]
+            if future.status == "finished":
+                rows[i] = future.result()
+                if store is not None:
+                    _save(store, points[i], rows[i])
+            else:
+                row = dict.fromkeys(COLUMNS)
+                row.update(status="failed", reason=f"task failed: {future.exception()!r}",
+                           resumed=False)
+                rows[i] = row
+    names = list(dict.fromkeys(k for kw in points for k in kw))
+    table = [{**{k: kw.get(k) for k in names}, **row} for kw, row in zip(points, rows)]
+    return pd.DataFrame(table, columns=names + COLUMNS)
