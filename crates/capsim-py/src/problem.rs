@@ -162,20 +162,18 @@ impl Problem {
             ..Default::default()
         };
         let start = Instant::now();
-        let (solved, modes) = without_gil(py, || {
-            let solved = solve_steady(&problem, problem.reference_meridian(), &opts);
-            let modes = solved
-                .as_ref()
-                .ok()
-                .and_then(|s| unstable_modes(&problem, s).ok());
-            (solved, modes)
+        let solved = without_gil(py, || {
+            solve_steady(&problem, problem.reference_meridian(), &opts).map(|s| {
+                let modes = unstable_modes(&problem, &s).map_err(|e| e.to_string());
+                (s, modes)
+            })
         })?;
-        let solved = solved.map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+        let (solved, modes) = solved.map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
         let state = State::new(
             problem,
             solved.unknowns.meridian.clone(),
             "steady",
-            SteadyState::reason(&solved, modes),
+            SteadyState::reason(&solved, &modes),
             solved.residuals.len().saturating_sub(1),
             0.0,
             start.elapsed().as_secs_f64(),

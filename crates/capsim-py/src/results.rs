@@ -264,10 +264,10 @@ pub struct SteadyState {
 
 impl SteadyState {
     /// The reason recorded by `capsim steady`.
-    pub fn reason(s: &SteadySolution, modes: Option<usize>) -> String {
+    pub fn reason(s: &SteadySolution, modes: &Result<usize, String>) -> String {
         let modes = match modes {
-            Some(n) => format!("{n} unstable mode(s)"),
-            None => "stability unknown".into(),
+            Ok(n) => format!("{n} unstable mode(s)"),
+            Err(e) => format!("stability unknown ({e})"),
         };
         format!(
             "Newton residual {:.1e}, volume multiplier {:.1e}, {modes}",
@@ -280,12 +280,12 @@ impl SteadyState {
         py: Python<'_>,
         state: State,
         s: &SteadySolution,
-        unstable_modes: Option<usize>,
+        unstable_modes: Result<usize, String>,
     ) -> PyResult<Py<SteadyState>> {
         let steady = SteadyState {
             residuals: s.residuals.clone(),
             multiplier: s.unknowns.multiplier,
-            unstable_modes,
+            unstable_modes: unstable_modes.ok(),
         };
         Py::new(py, PyClassInitializer::from(state).add_subclass(steady))
     }
