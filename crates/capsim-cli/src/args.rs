@@ -28,6 +28,9 @@ pub enum Command {
     /// Steady branch over a list or range of Ω, or the whole branch by continuation.
     #[command(allow_negative_numbers = true)]
     Sweep(Box<SweepArgs>),
+    /// The sweep of a job array's shards (`sweep --shard K/N`), written as the unsharded sweep
+    /// would be.
+    Merge(MergeArgs),
     /// Critical capillary number Ω_c (the fold of the steady branch) with a mesh study.
     #[command(allow_negative_numbers = true)]
     Critical(Box<CriticalArgs>),
@@ -166,7 +169,22 @@ pub struct SweepArgs {
     /// Keep the points already in the output's sweep.csv and compute only the missing ones.
     #[arg(long)]
     pub resume: bool,
+    /// Compute only shard K of N of the list (the points i with i mod N = K − 1), for a job
+    /// array: the shards write into the same --out, then `capsim merge` writes the sweep.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
     /// Output directory (default out/sweep).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print the table as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `capsim merge` flags.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The sweep's output directory, where the shards wrote (default out/sweep).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Print the table as JSON on stdout.

@@ -23,6 +23,7 @@ mod provenance;
 mod reproduce;
 mod run;
 mod shapes;
+mod shard;
 mod steady;
 mod sweep;
 mod validate;
@@ -154,6 +155,9 @@ fn main() -> ExitCode {
         Command::Steady(a) => steady::steady(&a).map(|status| exit_code(&status)),
         Command::Sweep(a) => {
             sweep::sweep(&a).map(|all| exit_code(if all { "steady" } else { "failed" }))
+        }
+        Command::Merge(a) => {
+            shard::merge(&a).map(|all| exit_code(if all { "steady" } else { "failed" }))
         }
         Command::Critical(a) => critical::critical(&a).map(ExitCode::from),
         Command::Shapes(a) => shapes::shapes(&a).map(|_| ExitCode::SUCCESS),

@@ -8,6 +8,7 @@ use super::args::{
 use super::output::{csv_text, json_text, OutputDir};
 use super::provenance::Provenance;
 use super::run::{progress_bar, solver_settings};
+use super::shard::Shard;
 use super::InputError;
 use anyhow::Result;
 use capsim::observables::{taylor_deformation, Observables};
@@ -26,7 +27,7 @@ use std::path::Path;
 /// Default output directory.
 pub const DEFAULT_OUT: &str = "out/sweep";
 /// The sweep's tables, the completeness marker (sweep.json) first.
-const SWEEP_FILES: [&str; 3] = ["sweep.json", "sweep.csv", "sweep.svg"];
+pub(crate) const SWEEP_FILES: [&str; 3] = ["sweep.json", "sweep.csv", "sweep.svg"];
 /// The folder of the per-point files.
 const POINTS: &str = "points";
 /// Default resolution of a sweep.
@@ -49,7 +50,7 @@ pub struct SweepRow {
 
 impl SweepRow {
     /// True when the point has a steady state (stable, unstable or of unknown stability).
-    fn solved(&self) -> bool {
+    pub(crate) fn solved(&self) -> bool {
         self.deformation.is_some()
     }
 }
@@ -140,7 +141,7 @@ pub fn problem_record(spec: &ProblemSpec) -> Value {
 }
 
 /// The fields where two recorded problems differ, as `path: old → new`.
-fn differences(old: &Value, new: &Value, path: &str, found: &mut Vec<String>) {
+pub(crate) fn differences(old: &Value, new: &Value, path: &str, found: &mut Vec<String>) {
     match (old, new) {
         (Value::Object(a), Value::Object(b)) => {
             let mut keys: Vec<&String> = a.keys().chain(b.keys()).collect();
@@ -272,7 +273,7 @@ struct DropRow<'a> {
 }
 
 /// Writes sweep.csv and sweep.svg, then sweep.json (the marker).
-fn write_sweep(
+pub(crate) fn write_sweep(
     out: &OutputDir,
     spec: &ProblemSpec,
     solver: &Value,
@@ -386,6 +387,12 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
             )
             .into());
         }
+        if let Some(shard) = &args.shard {
+            return Err(InputError(format!(
+                "invalid shard = {shard}: sweep --continuation traces one branch, which does not split into shards"
+            ))
+            .into());
+        }
         if args.resume {
             return Err(InputError(
                 "invalid resume: sweep --continuation traces one branch and has nothing to resume"
@@ -411,16 +418,20 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
             ).into(),
         );
     };
+    let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
     let problem = problem_record(&spec);
     let points_path = out_path.join(POINTS);
+    // The shards of a job array share the points folder: each keeps the others' points (and
+    // its own from an earlier attempt), as a resume does.
+    let keep_points = args.resume || shard.is_some();
     // Checked before anything in the folder changes: a refused resume keeps the old sweep.
-    let earlier = if args.resume {
+    let earlier = if keep_points {
         earlier_points(&points_path, &problem)?
     } else {
         vec![]
     };
     let out = OutputDir::prepare(&out_path, &SWEEP_FILES)?;
-    if !args.resume {
+    if !keep_points {
         let _ = std::fs::remove_dir_all(&points_path);
     }
     let points = OutputDir::prepare(&points_path, &[])?;
@@ -430,7 +441,11 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
     };
     let solver = solver_settings(&opts, max_seconds);
     let is_done = |ca: f64| earlier.iter().any(|r| r.ca == ca && r.status != "failed");
-    let todo: Vec<f64> = values.iter().copied().filter(|&v| !is_done(v)).collect();
+    let mine: Vec<f64> = match &shard {
+        Some(shard) => shard.values(&values),
+        None => values.clone(),
+    };
+    let todo: Vec<f64> = mine.iter().copied().filter(|&v| !is_done(v)).collect();
     let pb = progress_bar(args.json);
     pb.set_message(format!(
         "{} of {} points to compute",
@@ -459,7 +474,7 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
         .collect::<Result<_>>()?;
     pb.finish_and_clear();
     // The rows of the requested list, in its order (earlier points outside it are not results).
-    let rows: Vec<SweepRow> = values
+    let rows: Vec<SweepRow> = mine
         .iter()
         .filter_map(|&ca| {
             computed
@@ -469,6 +484,18 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
                 .cloned()
         })
         .collect();
+    if let Some(shard) = shard {
+        shard.write(&out, &values, &problem, &solver, &rows)?;
+        if !args.json {
+            outln!(
+                "shard {shard}: {} of {} points; when every shard is done: capsim merge --out {}",
+                rows.len(),
+                values.len(),
+                out.path().display()
+            );
+        }
+        return Ok(rows.iter().all(SweepRow::solved));
+    }
     write_sweep(&out, &spec, &solver, &rows)?;
     report_rows(args.json, &rows, out.path())?;
     Ok(rows.iter().all(SweepRow::solved))
@@ -509,7 +536,7 @@ fn trace(
     Ok(!matches!(branch.end, BranchEnd::StepCollapsed))
 }
 
-fn report_rows(json: bool, rows: &[SweepRow], out: &Path) -> Result<()> {
+pub(crate) fn report_rows(json: bool, rows: &[SweepRow], out: &Path) -> Result<()> {
     if json {
         out!("{}", String::from_utf8(json_text(&rows)?)?);
         return Ok(());
