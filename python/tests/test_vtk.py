@@ -59,3 +59,31 @@ def test_the_python_module_writes_the_same_file(tmp_path):
     capsim.Problem(nodes=16).steady().write_vtk(tmp_path / "python.vtp")
     assert (tmp_path / "python.vtp").read_bytes() == (tmp_path / "surface.vtp").read_bytes()
     assert not list(tmp_path.glob("*.partial"))
+
+
+def test_a_transient_writes_a_time_series_paraview_opens(tmp_path):
+    import xml.etree.ElementTree as ET
+
+    nodes, azimuths = 12, 64
+    done = subprocess.run([CAPSIM, "run", "--nodes", str(nodes), "--t-max", "0.5", "--vtk",
+                           "--vtk-every", "0.1", "--out", str(tmp_path)],
+                          stdout=subprocess.DEVNULL)
+    assert done.returncode == 3  # unfinished at t_max: the frames are still all there
+    root = ET.parse(tmp_path / "surface.pvd").getroot()
+    assert root.get("type") == "Collection"
+    sets = root.find("Collection").findall("DataSet")
+    times = [float(d.get("timestep")) for d in sets]
+    # The start, the first step past each multiple of 0.1, the end (t_max).
+    assert times[0] == 0.0 and times[-1] == 0.5 and len(times) == 6, times
+    assert all(b > a for a, b in zip(times, times[1:]))
+    history = (tmp_path / "history.csv").read_text().splitlines()
+    steps = {line.split(",")[0] for line in history if line[:1].isdigit()}
+    assert all(d.get("timestep") in steps for d in sets)
+    for d in sets:
+        frame = read(tmp_path / d.get("file"))
+        assert frame.GetNumberOfPoints() == 2 + (2 * nodes + 1) * azimuths
+        assert frame.GetPointData().GetArray("lambda_s") is not None
+    # The first frame is the reference sphere, the last the final surface.
+    x0, x1, y0, y1, z0, z1 = read(tmp_path / sets[0].get("file")).GetBounds()
+    assert max(abs(x1 - x0 - 2), abs(y1 - y0 - 2), abs(z1 - z0 - 2)) < 1e-12
+    assert (tmp_path / sets[-1].get("file")).read_bytes() == (tmp_path / "surface.vtp").read_bytes()

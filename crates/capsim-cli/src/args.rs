@@ -153,6 +153,10 @@ pub struct RunArgs {
     /// stretches, tensions and normal load as point data).
     #[arg(long)]
     pub vtk: bool,
+    /// With --vtk on run: the time between the frames of the surface's time series
+    /// (surface.pvd and surface/frame_NNNN.vtp), units 1/G (default 0.1).
+    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
+    pub vtk_every: Option<f64>,
 }
 
 /// `capsim sweep` flags.

@@ -23,7 +23,7 @@ pub const DEFAULT_OUT: &str = "out/run";
 
 /// The files that `run` and `steady` write, the completeness marker first (removed first and
 /// written last; see [`crate::output`]).
-pub const RESULT_FILES: [&str; 7] = [
+pub const RESULT_FILES: [&str; 8] = [
     "summary.json",
     "history.csv",
     "history.svg",
@@ -31,7 +31,22 @@ pub const RESULT_FILES: [&str; 7] = [
     "profile.csv",
     "profile.svg",
     "surface.vtp",
+    "surface.pvd",
 ];
+
+/// The folder of the transient's surface frames (listed by surface.pvd).
+pub const FRAMES: &str = "surface";
+
+/// Default time between two frames of the surface series (units 1/G).
+const DEFAULT_VTK_EVERY: f64 = 0.1;
+
+/// The output directory of run and steady, prepared: the previous results removed (the
+/// marker first) with the previous frames.
+pub fn prepare_results(path: &Path) -> Result<OutputDir> {
+    let out = OutputDir::prepare(path, &RESULT_FILES)?;
+    let _ = std::fs::remove_dir_all(out.path().join(FRAMES));
+    Ok(out)
+}
 
 /// summary.json: the result's observables, the full problem and solver settings, and where it
 /// comes from.
@@ -83,7 +98,17 @@ pub fn run(args: &RunArgs) -> Result<String> {
     let spec = args.model.resolve(&file)?;
     let mut opts = args.transient_options(&file)?;
     let max_seconds = args.model.max_seconds(&file)?;
-    let out = OutputDir::prepare(&args.out_dir(&file, DEFAULT_OUT), &RESULT_FILES)?;
+    opts.frame_interval = match (args.vtk, args.vtk_every) {
+        (true, every) => Some(every.unwrap_or(DEFAULT_VTK_EVERY)),
+        (false, Some(every)) => {
+            return Err(crate::InputError(format!(
+                "invalid vtk_every = {every}: it spaces the frames of --vtk (give --vtk too)"
+            ))
+            .into())
+        }
+        (false, None) => None,
+    };
+    let out = prepare_results(&args.out_dir(&file, DEFAULT_OUT))?;
     let problem = spec.build()?;
     opts.deadline = Deadline::after_seconds(max_seconds);
     let pb = progress_bar(args.json);
@@ -113,6 +138,12 @@ pub fn run(args: &RunArgs) -> Result<String> {
     let plot = history_plot(&result, summary.ca)?;
     let mut files = vec![("history.csv", history), ("history.svg", plot.into_bytes())];
     files.extend(surface_file(args.vtk, &problem, &result.meridian));
+    if args.vtk {
+        files.push((
+            "surface.pvd",
+            surface_series(&out, &problem, &result.frames)?,
+        ));
+    }
     write_results(&out, &problem, &result.meridian, &summary, &files)?;
     report_summary(args.json, &summary, out.path())?;
     Ok(summary.status)
@@ -316,6 +347,24 @@ pub fn surface_file(
             capsim_report::vtk::polydata(&surface).into_bytes(),
         )
     })
+}
+
+/// The frames of a transient as `surface/frame_NNNN.vtp` (written now) and the text of
+/// surface.pvd, the ParaView collection that lists them with their times.
+fn surface_series(
+    out: &OutputDir,
+    problem: &Problem,
+    frames: &[(f64, Meridian)],
+) -> Result<Vec<u8>> {
+    let folder = OutputDir::prepare(&out.path().join(FRAMES), &[])?;
+    let mut listed = Vec::with_capacity(frames.len());
+    for (k, (t, meridian)) in frames.iter().enumerate() {
+        let name = format!("frame_{k:04}.vtp");
+        let surface = revolved_surface(problem, meridian, DEFAULT_AZIMUTHS);
+        folder.write(&name, capsim_report::vtk::polydata(&surface).as_bytes())?;
+        listed.push((*t, format!("{FRAMES}/{name}")));
+    }
+    Ok(capsim_report::vtk::collection(&listed).into_bytes())
 }
 
 /// residuals.csv of a steady solve: Newton iteration, max-norm residual.

@@ -1,10 +1,9 @@
 //! `capsim steady`: the steady shape by Newton's method, with its stability.
 
 use super::args::{read_config, refuse_other_keys, refuse_run_settings, RunArgs};
-use super::output::OutputDir;
 use super::run::{
-    report_summary, residuals_table, solver_settings, summarize, surface_file, write_results,
-    Outcome, RESULT_FILES,
+    prepare_results, report_summary, residuals_table, solver_settings, summarize, surface_file,
+    write_results, Outcome,
 };
 use anyhow::Result;
 use capsim::solve::budget::Deadline;
@@ -27,7 +26,13 @@ pub fn steady(args: &RunArgs) -> Result<String> {
         &file,
     )?;
     let max_seconds = args.model.max_seconds(&file)?;
-    let out = OutputDir::prepare(&args.out_dir(&file, DEFAULT_OUT), &RESULT_FILES)?;
+    if let Some(every) = args.vtk_every {
+        return Err(crate::InputError(format!(
+            "invalid vtk_every = {every}: steady has no transient to take frames of"
+        ))
+        .into());
+    }
+    let out = prepare_results(&args.out_dir(&file, DEFAULT_OUT))?;
     let problem = spec.build()?;
     let start = Instant::now();
     let opts = NewtonOptions {

@@ -6,6 +6,23 @@
 use capsim::surface::Surface;
 use std::fmt::Write;
 
+/// The `.pvd` text of a time series: a VTK collection listing each `(time, file)` (files
+/// relative to the `.pvd`), which ParaView opens as one animated data set.
+pub fn collection(frames: &[(f64, String)]) -> String {
+    let mut s = String::from(
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" \
+         byte_order=\"LittleEndian\">\n<Collection>\n",
+    );
+    for (t, file) in frames {
+        let _ = writeln!(
+            s,
+            "<DataSet timestep=\"{t:?}\" group=\"\" part=\"0\" file=\"{file}\"/>"
+        );
+    }
+    s.push_str("</Collection>\n</VTKFile>\n");
+    s
+}
+
 /// The `.vtp` text of a surface: points, polygons and the named point fields.
 pub fn polydata(surface: &Surface) -> String {
     let mut s = String::new();

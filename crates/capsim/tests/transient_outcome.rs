@@ -37,3 +37,34 @@ fn a_long_enough_run_is_steady() {
     let (s, reason) = status(0.05, 50.0);
     assert_eq!(s, Status::Steady, "{reason}");
 }
+
+#[test]
+fn frames_are_kept_at_the_interval_from_the_start_to_the_end() {
+    // Truth: the frames are the run's own states — the reference shape at t = 0, history
+    // instants at least one interval apart, the final shape last.
+    let p = common::sphere(LawSpec::NeoHookean, 0.05, 12);
+    let opts = TransientOptions {
+        t_max: 1.0,
+        frame_interval: Some(0.25),
+        ..Default::default()
+    };
+    let r = run_transient(&p, &opts, &mut |_| {});
+    let times: Vec<f64> = r.frames.iter().map(|f| f.0).collect();
+    assert_eq!(times.len(), 5, "{times:?}");
+    assert_eq!(r.frames[0].1.x, p.reference_meridian().x);
+    assert_eq!(r.frames.last().unwrap().1.x, r.meridian.x);
+    assert_eq!(*times.last().unwrap(), r.time);
+    for (k, w) in times.windows(2).enumerate() {
+        assert!(w[1] >= 0.25 * (k + 1) as f64 && w[1] > w[0], "{times:?}");
+        assert!(r.history.iter().any(|h| h.t == w[1]), "{times:?}");
+    }
+    let none = run_transient(
+        &p,
+        &TransientOptions {
+            t_max: 0.1,
+            ..Default::default()
+        },
+        &mut |_| {},
+    );
+    assert!(none.frames.is_empty());
+}

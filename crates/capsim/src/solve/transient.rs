@@ -71,6 +71,13 @@ pub struct TransientOptions {
     /// Wall-clock limit, checked every step (default none).
     #[cfg_attr(feature = "serde", serde(skip))]
     pub deadline: Deadline,
+    /// Keep the shape every this much time (units 1/G) in [`TransientResult::frames`]: the
+    /// start, the first accepted step past each multiple, and the end (default none).
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub frame_interval: Option<f64>,
 }
 
 /// Default budget of accepted time steps: the default problems take a few hundred; a run that
@@ -113,6 +120,7 @@ impl Default for TransientOptions {
             max_steps: MAX_STEPS,
             max_volume_drift: MAX_VOLUME_DRIFT,
             deadline: Deadline::none(),
+            frame_interval: None,
         }
     }
 }
@@ -159,6 +167,9 @@ pub struct TransientResult {
     pub evaluations: usize,
     /// Simulated time.
     pub time: f64,
+    /// The shapes kept at [`TransientOptions::frame_interval`]: (t, node positions), in time
+    /// order, the last one the final shape (empty without an interval).
+    pub frames: Vec<(f64, Meridian)>,
 }
 
 /// Node velocity for the integrator and the speed used by the steady test.
@@ -283,6 +294,7 @@ pub fn run_transient_from(
     let mut h = 1e-3 * problem.capillary_number().min(1.0);
     let (mut steps, mut rejected) = (0, 0);
     let mut since_rho = 0;
+    let mut frames = Frames::new(opts.frame_interval, start);
     let (status, reason) = loop {
         if let Some(stop) = stopping(problem, &y, opts, speed, &point, t, h, &history) {
             break stop;
@@ -336,18 +348,56 @@ pub fn run_transient_from(
         speed = sn;
         point = HistoryPoint { t, ..pn };
         history.push(point);
+        frames.after_step(t, &y, m);
         observe(&point);
         h *= (0.8 * err.max(1e-8).powf(-1.0 / 3.0)).clamp(0.1, 5.0);
     };
+    let meridian = Meridian::from_vector(&y, m);
     TransientResult {
         status,
         reason,
-        meridian: Meridian::from_vector(&y, m),
+        frames: frames.finish(t, &meridian),
+        meridian,
         history,
         steps,
         rejected,
         evaluations,
         time: t,
+    }
+}
+
+/// The shapes kept along a run ([`TransientOptions::frame_interval`]).
+struct Frames {
+    interval: Option<f64>,
+    next: f64,
+    kept: Vec<(f64, Meridian)>,
+}
+
+impl Frames {
+    fn new(interval: Option<f64>, start: &Meridian) -> Self {
+        let interval = interval.filter(|dt| dt.is_finite() && *dt > 0.0);
+        Frames {
+            interval,
+            next: interval.unwrap_or(f64::INFINITY),
+            kept: interval.map_or(vec![], |_| vec![(0.0, start.clone())]),
+        }
+    }
+
+    /// Keeps the shape after an accepted step at time t when it passed the next multiple.
+    fn after_step(&mut self, t: f64, y: &[f64], m: usize) {
+        let Some(dt) = self.interval else { return };
+        if t >= self.next {
+            self.kept.push((t, Meridian::from_vector(y, m)));
+            self.next = ((t / dt).floor() + 1.0) * dt;
+        }
+    }
+
+    /// The frames, the final shape last.
+    fn finish(mut self, t: f64, last: &Meridian) -> Vec<(f64, Meridian)> {
+        if self.interval.is_some() && self.kept.last().is_none_or(|(tk, _)| *tk < t) {
+            self.kept.push((t, last.clone()));
+        }
+        self.kept
     }
 }
 
