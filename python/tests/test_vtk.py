@@ -87,3 +87,27 @@ def test_a_transient_writes_a_time_series_paraview_opens(tmp_path):
     x0, x1, y0, y1, z0, z1 = read(tmp_path / sets[0].get("file")).GetBounds()
     assert max(abs(x1 - x0 - 2), abs(y1 - y0 - 2), abs(z1 - z0 - 2)) < 1e-12
     assert (tmp_path / sets[-1].get("file")).read_bytes() == (tmp_path / "surface.vtp").read_bytes()
+
+
+def test_a_sweep_writes_a_surface_per_point_and_a_branch_series(tmp_path):
+    import csv
+    import io
+    import xml.etree.ElementTree as ET
+
+    out = tmp_path / "list"
+    subprocess.run([CAPSIM, "sweep", "--ca", "0.02,0.04", "--nodes", "8", "--vtk",
+                    "--out", str(out)], check=True, stdout=subprocess.DEVNULL)
+    text = "".join(l for l in (out / "sweep.csv").open() if not l.startswith("#"))
+    for row in csv.DictReader(io.StringIO(text)):
+        surface = read(out / "points" / f"ca_{row['ca']}.vtp")
+        stretch = vtk_to_numpy(surface.GetPointData().GetArray("lambda_s"))
+        assert abs(stretch.max() - float(row["max_stretch"])) < 1e-12
+    out = tmp_path / "branch"
+    subprocess.run([CAPSIM, "sweep", "--continuation", "--law", "drop", "--nodes", "8", "--vtk",
+                    "--out", str(out)], check=True, stdout=subprocess.DEVNULL)
+    rows = json.loads((out / "sweep.json").read_text())["rows"]
+    sets = ET.parse(out / "branch.pvd").getroot().find("Collection").findall("DataSet")
+    assert [float(d.get("timestep")) for d in sets] == list(range(len(rows)))
+    for d, row in zip(sets, rows):
+        x0, x1, *_ = read(out / d.get("file")).GetBounds()
+        assert abs((x1 - x0) / 2 - row["max_stretch"]) < 1e-9  # a drop's max_stretch is a/A

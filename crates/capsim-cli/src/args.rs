@@ -180,6 +180,10 @@ pub struct SweepArgs {
     /// Output directory (default out/sweep).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Also write each steady surface for ParaView: points/ca_Ω.vtp (a list), or
+    /// branch/point_NNNN.vtp listed by branch.pvd (--continuation).
+    #[arg(long)]
+    pub vtk: bool,
     /// Print the table as JSON on stdout.
     #[arg(long)]
     pub json: bool,

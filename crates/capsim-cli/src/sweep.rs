@@ -18,6 +18,7 @@ use capsim::solve::continuation::{trace_branch, Branch, BranchEnd, ContinuationO
 use capsim::solve::newton::NewtonOptions;
 use capsim::solve::stability::unstable_modes;
 use capsim::solve::steady::solve_steady;
+use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
 use capsim_report::plot::{line_chart, Curve, Frame, PALETTE};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -27,7 +28,7 @@ use std::path::Path;
 /// Default output directory.
 pub const DEFAULT_OUT: &str = "out/sweep";
 /// The sweep's tables, the completeness marker (sweep.json) first.
-pub(crate) const SWEEP_FILES: [&str; 3] = ["sweep.json", "sweep.csv", "sweep.svg"];
+pub(crate) const SWEEP_FILES: [&str; 4] = ["sweep.json", "sweep.csv", "sweep.svg", "branch.pvd"];
 /// The folder of the per-point files.
 const POINTS: &str = "points";
 /// Default resolution of a sweep.
@@ -171,6 +172,17 @@ fn point_name(ca: f64) -> String {
     format!("ca_{ca}.json")
 }
 
+/// The file name of a point's surface (`--vtk`).
+fn surface_name(ca: f64) -> String {
+    format!("ca_{ca}.vtp")
+}
+
+/// The `.vtp` text of a steady shape ([`capsim_report::vtk`]).
+fn surface_text(problem: &Problem, meridian: &capsim::geometry::meridian::Meridian) -> String {
+    let surface = revolved_surface(problem, meridian, DEFAULT_AZIMUTHS);
+    capsim_report::vtk::polydata(&surface)
+}
+
 /// The rows of the earlier points of the same problem in `points` (for `--resume`); refuses a
 /// folder holding another problem's points, naming the fields that differ.
 fn earlier_points(points: &Path, problem: &Value) -> Result<Vec<SweepRow>, InputError> {
@@ -202,10 +214,20 @@ fn earlier_points(points: &Path, problem: &Value) -> Result<Vec<SweepRow>, Input
 }
 
 /// The steady state at one Ω: its row (a failed solve is a row too, with its reason).
-fn solve_point(spec: &ProblemSpec, ca: f64, opts: &NewtonOptions) -> Result<SweepRow> {
+/// With `vtk`, also the point's surface for ParaView (the text of `points/ca_Ω.vtp`).
+fn solve_point(
+    spec: &ProblemSpec,
+    ca: f64,
+    opts: &NewtonOptions,
+    vtk: bool,
+) -> Result<(SweepRow, Option<String>)> {
     let problem = problem_at(spec, ca)?;
+    let mut surface = None;
     let row = match solve_steady(&problem, problem.reference_meridian(), opts) {
         Ok(s) => {
+            if vtk {
+                surface = Some(surface_text(&problem, s.meridian()));
+            }
             let o = Observables::of(&problem, s.meridian());
             let modes = unstable_modes(&problem, &s);
             SweepRow {
@@ -242,7 +264,7 @@ fn solve_point(spec: &ProblemSpec, ca: f64, opts: &NewtonOptions) -> Result<Swee
             reason: e.to_string(),
         },
     };
-    Ok(row)
+    Ok((row, surface))
 }
 
 fn sweep_plot(rows: &[SweepRow], title: &str) -> Result<String> {
@@ -319,6 +341,29 @@ pub(crate) fn write_sweep(
         rows,
     };
     out.write("sweep.json", &json_text(&file)?)?;
+    Ok(())
+}
+
+/// The folder of a continuation's surfaces (`--vtk`).
+const BRANCH_FRAMES: &str = "branch";
+
+/// A continuation's surfaces for ParaView: `branch/point_NNNN.vtp` in the order along the
+/// branch, listed by `branch.pvd` with the point's index as its time step (Ω is not monotone
+/// past the fold).
+fn branch_surfaces(out: &OutputDir, problem: &Problem, branch: &Branch) -> Result<()> {
+    let _ = std::fs::remove_dir_all(out.path().join(BRANCH_FRAMES));
+    let folder = OutputDir::prepare(&out.path().join(BRANCH_FRAMES), &[])?;
+    let mut listed = Vec::new();
+    for (k, p) in branch.points.iter().enumerate() {
+        let name = format!("point_{k:04}.vtp");
+        let at = problem.with_capillary_number(p.ca);
+        folder.write(&name, surface_text(&at, &p.meridian).as_bytes())?;
+        listed.push((k as f64, format!("{BRANCH_FRAMES}/{name}")));
+    }
+    out.write(
+        "branch.pvd",
+        capsim_report::vtk::collection(&listed).as_bytes(),
+    )?;
     Ok(())
 }
 
@@ -401,7 +446,7 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
             .into());
         }
         let out = OutputDir::prepare(&out_path, &SWEEP_FILES)?;
-        return trace(args.json, ca_max, &spec, &out, deadline, max_seconds);
+        return trace(args, ca_max, &spec, &out, deadline, max_seconds);
     }
     if ca_max.is_some() {
         return Err(InputError(
@@ -456,7 +501,10 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
     let computed: Vec<SweepRow> = todo
         .par_iter()
         .map(|&ca| {
-            let row = solve_point(&spec, ca, &opts)?;
+            let (row, surface) = solve_point(&spec, ca, &opts, args.vtk)?;
+            if let Some(text) = surface {
+                points.write(&surface_name(ca), text.as_bytes())?;
+            }
             if row.status != "failed" {
                 // Kept as each point completes: an interrupted sweep keeps what it finished.
                 let point = PointFile {
@@ -504,7 +552,7 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
 /// `sweep --continuation`; true when the branch ended by one of its stopping rules (not a
 /// collapsed step or a budget).
 fn trace(
-    json: bool,
+    args: &SweepArgs,
     ca_max: Option<f64>,
     spec: &ProblemSpec,
     out: &OutputDir,
@@ -513,6 +561,7 @@ fn trace(
 ) -> Result<bool> {
     let opts = ContinuationOptions::bounded(ca_max.unwrap_or(0.5), deadline);
     let problem = problem_at(spec, opts.ca_start)?;
+    let json = args.json;
     let pb = progress_bar(json);
     let traced = trace_branch(&problem, &opts, &mut |p| {
         pb.set_message(format!("Ω = {:.5}  D = {:.4}", p.ca, p.deformation))
@@ -528,6 +577,9 @@ fn trace(
         }
     };
     let rows = branch_rows(&problem, &branch);
+    if args.vtk {
+        branch_surfaces(out, &problem, &branch)?;
+    }
     write_sweep(out, spec, &solver, &rows)?;
     report_rows(json, &rows, out.path())?;
     if !json {
