@@ -62,6 +62,7 @@
 
 pub mod bim;
 pub mod error;
+pub mod fit;
 pub mod flow;
 pub mod geometry;
 pub mod keywords;

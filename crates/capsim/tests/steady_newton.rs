@@ -98,3 +98,35 @@ fn a_root_with_a_nonzero_multiplier_is_not_accepted() {
         s.unknowns.multiplier
     );
 }
+
+#[test]
+fn from_rest_near_the_fold_the_steady_state_is_the_stable_one() {
+    // Truth: the stable branch, traced by pseudo-arclength continuation from Ω = 0.002 and
+    // interpolated (capsim::fit::curve, checked against Newton in tests/fit.rs), and its
+    // stability. Just below the fold (Ω_c = 0.0819 at N = 16) the upper, unstable branch is
+    // close: the steady solve from rest must not land there, nor on a spurious root.
+    use capsim::fit::curve::SteadyCurve;
+    use capsim::solve::continuation::ContinuationOptions;
+    use capsim::solve::stability::unstable_modes;
+    let curve = SteadyCurve::of(
+        &common::sphere(LawSpec::NeoHookean, 0.002, 16),
+        &ContinuationOptions::default(),
+    )
+    .unwrap();
+    for ca in [0.075, 0.078, 0.079, 0.08, 0.081, 0.0815] {
+        let p = common::sphere(LawSpec::NeoHookean, ca, 16);
+        let s = solve_steady(&p, p.reference_meridian(), &NewtonOptions::default()).unwrap();
+        let d = deformation(&p, s.meridian());
+        let (truth, _) = curve.deformation(ca).unwrap();
+        println!(
+            "Ω = {ca}: D = {d} (branch {truth}), μ = {:.1e}",
+            s.unknowns.multiplier
+        );
+        assert!(
+            (d - truth).abs() < 5e-7,
+            "Ω = {ca}: D = {d}, branch {truth}"
+        );
+        assert!(s.unknowns.multiplier.abs() < 1e-6);
+        assert_eq!(unstable_modes(&p, &s).unwrap(), 0, "Ω = {ca}");
+    }
+}

@@ -468,7 +468,9 @@ fn natural_continuation(
         if next_ca > target * (1.0 - 1e-9) {
             next_ca = target;
         }
-        let guess = tangent_predictor(&state, next_ca - ca);
+        // Near the fold the tangent grows without bound: keep the predicted displacement
+        // small, or the corrector may land on the other branch or on a spurious root.
+        let (guess, next_ca) = tangent_predictor(&state, next_ca);
         match newton_near(
             problem,
             &guess,
@@ -503,20 +505,37 @@ fn natural_continuation(
 /// Factor of the continuation's increment in Ω after a successful step.
 const CONTINUATION_GROWTH: f64 = 4.0;
 
-/// The state predicted at Ω + `dca` along the tangent of the branch at `state` (from its
-/// Jacobian; the state itself where that system is singular).
-fn tangent_predictor(state: &SteadyState, dca: f64) -> SteadyUnknowns {
+/// Largest node displacement (units d) that one step of [`natural_continuation`] predicts.
+/// At N = 16 the increments ×4 from Ω = 0.025 to 0.079 (just below the fold 0.0819) predicted
+/// a shape beyond the fold, and the corrector converged to a spurious root (μ = −2.3e-4,
+/// D = 0.837, one unstable mode) instead of the stable state D = 0.7207.
+const MAX_PREDICTED_DISPLACEMENT: f64 = 0.05;
+
+/// The state predicted at `to_ca` along the tangent of the branch at `state` (from its
+/// Jacobian; the state itself where that system is singular), the increment shortened so that
+/// no node moves by more than [`MAX_PREDICTED_DISPLACEMENT`]; returns it with its Ω.
+fn tangent_predictor(state: &SteadyState, to_ca: f64) -> (SteadyUnknowns, f64) {
     let j = &state.jacobian;
     let n = j.nrows();
     let a = Mat::<f64>::from_fn(n, n, |i, k| j[(i, k)]);
     let b = Mat::<f64>::from_fn(n, 1, |i, _| -j[(i, n)]);
     let t = a.partial_piv_lu().solve(&b);
     let mut w = state.unknowns.to_vector();
+    let (from_ca, mut to_ca) = (w[n], to_ca);
     if (0..n).all(|k| t[(k, 0)].is_finite()) {
+        let m = state.unknowns.meridian.len();
+        let largest = (0..2 * m).map(|k| t[(k, 0)].abs()).fold(0.0, f64::max);
+        let most = MAX_PREDICTED_DISPLACEMENT / largest.max(f64::MIN_POSITIVE);
+        if to_ca - from_ca > most {
+            to_ca = from_ca + most;
+        }
         for (k, wk) in w.iter_mut().take(n).enumerate() {
-            *wk += dca * t[(k, 0)];
+            *wk += (to_ca - from_ca) * t[(k, 0)];
         }
     }
-    w[n] += dca;
-    SteadyUnknowns::from_vector(&w, state.unknowns.meridian.len())
+    w[n] = to_ca;
+    (
+        SteadyUnknowns::from_vector(&w, state.unknowns.meridian.len()),
+        to_ca,
+    )
 }

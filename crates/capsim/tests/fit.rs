@@ -1,0 +1,123 @@
+//! Fitting the membrane modulus to measurements (truths: steady states solved by Newton at
+//! each Ω, independently of the interpolated curve the fit uses; a known modulus behind
+//! synthetic data with Gaussian noise): the curve carries D(Ω) to the solver's accuracy up to
+//! the fold, noise-free data give the modulus back, and the 95 % interval covers the true
+//! modulus in about 95 % of noisy data sets.
+
+mod common;
+
+use capsim::fit::curve::SteadyCurve;
+use capsim::fit::{fit_modulus, t_quantile_975, Experiment, Measurement};
+use capsim::problem::LawSpec;
+use capsim::solve::continuation::ContinuationOptions;
+use capsim::solve::newton::NewtonOptions;
+use capsim::solve::steady::solve_steady;
+
+const NODES: usize = 16;
+
+fn newton_deformation(ca: f64) -> f64 {
+    let p = common::sphere(LawSpec::NeoHookean, ca, NODES);
+    let s = solve_steady(&p, p.reference_meridian(), &NewtonOptions::default()).unwrap();
+    capsim::observables::deformation(&p, s.meridian())
+}
+
+fn curve() -> SteadyCurve {
+    let p = common::sphere(LawSpec::NeoHookean, 0.002, NODES);
+    SteadyCurve::of(&p, &ContinuationOptions::default()).unwrap()
+}
+
+#[test]
+fn the_curve_is_the_steady_branch_up_to_the_fold() {
+    let c = curve();
+    // The neo-Hookean sphere's fold at N = 16: Ω_c = 0.08189 (README, Table 2).
+    assert!((c.ca_max() - 0.0819).abs() < 5e-4, "{}", c.ca_max());
+    assert!(c.deformation(c.ca_max() * 1.001).is_none());
+    let mut worst: f64 = 0.0;
+    for ca in [0.001, 0.005, 0.0231, 0.047, 0.0712, 0.079] {
+        let (d, _) = c.deformation(ca).unwrap();
+        let truth = newton_deformation(ca);
+        worst = worst.max((d - truth).abs());
+    }
+    println!("largest |D_curve − D_Newton| = {worst:.2e}");
+    assert!(worst < 3e-7, "{worst:e}");
+}
+
+/// SplitMix64 and Box–Muller: reproducible standard normal deviates.
+struct Normal(u64);
+
+impl Normal {
+    fn uniform(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn next(&mut self) -> f64 {
+        let (u, v) = (self.uniform().max(1e-300), self.uniform());
+        (-2.0 * u.ln()).sqrt() * (2.0 * std::f64::consts::PI * v).cos()
+    }
+}
+
+#[test]
+fn a_known_modulus_is_recovered_within_its_interval() {
+    // Glycerol-like μ = 0.1 Pa·s, d = 50 µm, E_s = 0.05 N/m: Ω = 1e-4 · G.
+    let experiment = Experiment {
+        viscosity: 0.1,
+        radius: 50e-6,
+    };
+    let truth = 0.05;
+    let rates = [50.0, 120.0, 200.0, 300.0, 400.0, 500.0, 600.0, 700.0];
+    let exact: Vec<f64> = rates
+        .iter()
+        .map(|g| newton_deformation(0.1 * g * 50e-6 / truth))
+        .collect();
+    let c = curve();
+    let points = |noise: &[f64], sigma: Option<f64>| -> Vec<Measurement> {
+        rates
+            .iter()
+            .zip(&exact)
+            .zip(noise)
+            .map(|((&g, &d), &n)| Measurement {
+                shear_rate: g,
+                deformation: d + n,
+                uncertainty: sigma,
+            })
+            .collect()
+    };
+    let clean = fit_modulus(&c, &points(&[0.0; 8], None), &experiment).unwrap();
+    println!(
+        "noise-free: E_s = {} (error {:.1e})",
+        clean.modulus,
+        clean.modulus / truth - 1.0
+    );
+    assert!((clean.modulus / truth - 1.0).abs() < 3e-7);
+    // Noisy data sets, σ = 0.004 in D: the interval covers the truth in about 95 % of them,
+    // with and without the uncertainties given.
+    let (sets, sigma) = (40, 0.004);
+    let mut covered = [0usize; 2];
+    let mut normal = Normal(2026);
+    for _ in 0..sets {
+        let noise: Vec<f64> = (0..8).map(|_| sigma * normal.next()).collect();
+        for (k, given) in [None, Some(sigma)].into_iter().enumerate() {
+            let fit = fit_modulus(&c, &points(&noise, given), &experiment).unwrap();
+            assert!(fit.interval.0 < fit.modulus && fit.modulus < fit.interval.1);
+            assert!(fit.standard_error / truth < 0.05, "{fit:?}");
+            if fit.interval.0 <= truth && truth <= fit.interval.1 {
+                covered[k] += 1;
+            }
+        }
+    }
+    println!("covered: {covered:?} of {sets}");
+    // Binomial(40, 0.95): 34 or fewer with probability 1.4e-2 each.
+    assert!(covered.iter().all(|&n| n >= 34), "{covered:?}");
+}
+
+#[test]
+fn student_quantiles_are_the_tables() {
+    assert_eq!(t_quantile_975(1), 12.706);
+    assert_eq!(t_quantile_975(7), 2.365);
+    // ν = 40: 2.021, ν = 120: 1.980 (Abramowitz & Stegun, Table 26.10).
+    assert!((t_quantile_975(40) - 2.021).abs() < 5e-4);
+    assert!((t_quantile_975(120) - 1.980).abs() < 5e-4);
+}
