@@ -76,7 +76,7 @@ impl SteadyCurve {
             ca_start: opts.ca_start.min(CURVE_START),
             stability: false,
             points_after_fold: 0,
-            ..opts.clone()
+            ..*opts
         };
         let branch = trace_branch(problem, &opts, &mut |_| {})?;
         if branch.fold.is_none() {
