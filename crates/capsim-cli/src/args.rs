@@ -28,6 +28,10 @@ pub enum Command {
     /// Steady branch over a list or range of Ω, or the whole branch by continuation.
     #[command(allow_negative_numbers = true)]
     Sweep(Box<SweepArgs>),
+    /// The membrane modulus E_s fitted to measured deformations D(G), with a 95 % interval
+    /// (fit.json, fit.csv, fit.svg, residuals.svg in out/fit).
+    #[command(allow_negative_numbers = true)]
+    Fit(Box<FitArgs>),
     /// The sweep of a job array's shards (`sweep --shard K/N`), written as the unsharded sweep
     /// would be.
     Merge(MergeArgs),
@@ -185,6 +189,29 @@ pub struct SweepArgs {
     #[arg(long)]
     pub vtk: bool,
     /// Print the table as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `capsim fit` flags.
+#[derive(Debug, Args)]
+pub struct FitArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// The measurements: a CSV with the columns shear_rate (1/s), deformation and optionally
+    /// uncertainty (the standard uncertainty of D).
+    #[arg(long)]
+    pub data: PathBuf,
+    /// Viscosity μ of the outer fluid, Pa·s.
+    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
+    pub viscosity: f64,
+    /// Radius d of the capsule (of the sphere of equal volume), m.
+    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
+    pub radius: f64,
+    /// Output directory (default out/fit).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print the result as JSON on stdout.
     #[arg(long)]
     pub json: bool,
 }

@@ -18,6 +18,7 @@ macro_rules! out {
 
 mod args;
 mod critical;
+mod fit;
 mod output;
 mod provenance;
 mod reproduce;
@@ -156,6 +157,7 @@ fn main() -> ExitCode {
         Command::Sweep(a) => {
             sweep::sweep(&a).map(|all| exit_code(if all { "steady" } else { "failed" }))
         }
+        Command::Fit(a) => fit::fit(&a).map(|_| ExitCode::SUCCESS),
         Command::Merge(a) => {
             shard::merge(&a).map(|all| exit_code(if all { "steady" } else { "failed" }))
         }

@@ -198,6 +198,7 @@ fn history_plot(result: &TransientResult, ca: f64) -> Result<String> {
         color: PALETTE[0],
         dashed: false,
         markers: false,
+        line: true,
     }];
     let frame = Frame::fitted(
         &format!("Deformation history, Ω = {ca}"),
@@ -298,6 +299,7 @@ fn profile_files(
             color: RGBColor(120, 120, 120),
             dashed: true,
             markers: false,
+            line: true,
         },
         Curve {
             label: format!("{} (Ω = {})", summary.status, summary.ca),
@@ -305,6 +307,7 @@ fn profile_files(
             color: PALETTE[0],
             dashed: false,
             markers: false,
+            line: true,
         },
     ];
     let title = format!(

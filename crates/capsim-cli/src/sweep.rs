@@ -278,6 +278,7 @@ fn sweep_plot(rows: &[SweepRow], title: &str) -> Result<String> {
         color: PALETTE[0],
         dashed: false,
         markers: false,
+        line: true,
     }];
     line_chart(&Frame::fitted(title, "Ω", "D", &curves), &curves)
 }

@@ -8,6 +8,7 @@
 //! times in 1/G, tensions in E_s (γ for a drop), loads in E_s/d.
 
 mod compute;
+mod fit;
 mod problem;
 mod results;
 
@@ -21,6 +22,8 @@ fn _capsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<results::Transient>()?;
     m.add_class::<results::Branch>()?;
     m.add_class::<results::Critical>()?;
+    m.add_class::<fit::Fit>()?;
+    m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("__commit__", env!("CAPSIM_COMMIT"))?;
     Ok(())

@@ -11,6 +11,8 @@ pub struct Curve {
     pub dashed: bool,
     /// Draw a marker at each point (data points rather than a resolved curve).
     pub markers: bool,
+    /// Join the points by a line (false for measured points: markers only).
+    pub line: bool,
 }
 
 impl Curve {
@@ -22,6 +24,7 @@ impl Curve {
             color: PALETTE[i % PALETTE.len()],
             dashed: false,
             markers: false,
+            line: true,
         }
     }
 
@@ -141,7 +144,7 @@ pub fn line_chart(frame: &Frame, curves: &[Curve]) -> Result<String> {
         for c in curves {
             let color = c.color;
             let style = ShapeStyle::from(&color).stroke_width(2);
-            let series = c.points.clone();
+            let series = if c.line { c.points.clone() } else { vec![] };
             let anno = if c.dashed {
                 chart
                     .draw_series(DashedLineSeries::new(series, 6, 4, style))

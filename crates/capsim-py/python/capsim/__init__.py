@@ -17,11 +17,13 @@ rate of the elongational flow), tensions in E_s = 3G_s (γ for a drop), loads in
 from ._capsim import (  # noqa: F401
     Branch,
     Critical,
+    Fit,
     Problem,
     State,
     SteadyState,
     Transient,
     __commit__,
+    fit,
     __version__,
 )
 from .sweep import sweep  # noqa: F401
@@ -33,6 +35,8 @@ __all__ = [
     "Transient",
     "Branch",
     "Critical",
+    "Fit",
+    "fit",
     "sweep",
     "__version__",
     "__commit__",

@@ -1,0 +1,291 @@
+//! `capsim fit`: the membrane modulus E_s from measured deformations ([`capsim::fit`]): a CSV
+//! of (shear_rate in 1/s, deformation, optional uncertainty), the outer viscosity μ (Pa·s) and
+//! the capsule radius d (m); writes fit.json, fit.csv, fit.svg (data and fitted curve) and
+//! residuals.svg.
+
+use super::args::{read_config, refuse_other_keys, refuse_run_settings, FitArgs};
+use super::output::{csv_text, json_text, OutputDir};
+use super::provenance::Provenance;
+use super::InputError;
+use anyhow::Result;
+use capsim::fit::curve::SteadyCurve;
+use capsim::fit::{fit_modulus, Experiment, Measurement, ModulusFit};
+use capsim::solve::budget::Deadline;
+use capsim::solve::continuation::ContinuationOptions;
+use capsim_report::plot::{line_chart, Curve, Frame, PALETTE};
+use serde::Serialize;
+use std::path::Path;
+
+/// Default output directory.
+pub const DEFAULT_OUT: &str = "out/fit";
+/// The files of `fit`, the marker (fit.json) first.
+const FIT_FILES: [&str; 4] = ["fit.json", "fit.csv", "fit.svg", "residuals.svg"];
+/// Default resolution of the model's branch.
+const FIT_NODES: usize = 24;
+
+/// Reads the measurements: a CSV with the header `shear_rate,deformation[,uncertainty]`
+/// (`#` comment lines allowed).
+pub fn read_measurements(path: &Path) -> Result<Vec<Measurement>, InputError> {
+    let shown = path.display();
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        InputError(format!(
+            "invalid data = {shown}: cannot read it ({})",
+            super::output::io_words(&e)
+        ))
+    })?;
+    let body: String = text
+        .lines()
+        .filter(|l| !l.trim_start().starts_with('#'))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(body.as_bytes());
+    let header: Vec<String> = reader
+        .headers()
+        .map_err(|e| InputError(format!("invalid data = {shown}: {e}")))?
+        .iter()
+        .map(String::from)
+        .collect();
+    let column = |name: &str| header.iter().position(|h| h == name);
+    let (Some(g), Some(d)) = (column("shear_rate"), column("deformation")) else {
+        return Err(InputError(format!(
+            "invalid data = {shown}: expected the columns shear_rate (1/s), deformation and optionally uncertainty, found {}",
+            header.join(",")
+        )));
+    };
+    let u = column("uncertainty");
+    let mut points = Vec::new();
+    for (i, record) in reader.records().enumerate() {
+        let record = record.map_err(|e| InputError(format!("invalid data = {shown}: {e}")))?;
+        let number = |k: usize, name: &str| -> Result<f64, InputError> {
+            let cell = record.get(k).unwrap_or("");
+            cell.parse::<f64>().map_err(|_| {
+                InputError(format!(
+                    "invalid {name} = {cell:?} in {shown} (data row {}): expected a number",
+                    i + 1
+                ))
+            })
+        };
+        points.push(Measurement {
+            shear_rate: number(g, "shear_rate")?,
+            deformation: number(d, "deformation")?,
+            uncertainty: u.map(|k| number(k, "uncertainty")).transpose()?,
+        });
+    }
+    Ok(points)
+}
+
+/// fit.json.
+#[derive(Serialize)]
+struct FitRecord<'a> {
+    /// E_s, N/m.
+    modulus: f64,
+    standard_error: f64,
+    /// 95 % confidence interval, N/m.
+    interval: [f64; 2],
+    /// The shear modulus G_s = E_s/3, N/m.
+    shear_modulus: f64,
+    chi_square: f64,
+    degrees_of_freedom: usize,
+    weighted: bool,
+    /// Ω_c of the model (the curve's end), and the shear rate at which it is reached (1/s).
+    ca_critical: f64,
+    critical_shear_rate: f64,
+    viscosity: f64,
+    radius: f64,
+    points: &'a [FitRow],
+    problem: serde_json::Value,
+    provenance: Provenance,
+}
+
+/// A row of fit.csv.
+#[derive(Serialize)]
+struct FitRow {
+    shear_rate: f64,
+    deformation: f64,
+    uncertainty: Option<f64>,
+    capillary_number: f64,
+    model: f64,
+    residual: f64,
+}
+
+/// `capsim fit`.
+pub fn fit(args: &FitArgs) -> Result<()> {
+    let file = read_config(&args.model.config)?;
+    refuse_run_settings("fit", [None; 3], &file)?;
+    refuse_other_keys("fit", &file, &[])?;
+    if let Some(ca) = args
+        .model
+        .ca
+        .clone()
+        .or(file.ca.as_ref().map(|c| c.as_flag_text()))
+    {
+        return Err(InputError(format!(
+            "invalid ca = {ca}: fit finds the modulus, so Ω follows from each point's shear rate"
+        ))
+        .into());
+    }
+    let data = read_measurements(&args.data)?;
+    let experiment = Experiment {
+        viscosity: args.viscosity,
+        radius: args.radius,
+    };
+    capsim::fit::check(&data, &experiment).map_err(InputError::from)?;
+    let spec = args.model.resolve_with_nodes(&file, FIT_NODES)?;
+    let max_seconds = args.model.max_seconds(&file)?;
+    let out = OutputDir::prepare(
+        &args.out.clone().unwrap_or_else(|| DEFAULT_OUT.into()),
+        &FIT_FILES,
+    )?;
+    let opts = ContinuationOptions::bounded(0.5, Deadline::after_seconds(max_seconds));
+    let problem = capsim::problem::ProblemSpec {
+        capillary_number: opts.ca_start,
+        ..spec.clone()
+    }
+    .build()?;
+    let curve = SteadyCurve::of(&problem, &opts)?;
+    let fitted = fit_modulus(&curve, &data, &experiment)?;
+    let rows: Vec<FitRow> = data
+        .iter()
+        .enumerate()
+        .map(|(i, m)| FitRow {
+            shear_rate: m.shear_rate,
+            deformation: m.deformation,
+            uncertainty: m.uncertainty,
+            capillary_number: fitted.capillary_numbers[i],
+            model: fitted.model[i],
+            residual: fitted.residuals[i],
+        })
+        .collect();
+    let critical_rate =
+        curve.ca_max() * fitted.modulus / (experiment.viscosity * experiment.radius);
+    let record = FitRecord {
+        modulus: fitted.modulus,
+        standard_error: fitted.standard_error,
+        interval: [fitted.interval.0, fitted.interval.1],
+        shear_modulus: fitted.modulus / 3.0,
+        chi_square: fitted.chi_square,
+        degrees_of_freedom: fitted.degrees_of_freedom,
+        weighted: fitted.weighted,
+        ca_critical: curve.ca_max(),
+        critical_shear_rate: critical_rate,
+        viscosity: experiment.viscosity,
+        radius: experiment.radius,
+        points: &rows,
+        problem: super::sweep::problem_record(&spec),
+        provenance: Provenance::current(),
+    };
+    let comments = [
+        Provenance::current().one_line(),
+        format!(
+            "E_s = {} N/m ± {} (95 %: {} … {}), μ = {} Pa·s, d = {} m",
+            fitted.modulus,
+            fitted.standard_error,
+            fitted.interval.0,
+            fitted.interval.1,
+            experiment.viscosity,
+            experiment.radius
+        ),
+    ];
+    out.write("fit.csv", &csv_text(&comments, &rows)?)?;
+    let (fit_svg, residual_svg) = plots(&curve, &fitted, &data, &experiment, critical_rate)?;
+    out.write("fit.svg", fit_svg.as_bytes())?;
+    out.write("residuals.svg", residual_svg.as_bytes())?;
+    out.write("fit.json", &json_text(&record)?)?;
+    if args.json {
+        out!("{}", String::from_utf8(json_text(&record)?)?);
+    } else {
+        outln!(
+            "E_s = {:.6e} N/m ± {:.2e} (95 % interval {:.6e} … {:.6e}; G_s = E_s/3 = {:.6e} N/m)",
+            fitted.modulus,
+            fitted.standard_error,
+            fitted.interval.0,
+            fitted.interval.1,
+            fitted.modulus / 3.0
+        );
+        outln!(
+            "χ² = {:.4e} with {} degrees of freedom{}; burst above G = {:.4e} 1/s (Ω_c = {:.5})",
+            fitted.chi_square,
+            fitted.degrees_of_freedom,
+            if fitted.weighted {
+                " (weighted by the uncertainties)"
+            } else {
+                ""
+            },
+            critical_rate,
+            curve.ca_max()
+        );
+        outln!(
+            "files: {}/fit.{{json,csv,svg}}, residuals.svg",
+            out.path().display()
+        );
+    }
+    Ok(())
+}
+
+/// fit.svg (the data and the fitted curve D(G) up to the burst) and residuals.svg.
+fn plots(
+    curve: &SteadyCurve,
+    fitted: &ModulusFit,
+    data: &[Measurement],
+    e: &Experiment,
+    critical_rate: f64,
+) -> Result<(String, String)> {
+    let g_max = data.iter().map(|m| m.shear_rate).fold(0.0, f64::max);
+    let top = critical_rate.min(1.2 * g_max);
+    let model: Vec<(f64, f64)> = (0..=200)
+        .filter_map(|k| {
+            let g = top * k as f64 / 200.0;
+            let ca = e.viscosity * g * e.radius / fitted.modulus;
+            curve.deformation(ca).map(|(d, _)| (g, d))
+        })
+        .collect();
+    let measured: Vec<(f64, f64)> = data.iter().map(|m| (m.shear_rate, m.deformation)).collect();
+    let curves = vec![
+        Curve {
+            label: format!("model, E_s = {:.4e} N/m", fitted.modulus),
+            points: model,
+            color: PALETTE[0],
+            dashed: false,
+            markers: false,
+            line: true,
+        },
+        Curve {
+            label: "measured".into(),
+            points: measured,
+            color: PALETTE[1],
+            dashed: false,
+            markers: true,
+            line: false,
+        },
+    ];
+    let frame = Frame::fitted("Deformation against shear rate", "G (1/s)", "D", &curves);
+    let fit_svg = line_chart(&frame, &curves)?;
+    let residuals: Vec<(f64, f64)> = data
+        .iter()
+        .zip(&fitted.residuals)
+        .map(|(m, r)| (m.shear_rate, *r))
+        .collect();
+    let zero = vec![(0.0, 0.0), (1.05 * g_max, 0.0)];
+    let curves = vec![
+        Curve {
+            label: String::new(),
+            points: zero,
+            color: plotters::style::RGBColor(120, 120, 120),
+            dashed: true,
+            markers: false,
+            line: true,
+        },
+        Curve {
+            label: "D − D_model".into(),
+            points: residuals,
+            color: PALETTE[1],
+            dashed: false,
+            markers: true,
+            line: false,
+        },
+    ];
+    let frame = Frame::fitted("Residuals of the fit", "G (1/s)", "D − D_model", &curves);
+    Ok((fit_svg, line_chart(&frame, &curves)?))
+}

@@ -1,0 +1,119 @@
+//! `capsim fit` end to end (truth: data made from `capsim steady` at Ω = μGd/E_s with a known
+//! E_s): the modulus comes back, its interval covers it, the files are written; bad data are
+//! refused naming the field.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn capsim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_capsim"))
+        .args(args)
+        .output()
+        .expect("runs")
+}
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("capsim-fit-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn json(out: &Output) -> serde_json::Value {
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("{e}: {out:?}"))
+}
+
+/// μ = 0.1 Pa·s, d = 50 µm, E_s = 0.05 N/m: Ω = 1e-4 G.
+const RATES: [f64; 5] = [80.0, 200.0, 350.0, 500.0, 650.0];
+
+#[test]
+fn the_modulus_behind_steady_states_comes_back() {
+    let dir = temp_dir("recover");
+    // D at each point from the steady solver, with a small alternating offset (±0.002).
+    let mut csv = String::from("# synthetic\nshear_rate,deformation\n");
+    for (k, g) in RATES.iter().enumerate() {
+        let ca = format!("{}", 1e-4 * g);
+        let s = json(&capsim(&[
+            "steady",
+            "--nodes",
+            "16",
+            "--ca",
+            &ca,
+            "--json",
+            "--out",
+            dir.join("steady").to_str().unwrap(),
+        ]));
+        let d = s["deformation"].as_f64().unwrap() + if k % 2 == 0 { 0.002 } else { -0.002 };
+        csv.push_str(&format!("{g},{d}\n"));
+    }
+    let data = dir.join("data.csv");
+    std::fs::write(&data, csv).unwrap();
+    let out_dir = dir.join("fit");
+    let out = capsim(&[
+        "fit",
+        "--data",
+        data.to_str().unwrap(),
+        "--viscosity",
+        "0.1",
+        "--radius",
+        "50e-6",
+        "--nodes",
+        "16",
+        "--json",
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{out:?}");
+    let fit = json(&out);
+    let (e, lo, hi) = (
+        fit["modulus"].as_f64().unwrap(),
+        fit["interval"][0].as_f64().unwrap(),
+        fit["interval"][1].as_f64().unwrap(),
+    );
+    println!("E_s = {e} in [{lo}, {hi}]");
+    assert!(
+        lo < 0.05 && 0.05 < hi && (e / 0.05 - 1.0).abs() < 0.01,
+        "{fit}"
+    );
+    assert_eq!(fit["degrees_of_freedom"], 4);
+    assert_eq!(fit["points"].as_array().unwrap().len(), 5);
+    for f in ["fit.json", "fit.csv", "fit.svg", "residuals.svg"] {
+        assert!(out_dir.join(f).exists(), "{f}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_data_are_refused_naming_the_field() {
+    let dir = temp_dir("bad");
+    let cases: [(&str, &str); 5] = [
+        ("G,D\n1,0.1\n2,0.2\n", "data"),
+        ("shear_rate,deformation\n-1,0.1\n2,0.2\n", "shear_rate"),
+        ("shear_rate,deformation\n1,1.5\n2,0.2\n", "deformation"),
+        ("shear_rate,deformation\n1,0.1\n", "data"),
+        (
+            "shear_rate,deformation,uncertainty\n1,0.1,0.01\n2,0.2,x\n",
+            "uncertainty",
+        ),
+    ];
+    for (k, (text, field)) in cases.iter().enumerate() {
+        let data = dir.join(format!("bad{k}.csv"));
+        std::fs::write(&data, text).unwrap();
+        let out = capsim(&[
+            "fit",
+            "--data",
+            data.to_str().unwrap(),
+            "--viscosity",
+            "0.1",
+            "--radius",
+            "5e-5",
+            "--out",
+            dir.join("o").to_str().unwrap(),
+        ]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{text}: {err}");
+        assert!(err.contains(&format!("invalid {field}")), "{text}: {err}");
+        assert!(!dir.join("o").exists(), "no output for refused input");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,0 +1,181 @@
+//! `capsim.fit`: the membrane modulus from measured deformations.
+
+use crate::compute::{value_error, without_gil};
+use capsim::fit::curve::SteadyCurve;
+use capsim::fit::{fit_modulus, Experiment, Measurement, ModulusFit};
+use capsim::keywords::ProblemKeywords;
+use capsim::solve::budget::Deadline;
+use capsim::solve::continuation::ContinuationOptions;
+use numpy::{PyArray1, PyReadonlyArray1};
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+
+/// Default resolution of the model's branch (as `capsim fit`).
+const FIT_NODES: usize = 24;
+
+/// The fitted membrane modulus (capsim.fit): modulus E_s (N/m), standard_error, interval (the
+/// 95 % confidence interval), chi_square, degrees_of_freedom, weighted (whether the
+/// uncertainties weighted the fit), ca_critical (Ω_c of the model) and, per point, numpy
+/// arrays capillary_numbers, model (D of the fitted curve) and residuals (D − model).
+/// `curve(shear_rates)` evaluates the fitted D(G) (NaN beyond the burst).
+#[pyclass(module = "capsim", frozen)]
+pub struct Fit {
+    fit: ModulusFit,
+    curve: SteadyCurve,
+    experiment: Experiment,
+}
+
+#[pymethods]
+impl Fit {
+    /// E_s, N/m.
+    #[getter]
+    fn modulus(&self) -> f64 {
+        self.fit.modulus
+    }
+    /// Standard error of E_s, N/m.
+    #[getter]
+    fn standard_error(&self) -> f64 {
+        self.fit.standard_error
+    }
+    /// 95 % confidence interval of E_s, N/m.
+    #[getter]
+    fn interval(&self) -> (f64, f64) {
+        self.fit.interval
+    }
+    /// χ² at the optimum.
+    #[getter]
+    fn chi_square(&self) -> f64 {
+        self.fit.chi_square
+    }
+    /// n − 1.
+    #[getter]
+    fn degrees_of_freedom(&self) -> usize {
+        self.fit.degrees_of_freedom
+    }
+    /// Whether the uncertainties weighted the fit.
+    #[getter]
+    fn weighted(&self) -> bool {
+        self.fit.weighted
+    }
+    /// Ω_c of the model: above G = Ω_c E_s/(μd) the capsule has no steady state.
+    #[getter]
+    fn ca_critical(&self) -> f64 {
+        self.curve.ca_max()
+    }
+    /// Ω of each point at the fitted modulus.
+    #[getter]
+    fn capillary_numbers<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_vec(py, self.fit.capillary_numbers.clone())
+    }
+    /// The model's D at each point.
+    #[getter]
+    fn model<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_vec(py, self.fit.model.clone())
+    }
+    /// D − model at each point.
+    #[getter]
+    fn residuals<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_vec(py, self.fit.residuals.clone())
+    }
+    /// The fitted D at the shear rates G (1/s); NaN where G is beyond the burst.
+    fn curve<'py>(
+        &self,
+        py: Python<'py>,
+        shear_rates: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let e = &self.experiment;
+        let d: Vec<f64> = shear_rates
+            .as_slice()?
+            .iter()
+            .map(|g| {
+                let ca = e.viscosity * g * e.radius / self.fit.modulus;
+                self.curve.deformation(ca).map_or(f64::NAN, |(d, _)| d)
+            })
+            .collect();
+        Ok(PyArray1::from_vec(py, d))
+    }
+    fn __repr__(&self) -> String {
+        format!(
+            "capsim.Fit(modulus={:.6e}, interval=({:.6e}, {:.6e}))",
+            self.fit.modulus, self.fit.interval.0, self.fit.interval.1
+        )
+    }
+}
+
+/// The membrane modulus E_s (N/m) fitted to measured deformations (as `capsim fit`):
+/// ``capsim.fit(shear_rate, deformation, uncertainty=None, *, viscosity, radius, **problem)``
+/// with shear_rate G in 1/s, deformation D (the paper's), the standard uncertainty of D
+/// (optional: then the fit is weighted by it), the outer viscosity μ in Pa·s, the radius d in
+/// m, and the problem's keywords (shape, aspect, law, psi, skalak_c, viscosity_ratio, nodes;
+/// default nodes 24). Returns a Fit.
+#[pyfunction]
+#[pyo3(signature = (shear_rate, deformation, uncertainty=None, *, viscosity, radius,
+    shape=None, aspect=None, semi_axes=None, law=None, psi=None, skalak_c=None,
+    viscosity_ratio=None, nodes=None, max_seconds=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn fit(
+    py: Python<'_>,
+    shear_rate: Vec<f64>,
+    deformation: Vec<f64>,
+    uncertainty: Option<Vec<f64>>,
+    viscosity: f64,
+    radius: f64,
+    shape: Option<String>,
+    aspect: Option<f64>,
+    semi_axes: Option<(f64, f64)>,
+    law: Option<String>,
+    psi: Option<f64>,
+    skalak_c: Option<f64>,
+    viscosity_ratio: Option<f64>,
+    nodes: Option<usize>,
+    max_seconds: Option<f64>,
+) -> PyResult<Fit> {
+    let n = shear_rate.len();
+    if deformation.len() != n || uncertainty.as_ref().is_some_and(|u| u.len() != n) {
+        return Err(PyValueError::new_err(format!(
+            "invalid data: shear_rate, deformation and uncertainty need the same length ({n}, {}, {})",
+            deformation.len(),
+            uncertainty.as_ref().map_or(n, Vec::len)
+        )));
+    }
+    let data: Vec<Measurement> = (0..n)
+        .map(|i| Measurement {
+            shear_rate: shear_rate[i],
+            deformation: deformation[i],
+            uncertainty: uncertainty.as_ref().map(|u| u[i]),
+        })
+        .collect();
+    let experiment = Experiment { viscosity, radius };
+    capsim::fit::check(&data, &experiment).map_err(value_error)?;
+    let keywords = ProblemKeywords {
+        shape,
+        aspect,
+        semi_axes: semi_axes.map(|(a, b)| [a, b]),
+        law,
+        psi,
+        skalak_c,
+        ca: None,
+        lambda: viscosity_ratio,
+        nodes,
+        paper_qs_factor: false,
+    };
+    let spec = keywords.resolve(FIT_NODES).map_err(value_error)?;
+    let seconds = capsim::keywords::max_seconds(max_seconds).map_err(value_error)?;
+    let opts = ContinuationOptions::bounded(0.5, Deadline::after_seconds(seconds).interruptible());
+    let problem = capsim::problem::ProblemSpec {
+        capillary_number: opts.ca_start,
+        ..spec
+    }
+    .build()
+    .map_err(value_error)?;
+    let result = without_gil(py, || {
+        let curve = SteadyCurve::of(&problem, &opts)?;
+        fit_modulus(&curve, &data, &experiment).map(|fit| (fit, curve))
+    })?;
+    let (fit, curve) = result.map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+    Ok(Fit {
+        fit,
+        curve,
+        experiment,
+    })
+}

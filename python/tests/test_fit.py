@@ -1,0 +1,65 @@
+"""capsim.fit recovers a known membrane modulus from synthetic measurements (steady states at
+Ω = μGd/E_s plus Gaussian noise) within its 95 % interval, and gives the CLI's numbers."""
+
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import capsim
+
+CAPSIM = os.environ.get("CAPSIM_BIN", "target/release/capsim")
+MU, RADIUS, MODULUS = 0.1, 50e-6, 0.05  # Pa·s, m, N/m: Ω = 1e-4 G
+RATES = np.array([60.0, 150.0, 250.0, 350.0, 450.0, 550.0, 650.0])
+
+
+@pytest.fixture(scope="module")
+def exact():
+    return np.array([capsim.Problem(ca=MU * g * RADIUS / MODULUS, nodes=16).steady().deformation
+                     for g in RATES])
+
+
+def test_a_known_modulus_is_recovered_within_its_interval(exact):
+    rng = np.random.default_rng(7)
+    inside = 0
+    for _ in range(10):
+        measured = exact + 0.004 * rng.standard_normal(len(RATES))
+        fit = capsim.fit(RATES, measured, np.full(len(RATES), 0.004), viscosity=MU,
+                         radius=RADIUS, nodes=16)
+        lo, hi = fit.interval
+        inside += lo <= MODULUS <= hi
+        assert fit.weighted and fit.degrees_of_freedom == len(RATES) - 1
+        assert np.allclose(fit.model + fit.residuals, measured, rtol=0, atol=1e-15)
+    assert inside >= 8, inside  # 95 % intervals: 8 or more of 10 with probability 0.99
+    clean = capsim.fit(RATES, exact, viscosity=MU, radius=RADIUS, nodes=16)
+    assert abs(clean.modulus / MODULUS - 1) < 3e-7
+    curve = clean.curve(np.array([0.0, 300.0, 1e4]))
+    assert curve[0] == 0.0 and np.isnan(curve[2])
+
+
+def test_the_fit_is_the_clis(exact, tmp_path):
+    data = tmp_path / "data.csv"
+    rows = "\n".join(f"{float(g)!r},{float(d)!r}"
+                     for g, d in zip(RATES, exact + 0.003 * np.cos(RATES)))
+    data.write_text("shear_rate,deformation\n" + rows + "\n")
+    done = subprocess.run([CAPSIM, "fit", "--data", str(data), "--viscosity", str(MU),
+                           "--radius", str(RADIUS), "--nodes", "16", "--json",
+                           "--out", str(tmp_path / "out")], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    cli = json.loads(done.stdout)
+    fit = capsim.fit(RATES, exact + 0.003 * np.cos(RATES), viscosity=MU, radius=RADIUS,
+                     nodes=16)
+    assert fit.modulus == cli["modulus"]
+    assert list(fit.interval) == cli["interval"]
+    assert (tmp_path / "out" / "residuals.svg").exists()
+
+
+def test_bad_measurements_raise_value_error():
+    with pytest.raises(ValueError, match="^invalid shear_rate = -1"):
+        capsim.fit([-1.0, 2.0], [0.1, 0.2], viscosity=MU, radius=RADIUS)
+    with pytest.raises(ValueError, match="^invalid viscosity"):
+        capsim.fit([1.0, 2.0], [0.1, 0.2], viscosity=0.0, radius=RADIUS)
+    with pytest.raises(ValueError, match="same length"):
+        capsim.fit([1.0, 2.0], [0.1], viscosity=MU, radius=RADIUS)
