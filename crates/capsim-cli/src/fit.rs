@@ -96,6 +96,7 @@ struct FitRecord<'a> {
     radius: f64,
     points: &'a [FitRow],
     problem: serde_json::Value,
+    solver: serde_json::Value,
     provenance: Provenance,
 }
 
@@ -174,6 +175,7 @@ pub fn fit(args: &FitArgs) -> Result<()> {
         radius: experiment.radius,
         points: &rows,
         problem: super::sweep::problem_record(&spec),
+        solver: super::run::solver_settings(&opts, max_seconds),
         provenance: Provenance::current(),
     };
     let comments = [
@@ -186,6 +188,14 @@ pub fn fit(args: &FitArgs) -> Result<()> {
             fitted.interval.1,
             experiment.viscosity,
             experiment.radius
+        ),
+        format!(
+            "problem: {}",
+            serde_json::to_string(&super::sweep::problem_record(&spec))?
+        ),
+        format!(
+            "solver: {}",
+            serde_json::to_string(&super::run::solver_settings(&opts, max_seconds))?
         ),
     ];
     out.write("fit.csv", &csv_text(&comments, &rows)?)?;

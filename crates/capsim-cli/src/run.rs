@@ -134,7 +134,7 @@ pub fn run(args: &RunArgs) -> Result<String> {
         solver: solver_settings(&opts, max_seconds),
     };
     let summary = summarize(&problem, &outcome, start.elapsed().as_secs_f64());
-    let history = history_table(&problem, &result);
+    let history = history_table(&problem, &result, &summary.solver);
     let plot = history_plot(&result, summary.ca)?;
     let mut files = vec![("history.csv", history), ("history.svg", plot.into_bytes())];
     files.extend(surface_file(args.vtk, &problem, &result.meridian));
@@ -170,7 +170,11 @@ pub fn report_summary(json: bool, summary: &Summary, out: &Path) -> Result<()> {
 
 /// history.csv: t, D, σ_ss at the equator and the smallest principal tension (capsules only),
 /// max speed.
-fn history_table(problem: &Problem, result: &TransientResult) -> Vec<u8> {
+fn history_table(
+    problem: &Problem,
+    result: &TransientResult,
+    solver: &serde_json::Value,
+) -> Vec<u8> {
     let h = &result.history;
     let mut columns = vec![
         ("t", h.iter().map(|p| p.t).collect()),
@@ -184,7 +188,7 @@ fn history_table(problem: &Problem, result: &TransientResult) -> Vec<u8> {
         columns.push(("min_tension", h.iter().map(|p| p.min_tension).collect()));
     }
     columns.push(("max_speed", h.iter().map(|p| p.max_speed).collect()));
-    csv_columns(&provenance_comments(problem), &columns)
+    csv_columns(&provenance_comments(problem, solver), &columns)
 }
 
 fn history_plot(result: &TransientResult, ca: f64) -> Result<String> {
@@ -251,14 +255,15 @@ pub fn summarize(problem: &Problem, o: &Outcome, wall: f64) -> Summary {
     }
 }
 
-/// The comment lines of a result table: provenance and the problem.
-pub fn provenance_comments(problem: &Problem) -> Vec<String> {
+/// The comment lines of a result table: provenance, the problem and the solver settings.
+pub fn provenance_comments(problem: &Problem, solver: &serde_json::Value) -> Vec<String> {
     vec![
         Provenance::current().one_line(),
         format!(
             "problem: {}",
             serde_json::to_string(problem.spec()).unwrap_or_default()
         ),
+        format!("solver: {solver}"),
     ]
 }
 
@@ -315,7 +320,10 @@ fn profile_files(
         summary.law, summary.shape, summary.deformation
     );
     let svg = line_chart(&to_scale(&title, &curves), &curves)?;
-    Ok((csv_columns(&provenance_comments(problem), &columns), svg))
+    Ok((
+        csv_columns(&provenance_comments(problem, &summary.solver), &columns),
+        svg,
+    ))
 }
 
 /// Writes the command's own `files`, then profile.csv, profile.svg and summary.json (last: its
@@ -371,7 +379,11 @@ fn surface_series(
 }
 
 /// residuals.csv of a steady solve: Newton iteration, max-norm residual.
-pub fn residuals_table(problem: &Problem, residuals: &[f64]) -> Vec<u8> {
+pub fn residuals_table(
+    problem: &Problem,
+    residuals: &[f64],
+    solver: &serde_json::Value,
+) -> Vec<u8> {
     let columns = [
         (
             "iteration",
@@ -379,7 +391,7 @@ pub fn residuals_table(problem: &Problem, residuals: &[f64]) -> Vec<u8> {
         ),
         ("residual", residuals.to_vec()),
     ];
-    csv_columns(&provenance_comments(problem), &columns)
+    csv_columns(&provenance_comments(problem, solver), &columns)
 }
 
 /// The one-screen summary.

@@ -64,7 +64,10 @@ pub fn steady(args: &RunArgs) -> Result<String> {
         solver: solver_settings(&opts, max_seconds),
     };
     let summary = summarize(&problem, &outcome, start.elapsed().as_secs_f64());
-    let mut files = vec![("residuals.csv", residuals_table(&problem, &residuals))];
+    let mut files = vec![(
+        "residuals.csv",
+        residuals_table(&problem, &residuals, &summary.solver),
+    )];
     files.extend(surface_file(args.vtk, &problem, &meridian));
     write_results(&out, &problem, &meridian, &summary, &files)?;
     report_summary(args.json, &summary, out.path())?;
