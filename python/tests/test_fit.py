@@ -63,3 +63,26 @@ def test_bad_measurements_raise_value_error():
         capsim.fit([1.0, 2.0], [0.1, 0.2], viscosity=0.0, radius=RADIUS)
     with pytest.raises(ValueError, match="same length"):
         capsim.fit([1.0, 2.0], [0.1], viscosity=MU, radius=RADIUS)
+
+
+def test_the_mooney_parameter_fit_is_the_clis(tmp_path):
+    # Plumbing at a coarse resolution (the recovery itself: crates/capsim/tests/fit.rs).
+    rates = np.array([30.0, 100.0, 170.0, 240.0, 300.0, 340.0])
+    d = np.array([capsim.Problem(law="mooney", psi=0.6, ca=1e-4 * g, nodes=8).steady().deformation
+                  for g in rates])
+    data = tmp_path / "data.csv"
+    data.write_text("shear_rate,deformation\n"
+                    + "\n".join(f"{float(g)!r},{float(x)!r}" for g, x in zip(rates, d)) + "\n")
+    done = subprocess.run([CAPSIM, "fit", "--data", str(data), "--viscosity", str(MU),
+                           "--radius", str(RADIUS), "--law", "mooney", "--fit-psi", "--nodes",
+                           "8", "--json", "--out", str(tmp_path / "out")],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    cli = json.loads(done.stdout)
+    fit = capsim.fit(rates, d, viscosity=MU, radius=RADIUS, law="mooney", fit_psi=True, nodes=8)
+    assert fit.parameter["name"] == "psi" and fit.parameter["value"] == cli["psi"]["value"]
+    assert fit.modulus == cli["modulus"] and abs(fit.parameter["value"] - 0.6) < 1e-3
+    with pytest.raises(ValueError, match="^invalid law = neo-hookean"):
+        capsim.fit(rates, d, viscosity=MU, radius=RADIUS, fit_psi=True, nodes=8)
+    with pytest.raises(ValueError, match="^invalid psi = 0.5"):
+        capsim.fit(rates, d, viscosity=MU, radius=RADIUS, law="mooney", psi=0.5, fit_psi=True)

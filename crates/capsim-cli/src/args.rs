@@ -208,6 +208,12 @@ pub struct FitArgs {
     /// Radius d of the capsule (of the sphere of equal volume), m.
     #[arg(long, value_parser = positive, allow_hyphen_values = true)]
     pub radius: f64,
+    /// Also fit the Mooney parameter ψ' in [0, 1] (law mooney; psi not given).
+    #[arg(long)]
+    pub fit_psi: bool,
+    /// Also fit the Skalak parameter C in [0, 10] (law skalak; skalak_c not given).
+    #[arg(long)]
+    pub fit_c: bool,
     /// Output directory (default out/fit).
     #[arg(long)]
     pub out: Option<PathBuf>,

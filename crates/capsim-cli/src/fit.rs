@@ -9,7 +9,8 @@ use super::provenance::Provenance;
 use super::InputError;
 use anyhow::Result;
 use capsim::fit::curve::SteadyCurve;
-use capsim::fit::{fit_modulus, Experiment, Measurement, ModulusFit};
+use capsim::fit::law_parameter::{fit_measurements, FreeParameter, ParameterFit};
+use capsim::fit::{Experiment, Measurement, ModulusFit};
 use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::ContinuationOptions;
 use capsim_report::plot::{line_chart, Curve, Frame, PALETTE};
@@ -94,10 +95,35 @@ struct FitRecord<'a> {
     critical_shear_rate: f64,
     viscosity: f64,
     radius: f64,
+    /// The law's parameter, when fitted (value, standard_error, interval, at_bound).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    psi: Option<ParameterRecord>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    skalak_c: Option<ParameterRecord>,
     points: &'a [FitRow],
     problem: serde_json::Value,
     solver: serde_json::Value,
     provenance: Provenance,
+}
+
+/// A fitted law parameter in fit.json.
+#[derive(Serialize)]
+struct ParameterRecord {
+    value: f64,
+    standard_error: f64,
+    interval: [f64; 2],
+    at_bound: bool,
+}
+
+impl From<&ParameterFit> for ParameterRecord {
+    fn from(p: &ParameterFit) -> Self {
+        ParameterRecord {
+            value: p.value,
+            standard_error: p.standard_error,
+            interval: [p.interval.0, p.interval.1],
+            at_bound: p.at_bound,
+        }
+    }
 }
 
 /// A row of fit.csv.
@@ -133,20 +159,58 @@ pub fn fit(args: &FitArgs) -> Result<()> {
         radius: args.radius,
     };
     capsim::fit::check(&data, &experiment).map_err(InputError::from)?;
-    let spec = args.model.resolve_with_nodes(&file, FIT_NODES)?;
+    let free =
+        match (args.fit_psi, args.fit_c) {
+            (true, true) => return Err(InputError(
+                "invalid fit_c: fit either psi (--fit-psi, law mooney) or C (--fit-c, law skalak)"
+                    .into(),
+            )
+            .into()),
+            (true, false) => Some(FreeParameter::Psi),
+            (false, true) => Some(FreeParameter::SkalakC),
+            (false, false) => None,
+        };
+    let mut model = args.model.clone();
+    if let Some(free) = free {
+        let given = match free {
+            FreeParameter::Psi => model.psi.or(file.psi),
+            FreeParameter::SkalakC => model.skalak_c.or(file.skalak_c),
+        };
+        if let Some(v) = given {
+            return Err(InputError(format!(
+                "invalid {} = {v}: the fit finds it (drop it or the fit flag)",
+                free.name()
+            ))
+            .into());
+        }
+        // A placeholder for the resolution, which the fit replaces (only under the
+        // parameter's law: another law is refused by the fit, naming it).
+        let law = model.law.clone().or(file.law.clone());
+        match (free, law.as_deref()) {
+            (FreeParameter::Psi, Some("mooney")) => model.psi = Some(0.0),
+            (FreeParameter::SkalakC, Some("skalak")) => model.skalak_c = Some(1.0),
+            _ => {}
+        }
+    }
+    let spec = model.resolve_with_nodes(&file, FIT_NODES)?;
     let max_seconds = args.model.max_seconds(&file)?;
     let out = OutputDir::prepare(
         &args.out.clone().unwrap_or_else(|| DEFAULT_OUT.into()),
         &FIT_FILES,
     )?;
     let opts = ContinuationOptions::bounded(0.5, Deadline::after_seconds(max_seconds));
-    let problem = capsim::problem::ProblemSpec {
-        capillary_number: opts.ca_start,
-        ..spec.clone()
-    }
-    .build()?;
-    let curve = SteadyCurve::of(&problem, &opts)?;
-    let fitted = fit_modulus(&curve, &data, &experiment)?;
+    let result = fit_measurements(&spec, free, &data, &experiment, &opts).map_err(|e| match e {
+        capsim::CapsimError::Refused { .. } => anyhow::Error::from(InputError::from(e)),
+        other => other.into(),
+    })?;
+    let (curve, fitted, parameter) = (result.curve, result.modulus, result.parameter);
+    let spec = match (free, &parameter) {
+        (Some(free), Some(p)) => capsim::problem::ProblemSpec {
+            law: free.law(p.value),
+            ..spec
+        },
+        _ => spec,
+    };
     let rows: Vec<FitRow> = data
         .iter()
         .enumerate()
@@ -173,6 +237,14 @@ pub fn fit(args: &FitArgs) -> Result<()> {
         critical_shear_rate: critical_rate,
         viscosity: experiment.viscosity,
         radius: experiment.radius,
+        psi: parameter
+            .as_ref()
+            .filter(|_| free == Some(FreeParameter::Psi))
+            .map(ParameterRecord::from),
+        skalak_c: parameter
+            .as_ref()
+            .filter(|_| free == Some(FreeParameter::SkalakC))
+            .map(ParameterRecord::from),
         points: &rows,
         problem: super::sweep::problem_record(&spec),
         solver: super::run::solver_settings(&opts, max_seconds),
@@ -214,6 +286,21 @@ pub fn fit(args: &FitArgs) -> Result<()> {
             fitted.interval.1,
             fitted.modulus / 3.0
         );
+        if let (Some(free), Some(p)) = (free, &parameter) {
+            outln!(
+                "{} = {:.6} ± {:.2e} (95 % interval {:.6} … {:.6}){}",
+                free.name(),
+                p.value,
+                p.standard_error,
+                p.interval.0,
+                p.interval.1,
+                if p.at_bound {
+                    " — at a bound of its range: the data ask for a value outside the law"
+                } else {
+                    ""
+                }
+            );
+        }
         outln!(
             "χ² = {:.4e} with {} degrees of freedom{}; burst above G = {:.4e} 1/s (Ω_c = {:.5})",
             fitted.chi_square,

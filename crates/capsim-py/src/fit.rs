@@ -2,7 +2,8 @@
 
 use crate::compute::{value_error, without_gil};
 use capsim::fit::curve::SteadyCurve;
-use capsim::fit::{fit_modulus, Experiment, Measurement, ModulusFit};
+use capsim::fit::law_parameter::{fit_measurements, FreeParameter, ParameterFit};
+use capsim::fit::{Experiment, Measurement, ModulusFit};
 use capsim::keywords::ProblemKeywords;
 use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::ContinuationOptions;
@@ -23,10 +24,26 @@ pub struct Fit {
     fit: ModulusFit,
     curve: SteadyCurve,
     experiment: Experiment,
+    parameter: Option<(FreeParameter, ParameterFit)>,
 }
 
 #[pymethods]
 impl Fit {
+    /// The fitted law parameter (fit_psi or fit_c): a dict with name, value, standard_error,
+    /// interval (95 %) and at_bound; None when only E_s was fitted.
+    #[getter]
+    fn parameter<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, pyo3::types::PyDict>>> {
+        let Some((free, p)) = &self.parameter else {
+            return Ok(None);
+        };
+        let d = pyo3::types::PyDict::new(py);
+        d.set_item("name", free.name())?;
+        d.set_item("value", p.value)?;
+        d.set_item("standard_error", p.standard_error)?;
+        d.set_item("interval", p.interval)?;
+        d.set_item("at_bound", p.at_bound)?;
+        Ok(Some(d))
+    }
     /// E_s, N/m.
     #[getter]
     fn modulus(&self) -> f64 {
@@ -107,11 +124,12 @@ impl Fit {
 /// with shear_rate G in 1/s, deformation D (the paper's), the standard uncertainty of D
 /// (optional: then the fit is weighted by it), the outer viscosity μ in Pa·s, the radius d in
 /// m, and the problem's keywords (shape, aspect, law, psi, skalak_c, viscosity_ratio, nodes;
-/// default nodes 24). Returns a Fit.
+/// default nodes 24). fit_psi=True (law "mooney") or fit_c=True (law "skalak", C in [0, 10])
+/// also fits the law's parameter. Returns a Fit.
 #[pyfunction]
 #[pyo3(signature = (shear_rate, deformation, uncertainty=None, *, viscosity, radius,
     shape=None, aspect=None, semi_axes=None, law=None, psi=None, skalak_c=None,
-    viscosity_ratio=None, nodes=None, max_seconds=None))]
+    viscosity_ratio=None, nodes=None, max_seconds=None, fit_psi=false, fit_c=false))]
 #[allow(clippy::too_many_arguments)]
 pub fn fit(
     py: Python<'_>,
@@ -129,7 +147,36 @@ pub fn fit(
     viscosity_ratio: Option<f64>,
     nodes: Option<usize>,
     max_seconds: Option<f64>,
+    fit_psi: bool,
+    fit_c: bool,
 ) -> PyResult<Fit> {
+    let free = match (fit_psi, fit_c) {
+        (true, true) => {
+            return Err(PyValueError::new_err(
+                "invalid fit_c: fit either psi (fit_psi, law mooney) or C (fit_c, law skalak)",
+            ))
+        }
+        (true, false) => Some(FreeParameter::Psi),
+        (false, true) => Some(FreeParameter::SkalakC),
+        (false, false) => None,
+    };
+    let given = match free {
+        Some(FreeParameter::Psi) => psi,
+        Some(FreeParameter::SkalakC) => skalak_c,
+        None => None,
+    };
+    if let (Some(free), Some(v)) = (free, given) {
+        return Err(PyValueError::new_err(format!(
+            "invalid {} = {v}: the fit finds it (drop it or the fit flag)",
+            free.name()
+        )));
+    }
+    // Placeholders for the resolution; the fit replaces them.
+    // (only under the parameter's law: another law is refused by the fit, naming it).
+    let law_is = |name: &str| law.as_deref() == Some(name);
+    let psi = psi.or((free == Some(FreeParameter::Psi) && law_is("mooney")).then_some(0.0));
+    let skalak_c =
+        skalak_c.or((free == Some(FreeParameter::SkalakC) && law_is("skalak")).then_some(1.0));
     let n = shear_rate.len();
     if deformation.len() != n || uncertainty.as_ref().is_some_and(|u| u.len() != n) {
         return Err(PyValueError::new_err(format!(
@@ -162,20 +209,19 @@ pub fn fit(
     let spec = keywords.resolve(FIT_NODES).map_err(value_error)?;
     let seconds = capsim::keywords::max_seconds(max_seconds).map_err(value_error)?;
     let opts = ContinuationOptions::bounded(0.5, Deadline::after_seconds(seconds).interruptible());
-    let problem = capsim::problem::ProblemSpec {
-        capillary_number: opts.ca_start,
-        ..spec
-    }
-    .build()
-    .map_err(value_error)?;
     let result = without_gil(py, || {
-        let curve = SteadyCurve::of(&problem, &opts)?;
-        fit_modulus(&curve, &data, &experiment).map(|fit| (fit, curve))
+        fit_measurements(&spec, free, &data, &experiment, &opts)
     })?;
-    let (fit, curve) = result.map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+    let result = result.map_err(|e| match e {
+        capsim::CapsimError::Refused { .. } => value_error(e),
+        other => PyRuntimeError::new_err(other.to_string()),
+    })?;
+    let (fit, curve) = (result.modulus, result.curve);
+    let parameter = free.zip(result.parameter);
     Ok(Fit {
         fit,
         curve,
         experiment,
+        parameter,
     })
 }

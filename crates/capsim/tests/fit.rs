@@ -121,3 +121,53 @@ fn student_quantiles_are_the_tables() {
     assert!((t_quantile_975(40) - 2.021).abs() < 5e-4);
     assert!((t_quantile_975(120) - 1.980).abs() < 5e-4);
 }
+
+#[test]
+fn the_mooney_parameter_is_recovered_with_the_modulus() {
+    // Truth: steady states of the Mooney law with ψ' = 0.6 at Ω = 1e-4 G (E_s = 0.05 N/m).
+    use capsim::fit::law_parameter::fit_modulus_and_parameter;
+    let nodes = 12;
+    let mooney = |psi: f64, ca: f64| common::sphere(LawSpec::Mooney { psi }, ca, nodes);
+    let experiment = Experiment {
+        viscosity: 0.1,
+        radius: 50e-6,
+    };
+    let rates = [30.0, 80.0, 130.0, 180.0, 230.0, 280.0, 330.0, 360.0];
+    let exact: Vec<f64> = rates
+        .iter()
+        .map(|g| {
+            let p = mooney(0.6, 1e-4 * g);
+            let s = solve_steady(&p, p.reference_meridian(), &NewtonOptions::default()).unwrap();
+            capsim::observables::deformation(&p, s.meridian())
+        })
+        .collect();
+    let curve_at = |psi: f64| SteadyCurve::of(&mooney(psi, 0.002), &ContinuationOptions::default());
+    let data = |noise: &dyn Fn(usize) -> f64| -> Vec<Measurement> {
+        rates
+            .iter()
+            .zip(&exact)
+            .enumerate()
+            .map(|(i, (&g, &d))| Measurement {
+                shear_rate: g,
+                deformation: d + noise(i),
+                uncertainty: None,
+            })
+            .collect()
+    };
+    let (e, psi) =
+        fit_modulus_and_parameter(&curve_at, (0.0, 1.0), &data(&|_| 0.0), &experiment).unwrap();
+    println!("noise-free: E_s = {}, ψ' = {}", e.modulus, psi.value);
+    assert!((e.modulus / 0.05 - 1.0).abs() < 7e-5 && (psi.value - 0.6).abs() < 4e-4);
+    let mut normal = Normal(7);
+    let noise: Vec<f64> = (0..rates.len()).map(|_| 0.003 * normal.next()).collect();
+    let (e, psi) =
+        fit_modulus_and_parameter(&curve_at, (0.0, 1.0), &data(&|i| noise[i]), &experiment)
+            .unwrap();
+    println!(
+        "noisy: E_s = {} {:?}, ψ' = {:?}",
+        e.modulus, e.interval, psi
+    );
+    assert!(e.interval.0 < 0.05 && 0.05 < e.interval.1);
+    assert!(psi.interval.0 < 0.6 && 0.6 < psi.interval.1 && !psi.at_bound);
+    assert_eq!(e.degrees_of_freedom, rates.len() - 2);
+}

@@ -68,8 +68,8 @@ const CURVE_STEP: f64 = 0.01;
 const CURVE_START: f64 = 1e-4;
 
 impl SteadyCurve {
-    /// The curve of `problem` (its Ω unused): the branch from Ω = [`CURVE_START`] to its
-    /// fold, traced with steps of at most [`CURVE_STEP`], without the stability of its points.
+    /// The curve of `problem` (its Ω unused): the branch from Ω = 1e-4 to its fold, traced
+    /// with arclength steps of at most 0.01, without the stability of its points.
     pub fn of(problem: &Problem, opts: &ContinuationOptions) -> Result<Self, CapsimError> {
         let opts = ContinuationOptions {
             max_step: opts.max_step.min(CURVE_STEP),

@@ -14,6 +14,7 @@
 //! uncertainties). "Shear rate" is the paper's G: the elongational flow `v∞ = G(2x, −r)`.
 
 pub mod curve;
+pub mod law_parameter;
 
 use crate::error::CapsimError;
 use curve::SteadyCurve;
@@ -142,11 +143,11 @@ pub fn t_quantile_975(nu: usize) -> f64 {
 }
 
 /// Ω of a point at the modulus E_s.
-fn capillary_number(m: &Measurement, e: &Experiment, modulus: f64) -> f64 {
+pub(crate) fn capillary_number(m: &Measurement, e: &Experiment, modulus: f64) -> f64 {
     e.viscosity * m.shear_rate * e.radius / modulus
 }
 
-fn weight(m: &Measurement) -> f64 {
+pub(crate) fn weight(m: &Measurement) -> f64 {
     m.uncertainty.map_or(1.0, |u| 1.0 / (u * u))
 }
 
