@@ -161,6 +161,10 @@ pub struct RunArgs {
     /// (surface.pvd and surface/frame_NNNN.vtp), units 1/G (default 0.1).
     #[arg(long, value_parser = positive, allow_hyphen_values = true)]
     pub vtk_every: Option<f64>,
+    /// run: the spectral filter of the positions, auto (from N = 64 on), off, or a cut in
+    /// (0, 1) (the fraction of the modes kept whole).
+    #[arg(long)]
+    pub spectral_filter: Option<String>,
 }
 
 /// `capsim sweep` flags.
@@ -305,6 +309,8 @@ pub struct FileConfig {
     pub bounds: Option<f64>,
     /// Trace the branch by continuation (sweep).
     pub continuation: Option<bool>,
+    /// The transient's spectral filter (run): auto, off or a cut.
+    pub spectral_filter: Option<String>,
 }
 
 /// The `ca` key of the configuration file: a number (run, steady), or for sweep also a list
@@ -369,6 +375,7 @@ pub fn refuse_other_keys(
         ("ca_max", file.ca_max.map(|v| format!("{v:?}"))),
         ("bounds", file.bounds.map(|v| format!("{v:?}"))),
         ("continuation", file.continuation.map(|v| v.to_string())),
+        ("spectral_filter", file.spectral_filter.clone()),
     ];
     for (key, value) in given {
         if let (Some(v), false) = (value, takes.contains(&key)) {
@@ -492,6 +499,9 @@ impl RunArgs {
             self.t_max.or(file.t_max),
             self.tol.or(file.tol),
             self.burst_stretch.or(file.burst_stretch),
+            self.spectral_filter
+                .as_deref()
+                .or(file.spectral_filter.as_deref()),
         )?)
     }
 }

@@ -94,7 +94,7 @@ pub fn progress_bar(hidden: bool) -> ProgressBar {
 /// Runs the command; returns the run's status.
 pub fn run(args: &RunArgs) -> Result<String> {
     let file = read_config(&args.model.config)?;
-    refuse_other_keys("run", &file, &[])?;
+    refuse_other_keys("run", &file, &["spectral_filter"])?;
     let spec = args.model.resolve(&file)?;
     let mut opts = args.transient_options(&file)?;
     let max_seconds = args.model.max_seconds(&file)?;

@@ -26,6 +26,12 @@ pub fn steady(args: &RunArgs) -> Result<String> {
         &file,
     )?;
     let max_seconds = args.model.max_seconds(&file)?;
+    if let Some(filter) = &args.spectral_filter {
+        return Err(crate::InputError(format!(
+            "invalid spectral_filter = {filter}: steady has no transient to filter"
+        ))
+        .into());
+    }
     if let Some(every) = args.vtk_every {
         return Err(crate::InputError(format!(
             "invalid vtk_every = {every}: steady has no transient to take frames of"

@@ -185,8 +185,10 @@ impl Problem {
     /// A transient from the reference shape (as `capsim run`): to a steady state (max surface
     /// speed below tol, units Gd), a burst (max stretch above burst_stretch), the final time
     /// t_max (units 1/G), or a failure with its reason; the status says which, the history has
-    /// one row per accepted step. KeyboardInterrupt on Ctrl-C.
-    #[pyo3(signature = (*, t_max=None, tol=None, burst_stretch=None, max_seconds=None))]
+    /// one row per accepted step. spectral_filter: "auto" (default: from 64 nodes on), "off" or
+    /// a cut in (0, 1) as a text (see the README). KeyboardInterrupt on Ctrl-C.
+    #[pyo3(signature = (*, t_max=None, tol=None, burst_stretch=None, max_seconds=None,
+        spectral_filter=None))]
     fn run(
         &self,
         py: Python<'_>,
@@ -194,9 +196,11 @@ impl Problem {
         tol: Option<f64>,
         burst_stretch: Option<f64>,
         max_seconds: Option<f64>,
+        spectral_filter: Option<String>,
     ) -> PyResult<Py<Transient>> {
         let mut opts =
-            keywords::transient_options(t_max, tol, burst_stretch).map_err(value_error)?;
+            keywords::transient_options(t_max, tol, burst_stretch, spectral_filter.as_deref())
+                .map_err(value_error)?;
         let (deadline, seconds) = deadline(max_seconds)?;
         opts.deadline = deadline;
         let problem = Arc::new(self.spec.build().map_err(value_error)?);

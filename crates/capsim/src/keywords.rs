@@ -41,11 +41,13 @@ pub fn ca_max(v: Option<f64>) -> Result<Option<f64>, CapsimError> {
 }
 
 /// The transient's options with the user's settings (each default when absent): final time
-/// `t_max` > 0, steady tolerance `tol` > 0 (units Gd), burst stretch > 1.
+/// `t_max` > 0, steady tolerance `tol` > 0 (units Gd), burst stretch > 1, the spectral filter
+/// (`auto`, `off` or a cut in (0, 1), [`crate::solve::transient::SpectralFilter`]).
 pub fn transient_options(
     t_max: Option<f64>,
     tol: Option<f64>,
     burst_stretch: Option<f64>,
+    spectral_filter: Option<&str>,
 ) -> Result<TransientOptions, CapsimError> {
     let d = TransientOptions::default();
     let finite_positive = |v: f64| v.is_finite() && v > 0.0;
@@ -66,6 +68,10 @@ pub fn transient_options(
             burst.is_finite() && burst > 1.0,
             "a finite number > 1",
         )?,
+        spectral_filter: spectral_filter
+            .map(crate::solve::transient::SpectralFilter::parse)
+            .transpose()?
+            .unwrap_or_default(),
         ..d
     })
 }

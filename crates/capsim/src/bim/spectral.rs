@@ -167,6 +167,18 @@ pub fn coefficient_matrix(parity: Parity, m: usize) -> Matrix {
 /// Matrix mapping the M nodal values of a field of the given class to its d-th derivative at
 /// the labels `at`.
 pub fn evaluation_matrix(parity: Parity, m: usize, at: &[f64], d: usize) -> Matrix {
+    filtered_evaluation_matrix(parity, m, at, d, &|_| 1.0)
+}
+
+/// [`evaluation_matrix`] with the k-th coefficient of the interpolant scaled by `factor(k)`
+/// (a spectral filter when `at` are the nodes and d = 0).
+pub fn filtered_evaluation_matrix(
+    parity: Parity,
+    m: usize,
+    at: &[f64],
+    d: usize,
+    factor: &dyn Fn(usize) -> f64,
+) -> Matrix {
     let c = coefficient_matrix(parity, m);
     // Row i = Σ_k φ_k(t_i) C[k, ·], summed in k order from −0.0 like `Iterator::sum`, with the
     // rows of C streamed (O(M³) at the nodes, so the access pattern matters at large M).
@@ -174,7 +186,7 @@ pub fn evaluation_matrix(parity: Parity, m: usize, at: &[f64], d: usize) -> Matr
     for (i, &t) in at.iter().enumerate() {
         let row = &mut data[i * m..(i + 1) * m];
         for k in 0..m {
-            let phi = parity.basis(k, t, d);
+            let phi = parity.basis(k, t, d) * factor(k);
             for (r, ckj) in row.iter_mut().zip(&c.data[k * m..(k + 1) * m]) {
                 *r += phi * ckj;
             }

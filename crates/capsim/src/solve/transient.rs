@@ -78,6 +78,68 @@ pub struct TransientOptions {
         serde(default, skip_serializing_if = "Option::is_none")
     )]
     pub frame_interval: Option<f64>,
+    /// Spectral filter of the node positions after every accepted step (capsules; see
+    /// [`SpectralFilter`]); default [`SpectralFilter::Auto`].
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub spectral_filter: SpectralFilter,
+}
+
+/// The regularisation of a transient at fine resolution. A membrane without bending stiffness
+/// wrinkles under compression at a rate growing with the wavenumber (see [`MAX_VOLUME_DRIFT`]);
+/// the sphere in elongational flow is compressed at its poles early on, and from round-off the
+/// finest grid waves grow to O(1) at N ≥ 96 (the run then fails on its volume drift). The filter
+/// damps the modes η = k/M of the positions' trigonometric series above a cut η_c by
+/// exp(−36 ((η − η_c)/(1 − η_c))²) (to round-off at the last mode) after every accepted step,
+/// so that the unresolved modes stay at round-off. It is not physics: it removes what a
+/// bending modulus would (the well-posed problem), at wavenumbers the resolution does not
+/// claim to resolve. Measured on the default problem (Ω = 0.05, to steady): N = 64 without the
+/// filter D = 0.4650824 with volume drift 1.4e-5 (the wrinkles' trace), with it D = 0.4650833,
+/// drift 7.9e-7 (N = 32: 0.4650833, 8.3e-7); N = 96 fails at t = 0.169 without it (drift
+/// −5e-3) and reaches t = 0.5 with D = 0.3900596, drift −1.9e-6, as N = 64 (0.3900599).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum SpectralFilter {
+    /// The filter with the cut [`DEFAULT_FILTER_CUT`] from [`FILTER_FROM_NODES`] nodes on, none
+    /// below (where the wrinkles stay below the resolution's accuracy).
+    #[default]
+    Auto,
+    /// No filter.
+    Off,
+    /// The filter with this cut η_c in (0, 1).
+    Cut(f64),
+}
+
+/// The cut of [`SpectralFilter::Auto`]: the upper half of the modes is damped.
+pub const DEFAULT_FILTER_CUT: f64 = 0.5;
+/// The resolution from which [`SpectralFilter::Auto`] filters.
+pub const FILTER_FROM_NODES: usize = 64;
+
+impl SpectralFilter {
+    /// The cut applied at `nodes` material points, if any.
+    pub fn cut_at(self, nodes: usize) -> Option<f64> {
+        match self {
+            SpectralFilter::Auto => (nodes >= FILTER_FROM_NODES).then_some(DEFAULT_FILTER_CUT),
+            SpectralFilter::Off => None,
+            SpectralFilter::Cut(c) => Some(c),
+        }
+    }
+
+    /// Parses `auto`, `off` or a cut in (0, 1).
+    pub fn parse(text: &str) -> Result<Self, crate::error::CapsimError> {
+        match text.trim() {
+            "auto" => Ok(SpectralFilter::Auto),
+            "off" => Ok(SpectralFilter::Off),
+            other => match other.parse::<f64>() {
+                Ok(c) if c > 0.0 && c < 1.0 => Ok(SpectralFilter::Cut(c)),
+                _ => Err(crate::error::CapsimError::invalid(
+                    "spectral_filter",
+                    other,
+                    "auto, off, or a cut η_c in (0, 1) (the fraction of modes kept whole)",
+                )),
+            },
+        }
+    }
 }
 
 /// Default budget of accepted time steps: the default problems take a few hundred; a run that
@@ -121,6 +183,7 @@ impl Default for TransientOptions {
             max_volume_drift: MAX_VOLUME_DRIFT,
             deadline: Deadline::none(),
             frame_interval: None,
+            spectral_filter: SpectralFilter::Auto,
         }
     }
 }
@@ -295,6 +358,11 @@ pub fn run_transient_from(
     let (mut steps, mut rejected) = (0, 0);
     let mut since_rho = 0;
     let mut frames = Frames::new(opts.frame_interval, start);
+    let filter = opts
+        .spectral_filter
+        .cut_at(m)
+        .filter(|_| !problem.is_fluid())
+        .map(|cut| PositionFilter::new(problem, cut));
     let (status, reason) = loop {
         if let Some(stop) = stopping(problem, &y, opts, speed, &point, t, h, &history) {
             break stop;
@@ -336,6 +404,12 @@ pub fn run_transient_from(
             yn = redistribute(problem, &Meridian::from_vector(&yn, m)).to_vector();
             (fn_, sn, pn) = rate(problem, &yn);
             evaluations += 1;
+        } else if let Some(filter) = &filter {
+            // On the accepted state, after the error estimate: the filter's change is not an
+            // error of the step (inside the estimate it collapses the step size).
+            filter.apply(&mut yn);
+            (fn_, sn, pn) = rate(problem, &yn);
+            evaluations += 1;
         }
         if let Some(defect) = meridian_defect(&yn[..m], &yn[m..]) {
             break (Status::Failed, format!("{defect} at t = {:.4}", t + h));
@@ -363,6 +437,41 @@ pub fn run_transient_from(
         rejected,
         evaluations,
         time: t,
+    }
+}
+
+/// The spectral filter of the node positions ([`TransientOptions::spectral_filter`]): one
+/// matrix per class (x: cos odd, r: sin odd), nodal values to filtered nodal values.
+struct PositionFilter {
+    axial: crate::bim::spectral::Matrix,
+    radial: crate::bim::spectral::Matrix,
+}
+
+impl PositionFilter {
+    fn new(problem: &Problem, cut: f64) -> Self {
+        use crate::bim::spectral::{filtered_evaluation_matrix, Parity};
+        let m = problem.nodes();
+        let labels = problem.discretization().labels();
+        let factor = move |k: usize| {
+            let eta = k as f64 / m as f64;
+            if eta <= cut {
+                1.0
+            } else {
+                (-36.0 * ((eta - cut) / (1.0 - cut)).powi(2)).exp()
+            }
+        };
+        PositionFilter {
+            axial: filtered_evaluation_matrix(Parity::CosOdd, m, labels, 0, &factor),
+            radial: filtered_evaluation_matrix(Parity::SinOdd, m, labels, 0, &factor),
+        }
+    }
+
+    fn apply(&self, y: &mut [f64]) {
+        let m = y.len() / 2;
+        let x = self.axial.apply(&y[..m]);
+        let r = self.radial.apply(&y[m..]);
+        y[..m].copy_from_slice(&x);
+        y[m..].copy_from_slice(&r);
     }
 }
 
