@@ -506,10 +506,13 @@ fn natural_continuation(
 const CONTINUATION_GROWTH: f64 = 4.0;
 
 /// Largest node displacement (units d) that one step of [`natural_continuation`] predicts.
-/// At N = 16 the increments ×4 from Ω = 0.025 to 0.079 (just below the fold 0.0819) predicted
-/// a shape beyond the fold, and the corrector converged to a spurious root (μ = −2.3e-4,
-/// D = 0.837, one unstable mode) instead of the stable state D = 0.7207.
-const MAX_PREDICTED_DISPLACEMENT: f64 = 0.05;
+/// Without a bound, at N = 16 the increments ×4 from Ω = 0.025 to 0.079 (just below the fold
+/// 0.0819) predicted a shape beyond the fold and the corrector converged to a spurious root
+/// (μ = −2.3e-4, D = 0.837, one unstable mode) instead of the stable state D = 0.7207. With
+/// 0.3 d every solve from rest at 12 values of Ω in [0.8, 1) Ω_c, for the neo-Hookean, Mooney
+/// (ψ' = 0.5, 1) and drop laws at N = 8, 16, 24, 32, is stable with |μ| < 1e-5 (0.05 d did as
+/// well but made the steady solve at Ω = 0.05, N = 32 2.5× slower).
+const MAX_PREDICTED_DISPLACEMENT: f64 = 0.3;
 
 /// The state predicted at `to_ca` along the tangent of the branch at `state` (from its
 /// Jacobian; the state itself where that system is singular), the increment shortened so that
