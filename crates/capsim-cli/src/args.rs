@@ -451,6 +451,12 @@ impl ModelArgs {
         file: &FileConfig,
         default_nodes: usize,
     ) -> Result<ProblemSpec, InputError> {
+        Ok(self.keywords(file)?.resolve(default_nodes)?)
+    }
+
+    /// The problem's keywords, flags over the file (Ω parsed, the rest checked by
+    /// [`ProblemKeywords::resolve`]).
+    pub fn keywords(&self, file: &FileConfig) -> Result<ProblemKeywords, InputError> {
         let ca = match &self.ca {
             Some(text) => text.trim().parse::<f64>().map_err(|_| {
                 InputError(format!(
@@ -480,7 +486,19 @@ impl ModelArgs {
             nodes: self.nodes.or(file.nodes),
             paper_qs_factor: self.paper_qs_factor || file.paper_qs_factor.unwrap_or(false),
         };
-        Ok(keywords.resolve(default_nodes)?)
+        Ok(keywords)
+    }
+
+    /// Refuses Ω (flag or file) in a command that does not take one, saying `why`.
+    pub fn refuse_ca(&self, file: &FileConfig, why: &str) -> Result<(), InputError> {
+        match self
+            .ca
+            .clone()
+            .or(file.ca.as_ref().map(|c| c.as_flag_text()))
+        {
+            Some(ca) => Err(InputError(format!("invalid ca = {ca}: {why}"))),
+            None => Ok(()),
+        }
     }
 }
 

@@ -85,17 +85,10 @@ fn fold_records<T>(study: &CriticalStudy, property: impl Fn(&Fold) -> T) -> Vec<
 /// `capsim critical`.
 pub fn critical(args: &CriticalArgs) -> Result<u8> {
     let file = read_config(&args.model.config)?;
-    if let Some(ca) = args
-        .model
-        .ca
-        .clone()
-        .or(file.ca.as_ref().map(|c| c.as_flag_text()))
-    {
-        return Err(InputError(format!(
-            "invalid ca = {ca}: critical traces the steady branch from Ω = 0.002 and takes no ca"
-        ))
-        .into());
-    }
+    args.model.refuse_ca(
+        &file,
+        "critical traces the steady branch from Ω = 0.002 and takes no ca",
+    )?;
     refuse_run_settings("critical", [None; 3], &file)?;
     refuse_other_keys("critical", &file, &["ca_max", "bounds"])?;
     let ca_max = ca_max(args.ca_max, &file)?;

@@ -142,57 +142,22 @@ pub fn fit(args: &FitArgs) -> Result<()> {
     let file = read_config(&args.model.config)?;
     refuse_run_settings("fit", [None; 3], &file)?;
     refuse_other_keys("fit", &file, &[])?;
-    if let Some(ca) = args
-        .model
-        .ca
-        .clone()
-        .or(file.ca.as_ref().map(|c| c.as_flag_text()))
-    {
-        return Err(InputError(format!(
-            "invalid ca = {ca}: fit finds the modulus, so Ω follows from each point's shear rate"
-        ))
-        .into());
-    }
+    args.model.refuse_ca(
+        &file,
+        "fit finds the modulus, so Ω follows from each point's shear rate",
+    )?;
     let data = read_measurements(&args.data)?;
     let experiment = Experiment {
         viscosity: args.viscosity,
         radius: args.radius,
     };
     capsim::fit::check(&data, &experiment).map_err(InputError::from)?;
-    let free =
-        match (args.fit_psi, args.fit_c) {
-            (true, true) => return Err(InputError(
-                "invalid fit_c: fit either psi (--fit-psi, law mooney) or C (--fit-c, law skalak)"
-                    .into(),
-            )
-            .into()),
-            (true, false) => Some(FreeParameter::Psi),
-            (false, true) => Some(FreeParameter::SkalakC),
-            (false, false) => None,
-        };
-    let mut model = args.model.clone();
+    let free = FreeParameter::from_switches(args.fit_psi, args.fit_c).map_err(InputError::from)?;
+    let mut keywords = args.model.keywords(&file)?;
     if let Some(free) = free {
-        let given = match free {
-            FreeParameter::Psi => model.psi.or(file.psi),
-            FreeParameter::SkalakC => model.skalak_c.or(file.skalak_c),
-        };
-        if let Some(v) = given {
-            return Err(InputError(format!(
-                "invalid {} = {v}: the fit finds it (drop it or the fit flag)",
-                free.name()
-            ))
-            .into());
-        }
-        // A placeholder for the resolution, which the fit replaces (only under the
-        // parameter's law: another law is refused by the fit, naming it).
-        let law = model.law.clone().or(file.law.clone());
-        match (free, law.as_deref()) {
-            (FreeParameter::Psi, Some("mooney")) => model.psi = Some(0.0),
-            (FreeParameter::SkalakC, Some("skalak")) => model.skalak_c = Some(1.0),
-            _ => {}
-        }
+        free.prepare(&mut keywords).map_err(InputError::from)?;
     }
-    let spec = model.resolve_with_nodes(&file, FIT_NODES)?;
+    let spec = keywords.resolve(FIT_NODES).map_err(InputError::from)?;
     let max_seconds = args.model.max_seconds(&file)?;
     let out = OutputDir::prepare(
         &args.out.clone().unwrap_or_else(|| DEFAULT_OUT.into()),

@@ -145,38 +145,12 @@ pub fn fit(
     psi: Option<f64>,
     skalak_c: Option<f64>,
     viscosity_ratio: Option<f64>,
-    nodes: Option<usize>,
+    nodes: Option<i64>,
     max_seconds: Option<f64>,
     fit_psi: bool,
     fit_c: bool,
 ) -> PyResult<Fit> {
-    let free = match (fit_psi, fit_c) {
-        (true, true) => {
-            return Err(PyValueError::new_err(
-                "invalid fit_c: fit either psi (fit_psi, law mooney) or C (fit_c, law skalak)",
-            ))
-        }
-        (true, false) => Some(FreeParameter::Psi),
-        (false, true) => Some(FreeParameter::SkalakC),
-        (false, false) => None,
-    };
-    let given = match free {
-        Some(FreeParameter::Psi) => psi,
-        Some(FreeParameter::SkalakC) => skalak_c,
-        None => None,
-    };
-    if let (Some(free), Some(v)) = (free, given) {
-        return Err(PyValueError::new_err(format!(
-            "invalid {} = {v}: the fit finds it (drop it or the fit flag)",
-            free.name()
-        )));
-    }
-    // Placeholders for the resolution; the fit replaces them.
-    // (only under the parameter's law: another law is refused by the fit, naming it).
-    let law_is = |name: &str| law.as_deref() == Some(name);
-    let psi = psi.or((free == Some(FreeParameter::Psi) && law_is("mooney")).then_some(0.0));
-    let skalak_c =
-        skalak_c.or((free == Some(FreeParameter::SkalakC) && law_is("skalak")).then_some(1.0));
+    let free = FreeParameter::from_switches(fit_psi, fit_c).map_err(value_error)?;
     let n = shear_rate.len();
     if deformation.len() != n || uncertainty.as_ref().is_some_and(|u| u.len() != n) {
         return Err(PyValueError::new_err(format!(
@@ -194,7 +168,7 @@ pub fn fit(
         .collect();
     let experiment = Experiment { viscosity, radius };
     capsim::fit::check(&data, &experiment).map_err(value_error)?;
-    let keywords = ProblemKeywords {
+    let mut keywords = ProblemKeywords {
         shape,
         aspect,
         semi_axes: semi_axes.map(|(a, b)| [a, b]),
@@ -203,9 +177,12 @@ pub fn fit(
         skalak_c,
         ca: None,
         lambda: viscosity_ratio,
-        nodes,
+        nodes: crate::problem::nodes_keyword(nodes)?,
         paper_qs_factor: false,
     };
+    if let Some(free) = free {
+        free.prepare(&mut keywords).map_err(value_error)?;
+    }
     let spec = keywords.resolve(FIT_NODES).map_err(value_error)?;
     let seconds = capsim::keywords::max_seconds(max_seconds).map_err(value_error)?;
     let opts = ContinuationOptions::bounded(0.5, Deadline::after_seconds(seconds).interruptible());

@@ -53,6 +53,26 @@ impl Problem {
     }
 }
 
+/// The `nodes` keyword as a count: a negative integer is refused as out of range (ValueError),
+/// not as an overflow.
+pub fn nodes_keyword(nodes: Option<i64>) -> PyResult<Option<usize>> {
+    nodes
+        .map(|n| {
+            usize::try_from(n).map_err(|_| {
+                value_error(capsim::CapsimError::invalid(
+                    "nodes",
+                    n,
+                    &format!(
+                        "an integer in [{}, {}]",
+                        capsim::problem::MIN_NODES,
+                        capsim::problem::MAX_NODES
+                    ),
+                ))
+            })
+        })
+        .transpose()
+}
+
 fn deadline(max_seconds: Option<f64>) -> PyResult<(Deadline, f64)> {
     let seconds = keywords::max_seconds(max_seconds).map_err(value_error)?;
     Ok((Deadline::after_seconds(seconds).interruptible(), seconds))
@@ -76,21 +96,7 @@ impl Problem {
         nodes: Option<i64>,
         paper_qs_factor: bool,
     ) -> PyResult<Self> {
-        let nodes = nodes
-            .map(|n| {
-                usize::try_from(n).map_err(|_| {
-                    value_error(capsim::CapsimError::invalid(
-                        "nodes",
-                        n,
-                        &format!(
-                            "an integer in [{}, {}]",
-                            capsim::problem::MIN_NODES,
-                            capsim::problem::MAX_NODES
-                        ),
-                    ))
-                })
-            })
-            .transpose()?;
+        let nodes = nodes_keyword(nodes)?;
         let keywords = ProblemKeywords {
             shape,
             aspect,

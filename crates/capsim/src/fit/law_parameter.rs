@@ -10,6 +10,7 @@ use super::{
     capillary_number, fit_modulus, t_quantile_975, weight, Experiment, Measurement, ModulusFit,
 };
 use crate::error::CapsimError;
+use crate::keywords::ProblemKeywords;
 use crate::problem::{LawSpec, ProblemSpec};
 use crate::solve::continuation::ContinuationOptions;
 
@@ -174,6 +175,41 @@ impl FreeParameter {
     fn law_name(self) -> &'static str {
         self.law(0.0).name()
     }
+
+    /// The parameter asked for by the two fit switches (`fit_psi`, `fit_c`; not both).
+    pub fn from_switches(fit_psi: bool, fit_c: bool) -> Result<Option<Self>, CapsimError> {
+        match (fit_psi, fit_c) {
+            (true, true) => Err(CapsimError::Refused {
+                field: "fit_c".into(),
+                value: "true".into(),
+                reason: "fit either psi (law mooney) or skalak_c (law skalak), not both".into(),
+            }),
+            (true, false) => Ok(Some(FreeParameter::Psi)),
+            (false, true) => Ok(Some(FreeParameter::SkalakC)),
+            (false, false) => Ok(None),
+        }
+    }
+
+    /// Prepares the keywords of a problem whose parameter this fit finds: refuses a value
+    /// given for it, and under its law puts a placeholder that the fit replaces (under another
+    /// law [`fit_measurements`] refuses the law, naming it).
+    pub fn prepare(self, keywords: &mut ProblemKeywords) -> Result<(), CapsimError> {
+        let (given, placeholder) = match self {
+            FreeParameter::Psi => (&mut keywords.psi, 0.0),
+            FreeParameter::SkalakC => (&mut keywords.skalak_c, 1.0),
+        };
+        if let Some(v) = *given {
+            return Err(CapsimError::Refused {
+                field: self.name().into(),
+                value: v.to_string(),
+                reason: "the fit finds it (drop it or the fit switch)".into(),
+            });
+        }
+        if keywords.law.as_deref() == Some(self.law_name()) {
+            *given = Some(placeholder);
+        }
+        Ok(())
+    }
 }
 
 /// A fit of measurements: the model's curve at the best parameters, the modulus and, when
@@ -234,4 +270,30 @@ pub fn fit_measurements(
         modulus,
         parameter: Some(parameter),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_fit_switches_prepare_the_keywords_or_refuse_them() {
+        assert!(FreeParameter::from_switches(true, true).is_err());
+        assert_eq!(
+            FreeParameter::from_switches(false, true).unwrap(),
+            Some(FreeParameter::SkalakC)
+        );
+        let mut k = ProblemKeywords {
+            law: Some("mooney".into()),
+            ..Default::default()
+        };
+        FreeParameter::Psi.prepare(&mut k).unwrap();
+        assert_eq!(k.psi, Some(0.0));
+        let e = FreeParameter::Psi.prepare(&mut k).unwrap_err().to_string();
+        assert!(e.starts_with("invalid psi = 0"), "{e}");
+        // Another law: no placeholder (the fit refuses the law itself).
+        let mut k = ProblemKeywords::default();
+        FreeParameter::Psi.prepare(&mut k).unwrap();
+        assert_eq!(k.psi, None);
+    }
 }
