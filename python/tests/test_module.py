@@ -74,6 +74,11 @@ def test_critical_is_the_clis():
     assert study.error == report["ca_critical_error"]
     assert study.converged == report["converged"]
     assert study.ca_critical_by_nodes == report["ca_critical_by_nodes"]
+    assert study.to_dict()["problem"] == report["problem"]  # without Ω, as the CLI's
+    # A Problem given a capillary number: refused by the branch methods, not ignored.
+    for method in ("critical", "branch"):
+        with pytest.raises(ValueError, match="^invalid ca = 0.05: " + method):
+            getattr(capsim.Problem(law="drop", ca=0.05, nodes=8), method)()
 
 
 def test_branch_has_its_fold_and_states():

@@ -47,6 +47,21 @@ pub struct Problem {
 }
 
 impl Problem {
+    /// Refuses a capillary number given to the Problem in a method that traces the branch from
+    /// Ω = 0.002 (as `capsim critical` and `sweep --continuation` refuse `--ca`).
+    fn refuse_ca(&self, method: &str) -> PyResult<()> {
+        match self.keywords.ca {
+            Some(ca) => Err(value_error(capsim::CapsimError::Refused {
+                field: "ca".into(),
+                value: ca.to_string(),
+                reason: format!(
+                    "{method}() traces the steady branch from Ω = 0.002 and takes no ca (make the Problem without it)"
+                ),
+            })),
+            None => Ok(()),
+        }
+    }
+
     /// The specification with a command's default resolution when `nodes` was not given.
     fn spec_with_default_nodes(&self, nodes: usize) -> PyResult<ProblemSpec> {
         self.keywords.resolve(nodes).map_err(value_error)
@@ -237,6 +252,7 @@ impl Problem {
         max_seconds: Option<f64>,
     ) -> PyResult<Branch> {
         let ca_max = keywords::ca_max(ca_max).map_err(value_error)?;
+        self.refuse_ca("branch")?;
         let (deadline, seconds) = deadline(max_seconds)?;
         let opts = ContinuationOptions {
             stability,
@@ -265,6 +281,7 @@ impl Problem {
         max_seconds: Option<f64>,
     ) -> PyResult<Critical> {
         let ca_max = keywords::ca_max(ca_max).map_err(value_error)?;
+        self.refuse_ca("critical")?;
         let (deadline, seconds) = deadline(max_seconds)?;
         let spec = self.spec_with_default_nodes(CRITICAL_DEFAULT_NODES)?;
         let nodes = match self.keywords.nodes {

@@ -498,7 +498,14 @@ impl Critical {
             (Some(_), None) => Some("the mesh study did not converge".to_string()),
             (None, None) => Some("no fold at every resolution".to_string()),
         };
-        let finest = spec.clone().with_nodes(*study.nodes.last().unwrap_or(&0));
+        // The problem as `capsim critical` records it: the finest resolution, without Ω
+        // (the study traces the branch from Ω = 0.002).
+        let mut finest =
+            serde_json::to_value(spec.clone().with_nodes(*study.nodes.last().unwrap_or(&0)))
+                .unwrap_or_default();
+        if let Some(map) = finest.as_object_mut() {
+            map.remove("capillary_number");
+        }
         let record = json!({
             "ca_critical": e.map(|e| e.value),
             "ca_critical_error": e.map(|e| e.error),
