@@ -10,3 +10,5 @@
 //! degree ≤ p ([`sht`]); the labels (θ, φ) are the material points of the reference sphere.
 
 pub mod sht;
+pub mod surface;
+pub mod vector;
