@@ -10,5 +10,6 @@
 //! degree ≤ p ([`sht`]); the labels (θ, φ) are the material points of the reference sphere.
 
 pub mod sht;
+pub mod single_layer;
 pub mod surface;
 pub mod vector;
