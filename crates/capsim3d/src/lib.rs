@@ -9,6 +9,7 @@
 //! The surface is a map of the unit sphere, `X(θ, φ)`, expanded in real spherical harmonics of
 //! degree ≤ p ([`sht`]); the labels (θ, φ) are the material points of the reference sphere.
 
+pub mod mechanics;
 pub mod sht;
 pub mod single_layer;
 pub mod surface;
