@@ -9,8 +9,13 @@
 //! The surface is a map of the unit sphere, `X(θ, φ)`, expanded in real spherical harmonics of
 //! degree ≤ p ([`sht`]); the labels (θ, φ) are the material points of the reference sphere.
 
+pub mod capsule;
+pub mod error;
+pub mod flow;
 pub mod mechanics;
+pub mod observables;
 pub mod sht;
 pub mod single_layer;
 pub mod surface;
+pub mod transient;
 pub mod vector;

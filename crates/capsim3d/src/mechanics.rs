@@ -20,7 +20,7 @@
 //! differentiated spectrally; the products are formed on a finer grid (degree P ≥ p) and the
 //! load is filtered back to degree p (dealiasing).
 
-use crate::sht::SphericalTransform;
+use crate::sht::{Coefficients, SphericalTransform};
 use crate::surface::{Surface, SurfacePoint};
 use crate::vector::{scale, Vec3};
 use capsim::membrane::MembraneLaw;
@@ -56,6 +56,10 @@ pub struct MembraneState {
     pub tensions: Vec<(f64, f64)>,
     /// The load q exerted by the membrane on the fluids, per unit deformed area.
     pub load: Vec<Vec3>,
+    /// The single layer's density per unit area of the labels' sphere, `q J`
+    /// (`dA = J dS`): formed on the fine grid and filtered to degree p (no aliasing of the
+    /// product).
+    pub density: [Coefficients; 3],
 }
 
 /// The stretches and the tension tensor at one point.
@@ -147,10 +151,20 @@ impl Membrane {
             .zip(&self.reference)
             .map(|(g, g0)| self.local_tension(g, g0))
             .collect();
+        let p = self.transform.degree();
+        let density = [0, 1, 2].map(|c| {
+            let values: Vec<f64> = fine_load
+                .iter()
+                .zip(&geometry)
+                .map(|(q, g)| q[c] * g.area_ratio)
+                .collect();
+            self.fine.analyse(&values).resized(p)
+        });
         MembraneState {
             stretches: points.iter().map(|l| l.stretches).collect(),
             tensions: points.iter().map(|l| l.tensions).collect(),
             load: filter(&self.fine, &self.transform, &fine_load),
+            density,
         }
     }
 

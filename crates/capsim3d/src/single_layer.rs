@@ -120,22 +120,32 @@ impl SingleLayer {
     /// given at the grid points (row-major).
     pub fn velocity(&self, surface: &Surface, density: &[Vec3]) -> Vec<Vec3> {
         let geometry = surface.geometry(&self.transform);
-        let component = |c: usize| {
+        let sphere_density = [0, 1, 2].map(|c| {
             let values: Vec<f64> = density
                 .iter()
                 .zip(&geometry.points)
                 .map(|(f, g)| f[c] * g.area_ratio)
                 .collect();
             self.transform.analyse(&values)
-        };
+        });
+        self.velocity_of_sphere_density(surface, &sphere_density)
+    }
+
+    /// The same from the density per unit area of the labels' sphere, `g = f J`, as
+    /// expansions (of degree p; higher degrees are dropped).
+    pub fn velocity_of_sphere_density(
+        &self,
+        surface: &Surface,
+        density: &[Coefficients; 3],
+    ) -> Vec<Vec3> {
         let p = self.degree();
         let fields: Vec<Coefficients> = surface
             .position
             .iter()
+            .chain(density)
             .map(|c| c.resized(p))
-            .chain((0..3).map(component))
             .collect();
-        let targets: Vec<Vec3> = geometry.points.iter().map(|g| g.position).collect();
+        let targets = self.transform.synthesise_many(&surface.position);
         let n_phi = self.grid().n_phi();
         let rows: Vec<Vec<Vec3>> = (0..self.grid().n_theta())
             .into_par_iter()

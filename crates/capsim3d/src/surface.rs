@@ -53,6 +53,11 @@ impl Surface {
         Surface::ellipsoid(transform, [radius; 3], &IDENTITY)
     }
 
+    /// The point `X(θ, φ)` of any label (direct summation, O(p²)).
+    pub fn point(&self, theta: f64, phi: f64) -> Vec3 {
+        self.position.each_ref().map(|c| c.evaluate(theta, phi))
+    }
+
     /// Degree p of the expansion.
     pub fn degree(&self) -> usize {
         self.position[0].degree

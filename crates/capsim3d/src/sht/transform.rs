@@ -43,6 +43,18 @@ impl Coefficients {
         out
     }
 
+    /// Each degree n scaled by `factor(n)` (a spectral filter).
+    pub fn filter_degrees(&mut self, factor: impl Fn(usize) -> f64) {
+        for n in 0..=self.degree {
+            let f = factor(n);
+            for m in 0..=n {
+                let k = triangle_index(n, m);
+                self.cos[k] *= f;
+                self.sin[k] *= f;
+            }
+        }
+    }
+
     /// `f(θ, φ)` at any point, by direct summation (O(p²)).
     pub fn evaluate(&self, theta: f64, phi: f64) -> f64 {
         let p = self.degree;
@@ -221,6 +233,12 @@ impl SphericalTransform {
             d_theta_phi: self.fourier_synthesis(&d1, 1),
             d_theta_theta: self.fourier_synthesis(&d2, 0),
         }
+    }
+
+    /// Grid points of a vector field given by three expansions.
+    pub fn synthesise_many(&self, components: &[Coefficients; 3]) -> Vec<crate::vector::Vec3> {
+        let [x, y, z] = components.each_ref().map(|c| self.synthesise(c));
+        (0..x.len()).map(|k| [x[k], y[k], z[k]]).collect()
     }
 
     /// Integral over the unit sphere of grid values: `∫ f dS`.

@@ -1,0 +1,241 @@
+//! The capsule problem in 3D (λ = 1): the velocity of the material points,
+//! `v = u∞(X) + (1/Ω) (1/8π) ∫ G·q dA`, with q the membrane's load (capsim SPEC §4 with the
+//! axisymmetric solver's scales: lengths by d, velocities by Gd, tensions by E_s,
+//! `Ω = μGd/E_s`).
+
+use crate::error::Error3d;
+use crate::flow::LinearFlow;
+use crate::mechanics::{Membrane, MembraneState};
+use crate::sht::{triangle_len, Coefficients, SphericalTransform};
+use crate::single_layer::SingleLayer;
+use crate::surface::{rotation, Surface, IDENTITY};
+use crate::vector::{add, cross, norm, scale, Vec3};
+use capsim::membrane::MembraneLaw;
+
+/// The unstressed shape, isovolumic with the unit sphere (V = 4π/3).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ReferenceShape {
+    /// The unit sphere.
+    Sphere,
+    /// A spheroid of aspect `a/b` (> 1 prolate, < 1 oblate) whose axis of revolution points
+    /// along `axis`; `a b² = 1`.
+    Spheroid {
+        /// a/b.
+        aspect: f64,
+        /// Direction of the axis of revolution (need not be unit).
+        axis: Vec3,
+    },
+}
+
+impl ReferenceShape {
+    /// The shape's surface at degree p (exact: the maps are of degree 1).
+    pub fn surface(&self, transform: &SphericalTransform) -> Result<Surface, Error3d> {
+        match *self {
+            ReferenceShape::Sphere => Ok(Surface::sphere(transform, 1.0)),
+            ReferenceShape::Spheroid { aspect, axis } => {
+                if !(aspect.is_finite() && (0.1..=10.0).contains(&aspect)) {
+                    return Err(Error3d::invalid("aspect", aspect, "a number in [0.1, 10]"));
+                }
+                if !(axis.iter().all(|v| v.is_finite()) && norm(axis) > 0.0) {
+                    return Err(Error3d::invalid(
+                        "axis",
+                        format!("{axis:?}"),
+                        "a finite nonzero vector",
+                    ));
+                }
+                let b = aspect.powf(-1.0 / 3.0);
+                // The ellipsoid's local x (semi-axis a) turned onto the axis.
+                let unit = scale(1.0 / norm(axis), axis);
+                let normal = cross([1.0, 0.0, 0.0], unit);
+                let turn = if norm(normal) < 1e-14 {
+                    if unit[0] > 0.0 {
+                        IDENTITY
+                    } else {
+                        rotation([0.0, 0.0, 1.0], std::f64::consts::PI)
+                    }
+                } else {
+                    rotation(normal, unit[0].clamp(-1.0, 1.0).acos())
+                };
+                Ok(Surface::ellipsoid(transform, [aspect * b, b, b], &turn))
+            }
+        }
+    }
+}
+
+/// Resolution of the 3D discretisation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Resolution {
+    /// Degree p of the expansions: `(p+1)(2p+2)` material points.
+    pub degree: usize,
+    /// Degree of the grid on which the membrane's products are formed (dealiasing), ≥ p.
+    pub dealiasing_degree: usize,
+    /// Degree q ≥ p of the turned rule of the singular quadrature.
+    pub quadrature_degree: usize,
+}
+
+impl Resolution {
+    /// Degree p with the defaults: dealiasing on degree 2p, the turned rule of degree p (in
+    /// uniaxial extension the error is set by p: the rule of degree 2p changes D by less than
+    /// the resolution's error and costs 3.5× as much).
+    pub fn new(degree: usize) -> Self {
+        Resolution {
+            degree,
+            dealiasing_degree: 2 * degree,
+            quadrature_degree: degree,
+        }
+    }
+
+    fn check(&self) -> Result<(), Error3d> {
+        if !(2..=64).contains(&self.degree) {
+            return Err(Error3d::invalid(
+                "degree",
+                self.degree,
+                "an integer in [2, 64]",
+            ));
+        }
+        if self.dealiasing_degree < self.degree || self.dealiasing_degree > 128 {
+            return Err(Error3d::invalid(
+                "dealiasing_degree",
+                self.dealiasing_degree,
+                "an integer in [degree, 128]",
+            ));
+        }
+        if self.quadrature_degree < self.degree || self.quadrature_degree > 128 {
+            return Err(Error3d::invalid(
+                "quadrature_degree",
+                self.quadrature_degree,
+                "an integer in [degree, 128]",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// A capsule in a linear flow.
+#[derive(Debug)]
+pub struct Capsule {
+    membrane: Membrane,
+    layer: SingleLayer,
+    flow: LinearFlow,
+    capillary_number: f64,
+    reference: Surface,
+}
+
+/// The velocity of the material points and the membrane's state.
+#[derive(Debug, Clone)]
+pub struct Velocity {
+    /// v at the grid points of degree p.
+    pub velocity: Vec<Vec3>,
+    /// Stretches, tensions and load there.
+    pub membrane: MembraneState,
+}
+
+impl Capsule {
+    /// The capsule with reference shape `shape`, membrane `law`, in `flow` at capillary number
+    /// `Ω = μGd/E_s > 0`.
+    pub fn new(
+        shape: ReferenceShape,
+        law: Box<dyn MembraneLaw>,
+        flow: LinearFlow,
+        capillary_number: f64,
+        resolution: Resolution,
+    ) -> Result<Self, Error3d> {
+        resolution.check()?;
+        if !(capillary_number.is_finite() && capillary_number > 0.0 && capillary_number <= 100.0) {
+            return Err(Error3d::invalid(
+                "ca",
+                capillary_number,
+                "a number in (0, 100]",
+            ));
+        }
+        let layer = SingleLayer::new(resolution.degree, resolution.quadrature_degree);
+        let reference = shape.surface(layer.transform())?;
+        let membrane = Membrane::new(
+            &reference,
+            law,
+            resolution.degree,
+            resolution.dealiasing_degree,
+        );
+        Ok(Capsule {
+            membrane,
+            layer,
+            flow,
+            capillary_number,
+            reference,
+        })
+    }
+
+    /// The reference surface (the start of a transient).
+    pub fn reference(&self) -> &Surface {
+        &self.reference
+    }
+
+    /// The transform of degree p.
+    pub fn transform(&self) -> &SphericalTransform {
+        self.layer.transform()
+    }
+
+    /// The membrane.
+    pub fn membrane(&self) -> &Membrane {
+        &self.membrane
+    }
+
+    /// The imposed flow.
+    pub fn flow(&self) -> &LinearFlow {
+        &self.flow
+    }
+
+    /// Ω.
+    pub fn capillary_number(&self) -> f64 {
+        self.capillary_number
+    }
+
+    /// `v = u∞(X) + (1/Ω)(1/8π)∫ G·q dA` at the material points.
+    pub fn velocity(&self, surface: &Surface) -> Velocity {
+        let membrane = self.membrane.state(surface);
+        let disturbance = self
+            .layer
+            .velocity_of_sphere_density(surface, &membrane.density);
+        let points = self.transform().synthesise_many(&surface.position);
+        let velocity = disturbance
+            .iter()
+            .zip(points)
+            .map(|(u, x)| {
+                add(
+                    self.flow.velocity(x),
+                    scale(1.0 / self.capillary_number, *u),
+                )
+            })
+            .collect();
+        Velocity { velocity, membrane }
+    }
+
+    /// The surface's rate of change `dX/dt` as an expansion of degree p.
+    pub fn rate(&self, surface: &Surface) -> (Surface, Velocity) {
+        let v = self.velocity(surface);
+        (Surface::from_grid(self.transform(), &v.velocity), v)
+    }
+}
+
+impl Surface {
+    /// The coefficients as one vector: for x, y, z in turn, the cos then the sin table.
+    pub fn to_vector(&self) -> Vec<f64> {
+        self.position
+            .iter()
+            .flat_map(|c| c.cos.iter().chain(&c.sin).copied())
+            .collect()
+    }
+
+    /// The inverse of [`Surface::to_vector`] at degree p.
+    pub fn from_vector(degree: usize, v: &[f64]) -> Self {
+        let len = triangle_len(degree);
+        let component = |c: usize| Coefficients {
+            degree,
+            cos: v[2 * c * len..(2 * c + 1) * len].to_vec(),
+            sin: v[(2 * c + 1) * len..(2 * c + 2) * len].to_vec(),
+        };
+        Surface {
+            position: [component(0), component(1), component(2)],
+        }
+    }
+}

@@ -1,0 +1,31 @@
+//! Errors of the 3D solver: a refused input names its field and the accepted range.
+
+/// An error of capsim3d.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error3d {
+    /// An input outside its accepted range.
+    #[error("{field} = {value}: expected {expected}")]
+    Invalid {
+        /// The offending field, as the user wrote it.
+        field: &'static str,
+        /// Its value, printed.
+        value: String,
+        /// The accepted range.
+        expected: &'static str,
+    },
+}
+
+impl Error3d {
+    /// The refusal of `field = value`.
+    pub fn invalid(
+        field: &'static str,
+        value: impl std::fmt::Display,
+        expected: &'static str,
+    ) -> Self {
+        Error3d::Invalid {
+            field,
+            value: value.to_string(),
+            expected,
+        }
+    }
+}

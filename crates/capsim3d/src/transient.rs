@@ -1,0 +1,393 @@
+//! Time stepping of the material points from the reference shape, by capsim's
+//! Runge–Kutta–Chebyshev method (explicit, its stages chosen for the membrane's stiffness),
+//! with the RKC error estimate controlling the step, to a steady shape — at rest in an
+//! extensional flow, tank-treading in shear: in both the normal velocity vanishes — or to
+//! burst.
+
+use crate::capsule::{Capsule, Velocity};
+use crate::observables::EquivalentEllipsoid;
+use crate::surface::Surface;
+use crate::vector::{dot, norm, Vec3};
+use capsim::solve::budget::Deadline;
+use capsim::solve::rkc::{rkc_step, spectral_radius, stages_for, MAX_STAGES};
+pub use capsim::solve::transient::Status;
+
+/// Options of a 3D run (defaults in [`RunOptions::default`]).
+#[derive(Debug, Clone, Copy)]
+pub struct RunOptions {
+    /// Final time, units 1/G (default 30).
+    pub t_max: f64,
+    /// Steady when the largest normal speed |v·n| falls below this, units Gd (default 1e-5).
+    pub tol: f64,
+    /// Also steady when, over the last `window` of time, the equivalent ellipsoid's D₁₂, its
+    /// inclination θ/π and its semi-axes each vary by less than this (default 1e-5): a
+    /// tank-treading capsule keeps a small normal speed from its discretisation, which turns
+    /// with the material.
+    pub shape_tol: f64,
+    /// The time window of `shape_tol`, units 1/G (default 2).
+    pub window: f64,
+    /// Burst when the largest principal stretch exceeds this (default 4).
+    pub burst_stretch: f64,
+    /// Absolute local error tolerance of a step, units d (default 1e-7).
+    pub atol: f64,
+    /// The run fails when |V − V₀|/V₀ exceeds this (default 1e-3).
+    pub max_volume_drift: f64,
+    /// Most accepted steps (default 200 000).
+    pub max_steps: usize,
+    /// Wall-clock limit and interrupts.
+    pub deadline: Deadline,
+    /// Spectral filter of the positions after every accepted step: degree n scaled by
+    /// `exp(−36 (n/p)^order)` (Hou & Li 2007); None: no filter.
+    pub filter_order: Option<f64>,
+    /// Keep the surface every this much time (units 1/G) in [`RunResult::frames`].
+    pub frame_interval: Option<f64>,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        RunOptions {
+            t_max: 30.0,
+            tol: 1e-5,
+            shape_tol: 1e-5,
+            window: 2.0,
+            burst_stretch: 4.0,
+            atol: 1e-7,
+            max_volume_drift: 1e-3,
+            max_steps: 200_000,
+            deadline: Deadline::none(),
+            frame_interval: None,
+            filter_order: None,
+        }
+    }
+}
+
+/// One line of the history.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HistoryPoint {
+    /// Time, units 1/G.
+    pub t: f64,
+    /// Taylor's D₁₂ of the equivalent ellipsoid in the x–y plane.
+    pub deformation: f64,
+    /// Inclination of its major axis to x, radians.
+    pub inclination: f64,
+    /// The equivalent ellipsoid's semi-axes, largest first.
+    pub semi_axes: [f64; 3],
+    /// The largest principal tension at the material points (units E_s).
+    pub max_tension: f64,
+    /// Where it acts.
+    pub max_tension_at: Vec3,
+    /// The smallest principal tension (negative: the membrane is compressed there, where a
+    /// membrane without bending stiffness wrinkles).
+    pub min_tension: f64,
+    /// The largest principal stretch.
+    pub max_stretch: f64,
+    /// Relative area change A/A₀ − 1.
+    pub area_change: f64,
+    /// Relative volume change V/V₀ − 1.
+    pub volume_drift: f64,
+    /// Largest |v·n| (the shape's speed), units Gd.
+    pub normal_speed: f64,
+    /// Largest |v|, units Gd.
+    pub speed: f64,
+    /// Angle in the x–y plane of the material point labelled (θ, φ) = (π/2, 0), unwrapped
+    /// (its turns measure the tank-treading).
+    pub tracer_angle: f64,
+}
+
+/// The outcome of a run.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    /// Steady, burst, unfinished (t_max) or failed.
+    pub status: Status,
+    /// Why it stopped.
+    pub reason: String,
+    /// The final surface.
+    pub surface: Surface,
+    /// One point per accepted step (and the start).
+    pub history: Vec<HistoryPoint>,
+    /// Accepted and rejected steps, velocity evaluations.
+    pub steps: usize,
+    /// Rejected steps.
+    pub rejected: usize,
+    /// Velocity evaluations.
+    pub evaluations: usize,
+    /// The surfaces at the frame times `(t, surface)`.
+    pub frames: Vec<(f64, Surface)>,
+}
+
+impl RunResult {
+    /// The tank-treading period: the time of the tracer's last full turn (interpolated
+    /// crossings of its unwrapped angle), if it made one.
+    pub fn tank_treading_period(&self) -> Option<f64> {
+        let last = self.history.last()?;
+        let turned = last.tracer_angle - self.history[0].tracer_angle;
+        if turned.abs() < 2.0 * std::f64::consts::PI {
+            return None;
+        }
+        let back = last.tracer_angle - 2.0 * std::f64::consts::PI * turned.signum();
+        let crossing = self
+            .history
+            .windows(2)
+            .rev()
+            .find(|w| (w[0].tracer_angle - back) * (w[1].tracer_angle - back) <= 0.0)?;
+        let f = (back - crossing[0].tracer_angle)
+            / (crossing[1].tracer_angle - crossing[0].tracer_angle);
+        Some(last.t - (crossing[0].t + f * (crossing[1].t - crossing[0].t)))
+    }
+}
+
+/// The observables of a surface with its velocity.
+fn observe(
+    capsule: &Capsule,
+    surface: &Surface,
+    v: &Velocity,
+    t: f64,
+    reference: (f64, f64),
+    previous_angle: f64,
+) -> HistoryPoint {
+    let geometry = surface.geometry(capsule.transform());
+    let ellipsoid = EquivalentEllipsoid::of(&geometry);
+    let plane = ellipsoid.shear_plane();
+    let (mut max_tension, mut max_tension_at, mut max_stretch) =
+        (f64::NEG_INFINITY, [0.0; 3], 0.0f64);
+    let mut normal_speed = 0.0f64;
+    let mut min_tension = f64::INFINITY;
+    let mut speed = 0.0f64;
+    for (k, point) in geometry.points.iter().enumerate() {
+        let (t1, t2) = v.membrane.tensions[k];
+        min_tension = min_tension.min(t1.min(t2));
+        if t1 > max_tension {
+            max_tension = t1;
+            max_tension_at = point.position;
+        }
+        max_stretch = max_stretch.max(v.membrane.stretches[k].0);
+        normal_speed = normal_speed.max(dot(v.velocity[k], point.normal).abs());
+        speed = speed.max(norm(v.velocity[k]));
+    }
+    let tracer = [0, 1, 2].map(|c| surface.position[c].evaluate(std::f64::consts::FRAC_PI_2, 0.0));
+    let mut angle = tracer[1].atan2(tracer[0]);
+    let turn = 2.0 * std::f64::consts::PI;
+    angle += turn * ((previous_angle - angle) / turn).round();
+    HistoryPoint {
+        t,
+        deformation: plane.deformation,
+        inclination: plane.inclination,
+        semi_axes: ellipsoid.semi_axes(),
+        max_tension,
+        max_tension_at,
+        min_tension,
+        max_stretch,
+        area_change: geometry.area() / reference.1 - 1.0,
+        volume_drift: ellipsoid.volume / reference.0 - 1.0,
+        normal_speed,
+        speed,
+        tracer_angle: angle,
+    }
+}
+
+/// Runs the capsule from its reference shape; `progress` sees every accepted step.
+pub fn run(
+    capsule: &Capsule,
+    options: &RunOptions,
+    progress: &mut dyn FnMut(&HistoryPoint),
+) -> RunResult {
+    let p = capsule.transform().degree();
+    let reference_geometry = capsule.reference().geometry(capsule.transform());
+    let reference = (reference_geometry.volume(), reference_geometry.area());
+    let rate = |y: &[f64]| -> (Vec<f64>, Velocity) {
+        let (dx, v) = capsule.rate(&Surface::from_vector(p, y));
+        (dx.to_vector(), v)
+    };
+    let f = |y: &[f64]| rate(y).0;
+    let mut surface = capsule.reference().clone();
+    let mut y = surface.to_vector();
+    let (mut f0, mut v0) = rate(&y);
+    let mut evaluations = 1;
+    let mut point = observe(capsule, &surface, &v0, 0.0, reference, 0.0);
+    let mut history = vec![point];
+    let pattern: Vec<f64> = (0..y.len())
+        .map(|i| if i % 2 == 0 { 1.0 } else { -1.0 })
+        .collect();
+    let (mut rho, mut direction, used) = spectral_radius(&f, &y, &f0, &pattern);
+    evaluations += used;
+    let mut h = 1e-3 * capsule.capillary_number().min(1.0);
+    let (mut t, mut steps, mut rejected, mut since_rho) = (0.0, 0, 0, 0);
+    let mut frames = vec![(0.0, surface.clone())];
+    let mut next_frame = options.frame_interval;
+    let (status, reason) = loop {
+        if let Some(stop) = stopping(&history, options, steps) {
+            break stop;
+        }
+        if since_rho >= 20 {
+            let (r, d, used) = spectral_radius(&f, &y, &f0, &direction);
+            (rho, direction) = (r, d);
+            evaluations += used;
+            since_rho = 0;
+        }
+        h = h
+            .min(options.t_max - t)
+            .min(0.653 * (MAX_STAGES * MAX_STAGES) as f64 / rho);
+        if h < 1e-12 {
+            break (
+                Status::Failed,
+                format!("the step size collapsed to {h:.1e} at t = {t:.4}"),
+            );
+        }
+        let s = stages_for(h, rho).clamp(2, MAX_STAGES);
+        let yn = rkc_step(&f, &y, &f0, h, s);
+        let (fn_, vn) = rate(&yn);
+        evaluations += s;
+        let err = yn
+            .iter()
+            .zip(&y)
+            .zip(f0.iter().zip(&fn_))
+            .map(|((a, b), (fa, fb))| {
+                ((12.0 * (b - a) + 6.0 * h * (fa + fb)) / 15.0).abs() / options.atol
+            })
+            .fold(0.0, f64::max);
+        if !err.is_finite() || err > 1.0 {
+            rejected += 1;
+            h *= if err.is_finite() {
+                (0.8 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.9)
+            } else {
+                0.1
+            };
+            since_rho = 20;
+            continue;
+        }
+        t += h;
+        steps += 1;
+        since_rho += 1;
+        (y, f0, v0) = (yn, fn_, vn);
+        surface = Surface::from_vector(p, &y);
+        if let Some(order) = options.filter_order {
+            for c in surface.position.iter_mut() {
+                c.filter_degrees(|n| (-36.0 * (n as f64 / p as f64).powf(order)).exp());
+            }
+            y = surface.to_vector();
+            (f0, v0) = rate(&y);
+            evaluations += 1;
+        }
+        point = observe(capsule, &surface, &v0, t, reference, point.tracer_angle);
+        history.push(point);
+        progress(&point);
+        if let Some(at) = next_frame.filter(|&at| t >= at) {
+            frames.push((t, surface.clone()));
+            next_frame = Some(at + options.frame_interval.unwrap_or(f64::INFINITY));
+        }
+        h *= (0.8 * err.max(1e-8).powf(-1.0 / 3.0)).clamp(0.1, 5.0);
+    };
+    if frames.last().is_none_or(|(ft, _)| *ft < t) && options.frame_interval.is_some() {
+        frames.push((t, surface.clone()));
+    }
+    RunResult {
+        status,
+        reason,
+        surface,
+        history,
+        steps,
+        rejected,
+        evaluations,
+        frames,
+    }
+}
+
+/// The largest spread over the last `window` of D₁₂, θ/π and the semi-axes, if the history
+/// covers the window.
+pub fn shape_spread(history: &[HistoryPoint], window: f64) -> Option<f64> {
+    let last = history.last()?;
+    let start = history.iter().position(|h| h.t >= last.t - window)?;
+    if start == 0 && history[0].t > last.t - window || last.t < window {
+        return None;
+    }
+    let recent = &history[start..];
+    let spread = |f: &dyn Fn(&HistoryPoint) -> f64| {
+        let (lo, hi) = recent
+            .iter()
+            .map(f)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            });
+        hi - lo
+    };
+    let mut worst =
+        spread(&|h| h.deformation).max(spread(&|h| h.inclination / std::f64::consts::PI));
+    for k in 0..3 {
+        worst = worst.max(spread(&|h| h.semi_axes[k]));
+    }
+    Some(worst)
+}
+
+fn stopping(
+    history: &[HistoryPoint],
+    options: &RunOptions,
+    steps: usize,
+) -> Option<(Status, String)> {
+    let point = history
+        .last()
+        .expect("the history starts with the reference state");
+    if ![point.deformation, point.normal_speed, point.volume_drift]
+        .iter()
+        .all(|v| v.is_finite())
+    {
+        return Some((
+            Status::Failed,
+            format!("non-finite shape at t = {:.4}", point.t),
+        ));
+    }
+    if point.volume_drift.abs() > options.max_volume_drift {
+        return Some((
+            Status::Failed,
+            format!(
+                "volume drift {:.2e} beyond {:.1e} at t = {:.4}",
+                point.volume_drift, options.max_volume_drift, point.t
+            ),
+        ));
+    }
+    if point.normal_speed < options.tol {
+        return Some((
+            Status::Steady,
+            format!(
+                "max normal speed {:.2e} below tol {:.1e}",
+                point.normal_speed, options.tol
+            ),
+        ));
+    }
+    if let Some(spread) = shape_spread(history, options.window).filter(|&s| s < options.shape_tol) {
+        return Some((
+            Status::Steady,
+            format!("the shape (D12, θ/π, semi-axes) varied by {spread:.1e} < shape_tol {:.1e} over the last {} time units", options.shape_tol, options.window),
+        ));
+    }
+    if point.max_stretch > options.burst_stretch {
+        return Some((
+            Status::Burst,
+            format!(
+                "max stretch {:.3} beyond {:.3} at t = {:.4}",
+                point.max_stretch, options.burst_stretch, point.t
+            ),
+        ));
+    }
+    if point.t >= options.t_max {
+        return Some((
+            Status::Unfinished,
+            format!(
+                "t_max = {} reached, max normal speed {:.2e}",
+                options.t_max, point.normal_speed
+            ),
+        ));
+    }
+    if steps >= options.max_steps {
+        return Some((
+            Status::Failed,
+            format!("{steps} steps (max_steps) at t = {:.4}", point.t),
+        ));
+    }
+    if options.deadline.passed() {
+        return Some((
+            Status::Failed,
+            format!("the time limit passed at t = {:.4}", point.t),
+        ));
+    }
+    None
+}

@@ -1,0 +1,64 @@
+//! The 3D transient of the neo-Hookean sphere in uniaxial extension `G(2x, −y, −z)` at
+//! Ω = 0.05 against capsim's validated axisymmetric solver (an independent code: ring kernels,
+//! a meridian, its own quadrature). Truth at t = 0.1 from `capsim run --nodes 48 --t-max 0.1`:
+//! half-length a = 1.2030560470, equatorial radius b = 0.9122036121 (N = 32 agrees to 4e-9).
+//! Both orientations of the flow axis: along the labels' pole (z) and across it (x).
+
+use capsim::membrane::Mooney;
+use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+use capsim3d::flow::LinearFlow;
+use capsim3d::observables::axial_semi_axes;
+use capsim3d::transient::{run, RunOptions, Status};
+
+const AXISYMMETRIC_A: f64 = 1.2030560469694387;
+const AXISYMMETRIC_B: f64 = 0.9122036120708552;
+
+/// `(a error, b error, volume drift)` at t = 0.1 for degree p, flow axis `axis`.
+fn errors_at_t_01(p: usize, axis: usize) -> (f64, f64, f64) {
+    let mut gradient = [[0.0; 3]; 3];
+    for i in 0..3 {
+        gradient[i][i] = if i == axis { 2.0 } else { -1.0 };
+    }
+    let flow = LinearFlow::from_gradient(gradient).unwrap();
+    let law = Box::new(Mooney::new(0.0).unwrap());
+    let capsule =
+        Capsule::new(ReferenceShape::Sphere, law, flow, 0.05, Resolution::new(p)).unwrap();
+    let options = RunOptions {
+        t_max: 0.1,
+        atol: 1e-8,
+        ..RunOptions::default()
+    };
+    let result = run(&capsule, &options, &mut |_| {});
+    assert_eq!(result.status, Status::Unfinished, "{}", result.reason);
+    let mut unit = [0.0; 3];
+    unit[axis] = 1.0;
+    let (a, b) = axial_semi_axes(&result.surface, unit);
+    let last = result.history.last().unwrap();
+    assert!((last.t - 0.1).abs() < 1e-14);
+    (a - AXISYMMETRIC_A, b - AXISYMMETRIC_B, last.volume_drift)
+}
+
+#[test]
+fn the_transient_matches_the_axisymmetric_solver_with_the_axis_along_the_labels_pole() {
+    // Measured: p = 8 a −8.8e-5, b −1.8e-5; p = 12 a −2.5e-6, b −4.0e-7, drift 4.0e-7 (the
+    // step's tolerance: atol 1e-9 gives 8.7e-8; p = 16 then gives a −1.2e-7).
+    let (da8, db8, _) = errors_at_t_01(8, 2);
+    let (da, db, drift) = errors_at_t_01(12, 2);
+    assert!(da8.abs() > 3e-5, "p = 8 is resolution-limited: {da8:e}");
+    assert!(
+        da.abs() < 2.5e-5 && db.abs() < 4e-6,
+        "p = 12: a {da:e}, b {db:e} (p = 8: {da8:e}, {db8:e})"
+    );
+    assert!(drift.abs() < 4e-6, "volume drift {drift:e}");
+}
+
+#[test]
+fn the_transient_matches_the_axisymmetric_solver_with_the_axis_across_the_labels_pole() {
+    // Measured at p = 12: a −2.5e-6, b −4.0e-7, drift 4.0e-7.
+    let (da, db, drift) = errors_at_t_01(12, 0);
+    assert!(
+        da.abs() < 2.5e-5 && db.abs() < 4e-6,
+        "p = 12: a {da:e}, b {db:e}"
+    );
+    assert!(drift.abs() < 4e-6, "volume drift {drift:e}");
+}
