@@ -139,11 +139,21 @@ impl SingleLayer {
         density: &[Coefficients; 3],
     ) -> Vec<Vec3> {
         let p = self.degree();
-        let fields: Vec<Coefficients> = surface
+        let expansions: Vec<Coefficients> = surface
             .position
             .iter()
             .chain(density)
             .map(|c| c.resized(p))
+            .collect();
+        let fields: Vec<[f64; 12]> = (0..triangle_len(p))
+            .map(|k| {
+                let mut packed = [0.0; 12];
+                for (f, e) in expansions.iter().enumerate() {
+                    packed[2 * f] = e.cos[k];
+                    packed[2 * f + 1] = e.sin[k];
+                }
+                packed
+            })
             .collect();
         let targets = self.transform.synthesise_many(&surface.position);
         let n_phi = self.grid().n_phi();
@@ -154,29 +164,32 @@ impl SingleLayer {
         rows.concat()
     }
 
-    /// The velocities at the targets of latitude i (all longitudes).
-    fn latitude(&self, i: usize, fields: &[Coefficients], targets: &[Vec3]) -> Vec<Vec3> {
+    /// The velocities at the targets of latitude i (all longitudes). `fields` holds, per
+    /// (n, m) in triangle order, the cos and sin coefficients of x, y, z, g_x, g_y, g_z.
+    fn latitude(&self, i: usize, fields: &[[f64; 12]], targets: &[Vec3]) -> Vec<Vec3> {
         let p = self.degree();
         let n_phi = targets.len();
         let mut table = vec![0.0; triangle_len(p)];
-        let mut spectrum = self.inverse.make_input_vec();
-        let mut values = vec![vec![0.0; n_phi]; fields.len()];
+        let mut spectra = vec![self.inverse.make_input_vec(); 6];
+        let mut values = vec![vec![0.0; n_phi]; 6];
         let mut velocity = vec![[0.0; 3]; n_phi];
         for (&[x, s, phi], &weight) in self.turned[i].iter().zip(&self.weights) {
             fill_normalized_legendre(p, x, s, &mut table);
-            for (field, out) in fields.iter().zip(values.iter_mut()) {
-                spectrum
-                    .iter_mut()
-                    .for_each(|z| *z = Complex::new(0.0, 0.0));
-                for m in 0..=p {
-                    let (mut cm, mut sm) = (0.0, 0.0);
-                    for n in m..=p {
-                        let k = triangle_index(n, m);
-                        cm += field.cos[k] * table[k];
-                        sm += field.sin[k] * table[k];
+            let (sin_1, cos_1) = phi.sin_cos();
+            let (mut cos_m, mut sin_m) = (1.0, 0.0);
+            for m in 0..=p {
+                // Cₘ, Sₘ of the six fields at this point: Σₙ P̄ₙᵐ (aₙₘ, bₙₘ).
+                let mut sums = [0.0; 12];
+                for n in m..=p {
+                    let k = triangle_index(n, m);
+                    let (t, f) = (table[k], &fields[k]);
+                    for (acc, c) in sums.iter_mut().zip(f) {
+                        *acc += t * c;
                     }
-                    // Σₘ Cₘ cos m(φ + φ₀) + Sₘ sin m(φ + φ₀) = Σₘ αₘ cos mφ₀ + βₘ sin mφ₀.
-                    let (sin_m, cos_m) = (m as f64 * phi).sin_cos();
+                }
+                // Σₘ Cₘ cos m(φ + φ₀) + Sₘ sin m(φ + φ₀) = Σₘ αₘ cos mφ₀ + βₘ sin mφ₀.
+                for (field, spectrum) in spectra.iter_mut().enumerate() {
+                    let (cm, sm) = (sums[2 * field], sums[2 * field + 1]);
                     let alpha = cm * cos_m + sm * sin_m;
                     let beta = sm * cos_m - cm * sin_m;
                     spectrum[m] = if m == 0 {
@@ -185,8 +198,14 @@ impl SingleLayer {
                         Complex::new(0.5 * alpha, -0.5 * beta)
                     };
                 }
+                (cos_m, sin_m) = (cos_m * cos_1 - sin_m * sin_1, sin_m * cos_1 + cos_m * sin_1);
+            }
+            for (spectrum, out) in spectra.iter_mut().zip(values.iter_mut()) {
+                spectrum[p + 1..]
+                    .iter_mut()
+                    .for_each(|z| *z = Complex::new(0.0, 0.0));
                 self.inverse
-                    .process(&mut spectrum, out)
+                    .process(spectrum, out)
                     .expect("FFT buffers sized by the plan");
             }
             for (k, (target, u)) in targets.iter().zip(velocity.iter_mut()).enumerate() {
