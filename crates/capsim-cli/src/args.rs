@@ -22,6 +22,11 @@ pub enum Command {
     /// (default: neo-Hookean sphere, Ω = 0.05, λ = 1; files in out/run/).
     #[command(allow_negative_numbers = true)]
     Run(Box<RunArgs>),
+    /// A capsule in 3D in simple shear, planar or uniaxial extension, or any linear flow
+    /// (spherical harmonics of degree p; default neo-Hookean sphere in shear at Ca_G = 0.3,
+    /// p = 12; files in out/run3d/).
+    #[command(name = "run3d", allow_negative_numbers = true)]
+    Run3d(Box<crate::run3d::Run3dArgs>),
     /// Steady shape by Newton's method (same flags and files as run; residuals.csv for history).
     #[command(allow_negative_numbers = true)]
     Steady(Box<RunArgs>),

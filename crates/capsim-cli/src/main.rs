@@ -23,6 +23,7 @@ mod output;
 mod provenance;
 mod reproduce;
 mod run;
+mod run3d;
 mod shapes;
 mod shard;
 mod steady;
@@ -153,6 +154,7 @@ fn main() -> ExitCode {
     };
     let result = match cli.command {
         Command::Run(a) => run::run(&a).map(|status| exit_code(&status)),
+        Command::Run3d(a) => run3d::run3d(&a).map(|status| exit_code(&status)),
         Command::Steady(a) => steady::steady(&a).map(|status| exit_code(&status)),
         Command::Sweep(a) => {
             sweep::sweep(&a).map(|all| exit_code(if all { "steady" } else { "failed" }))

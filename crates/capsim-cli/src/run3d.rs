@@ -1,0 +1,610 @@
+//! `capsim run3d`: the 3D capsule in any linear flow (capsim3d), from the reference shape to a
+//! steady shape (at rest in extension, tank-treading in shear) or burst.
+
+use super::output::{json_text, OutputDir};
+use super::provenance::Provenance;
+use super::run::{csv_columns, progress_bar};
+use super::InputError;
+use anyhow::Result;
+use capsim::solve::budget::Deadline;
+use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+use capsim3d::mesh::{section, surface_mesh};
+use capsim3d::observables::axial_semi_axes;
+use capsim3d::problem::{FlowSpec, Problem3d};
+use capsim3d::sht::SphericalTransform;
+use capsim3d::surface::Surface;
+use capsim3d::transient::{run, RunOptions, RunResult};
+use capsim3d::vector::dot;
+use capsim_report::plot::{line_chart, to_scale, Curve, Frame};
+use clap::Args;
+use serde::Deserialize;
+use serde_json::json;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Default output directory.
+pub const DEFAULT_OUT: &str = "out/run3d";
+
+/// The files of run3d, the completeness marker first.
+const RESULT_FILES: [&str; 6] = [
+    "summary.json",
+    "history.csv",
+    "history.svg",
+    "sections.svg",
+    "surface.vtp",
+    "surface.pvd",
+];
+
+/// Flags of `capsim run3d` (every one also a key of the TOML file, '-' as '_').
+#[derive(Debug, Args, Clone, Default)]
+pub struct Run3dArgs {
+    /// Imposed flow: shear (u = (y, 0, 0)), planar (x, −y, 0) or uniaxial (2x, −y, −z)
+    #[arg(long)]
+    pub flow: Option<String>,
+    /// Any traceless velocity gradient L (u = L·x) as nine numbers, row by row, instead of --flow
+    #[arg(long, value_delimiter = ',')]
+    pub velocity_gradient: Option<Vec<f64>>,
+    /// Capillary number Ω = μGd/E_s (the axisymmetric commands' --ca), > 0
+    #[arg(long)]
+    pub ca: Option<f64>,
+    /// Capillary number of 3D papers Ca_G = μγ̇a/G_s = 3Ω (E_s = 3G_s), instead of --ca
+    #[arg(long)]
+    pub ca_g: Option<f64>,
+    /// Membrane law: neo-hookean, mooney or skalak
+    #[arg(long)]
+    pub law: Option<String>,
+    /// Mooney nonlinearity ψ' in [0, 1]
+    #[arg(long)]
+    pub psi: Option<f64>,
+    /// Skalak area-dilatation parameter C ≥ 0
+    #[arg(long)]
+    pub skalak_c: Option<f64>,
+    /// Reference shape: sphere or spheroid (isovolumic with the unit sphere)
+    #[arg(long)]
+    pub shape: Option<String>,
+    /// Spheroid aspect ratio a/b in [0.1, 10]
+    #[arg(long)]
+    pub aspect: Option<f64>,
+    /// Direction of the spheroid's axis of revolution, x,y,z (default 1,0,0)
+    #[arg(long, value_delimiter = ',')]
+    pub axis: Option<Vec<f64>>,
+    /// Degree p of the spherical harmonics, 2–64 (default 12)
+    #[arg(long)]
+    pub degree: Option<usize>,
+    /// Degree of the dealiasing grid, ≥ degree (default 2·degree)
+    #[arg(long)]
+    pub dealiasing_degree: Option<usize>,
+    /// Degree of the singular quadrature's turned rule, ≥ degree (default degree)
+    #[arg(long)]
+    pub quadrature_degree: Option<usize>,
+    /// Final time, units 1/G (default 30)
+    #[arg(long)]
+    pub t_max: Option<f64>,
+    /// Steady when the largest normal speed |v·n| falls below this (units Gd, default 1e-5)
+    #[arg(long)]
+    pub tol: Option<f64>,
+    /// Also steady when D12, θ/π and the semi-axes vary less than this over --window (default 1e-5)
+    #[arg(long)]
+    pub shape_tol: Option<f64>,
+    /// The time window of --shape-tol, units 1/G (default 2)
+    #[arg(long)]
+    pub window: Option<f64>,
+    /// Burst when the largest principal stretch exceeds this (default 4)
+    #[arg(long)]
+    pub burst_stretch: Option<f64>,
+    /// Absolute local error tolerance of a time step, units d (default 1e-7)
+    #[arg(long)]
+    pub atol: Option<f64>,
+    /// Time limit in seconds (default 900)
+    #[arg(long)]
+    pub max_seconds: Option<f64>,
+    /// Configuration file (TOML, the flags' names with '_' for '-')
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Output directory (default out/run3d)
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print the summary as JSON on stdout (and no progress bar)
+    #[arg(long)]
+    pub json: bool,
+    /// Also write the surface for ParaView: surface.vtp and the series surface.pvd + surface/frame_NNNN.vtp
+    #[arg(long)]
+    pub vtk: bool,
+    /// With --vtk: time between frames, units 1/G (default 0.5)
+    #[arg(long)]
+    pub vtk_every: Option<f64>,
+}
+
+/// The TOML file of run3d: the flags' keys, unknown keys refused.
+#[derive(Debug, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct Run3dFile {
+    flow: Option<String>,
+    velocity_gradient: Option<Vec<f64>>,
+    ca: Option<f64>,
+    ca_g: Option<f64>,
+    law: Option<String>,
+    psi: Option<f64>,
+    skalak_c: Option<f64>,
+    shape: Option<String>,
+    aspect: Option<f64>,
+    axis: Option<Vec<f64>>,
+    degree: Option<usize>,
+    dealiasing_degree: Option<usize>,
+    quadrature_degree: Option<usize>,
+    t_max: Option<f64>,
+    tol: Option<f64>,
+    shape_tol: Option<f64>,
+    window: Option<f64>,
+    burst_stretch: Option<f64>,
+    atol: Option<f64>,
+    max_seconds: Option<f64>,
+    out: Option<PathBuf>,
+    vtk_every: Option<f64>,
+}
+
+fn refuse(field: &str, value: impl std::fmt::Display, expected: &str) -> InputError {
+    InputError(format!("invalid {field} = {value}: expected {expected}"))
+}
+
+fn read_file(path: &Option<PathBuf>) -> Result<Run3dFile, InputError> {
+    let Some(path) = path else {
+        return Ok(Run3dFile::default());
+    };
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        refuse(
+            "config",
+            path.display(),
+            &format!(
+                "a readable UTF-8 TOML file ({})",
+                super::output::io_words(&e)
+            ),
+        )
+    })?;
+    toml::from_str(&text).map_err(|e| {
+        InputError(format!(
+            "invalid config = {}: {}",
+            path.display(),
+            e.message().replace('\n', " ")
+        ))
+    })
+}
+
+/// A positive finite setting (flag over file over default).
+fn positive(field: &str, value: Option<f64>, default: f64) -> Result<f64, InputError> {
+    match value {
+        None => Ok(default),
+        Some(v) if v.is_finite() && v > 0.0 => Ok(v),
+        Some(v) => Err(refuse(field, v, "a finite number > 0")),
+    }
+}
+
+/// The problem, the run's options and the time limit from the flags over the file.
+fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<(Problem3d, RunOptions, f64), InputError> {
+    let flow = match (
+        args.velocity_gradient
+            .clone()
+            .or(file.velocity_gradient.clone()),
+        args.flow.clone().or(file.flow.clone()),
+    ) {
+        (Some(_), Some(name)) => {
+            return Err(refuse(
+                "velocity_gradient",
+                "(given)",
+                &format!("either a flow or a velocity_gradient, not both (flow = {name})"),
+            ))
+        }
+        (Some(g), None) if g.len() == 9 => {
+            FlowSpec::Gradient([[g[0], g[1], g[2]], [g[3], g[4], g[5]], [g[6], g[7], g[8]]])
+        }
+        (Some(g), None) => {
+            return Err(refuse(
+                "velocity_gradient",
+                format!("{g:?}"),
+                "nine numbers, row by row",
+            ))
+        }
+        (None, name) => FlowSpec::named(name.as_deref().unwrap_or("shear"))
+            .map_err(|e| InputError(format!("invalid {e}")))?,
+    };
+    let capillary_number = match (args.ca.or(file.ca), args.ca_g.or(file.ca_g)) {
+        (Some(_), Some(g)) => {
+            return Err(refuse(
+                "ca_g",
+                g,
+                "either ca (Ω = μGd/E_s) or ca_g (= 3Ω), not both",
+            ))
+        }
+        (Some(ca), None) => ca,
+        (None, Some(g)) => g / 3.0,
+        (None, None) => 0.1,
+    };
+    let law = capsim::keywords::law_spec(
+        args.law.as_deref().or(file.law.as_deref()),
+        args.psi.or(file.psi),
+        args.skalak_c.or(file.skalak_c),
+    )?;
+    let shape = match args
+        .shape
+        .as_deref()
+        .or(file.shape.as_deref())
+        .unwrap_or("sphere")
+    {
+        "sphere" => {
+            if let Some(a) = args.aspect.or(file.aspect) {
+                return Err(refuse(
+                    "aspect",
+                    a,
+                    "no aspect for shape sphere (give shape = spheroid)",
+                ));
+            }
+            if let Some(axis) = args.axis.clone().or(file.axis.clone()) {
+                return Err(refuse(
+                    "axis",
+                    format!("{axis:?}"),
+                    "no axis for shape sphere (give shape = spheroid)",
+                ));
+            }
+            ReferenceShape::Sphere
+        }
+        "spheroid" => {
+            let axis = args
+                .axis
+                .clone()
+                .or(file.axis.clone())
+                .unwrap_or(vec![1.0, 0.0, 0.0]);
+            if axis.len() != 3 {
+                return Err(refuse("axis", format!("{axis:?}"), "three numbers x,y,z"));
+            }
+            let aspect = args
+                .aspect
+                .or(file.aspect)
+                .ok_or_else(|| refuse("aspect", "(missing)", "the spheroid's a/b in [0.1, 10]"))?;
+            ReferenceShape::Spheroid {
+                aspect,
+                axis: [axis[0], axis[1], axis[2]],
+            }
+        }
+        other => return Err(refuse("shape", other, "sphere or spheroid")),
+    };
+    let degree = args.degree.or(file.degree).unwrap_or(12);
+    let mut resolution = Resolution::new(degree);
+    if let Some(d) = args.dealiasing_degree.or(file.dealiasing_degree) {
+        resolution.dealiasing_degree = d;
+    }
+    if let Some(q) = args.quadrature_degree.or(file.quadrature_degree) {
+        resolution.quadrature_degree = q;
+    }
+    let problem = Problem3d {
+        law,
+        shape,
+        flow,
+        capillary_number,
+        resolution,
+    };
+    let defaults = RunOptions::default();
+    let options = RunOptions {
+        t_max: positive("t_max", args.t_max.or(file.t_max), defaults.t_max)?,
+        tol: positive("tol", args.tol.or(file.tol), defaults.tol)?,
+        shape_tol: positive(
+            "shape_tol",
+            args.shape_tol.or(file.shape_tol),
+            defaults.shape_tol,
+        )?,
+        window: positive("window", args.window.or(file.window), defaults.window)?,
+        burst_stretch: positive(
+            "burst_stretch",
+            args.burst_stretch.or(file.burst_stretch),
+            defaults.burst_stretch,
+        )?,
+        atol: positive("atol", args.atol.or(file.atol), defaults.atol)?,
+        frame_interval: match (args.vtk, args.vtk_every.or(file.vtk_every)) {
+            (true, every) => Some(positive("vtk_every", every, 0.5)?),
+            (false, Some(every)) => {
+                return Err(refuse(
+                    "vtk_every",
+                    every,
+                    "--vtk too (it spaces the frames of the surface series)",
+                ))
+            }
+            (false, None) => None,
+        },
+        ..defaults
+    };
+    if options.burst_stretch <= 1.0 {
+        return Err(refuse(
+            "burst_stretch",
+            options.burst_stretch,
+            "a stretch > 1",
+        ));
+    }
+    let max_seconds = capsim::keywords::max_seconds(args.max_seconds.or(file.max_seconds))?;
+    Ok((problem, options, max_seconds))
+}
+
+/// Runs the command; returns the status name.
+pub fn run3d(args: &Run3dArgs) -> Result<String> {
+    let file = read_file(&args.config)?;
+    let (problem, mut options, max_seconds) = resolve(args, &file)?;
+    let capsule = problem
+        .build()
+        .map_err(|e| InputError(format!("invalid {e}")))?;
+    let out = OutputDir::prepare(
+        &args
+            .out
+            .clone()
+            .or(file.out.clone())
+            .unwrap_or(DEFAULT_OUT.into()),
+        &RESULT_FILES,
+    )?;
+    let _ = std::fs::remove_dir_all(out.path().join("surface"));
+    options.deadline = Deadline::after_seconds(max_seconds).interruptible();
+    let pb = progress_bar(args.json);
+    let start = Instant::now();
+    let mut count = 0usize;
+    let result = run(&capsule, &options, &mut |h| {
+        count += 1;
+        if count.is_multiple_of(5) {
+            pb.set_message(format!(
+                "t = {:.3}  D12 = {:.6}  θ/π = {:.5}  max|v·n| = {:.1e}",
+                h.t,
+                h.deformation,
+                h.inclination / std::f64::consts::PI,
+                h.normal_speed
+            ));
+            pb.tick();
+        }
+    });
+    pb.finish_and_clear();
+    let summary = summary(
+        &problem,
+        &capsule,
+        &result,
+        &options,
+        max_seconds,
+        start.elapsed().as_secs_f64(),
+    );
+    let comments = vec![
+        Provenance::current().one_line(),
+        format!("problem: {}", summary["problem"]),
+        format!("solver: {}", summary["solver"]),
+    ];
+    out.write("history.csv", &history_table(&result, &comments))?;
+    out.write(
+        "history.svg",
+        history_plot(&result, capsule.capillary_number())?.as_bytes(),
+    )?;
+    out.write(
+        "sections.svg",
+        sections_plot(&capsule, &result.surface)?.as_bytes(),
+    )?;
+    if args.vtk {
+        out.write(
+            "surface.vtp",
+            vtk_text(&capsule, &result.surface).as_bytes(),
+        )?;
+        let folder = OutputDir::prepare(&out.path().join("surface"), &[])?;
+        let mut listed = Vec::new();
+        for (k, (t, surface)) in result.frames.iter().enumerate() {
+            let name = format!("frame_{k:04}.vtp");
+            folder.write(&name, vtk_text(&capsule, surface).as_bytes())?;
+            listed.push((*t, format!("surface/{name}")));
+        }
+        out.write(
+            "surface.pvd",
+            capsim_report::vtk::collection(&listed).as_bytes(),
+        )?;
+    }
+    out.write("summary.json", &json_text(&summary)?)?;
+    if args.json {
+        out!("{}", String::from_utf8(json_text(&summary)?)?);
+    } else {
+        print_summary(&summary, &out);
+    }
+    Ok(summary["status"].as_str().unwrap_or("failed").to_string())
+}
+
+fn summary(
+    problem: &Problem3d,
+    capsule: &Capsule,
+    result: &RunResult,
+    options: &RunOptions,
+    max_seconds: f64,
+    wall: f64,
+) -> serde_json::Value {
+    let last = result.history.last().expect("a run has its start");
+    let omega = capsule.capillary_number();
+    let (shape, aspect, axis) = match problem.shape {
+        ReferenceShape::Sphere => ("sphere", 1.0, None),
+        ReferenceShape::Spheroid { aspect, axis } => ("spheroid", aspect, Some(axis)),
+    };
+    let gradient = capsule.flow().gradient;
+    let axial = (problem.flow == FlowSpec::UniaxialExtension
+        && problem.shape == ReferenceShape::Sphere)
+        .then(|| {
+            let (a, b) = axial_semi_axes(&result.surface, [1.0, 0.0, 0.0]);
+            json!({"half_length": a, "equatorial_radius": b, "deformation": (a - b) / (a + b)})
+        });
+    json!({
+        "status": result.status.name(),
+        "reason": result.reason,
+        "flow": problem.flow.name(),
+        "ca": omega,
+        "ca_g": 3.0 * omega,
+        "law": problem.law.name(),
+        "psi": problem.law.psi(),
+        "skalak_c": problem.law.skalak_c(),
+        "shape": shape,
+        "degree": problem.resolution.degree,
+        "deformation_d12": last.deformation,
+        "inclination_over_pi": last.inclination / std::f64::consts::PI,
+        "semi_axes": last.semi_axes,
+        "tank_treading_period": result.tank_treading_period(),
+        "max_tension": last.max_tension,
+        "max_tension_at": last.max_tension_at,
+        "min_tension": last.min_tension,
+        "max_stretch": last.max_stretch,
+        "area_change": last.area_change,
+        "volume_drift": last.volume_drift,
+        "axisymmetric_semi_axes": axial,
+        "steps": result.steps,
+        "rejected_steps": result.rejected,
+        "evaluations": result.evaluations,
+        "time": last.t,
+        "wall_seconds": wall,
+        "problem": {
+            "flow": problem.flow.name(), "velocity_gradient": gradient, "ca": omega, "law": problem.law.name(),
+            "psi": problem.law.psi(), "skalak_c": problem.law.skalak_c(), "shape": shape, "aspect": aspect, "axis": axis,
+            "degree": problem.resolution.degree, "dealiasing_degree": problem.resolution.dealiasing_degree,
+            "quadrature_degree": problem.resolution.quadrature_degree,
+        },
+        "solver": {
+            "method": "RKC (capsim::solve::rkc) on the position coefficients",
+            "t_max": options.t_max, "tol": options.tol, "shape_tol": options.shape_tol, "window": options.window,
+            "burst_stretch": options.burst_stretch, "atol": options.atol, "max_volume_drift": options.max_volume_drift,
+            "max_steps": options.max_steps, "vtk_every": options.frame_interval, "max_seconds": max_seconds,
+        },
+        "provenance": serde_json::to_value(Provenance::current()).unwrap_or_default(),
+    })
+}
+
+fn history_table(result: &RunResult, comments: &[String]) -> Vec<u8> {
+    let h = &result.history;
+    let column = |name: &'static str, f: fn(&capsim3d::transient::HistoryPoint) -> f64| {
+        (name, h.iter().map(f).collect::<Vec<_>>())
+    };
+    let columns = vec![
+        column("t", |p| p.t),
+        column("deformation_d12", |p| p.deformation),
+        column("inclination_over_pi", |p| {
+            p.inclination / std::f64::consts::PI
+        }),
+        column("semi_axis_1", |p| p.semi_axes[0]),
+        column("semi_axis_2", |p| p.semi_axes[1]),
+        column("semi_axis_3", |p| p.semi_axes[2]),
+        column("max_tension", |p| p.max_tension),
+        column("min_tension", |p| p.min_tension),
+        column("max_stretch", |p| p.max_stretch),
+        column("area_change", |p| p.area_change),
+        column("volume_drift", |p| p.volume_drift),
+        column("normal_speed", |p| p.normal_speed),
+        column("tracer_angle", |p| p.tracer_angle),
+    ];
+    csv_columns(comments, &columns)
+}
+
+fn history_plot(result: &RunResult, omega: f64) -> Result<String> {
+    let curves = vec![
+        Curve::new(
+            "D12",
+            result
+                .history
+                .iter()
+                .map(|h| (h.t, h.deformation))
+                .collect(),
+            0,
+        ),
+        Curve::new(
+            "θ/π",
+            result
+                .history
+                .iter()
+                .map(|h| (h.t, h.inclination / std::f64::consts::PI))
+                .collect(),
+            1,
+        ),
+    ];
+    let title = format!(
+        "Deformation and inclination, Ω = {omega} (Ca_G = {:.4})",
+        3.0 * omega
+    );
+    line_chart(&Frame::fitted(&title, "t G", "D12, θ/π", &curves), &curves)
+}
+
+/// The sections of the final and the reference surface by the planes z = 0 (the shear
+/// plane), y = 0 and x = 0, to scale.
+fn sections_plot(capsule: &Capsule, surface: &Surface) -> Result<String> {
+    let fine = SphericalTransform::new(3 * capsule.transform().degree());
+    let deformed = surface_mesh(surface, &fine, vec![]);
+    let reference = surface_mesh(capsule.reference(), &fine, vec![]);
+    let mut curves = Vec::new();
+    for (k, (axis, name)) in [
+        (2, "z = 0 (x, y)"),
+        (1, "y = 0 (x, z)"),
+        (0, "x = 0 (y, z)"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        curves.push(Curve::new(name, section(&deformed, axis), k));
+        curves
+            .push(Curve::new(format!("reference, {name}"), section(&reference, axis), k).dashed());
+    }
+    line_chart(&to_scale("Sections of the capsule", &curves), &curves)
+}
+
+/// The surface as VTK PolyData with the principal stretches and tensions, the area
+/// dilatation and the normal load at the material points.
+fn vtk_text(capsule: &Capsule, surface: &Surface) -> String {
+    let state = capsule.membrane().state(surface);
+    let geometry = surface.geometry(capsule.transform());
+    let pick = |f: &dyn Fn(usize) -> f64| (0..geometry.points.len()).map(f).collect::<Vec<f64>>();
+    let fields = vec![
+        ("stretch_1", pick(&|k| state.stretches[k].0)),
+        ("stretch_2", pick(&|k| state.stretches[k].1)),
+        ("tension_1", pick(&|k| state.tensions[k].0)),
+        ("tension_2", pick(&|k| state.tensions[k].1)),
+        (
+            "area_dilatation",
+            pick(&|k| state.stretches[k].0 * state.stretches[k].1),
+        ),
+        (
+            "q_n",
+            pick(&|k| dot(state.load[k], geometry.points[k].normal)),
+        ),
+    ];
+    capsim_report::vtk::polydata(&surface_mesh(surface, capsule.transform(), fields))
+}
+
+fn print_summary(s: &serde_json::Value, out: &OutputDir) {
+    let text = |key: &str| s[key].as_str().unwrap_or("").to_string();
+    let number = |key: &str| s[key].as_f64().unwrap_or(f64::NAN);
+    outln!(
+        "capsim run3d: {}, law {}, flow {}, Ω = μGd/E_s = {:.6} (Ca_G = μγ̇a/G_s = {:.6}), p = {}",
+        text("shape"),
+        text("law"),
+        text("flow"),
+        number("ca"),
+        number("ca_g"),
+        s["degree"]
+    );
+    outln!(
+        "  status              {} ({})",
+        text("status"),
+        text("reason")
+    );
+    outln!(
+        "  D12, θ/π            {:.6}, {:.6}",
+        number("deformation_d12"),
+        number("inclination_over_pi")
+    );
+    outln!("  semi-axes           {}", s["semi_axes"]);
+    outln!("  tank-treading       {}", s["tank_treading_period"]);
+    outln!(
+        "  max tension, at     {:.6}, {}",
+        number("max_tension"),
+        s["max_tension_at"]
+    );
+    outln!(
+        "  area change, drift  {:.3e}, {:.2e}",
+        number("area_change"),
+        number("volume_drift")
+    );
+    outln!(
+        "  steps, time         {}, t = {:.3} / G, wall {:.1} s",
+        s["steps"],
+        number("time"),
+        number("wall_seconds")
+    );
+    outln!("  files               {}/", out.path().display());
+}

@@ -1,0 +1,152 @@
+//! `capsim run3d`: bad input refused with exit 2 on one line naming the field (and no files);
+//! a short shear run writes summary.json (with the problem, the solver and both capillary
+//! numbers), history.csv, the SVG figures and the ParaView series; the TOML file takes the
+//! flags' keys; the uniaxial run records the axisymmetric semi-axes.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("capsim-run3d-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn capsim(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_capsim"))
+        .args(args)
+        .output()
+        .expect("runs")
+}
+
+#[test]
+fn bad_input_is_refused_naming_the_field() {
+    let cases: [(&[&str], &str); 14] = [
+        (&["--degree", "1"], "degree"),
+        (&["--degree", "65"], "degree"),
+        (&["--ca", "-1"], "ca"),
+        (&["--ca", "0.1", "--ca-g", "0.3"], "ca_g"),
+        (&["--flow", "couette"], "flow"),
+        (
+            &["--velocity-gradient", "1,0,0,0,1,0,0,0,1"],
+            "velocity_gradient",
+        ),
+        (&["--velocity-gradient", "0,1,0"], "velocity_gradient"),
+        (&["--law", "drop"], "law"),
+        (&["--shape", "spheroid"], "aspect"),
+        (&["--shape", "sphere", "--axis", "0,0,1"], "axis"),
+        (
+            &["--shape", "spheroid", "--aspect", "2", "--axis", "0,0,0"],
+            "axis",
+        ),
+        (&["--quadrature-degree", "3"], "quadrature_degree"),
+        (&["--tol", "0"], "tol"),
+        (&["--vtk-every", "0.2"], "vtk_every"),
+    ];
+    for (args, field) in cases {
+        let out = temp_dir(&format!("bad-{field}"));
+        let mut all = args.to_vec();
+        all.extend(["--out", out.to_str().unwrap()]);
+        let mut full = vec!["run3d"];
+        full.extend(all);
+        let res = capsim(&full);
+        let stderr = String::from_utf8_lossy(&res.stderr);
+        assert_eq!(res.status.code(), Some(2), "{args:?}: {stderr}");
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
+        assert!(
+            stderr.contains(&format!("invalid {field} =")),
+            "{args:?}: {stderr}"
+        );
+        assert!(!out.exists(), "{args:?}: files written for a refused input");
+    }
+}
+
+#[test]
+fn a_short_shear_run_writes_every_file() {
+    let out = temp_dir("shear");
+    let config = out.with_extension("toml");
+    std::fs::write(&config, "degree = 6\nca_g = 0.15\nt_max = 1.0\n").unwrap();
+    let res = capsim(&[
+        "run3d",
+        "--config",
+        config.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--vtk",
+        "--vtk-every",
+        "0.25",
+        "--json",
+    ]);
+    assert_eq!(
+        res.status.code(),
+        Some(3),
+        "unfinished at t_max: {}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&res.stdout).unwrap();
+    assert_eq!(summary["status"], "unfinished");
+    assert_eq!(summary["flow"], "shear");
+    assert!((summary["ca_g"].as_f64().unwrap() - 0.15).abs() < 1e-15);
+    assert!((summary["ca"].as_f64().unwrap() - 0.05).abs() < 1e-15);
+    assert_eq!(summary["problem"]["degree"], 6);
+    assert_eq!(summary["solver"]["t_max"], 1.0);
+    assert!((summary["time"].as_f64().unwrap() - 1.0).abs() < 1e-12);
+    let d12 = summary["deformation_d12"].as_f64().unwrap();
+    assert!(d12 > 0.1 && d12 < 0.4, "D12 = {d12}");
+    let on_disk: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(on_disk, summary);
+    let history = std::fs::read_to_string(out.join("history.csv")).unwrap();
+    let header = history.lines().find(|l| !l.starts_with('#')).unwrap();
+    assert!(
+        header.starts_with("t,deformation_d12,inclination_over_pi,"),
+        "{header}"
+    );
+    assert_eq!(
+        history.lines().filter(|l| !l.starts_with('#')).count(),
+        summary["steps"].as_u64().unwrap() as usize + 2
+    );
+    for name in ["history.svg", "sections.svg", "surface.vtp", "surface.pvd"] {
+        assert!(out.join(name).exists(), "{name}");
+    }
+    let pvd = std::fs::read_to_string(out.join("surface.pvd")).unwrap();
+    let frames = pvd.matches("<DataSet").count();
+    assert_eq!(frames, 5, "frames at 0, 0.25, 0.5, 0.75 and 1.0: {pvd}");
+    assert!(out.join("surface").join("frame_0004.vtp").exists());
+}
+
+#[test]
+fn the_uniaxial_run_records_the_axisymmetric_semi_axes() {
+    let out = temp_dir("uniaxial");
+    let res = capsim(&[
+        "run3d",
+        "--flow",
+        "uniaxial",
+        "--ca",
+        "0.05",
+        "--degree",
+        "6",
+        "--t-max",
+        "0.1",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(
+        res.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&res.stdout).unwrap();
+    let axial = &summary["axisymmetric_semi_axes"];
+    // capsim run --nodes 48 --t-max 0.1: a = 1.20306, b = 0.91220; p = 6 is coarse (~1e-3).
+    assert!(
+        (axial["half_length"].as_f64().unwrap() - 1.20306).abs() < 5e-3,
+        "{axial}"
+    );
+    assert!(
+        (axial["equatorial_radius"].as_f64().unwrap() - 0.91220).abs() < 2e-3,
+        "{axial}"
+    );
+}
