@@ -8,6 +8,27 @@
 //!
 //! The surface is a map of the unit sphere, `X(θ, φ)`, expanded in real spherical harmonics of
 //! degree ≤ p ([`sht`]); the labels (θ, φ) are the material points of the reference sphere.
+//!
+//! The pipeline, one module each: [`sht`] (grid, Legendre functions, transform) →
+//! [`surface`] (fundamental forms, normal, curvatures, area, volume) → [`mechanics`]
+//! (stretches, tensions from `capsim::membrane`, load q = ∇_s·τ) → [`single_layer`] (singular
+//! quadrature by rotation) → [`capsule`] (v = u∞ + (1/Ω)·single layer, with [`flow`]) →
+//! [`transient`] (RKC to a steady or tank-treading shape) → [`observables`] (D₁₂, θ, the
+//! tank-treading tracer). [`problem`] is the user's specification, [`mesh`] the display mesh.
+//!
+//! ```
+//! use capsim::membrane::Mooney;
+//! use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+//! use capsim3d::flow::LinearFlow;
+//!
+//! // A neo-Hookean sphere in simple shear at Ω = 0.05 (Ca_G = μγ̇a/G_s = 0.15), degree 4.
+//! let law = Box::new(Mooney::new(0.0).unwrap());
+//! let capsule = Capsule::new(ReferenceShape::Sphere, law, LinearFlow::simple_shear(), 0.05, Resolution::new(4)).unwrap();
+//! let v = capsule.velocity(capsule.reference());
+//! // At rest the membrane carries no load: the material points move with the imposed flow.
+//! let x = capsule.transform().synthesise_many(&capsule.reference().position);
+//! assert!((v.velocity[7][0] - x[7][1]).abs() < 1e-14);
+//! ```
 
 pub mod capsule;
 pub mod error;
