@@ -33,12 +33,14 @@
 pub mod capsule;
 pub mod error;
 pub mod flow;
+pub mod krylov;
 pub mod mechanics;
 pub mod mesh;
 pub mod observables;
 pub mod problem;
 pub mod sht;
 pub mod single_layer;
+pub mod steady;
 pub mod surface;
 pub mod transient;
 pub mod vector;

@@ -1,0 +1,339 @@
+//! Steady shapes in extensional flows by Newton–Krylov on the shape: the membrane is at rest,
+//! `v(X) = 0` at every material point. The single layer has no flux, so the shapes inflated to
+//! other volumes are at rest too: as the axisymmetric solver, a uniform normal velocity μn
+//! with its multiplier μ joins the residual and the volume `V = V₀` the equations; μ must
+//! vanish at a true steady state (a root with μ ≠ 0 is refused). The Jacobian–vector
+//! products are forward differences of the velocity; the linear systems are solved by
+//! restarted GMRES to a relative residual `forcing` (inexact Newton, Eisenstat–Walker's
+//! idea in its simplest fixed form); the step is halved until the residual decreases.
+//! Rotations of the labels (and about the axis of a uniaxial flow) leave the equations
+//! invariant: the Jacobian is singular along them, and GMRES, started from zero, takes the
+//! step without a component along its null space.
+
+use crate::capsule::Capsule;
+use crate::krylov::gmres;
+use crate::sht::{triangle_index, Coefficients};
+use crate::surface::Surface;
+use crate::vector::{cross, dot, mat_vec, norm, sub, Vec3};
+
+/// Options of the steady solve.
+#[derive(Debug, Clone, Copy)]
+pub struct SteadyOptions {
+    /// Converged when the largest speed of the shape's degree-p expansion of `v + μn + Σ νG`
+    /// at the material points is below this (units Gd).
+    pub tol: f64,
+    /// Most Newton steps.
+    pub max_newton: usize,
+    /// GMRES's relative residual per Newton step.
+    pub forcing: f64,
+    /// GMRES restart length and most products per Newton step.
+    pub restart: usize,
+    /// Most Jacobian–vector products per Newton step.
+    pub max_products: usize,
+    /// Largest accepted |μ| and gauge multiplier: at a discrete steady state they measure the
+    /// discretisation's flux and equivariance errors (the volume multiplier of the neo-Hookean
+    /// sphere at Ω = 0.05 is 2.2e-5 / 2.9e-6 / 4.6e-7 at p = 12 / 16 / 20); a root needing more is
+    /// refused as spurious.
+    pub max_multiplier: f64,
+}
+
+impl Default for SteadyOptions {
+    fn default() -> Self {
+        SteadyOptions {
+            tol: 1e-8,
+            max_newton: 30,
+            forcing: 1e-3,
+            restart: 80,
+            max_products: 400,
+            max_multiplier: 1e-4,
+        }
+    }
+}
+
+/// The outcome of a steady solve.
+#[derive(Debug, Clone)]
+pub struct SteadyResult {
+    /// True when the largest speed fell below `tol` with a vanishing volume multiplier.
+    pub converged: bool,
+    /// What happened.
+    pub reason: String,
+    /// The last shape.
+    pub surface: Surface,
+    /// The largest material speed after each Newton step (the first: at the start).
+    pub speeds: Vec<f64>,
+    /// The volume multiplier μ.
+    pub volume_multiplier: f64,
+    /// The gauge multipliers (label rotations, flow-symmetric rotations and translations).
+    pub gauge_multipliers: Vec<f64>,
+    /// Velocity evaluations used.
+    pub evaluations: usize,
+}
+
+/// The independent coefficients (the sin of order 0 is always zero) as one vector.
+fn pack(surface: &Surface) -> Vec<f64> {
+    let mut v = Vec::new();
+    for c in &surface.position {
+        for n in 0..=c.degree {
+            for m in 0..=n {
+                let k = triangle_index(n, m);
+                v.push(c.cos[k]);
+                if m > 0 {
+                    v.push(c.sin[k]);
+                }
+            }
+        }
+    }
+    v
+}
+
+fn unpack(degree: usize, v: &[f64]) -> Surface {
+    let mut it = v.iter().copied();
+    let component = |it: &mut dyn Iterator<Item = f64>| {
+        let mut c = Coefficients::zeros(degree);
+        for n in 0..=degree {
+            for m in 0..=n {
+                let k = triangle_index(n, m);
+                c.cos[k] = it.next().unwrap_or(0.0);
+                if m > 0 {
+                    c.sin[k] = it.next().unwrap_or(0.0);
+                }
+            }
+        }
+        c
+    };
+    let x = component(&mut it);
+    let y = component(&mut it);
+    let z = component(&mut it);
+    Surface {
+        position: [x, y, z],
+    }
+}
+
+/// The directions along which the steady equations are (nearly) invariant, each a fixed
+/// velocity field at the material points, with a gauge condition `⟨X − X₀, G⟩ = 0` against
+/// the start X₀ and a multiplier that must vanish at the solution: the rotations of the
+/// labels (an elastic membrane relabelled by a rotation of its reference sphere carries the
+/// same tensions: three fields `X_θ θ̇ + X_φ φ̇` for `ŷ̇ = a × ŷ`), the rigid rotations that
+/// commute with the flow's gradient (about the axis of a uniaxial flow) and the translations
+/// along its null space (z in planar extension).
+struct Gauge {
+    fields: Vec<Vec<Vec3>>,
+    start: Vec<Vec3>,
+    weights: Vec<f64>,
+}
+
+impl Gauge {
+    fn new(capsule: &Capsule, start: &Surface) -> Self {
+        let transform = capsule.transform();
+        let grid = transform.grid();
+        let geometry = start.geometry(transform);
+        let mut fields = Vec::new();
+        for axis in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]] {
+            let field = (0..grid.len())
+                .map(|k| {
+                    let (t, p) = grid.angles(k);
+                    let label = [t.sin() * p.cos(), t.sin() * p.sin(), t.cos()];
+                    let e_theta = [t.cos() * p.cos(), t.cos() * p.sin(), -t.sin()];
+                    let e_phi = [-p.sin(), p.cos(), 0.0];
+                    let motion = cross(axis, label);
+                    let (dt, dp) = (dot(motion, e_theta), dot(motion, e_phi) / t.sin());
+                    let g = &geometry.points[k];
+                    [0, 1, 2].map(|c| g.d_theta[c] * dt + g.d_phi[c] * dp)
+                })
+                .collect();
+            fields.push(field);
+        }
+        let l = capsule.flow().gradient;
+        let points: Vec<Vec3> = geometry.points.iter().map(|g| g.position).collect();
+        for omega in null_space(&|w: Vec3| commutator(w, &l)) {
+            fields.push(points.iter().map(|x| cross(omega, *x)).collect());
+        }
+        for c in null_space(&|w: Vec3| {
+            let v = mat_vec(&l, w);
+            [[v[0], v[1], v[2]], [0.0; 3], [0.0; 3]]
+        }) {
+            fields.push(vec![c; points.len()]);
+        }
+        let weights = (0..grid.len())
+            .map(|k| grid.sphere_weight(k / grid.n_phi()))
+            .collect();
+        Gauge {
+            fields,
+            start: points,
+            weights,
+        }
+    }
+}
+
+/// `[W, L]` for `W = ω×`, as a 3×3 matrix.
+fn commutator(w: Vec3, l: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    let skew = [[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]];
+    let mut out = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            out[i][j] = (0..3)
+                .map(|k| skew[i][k] * l[k][j] - l[i][k] * skew[k][j])
+                .sum();
+        }
+    }
+    out
+}
+
+/// An orthonormal basis of the vectors ω with `map(ω) = 0` (to 1e-12 of the map's size), by
+/// the eigenvectors of the 3×3 Gram matrix `MᵀM`.
+fn null_space(map: &dyn Fn(Vec3) -> [[f64; 3]; 3]) -> Vec<Vec3> {
+    let basis = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let columns: Vec<Vec<f64>> = basis
+        .iter()
+        .map(|&e| map(e).iter().flatten().copied().collect())
+        .collect();
+    let gram = [0, 1, 2].map(|i| {
+        [0, 1, 2].map(|j| {
+            columns[i]
+                .iter()
+                .zip(&columns[j])
+                .map(|(a, b)| a * b)
+                .sum::<f64>()
+        })
+    });
+    let scale = gram[0][0] + gram[1][1] + gram[2][2];
+    let matrix = faer::Mat::from_fn(3, 3, |i, j| gram[i][j]);
+    let Ok(eigen) = matrix.self_adjoint_eigen(faer::Side::Lower) else {
+        return vec![];
+    };
+    let (values, vectors) = (eigen.S(), eigen.U());
+    (0..3)
+        .filter(|&k| values[k].abs() <= 1e-12 * scale.max(1e-300))
+        .map(|k| [vectors[(0, k)], vectors[(1, k)], vectors[(2, k)]])
+        .collect()
+}
+
+/// The residual `(v + μn + Σ νₖGₖ as coefficients, (V − V₀)/V₀, ⟨X − X₀, Gₖ⟩)` and the largest
+/// |v|. The unknowns end with μ and the νₖ.
+fn residual(capsule: &Capsule, gauge: &Gauge, unknowns: &[f64], volume: f64) -> (Vec<f64>, f64) {
+    let p = capsule.transform().degree();
+    let extra = 1 + gauge.fields.len();
+    let (shape, multipliers) = unknowns.split_at(unknowns.len() - extra);
+    let surface = unpack(p, shape);
+    let v = capsule.velocity(&surface);
+    let geometry = surface.geometry(capsule.transform());
+    let corrected: Vec<Vec3> = (0..v.velocity.len())
+        .map(|k| {
+            [0, 1, 2].map(|c| {
+                let gauge_part: f64 = gauge
+                    .fields
+                    .iter()
+                    .zip(&multipliers[1..])
+                    .map(|(f, nu)| nu * f[k][c])
+                    .sum();
+                v.velocity[k][c] + multipliers[0] * geometry.points[k].normal[c] + gauge_part
+            })
+        })
+        .collect();
+    let rate = Surface::from_grid(capsule.transform(), &corrected);
+    // The speed of the shape's expansion of degree p (what a time step integrates): the grid
+    // velocity beyond degree p is not an unknown's to cancel.
+    let speed = capsule
+        .transform()
+        .synthesise_many(&rate.position)
+        .iter()
+        .map(|u| norm(*u))
+        .fold(0.0, f64::max);
+    let mut r = pack(&rate);
+    r.push(geometry.volume() / volume - 1.0);
+    for field in &gauge.fields {
+        let projection: f64 = (0..field.len())
+            .map(|k| {
+                gauge.weights[k] * dot(sub(geometry.points[k].position, gauge.start[k]), field[k])
+            })
+            .sum();
+        r.push(projection);
+    }
+    (r, speed)
+}
+
+/// The steady shape of `capsule` from `start` (e.g. a transient's shape on its way), with the
+/// reference shape's volume.
+pub fn steady_state(capsule: &Capsule, start: &Surface, options: &SteadyOptions) -> SteadyResult {
+    let p = capsule.transform().degree();
+    let volume = capsule.reference().geometry(capsule.transform()).volume();
+    let gauge = Gauge::new(capsule, start);
+    let extra = 1 + gauge.fields.len();
+    let mut y = pack(start);
+    y.extend(std::iter::repeat_n(0.0, extra));
+    let (mut r, mut speed) = residual(capsule, &gauge, &y, volume);
+    let mut evaluations = 1;
+    let mut speeds = vec![speed];
+    let two_norm = |v: &[f64]| v.iter().map(|a| a * a).sum::<f64>().sqrt();
+    let reason = loop {
+        if speed < options.tol {
+            break format!("max speed {speed:.2e} below tol {:.1e}", options.tol);
+        }
+        if speeds.len() > options.max_newton {
+            break format!(
+                "{} Newton steps without convergence (max speed {speed:.2e})",
+                options.max_newton
+            );
+        }
+        let y_norm = two_norm(&y);
+        let base = r.clone();
+        let mut apply = |w: &[f64]| -> Vec<f64> {
+            let w_norm = two_norm(w).max(1e-300);
+            let h = 1e-7 * (1.0 + y_norm) / w_norm;
+            let shifted: Vec<f64> = y.iter().zip(w).map(|(a, b)| a + h * b).collect();
+            let (rs, _) = residual(capsule, &gauge, &shifted, volume);
+            rs.iter().zip(&base).map(|(a, b)| (a - b) / h).collect()
+        };
+        let minus_r: Vec<f64> = r.iter().map(|a| -a).collect();
+        let solve = gmres(
+            &mut apply,
+            &minus_r,
+            options.forcing,
+            options.restart,
+            options.max_products,
+        );
+        evaluations += solve.products;
+        let mut damping = 1.0;
+        let accepted = loop {
+            let trial: Vec<f64> = y
+                .iter()
+                .zip(&solve.solution)
+                .map(|(a, d)| a + damping * d)
+                .collect();
+            let (rt, st) = residual(capsule, &gauge, &trial, volume);
+            evaluations += 1;
+            if rt.iter().all(|v| v.is_finite()) && two_norm(&rt) < two_norm(&r) {
+                break Some((trial, rt, st));
+            }
+            damping *= 0.5;
+            if damping < 1.0 / 64.0 {
+                break None;
+            }
+        };
+        let Some((trial, rt, st)) = accepted else {
+            break format!(
+                "the Newton step does not reduce the residual (GMRES reached {:.1e})",
+                solve.relative_residual
+            );
+        };
+        (y, r, speed) = (trial, rt, st);
+        speeds.push(speed);
+    };
+    let multipliers = y[y.len() - extra..].to_vec();
+    let largest = multipliers.iter().map(|m| m.abs()).fold(0.0, f64::max);
+    let converged = speed < options.tol && largest <= options.max_multiplier;
+    let reason = if speed < options.tol && !converged {
+        format!("a root with nonzero multipliers {multipliers:?}: not a steady state")
+    } else {
+        reason
+    };
+    SteadyResult {
+        converged,
+        reason,
+        surface: unpack(p, &y[..y.len() - extra]),
+        speeds,
+        volume_multiplier: multipliers[0],
+        gauge_multipliers: multipliers[1..].to_vec(),
+        evaluations,
+    }
+}

@@ -1,0 +1,91 @@
+//! Steady shapes in extension by Newton–Krylov, against independent truths: the neo-Hookean
+//! sphere in uniaxial extension at Ω = 0.02 against capsim's axisymmetric Newton solver
+//! (`capsim steady --nodes 48 --ca 0.02`: D = 0.2390687487, a = 1.3885330259,
+//! b = 0.8527195719; N = 32 agrees to 3e-11), and in planar extension the small-deformation
+//! theory `D₁₂ = (5/4)(3/G_s + 1/K_s)μGa = 12.5 Ω` (`reference/physics.md` §1; D is odd in Ω
+//! there, so D/Ω is extrapolated in Ω²). Each solve starts from a transient's shape on its way.
+
+use capsim::membrane::Mooney;
+use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+use capsim3d::flow::LinearFlow;
+use capsim3d::observables::{axial_semi_axes, EquivalentEllipsoid};
+use capsim3d::steady::{steady_state, SteadyOptions, SteadyResult};
+use capsim3d::transient::{run, RunOptions};
+
+fn solve(flow: LinearFlow, omega: f64, p: usize, start_speed: f64) -> (Capsule, SteadyResult) {
+    let law = Box::new(Mooney::new(0.0).unwrap());
+    let capsule =
+        Capsule::new(ReferenceShape::Sphere, law, flow, omega, Resolution::new(p)).unwrap();
+    let start = run(
+        &capsule,
+        &RunOptions {
+            tol: start_speed,
+            ..RunOptions::default()
+        },
+        &mut |_| {},
+    );
+    let steady = steady_state(&capsule, &start.surface, &SteadyOptions::default());
+    assert!(steady.converged, "Ω = {omega}, p = {p}: {}", steady.reason);
+    (capsule, steady)
+}
+
+/// The uniaxial steady state at Ω = 0.02 and its D − D_axisymmetric.
+fn uniaxial(p: usize) -> (SteadyResult, f64) {
+    let (_, steady) = solve(LinearFlow::uniaxial_extension(), 0.02, p, 1e-2);
+    let (a, b) = axial_semi_axes(&steady.surface, [1.0, 0.0, 0.0]);
+    let error = (a - b) / (a + b) - 0.2390687486606915;
+    (steady, error)
+}
+
+#[test]
+fn uniaxial_steady_state_against_the_axisymmetric_solver() {
+    // Measured D error at p = 8 / 12 / 16 / 20: (a −3.6e-3) / −1.36e-4 / −2.17e-5 / −3.66e-6.
+    let (steady, error) = uniaxial(12);
+    // Newton converges quadratically: 1.0e-2, 8.1e-6, 8.5e-10 measured.
+    let s = &steady.speeds;
+    assert!(
+        s.len() <= 4 && s[1] < 1e-2 * s[0] && s[2] < 1e-3 * s[1],
+        "{s:?}"
+    );
+    // The volume multiplier measures the flux error of the discretisation: 1.9e-9 at p = 12.
+    assert!(
+        steady.volume_multiplier.abs() < 2e-8,
+        "{}",
+        steady.volume_multiplier
+    );
+    assert!(error.abs() < 1.4e-3 && error < 0.0, "p = 12: {error:e}");
+}
+
+#[test]
+#[ignore = "convergence study in p, about a minute: cargo test --release -p capsim3d --test steady_extension -- --ignored"]
+fn uniaxial_steady_state_converges_to_the_axisymmetric_one() {
+    let errors = [12, 16, 20].map(|p| uniaxial(p).1);
+    assert!(
+        errors[1].abs() < 2.2e-4 && errors[2].abs() < 4e-5,
+        "{errors:?}"
+    );
+    assert!(
+        errors[1].abs() < errors[0].abs() / 3.0 && errors[2].abs() < errors[1].abs() / 3.0,
+        "{errors:?}"
+    );
+}
+
+#[test]
+fn planar_extension_small_deformation() {
+    // Measured D12/Ω at p = 8: 12.58060 (Ω = 0.004), 12.52094 (0.002), 12.50528 (0.001),
+    // 12.50132 (0.0005): D/Ω − 12.5 ∝ Ω²; the Ω² extrapolation of the last two gives
+    // 12.499998.
+    let ratio = |omega: f64| {
+        let (capsule, steady) = solve(LinearFlow::planar_extension(), omega, 8, 1e-3);
+        let d = EquivalentEllipsoid::of(&steady.surface.geometry(capsule.transform()))
+            .shear_plane()
+            .deformation;
+        d / omega
+    };
+    let (r1, r2) = (ratio(0.001), ratio(0.0005));
+    let limit = (4.0 * r2 - r1) / 3.0;
+    assert!(
+        (limit - 12.5).abs() < 3e-5,
+        "D12/Ω → {limit} (at Ω = 0.001: {r1}, 0.0005: {r2})"
+    );
+}
