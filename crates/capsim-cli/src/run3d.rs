@@ -12,8 +12,9 @@ use capsim3d::mesh::{section, surface_mesh};
 use capsim3d::observables::axial_semi_axes;
 use capsim3d::problem::{FlowSpec, Problem3d};
 use capsim3d::sht::SphericalTransform;
+use capsim3d::steady::{steady_state, SteadyOptions};
 use capsim3d::surface::Surface;
-use capsim3d::transient::{run, RunOptions, RunResult};
+use capsim3d::transient::{observe_state, run, RunOptions, RunResult, Status};
 use capsim3d::vector::dot;
 use capsim_report::plot::{line_chart, to_scale, Curve, Frame};
 use clap::Args;
@@ -113,6 +114,10 @@ pub struct Run3dArgs {
     /// With --vtk: time between frames, units 1/G (default 0.5)
     #[arg(long)]
     pub vtk_every: Option<f64>,
+    /// Extensional flows: the steady shape by Newton–Krylov, from the transient's shape once
+    /// its normal speed is below 1e-2; --tol is then Newton's (the shape's speed, default 1e-8)
+    #[arg(long)]
+    pub steady: bool,
 }
 
 /// The TOML file of run3d: the flags' keys, unknown keys refused.
@@ -141,6 +146,7 @@ struct Run3dFile {
     max_seconds: Option<f64>,
     out: Option<PathBuf>,
     vtk_every: Option<f64>,
+    steady: Option<bool>,
 }
 
 fn refuse(field: &str, value: impl std::fmt::Display, expected: &str) -> InputError {
@@ -180,7 +186,14 @@ fn positive(field: &str, value: Option<f64>, default: f64) -> Result<f64, InputE
 }
 
 /// The problem, the run's options and the time limit from the flags over the file.
-fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<(Problem3d, RunOptions, f64), InputError> {
+/// What `resolve` returns: the problem, the transient's options, Newton's options with
+/// `--steady`, the time limit.
+type Resolved = (Problem3d, RunOptions, Option<SteadyOptions>, f64);
+
+/// The normal speed at which `--steady` hands the transient's shape to Newton.
+const STEADY_START: f64 = 1e-2;
+
+fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
     let flow = match (
         args.velocity_gradient
             .clone()
@@ -275,6 +288,7 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<(Problem3d, RunOptions,
     if let Some(q) = args.quadrature_degree.or(file.quadrature_degree) {
         resolution.quadrature_degree = q;
     }
+    let steady = args.steady || file.steady.unwrap_or(false);
     let problem = Problem3d {
         law,
         shape,
@@ -285,7 +299,11 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<(Problem3d, RunOptions,
     let defaults = RunOptions::default();
     let options = RunOptions {
         t_max: positive("t_max", args.t_max.or(file.t_max), defaults.t_max)?,
-        tol: positive("tol", args.tol.or(file.tol), defaults.tol)?,
+        tol: if steady {
+            STEADY_START
+        } else {
+            positive("tol", args.tol.or(file.tol), defaults.tol)?
+        },
         shape_tol: positive(
             "shape_tol",
             args.shape_tol.or(file.shape_tol),
@@ -319,13 +337,33 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<(Problem3d, RunOptions,
         ));
     }
     let max_seconds = capsim::keywords::max_seconds(args.max_seconds.or(file.max_seconds))?;
-    Ok((problem, options, max_seconds))
+    let newton = if steady {
+        let gradient = problem
+            .flow
+            .flow()
+            .map_err(|e| InputError(format!("invalid {e}")))?
+            .gradient;
+        let vorticity = (0..3)
+            .flat_map(|i| (0..3).map(move |j| (i, j)))
+            .map(|(i, j)| (gradient[i][j] - gradient[j][i]).abs())
+            .fold(0.0, f64::max);
+        if vorticity > 1e-12 {
+            return Err(refuse("steady", "true", &format!("an extensional flow (a symmetric velocity gradient): flow {} has vorticity, its capsule tank-treads (run the transient)", problem.flow.name())));
+        }
+        Some(SteadyOptions {
+            tol: positive("tol", args.tol.or(file.tol), SteadyOptions::default().tol)?,
+            ..SteadyOptions::default()
+        })
+    } else {
+        None
+    };
+    Ok((problem, options, newton, max_seconds))
 }
 
 /// Runs the command; returns the status name.
 pub fn run3d(args: &Run3dArgs) -> Result<String> {
     let file = read_file(&args.config)?;
-    let (problem, mut options, max_seconds) = resolve(args, &file)?;
+    let (problem, mut options, newton, max_seconds) = resolve(args, &file)?;
     let capsule = problem
         .build()
         .map_err(|e| InputError(format!("invalid {e}")))?;
@@ -355,8 +393,29 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
             pb.tick();
         }
     });
+    let newton_result = newton
+        .filter(|_| result.status != Status::Failed)
+        .map(|newton| {
+            pb.set_message("Newton–Krylov on the shape");
+            pb.tick();
+            steady_state(&capsule, &result.surface, &newton)
+        });
     pb.finish_and_clear();
-    let summary = summary(
+    let mut result = result;
+    if let Some(solved) = &newton_result {
+        let t = result.history.last().map_or(0.0, |h| h.t);
+        result
+            .history
+            .push(observe_state(&capsule, &solved.surface, t));
+        result.surface = solved.surface.clone();
+        let status = if solved.converged {
+            Status::Steady
+        } else {
+            Status::Failed
+        };
+        (result.status, result.reason) = (status, format!("Newton–Krylov: {}", solved.reason));
+    }
+    let mut summary = summary(
         &problem,
         &capsule,
         &result,
@@ -364,6 +423,14 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
         max_seconds,
         start.elapsed().as_secs_f64(),
     );
+    if let (Some(solved), Some(newton)) = (&newton_result, &newton) {
+        summary["newton"] = json!({
+            "converged": solved.converged, "speeds": solved.speeds, "volume_multiplier": solved.volume_multiplier,
+            "gauge_multipliers": solved.gauge_multipliers, "evaluations": solved.evaluations,
+            "tol": newton.tol, "forcing": newton.forcing, "max_multiplier": newton.max_multiplier,
+            "start": format!("the transient's shape once max |v·n| < {STEADY_START}"),
+        });
+    }
     let comments = vec![
         Provenance::current().one_line(),
         format!("problem: {}", summary["problem"]),

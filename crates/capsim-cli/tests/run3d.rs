@@ -21,7 +21,8 @@ fn capsim(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn bad_input_is_refused_naming_the_field() {
-    let cases: [(&[&str], &str); 14] = [
+    let cases: [(&[&str], &str); 15] = [
+        (&["--flow", "shear", "--steady"], "steady"),
         (&["--degree", "1"], "degree"),
         (&["--degree", "65"], "degree"),
         (&["--ca", "-1"], "ca"),
@@ -149,4 +150,42 @@ fn the_uniaxial_run_records_the_axisymmetric_semi_axes() {
         (axial["equatorial_radius"].as_f64().unwrap() - 0.91220).abs() < 2e-3,
         "{axial}"
     );
+}
+
+#[test]
+fn the_steady_shape_in_extension_by_newton() {
+    let out = temp_dir("steady");
+    let res = capsim(&[
+        "run3d",
+        "--flow",
+        "uniaxial",
+        "--ca",
+        "0.02",
+        "--degree",
+        "8",
+        "--steady",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(
+        res.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&res.stdout).unwrap();
+    assert_eq!(summary["status"], "steady");
+    let speeds = summary["newton"]["speeds"].as_array().unwrap();
+    assert!(
+        speeds.last().unwrap().as_f64().unwrap() < 1e-8,
+        "{speeds:?}"
+    );
+    // capsim steady --nodes 48 --ca 0.02: D = 0.2390687; p = 8 is 1.5e-3 below (a −3.6e-3).
+    let d = summary["axisymmetric_semi_axes"]["deformation"]
+        .as_f64()
+        .unwrap();
+    assert!((d - 0.2390687).abs() < 3e-3, "D = {d}");
+    // The volume is imposed to Newton's tol (1e-8): 1.1e-10 measured.
+    assert!(summary["volume_drift"].as_f64().unwrap().abs() < 1e-8);
 }

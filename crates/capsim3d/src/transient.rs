@@ -185,6 +185,21 @@ fn observe(
     }
 }
 
+/// The observables of `surface` at time `t` (the history's line of a state computed
+/// elsewhere, e.g. by Newton's method); the tracer angle in (−π, π].
+pub fn observe_state(capsule: &Capsule, surface: &Surface, t: f64) -> HistoryPoint {
+    let reference_geometry = capsule.reference().geometry(capsule.transform());
+    let reference = (reference_geometry.volume(), reference_geometry.area());
+    observe(
+        capsule,
+        surface,
+        &capsule.velocity(surface),
+        t,
+        reference,
+        0.0,
+    )
+}
+
 /// Runs the capsule from its reference shape; `progress` sees every accepted step.
 pub fn run(
     capsule: &Capsule,
