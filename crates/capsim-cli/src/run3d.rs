@@ -7,7 +7,7 @@ use super::run::{csv_columns, progress_bar};
 use super::InputError;
 use anyhow::Result;
 use capsim::solve::budget::Deadline;
-use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+use capsim3d::capsule::{Capsule, Clustering, ReferenceShape, Resolution};
 use capsim3d::mesh::{section, surface_mesh};
 use capsim3d::observables::axial_semi_axes;
 use capsim3d::problem::{FlowSpec, Problem3d};
@@ -78,6 +78,13 @@ pub struct Run3dArgs {
     /// Degree of the singular quadrature's turned rule, ≥ degree (default degree)
     #[arg(long)]
     pub quadrature_degree: Option<usize>,
+    /// Labels clustered toward the ends of --label-axis by α in [0, 0.9] (a sphere only; 0.3
+    /// resolves uniaxial extension's tips ~5× better at p = 12–16)
+    #[arg(long)]
+    pub label_clustering: Option<f64>,
+    /// The axis of --label-clustering, x,y,z (default 1,0,0: uniaxial extension's axis)
+    #[arg(long, value_delimiter = ',')]
+    pub label_axis: Option<Vec<f64>>,
     /// Final time, units 1/G (default 30)
     #[arg(long)]
     pub t_max: Option<f64>,
@@ -137,6 +144,8 @@ struct Run3dFile {
     degree: Option<usize>,
     dealiasing_degree: Option<usize>,
     quadrature_degree: Option<usize>,
+    label_clustering: Option<f64>,
+    label_axis: Option<Vec<f64>>,
     t_max: Option<f64>,
     tol: Option<f64>,
     shape_tol: Option<f64>,
@@ -287,6 +296,31 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
     }
     if let Some(q) = args.quadrature_degree.or(file.quadrature_degree) {
         resolution.quadrature_degree = q;
+    }
+    let label_axis = args.label_axis.clone().or(file.label_axis.clone());
+    match (args.label_clustering.or(file.label_clustering), label_axis) {
+        (Some(alpha), axis) => {
+            let axis = axis.unwrap_or(vec![1.0, 0.0, 0.0]);
+            if axis.len() != 3 {
+                return Err(refuse(
+                    "label_axis",
+                    format!("{axis:?}"),
+                    "three numbers x,y,z",
+                ));
+            }
+            resolution.clustering = Some(Clustering {
+                axis: [axis[0], axis[1], axis[2]],
+                alpha,
+            });
+        }
+        (None, Some(axis)) => {
+            return Err(refuse(
+                "label_axis",
+                format!("{axis:?}"),
+                "--label-clustering too (the axis is its)",
+            ));
+        }
+        (None, None) => {}
     }
     let steady = args.steady || file.steady.unwrap_or(false);
     let problem = Problem3d {
@@ -524,6 +558,8 @@ fn summary(
             "psi": problem.law.psi(), "skalak_c": problem.law.skalak_c(), "shape": shape, "aspect": aspect, "axis": axis,
             "degree": problem.resolution.degree, "dealiasing_degree": problem.resolution.dealiasing_degree,
             "quadrature_degree": problem.resolution.quadrature_degree,
+            "label_clustering": problem.resolution.clustering.map(|c| c.alpha),
+            "label_axis": problem.resolution.clustering.map(|c| c.axis),
         },
         "solver": {
             "method": "RKC (capsim::solve::rkc) on the position coefficients",

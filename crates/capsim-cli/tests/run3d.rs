@@ -21,7 +21,20 @@ fn capsim(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn bad_input_is_refused_naming_the_field() {
-    let cases: [(&[&str], &str); 15] = [
+    let cases: [(&[&str], &str); 18] = [
+        (&["--label-clustering", "0.95"], "label_clustering"),
+        (&["--label-axis", "1,0,0"], "label_axis"),
+        (
+            &[
+                "--shape",
+                "spheroid",
+                "--aspect",
+                "2",
+                "--label-clustering",
+                "0.3",
+            ],
+            "label_clustering",
+        ),
         (&["--flow", "shear", "--steady"], "steady"),
         (&["--degree", "1"], "degree"),
         (&["--degree", "65"], "degree"),

@@ -9,7 +9,7 @@ use crate::mechanics::{Membrane, MembraneState};
 use crate::sht::{triangle_len, Coefficients, SphericalTransform};
 use crate::single_layer::SingleLayer;
 use crate::surface::{rotation, Surface, IDENTITY};
-use crate::vector::{add, cross, norm, scale, Vec3};
+use crate::vector::{add, cross, dot, norm, scale, sub, Vec3};
 use capsim::membrane::MembraneLaw;
 
 /// The unstressed shape, isovolumic with the unit sphere (V = 4π/3).
@@ -71,6 +71,38 @@ pub struct Resolution {
     pub dealiasing_degree: usize,
     /// Degree q ≥ p of the turned rule of the singular quadrature.
     pub quadrature_degree: usize,
+    /// Labels clustered toward the two ends of an axis (a sphere only): the label at polar
+    /// angle θ' about `axis` sits at θ' − (α/2) sin 2θ' on the reference sphere, so that the
+    /// ends are resolved (1 − α)⁻¹ times finer — the axisymmetric solver's map, for shapes
+    /// stretched along a known axis (uniaxial extension). None: the sphere's own labels.
+    pub clustering: Option<Clustering>,
+}
+
+/// Label clustering toward the ends of an axis (see [`Resolution::clustering`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Clustering {
+    /// The axis (need not be unit).
+    pub axis: Vec3,
+    /// α in [0, 0.9].
+    pub alpha: f64,
+}
+
+impl Clustering {
+    /// The reference sphere's point of the label ŷ.
+    pub fn map(&self, label: Vec3) -> Vec3 {
+        let e = scale(1.0 / norm(self.axis), self.axis);
+        let along = dot(label, e).clamp(-1.0, 1.0);
+        let theta = along.acos();
+        let g = theta - 0.5 * self.alpha * (2.0 * theta).sin();
+        let across = sub(label, scale(along, e));
+        let width = norm(across);
+        let radial = if width > 1e-300 {
+            scale(g.sin() / width, across)
+        } else {
+            [0.0; 3]
+        };
+        add(scale(g.cos(), e), radial)
+    }
 }
 
 impl Resolution {
@@ -82,6 +114,7 @@ impl Resolution {
             degree,
             dealiasing_degree: 2 * degree,
             quadrature_degree: degree,
+            clustering: None,
         }
     }
 
@@ -149,7 +182,36 @@ impl Capsule {
             ));
         }
         let layer = SingleLayer::new(resolution.degree, resolution.quadrature_degree);
-        let reference = shape.surface(layer.transform())?;
+        let reference = match resolution.clustering {
+            None => shape.surface(layer.transform())?,
+            Some(clustering) => {
+                if shape != ReferenceShape::Sphere {
+                    return Err(Error3d::invalid(
+                        "label_clustering",
+                        clustering.alpha,
+                        "a reference sphere (clustered spheroid labels are not implemented)",
+                    ));
+                }
+                let axis_ok =
+                    clustering.axis.iter().all(|v| v.is_finite()) && norm(clustering.axis) > 0.0;
+                if !(0.0..=0.9).contains(&clustering.alpha) || !axis_ok {
+                    return Err(Error3d::invalid(
+                        "label_clustering",
+                        clustering.alpha,
+                        "α in [0, 0.9] and a nonzero label_axis",
+                    ));
+                }
+                // The map is analytic but not band-limited: expanded at the dealiasing degree.
+                let fine = SphericalTransform::new(resolution.dealiasing_degree);
+                let points: Vec<Vec3> = (0..fine.grid().len())
+                    .map(|k| {
+                        let (t, p) = fine.grid().angles(k);
+                        clustering.map([t.sin() * p.cos(), t.sin() * p.sin(), t.cos()])
+                    })
+                    .collect();
+                Surface::from_grid(&fine, &points)
+            }
+        };
         let membrane = Membrane::new(
             &reference,
             law,
@@ -165,9 +227,14 @@ impl Capsule {
         })
     }
 
-    /// The reference surface (the start of a transient).
+    /// The reference surface (of degree p, or of the dealiasing degree with clustered labels).
     pub fn reference(&self) -> &Surface {
         &self.reference
+    }
+
+    /// The reference surface at degree p: the start of a transient.
+    pub fn start(&self) -> Surface {
+        self.reference.resized(self.transform().degree())
     }
 
     /// The transform of degree p.

@@ -266,7 +266,10 @@ pub fn steady_state(capsule: &Capsule, start: &Surface, options: &SteadyOptions)
     let mut speeds = vec![speed];
     let two_norm = |v: &[f64]| v.iter().map(|a| a * a).sum::<f64>().sqrt();
     let reason = loop {
-        let constraints = r[r.len() - extra..].iter().map(|c| c.abs()).fold(0.0, f64::max);
+        let constraints = r[r.len() - extra..]
+            .iter()
+            .map(|c| c.abs())
+            .fold(0.0, f64::max);
         if speed < options.tol && constraints < options.tol {
             break format!("max speed {speed:.2e} and the constraints' residual {constraints:.1e} below tol {:.1e}", options.tol);
         }
@@ -322,8 +325,12 @@ pub fn steady_state(capsule: &Capsule, start: &Surface, options: &SteadyOptions)
     };
     let multipliers = y[y.len() - extra..].to_vec();
     let largest = multipliers.iter().map(|m| m.abs()).fold(0.0, f64::max);
-    let constraints = r[r.len() - extra..].iter().map(|c| c.abs()).fold(0.0, f64::max);
-    let converged = speed < options.tol && constraints < options.tol && largest <= options.max_multiplier;
+    let constraints = r[r.len() - extra..]
+        .iter()
+        .map(|c| c.abs())
+        .fold(0.0, f64::max);
+    let converged =
+        speed < options.tol && constraints < options.tol && largest <= options.max_multiplier;
     let reason = if speed < options.tol && !converged {
         format!("a root with nonzero multipliers {multipliers:?}: not a steady state")
     } else {

@@ -58,6 +58,13 @@ impl Surface {
         self.position.each_ref().map(|c| c.evaluate(theta, phi))
     }
 
+    /// The same surface at another degree (zero-padded or truncated).
+    pub fn resized(&self, degree: usize) -> Surface {
+        Surface {
+            position: self.position.each_ref().map(|c| c.resized(degree)),
+        }
+    }
+
     /// Degree p of the expansion.
     pub fn degree(&self) -> usize {
         self.position[0].degree

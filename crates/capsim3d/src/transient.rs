@@ -214,7 +214,7 @@ pub fn run(
         (dx.to_vector(), v)
     };
     let f = |y: &[f64]| rate(y).0;
-    let mut surface = capsule.reference().clone();
+    let mut surface = capsule.start();
     let mut y = surface.to_vector();
     let (mut f0, mut v0) = rate(&y);
     let mut evaluations = 1;

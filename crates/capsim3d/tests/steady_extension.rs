@@ -6,16 +6,25 @@
 //! there, so D/Ω is extrapolated in Ω²). Each solve starts from a transient's shape on its way.
 
 use capsim::membrane::Mooney;
-use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+use capsim3d::capsule::{Capsule, Clustering, ReferenceShape, Resolution};
 use capsim3d::flow::LinearFlow;
 use capsim3d::observables::{axial_semi_axes, EquivalentEllipsoid};
 use capsim3d::steady::{steady_state, SteadyOptions, SteadyResult};
 use capsim3d::transient::{run, RunOptions};
 
 fn solve(flow: LinearFlow, omega: f64, p: usize, start_speed: f64) -> (Capsule, SteadyResult) {
+    solve_at(flow, omega, Resolution::new(p), start_speed)
+}
+
+fn solve_at(
+    flow: LinearFlow,
+    omega: f64,
+    resolution: Resolution,
+    start_speed: f64,
+) -> (Capsule, SteadyResult) {
+    let p = resolution.degree;
     let law = Box::new(Mooney::new(0.0).unwrap());
-    let capsule =
-        Capsule::new(ReferenceShape::Sphere, law, flow, omega, Resolution::new(p)).unwrap();
+    let capsule = Capsule::new(ReferenceShape::Sphere, law, flow, omega, resolution).unwrap();
     let start = run(
         &capsule,
         &RunOptions {
@@ -87,5 +96,24 @@ fn planar_extension_small_deformation() {
     assert!(
         (limit - 12.5).abs() < 3e-5,
         "D12/Ω → {limit} (at Ω = 0.001: {r1}, 0.0005: {r2})"
+    );
+}
+
+#[test]
+fn labels_clustered_toward_the_axis_resolve_the_stretched_tips() {
+    // capsim steady --nodes 48 --ca 0.05: D = 0.4650834627. Measured D error at p = 12:
+    // uniform labels −1.5e-3, clustered with α = 0.3 −3.6e-4 (p = 16: −6.1e-4 and −1.1e-4;
+    // α = 0.5 is worse at p = 12, −1.0e-2: the equator gets too coarse).
+    let mut resolution = Resolution::new(12);
+    resolution.clustering = Some(Clustering {
+        axis: [1.0, 0.0, 0.0],
+        alpha: 0.3,
+    });
+    let (_, steady) = solve_at(LinearFlow::uniaxial_extension(), 0.05, resolution, 1e-2);
+    let (a, b) = axial_semi_axes(&steady.surface, [1.0, 0.0, 0.0]);
+    let error = (a - b) / (a + b) - 0.465083462680292;
+    assert!(
+        error.abs() < 5e-4,
+        "clustered p = 12: {error:e} (uniform: −1.5e-3)"
     );
 }
