@@ -66,7 +66,7 @@ fn uniaxial_steady_state_against_the_axisymmetric_solver() {
 }
 
 #[test]
-#[ignore = "convergence study in p, about a minute: cargo test --release -p capsim3d --test steady_extension -- --ignored"]
+#[ignore = "convergence study in p, about two minutes: cargo test --release -p capsim3d --test steady_extension -- --ignored"]
 fn uniaxial_steady_state_converges_to_the_axisymmetric_one() {
     let errors = [12, 16, 20].map(|p| uniaxial(p).1);
     assert!(
