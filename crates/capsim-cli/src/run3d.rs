@@ -227,7 +227,7 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
             ))
         }
         (None, name) => FlowSpec::named(name.as_deref().unwrap_or("shear"))
-            .map_err(|e| InputError(format!("invalid {e}")))?,
+            .map_err(|e| InputError(e.to_string()))?,
     };
     let capillary_number = match (args.ca.or(file.ca), args.ca_g.or(file.ca_g)) {
         (Some(_), Some(g)) => {
@@ -375,7 +375,7 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
         let gradient = problem
             .flow
             .flow()
-            .map_err(|e| InputError(format!("invalid {e}")))?
+            .map_err(|e| InputError(e.to_string()))?
             .gradient;
         let vorticity = (0..3)
             .flat_map(|i| (0..3).map(move |j| (i, j)))
@@ -398,9 +398,7 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
 pub fn run3d(args: &Run3dArgs) -> Result<String> {
     let file = read_file(&args.config)?;
     let (problem, mut options, newton, max_seconds) = resolve(args, &file)?;
-    let capsule = problem
-        .build()
-        .map_err(|e| InputError(format!("invalid {e}")))?;
+    let capsule = problem.build().map_err(|e| InputError(e.to_string()))?;
     let out = OutputDir::prepare(
         &args
             .out
@@ -411,6 +409,10 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
     )?;
     let _ = std::fs::remove_dir_all(out.path().join("surface"));
     options.deadline = Deadline::after_seconds(max_seconds).interruptible();
+    let newton = newton.map(|n| SteadyOptions {
+        deadline: options.deadline,
+        ..n
+    });
     let pb = progress_bar(args.json);
     let start = Instant::now();
     let mut count = 0usize;

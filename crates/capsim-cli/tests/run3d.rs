@@ -21,7 +21,7 @@ fn capsim(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn bad_input_is_refused_naming_the_field() {
-    let cases: [(&[&str], &str); 18] = [
+    let cases: [(&[&str], &str); 19] = [
         (&["--label-clustering", "0.95"], "label_clustering"),
         (&["--label-axis", "1,0,0"], "label_axis"),
         (
@@ -55,6 +55,7 @@ fn bad_input_is_refused_naming_the_field() {
         ),
         (&["--quadrature-degree", "3"], "quadrature_degree"),
         (&["--tol", "0"], "tol"),
+        (&["--law", "skalak", "--skalak-c", "-1"], "skalak_c"),
         (&["--vtk-every", "0.2"], "vtk_every"),
     ];
     for (args, field) in cases {
@@ -201,4 +202,36 @@ fn the_steady_shape_in_extension_by_newton() {
     assert!((d - 0.2390687).abs() < 3e-3, "D = {d}");
     // The volume is imposed to Newton's tol (1e-8): 1.1e-10 measured.
     assert!(summary["volume_drift"].as_f64().unwrap().abs() < 1e-8);
+}
+
+#[test]
+fn the_time_limit_stops_the_run_and_the_newton_solve() {
+    let out = temp_dir("deadline");
+    let res = capsim(&[
+        "run3d",
+        "--flow",
+        "uniaxial",
+        "--degree",
+        "16",
+        "--steady",
+        "--max-seconds",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(
+        res.status.code(),
+        Some(4),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&res.stdout).unwrap();
+    assert_eq!(summary["status"], "failed");
+    assert!(
+        summary["reason"].as_str().unwrap().contains("time limit"),
+        "{}",
+        summary["reason"]
+    );
+    assert!(summary["wall_seconds"].as_f64().unwrap() < 20.0);
 }

@@ -4,7 +4,7 @@
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Error3d {
     /// An input outside its accepted range.
-    #[error("{field} = {value}: expected {expected}")]
+    #[error("invalid {field} = {value}: expected {expected}")]
     Invalid {
         /// The offending field, as the user wrote it.
         field: &'static str,
@@ -13,6 +13,9 @@ pub enum Error3d {
         /// The accepted range.
         expected: &'static str,
     },
+    /// A membrane law refused by capsim (its message names the parameter).
+    #[error("{0}")]
+    Law(String),
 }
 
 impl Error3d {

@@ -80,10 +80,7 @@ impl Problem3d {
                 "a capsule law (neo-hookean, mooney, skalak): drops in 3D are a later stage",
             ));
         }
-        let law = self
-            .law
-            .law()
-            .map_err(|e| Error3d::invalid("law", e, "a valid law and parameter"))?;
+        let law = self.law.law().map_err(|e| Error3d::Law(e.to_string()))?;
         Capsule::new(
             self.shape,
             law,

@@ -15,6 +15,7 @@ use crate::krylov::gmres;
 use crate::sht::{triangle_index, Coefficients};
 use crate::surface::Surface;
 use crate::vector::{cross, dot, mat_vec, norm, sub, Vec3};
+use capsim::solve::budget::Deadline;
 
 /// Options of the steady solve.
 #[derive(Debug, Clone, Copy)]
@@ -35,6 +36,8 @@ pub struct SteadyOptions {
     /// sphere at Ω = 0.05 is 2.2e-5 / 2.9e-6 / 4.6e-7 at p = 12 / 16 / 20); a root needing more is
     /// refused as spurious.
     pub max_multiplier: f64,
+    /// Wall-clock limit and interrupts, checked before every Newton step.
+    pub deadline: Deadline,
 }
 
 impl Default for SteadyOptions {
@@ -46,6 +49,7 @@ impl Default for SteadyOptions {
             restart: 80,
             max_products: 400,
             max_multiplier: 1e-4,
+            deadline: Deadline::none(),
         }
     }
 }
@@ -272,6 +276,9 @@ pub fn steady_state(capsule: &Capsule, start: &Surface, options: &SteadyOptions)
             .fold(0.0, f64::max);
         if speed < options.tol && constraints < options.tol {
             break format!("max speed {speed:.2e} and the constraints' residual {constraints:.1e} below tol {:.1e}", options.tol);
+        }
+        if options.deadline.passed() {
+            break format!("the time limit passed (or an interrupt) after {} Newton steps (max speed {speed:.2e})", speeds.len() - 1);
         }
         if speeds.len() > options.max_newton {
             break format!(
