@@ -20,6 +20,17 @@ def read(path):
     return reader.GetOutput()
 
 
+def volume(surface):
+    """VTK's own volume of the triangulated surface (vtkMassProperties)."""
+    triangles = vtk.vtkTriangleFilter()
+    triangles.SetInputData(surface)
+    triangles.Update()
+    mass = vtk.vtkMassProperties()
+    mass.SetInputData(triangles.GetOutput())
+    mass.Update()
+    return mass.GetVolume()
+
+
 def test_steady_surface_reads_back_with_its_fields_and_volume(tmp_path):
     nodes, azimuths = 16, 64
     subprocess.run([CAPSIM, "steady", "--nodes", str(nodes), "--vtk", "--out", str(tmp_path)],
@@ -41,14 +52,8 @@ def test_steady_surface_reads_back_with_its_fields_and_volume(tmp_path):
     assert abs((y1 - y0) - 2 * b) < 1e-12
     # VTK's own volume of the (triangulated) polyhedron: the steady volume is 4π/3; the
     # inscribed polyhedron loses a few 1e-3 at this resolution (second order in the spacing).
-    triangles = vtk.vtkTriangleFilter()
-    triangles.SetInputData(surface)
-    triangles.Update()
-    mass = vtk.vtkMassProperties()
-    mass.SetInputData(triangles.GetOutput())
-    mass.Update()
     exact = 4 * math.pi / 3
-    assert 0 < exact - mass.GetVolume() < 1e-2 * exact
+    assert 0 < exact - volume(surface) < 1e-2 * exact
 
 
 def test_the_python_module_writes_the_same_file(tmp_path):

@@ -4,32 +4,15 @@ polyhedron close below the capsule's 4π/3), and the time series' frames."""
 
 import json
 import math
-import os
 import subprocess
 import xml.etree.ElementTree as ET
 
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-CAPSIM = os.environ.get("CAPSIM_BIN", "target/release/capsim")
+from test_vtk import CAPSIM, read, volume
+
 FIELDS = ["stretch_1", "stretch_2", "tension_1", "tension_2", "area_dilatation", "q_n"]
-
-
-def read(path):
-    reader = vtk.vtkXMLPolyDataReader()
-    reader.SetFileName(str(path))
-    reader.Update()
-    return reader.GetOutput()
-
-
-def volume(surface):
-    triangles = vtk.vtkTriangleFilter()
-    triangles.SetInputData(surface)
-    triangles.Update()
-    mass = vtk.vtkMassProperties()
-    mass.SetInputData(triangles.GetOutput())
-    mass.Update()
-    return mass.GetVolume()
 
 
 def signed_volume(surface):

@@ -9,7 +9,9 @@ use crate::observables::EquivalentEllipsoid;
 use crate::surface::Surface;
 use crate::vector::{dot, norm, Vec3};
 use capsim::solve::budget::Deadline;
-use capsim::solve::rkc::{rkc_step, spectral_radius, stages_for, MAX_STAGES};
+use capsim::solve::rkc::{
+    local_error, rkc_step, spectral_radius, stages_for, step_factor, MAX_STAGES,
+};
 pub use capsim::solve::transient::Status;
 
 /// Options of a 3D run (defaults in [`RunOptions::default`]).
@@ -36,9 +38,6 @@ pub struct RunOptions {
     pub max_steps: usize,
     /// Wall-clock limit and interrupts.
     pub deadline: Deadline,
-    /// Spectral filter of the positions after every accepted step: degree n scaled by
-    /// `exp(−36 (n/p)^order)` (Hou & Li 2007); None: no filter.
-    pub filter_order: Option<f64>,
     /// Keep the surface every this much time (units 1/G) in [`RunResult::frames`].
     pub frame_interval: Option<f64>,
 }
@@ -56,7 +55,6 @@ impl Default for RunOptions {
             max_steps: 200_000,
             deadline: Deadline::none(),
             frame_interval: None,
-            filter_order: None,
         }
     }
 }
@@ -252,21 +250,10 @@ pub fn run(
         let yn = rkc_step(&f, &y, &f0, h, s);
         let (fn_, vn) = rate(&yn);
         evaluations += s;
-        let err = yn
-            .iter()
-            .zip(&y)
-            .zip(f0.iter().zip(&fn_))
-            .map(|((a, b), (fa, fb))| {
-                ((12.0 * (b - a) + 6.0 * h * (fa + fb)) / 15.0).abs() / options.atol
-            })
-            .fold(0.0, f64::max);
+        let err = local_error(&y, &yn, &f0, &fn_, h, |_| options.atol);
         if !err.is_finite() || err > 1.0 {
             rejected += 1;
-            h *= if err.is_finite() {
-                (0.8 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.9)
-            } else {
-                0.1
-            };
+            h *= step_factor(err);
             since_rho = 20;
             continue;
         }
@@ -275,14 +262,6 @@ pub fn run(
         since_rho += 1;
         (y, f0, v0) = (yn, fn_, vn);
         surface = Surface::from_vector(p, &y);
-        if let Some(order) = options.filter_order {
-            for c in surface.position.iter_mut() {
-                c.filter_degrees(|n| (-36.0 * (n as f64 / p as f64).powf(order)).exp());
-            }
-            y = surface.to_vector();
-            (f0, v0) = rate(&y);
-            evaluations += 1;
-        }
         point = observe(capsule, &surface, &v0, t, reference, point.tracer_angle);
         history.push(point);
         progress(&point);
@@ -290,7 +269,7 @@ pub fn run(
             frames.push((t, surface.clone()));
             next_frame = Some(at + options.frame_interval.unwrap_or(f64::INFINITY));
         }
-        h *= (0.8 * err.max(1e-8).powf(-1.0 / 3.0)).clamp(0.1, 5.0);
+        h *= step_factor(err);
     };
     if frames.last().is_none_or(|(ft, _)| *ft < t) && options.frame_interval.is_some() {
         frames.push((t, surface.clone()));

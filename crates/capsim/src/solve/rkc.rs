@@ -94,6 +94,37 @@ pub fn rkc_step(
     y_prev
 }
 
+/// RKC's local error estimate of the step y → y_{n+1} (Sommeijer, Shampine & Verwer 1998),
+/// `(1/15)[12(yₙ − yₙ₊₁) + 6h(Fₙ + Fₙ₊₁)]`, each component over its `scale(i)`, max norm: the
+/// step is accepted when this is ≤ 1.
+pub fn local_error(
+    y: &[f64],
+    y_next: &[f64],
+    f0: &[f64],
+    f_next: &[f64],
+    h: f64,
+    scale: impl Fn(usize) -> f64,
+) -> f64 {
+    (0..y.len())
+        .map(|i| {
+            let e = (12.0 * (y[i] - y_next[i]) + 6.0 * h * (f0[i] + f_next[i])) / 15.0;
+            (e / scale(i)).abs()
+        })
+        .fold(0.0, f64::max)
+}
+
+/// The factor on h after a step with [`local_error`] `err`: rejected (`err > 1` or not finite),
+/// `0.8 err^(−1/3)` in [0.1, 0.9] (0.1 when not finite); accepted, `0.8 err^(−1/3)` in [0.1, 5].
+pub fn step_factor(err: f64) -> f64 {
+    if !err.is_finite() {
+        0.1
+    } else if err > 1.0 {
+        (0.8 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.9)
+    } else {
+        (0.8 * err.max(1e-8).powf(-1.0 / 3.0)).clamp(0.1, 5.0)
+    }
+}
+
 /// Stages needed for stability at step h and spectral radius ρ: β(s) ≈ 0.653 s² ≥ hρ.
 pub fn stages_for(h: f64, rho: f64) -> usize {
     (1.0 + (1.0 + 1.54 * h * rho).sqrt()).ceil() as usize

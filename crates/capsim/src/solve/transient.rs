@@ -19,7 +19,9 @@ use crate::geometry::redistribute::redistribute;
 use crate::observables::{deformation, equator_tension, max_stretch, volume_drift};
 use crate::problem::Problem;
 use crate::solve::budget::Deadline;
-use crate::solve::rkc::{rkc_step, spectral_radius, stages_for, MAX_STAGES};
+use crate::solve::rkc::{
+    local_error, rkc_step, spectral_radius, stages_for, step_factor, MAX_STAGES,
+};
 
 /// Why a run stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -383,19 +385,12 @@ pub fn run_transient_from(
         let (mut fn_, mut sn, mut pn) = rate(problem, &yn);
         evaluations += s;
         // Error estimate of RKC: (1/15)[12(y_n − y_{n+1}) + 6h(F_n + F_{n+1})].
-        let mut err: f64 = 0.0;
-        for i in 0..2 * m {
-            let e = (12.0 * (y[i] - yn[i]) + 6.0 * h * (f0[i] + fn_[i])) / 15.0;
-            let sc = opts.atol + opts.rtol * y[i].abs().max(yn[i].abs());
-            err = err.max((e / sc).abs());
-        }
+        let err = local_error(&y, &yn, &f0, &fn_, h, |i| {
+            opts.atol + opts.rtol * y[i].abs().max(yn[i].abs())
+        });
         if !err.is_finite() || err > 1.0 {
             rejected += 1;
-            h *= if err.is_finite() {
-                (0.8 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.9)
-            } else {
-                0.1
-            };
+            h *= step_factor(err);
             // A rejected step may mean the spectral radius grew: refresh it.
             since_rho = 20;
             continue;
@@ -424,7 +419,7 @@ pub fn run_transient_from(
         history.push(point);
         frames.after_step(t, &y, m);
         observe(&point);
-        h *= (0.8 * err.max(1e-8).powf(-1.0 / 3.0)).clamp(0.1, 5.0);
+        h *= step_factor(err);
     };
     let meridian = Meridian::from_vector(&y, m);
     TransientResult {

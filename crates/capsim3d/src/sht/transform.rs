@@ -43,18 +43,6 @@ impl Coefficients {
         out
     }
 
-    /// Each degree n scaled by `factor(n)` (a spectral filter).
-    pub fn filter_degrees(&mut self, factor: impl Fn(usize) -> f64) {
-        for n in 0..=self.degree {
-            let f = factor(n);
-            for m in 0..=n {
-                let k = triangle_index(n, m);
-                self.cos[k] *= f;
-                self.sin[k] *= f;
-            }
-        }
-    }
-
     /// `f(θ, φ)` at any point, by direct summation (O(p²)).
     pub fn evaluate(&self, theta: f64, phi: f64) -> f64 {
         let p = self.degree;
