@@ -279,6 +279,10 @@ pub struct ReproduceArgs {
     /// λ section has its own values).
     #[arg(long, value_parser = non_negative, allow_hyphen_values = true)]
     pub lambda: Option<f64>,
+    /// Add the 3D section (Tables 6–7, Figure 16: spheres in shear, the uniaxial check against
+    /// the axisymmetric solver) at p = 12 (p = 8 with --quick); a few minutes more
+    #[arg(long = "with-3d")]
+    pub with_3d: bool,
 }
 
 /// `capsim validate` flags.

@@ -19,6 +19,7 @@ macro_rules! out {
 mod args;
 mod critical;
 mod fit;
+mod fold3d;
 mod output;
 mod provenance;
 mod reproduce;

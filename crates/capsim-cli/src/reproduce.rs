@@ -56,7 +56,11 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     let bar = Bar(progress());
     let provenance = Provenance::current();
     let lines = vec![provenance.one_line()];
-    let report = capsim_report::reproduce(Resolution::new(args.quick), lambda, &bar, &lines)?;
+    let three_d = args
+        .with_3d
+        .then(|| capsim_report::three_d::Settings3d::new(args.quick));
+    let report =
+        capsim_report::reproduce(Resolution::new(args.quick), lambda, three_d, &bar, &lines)?;
     let (markers, others): (Vec<_>, Vec<_>) = report
         .files
         .iter()
@@ -75,14 +79,16 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
         .map(|(v, n)| format!("{n} {v}"))
         .collect();
     outln!(
-        "capsim reproduce{}{}: {} figures, 5 tables, {} claims of the paper ({}) in {:.0} s",
+        "capsim reproduce{}{}{}: {} figures, {} tables, {} claims of the paper ({}) in {:.0} s",
         if args.quick { " --quick" } else { "" },
+        if args.with_3d { " --with-3d" } else { "" },
         if lambda != 1.0 {
             format!(" --lambda {lambda}")
         } else {
             String::new()
         },
         report.figures,
+        report.tables,
         report.claims,
         tally.join(", "),
         report.wall_seconds

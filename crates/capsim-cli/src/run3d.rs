@@ -1,6 +1,7 @@
 //! `capsim run3d`: the 3D capsule in any linear flow (capsim3d), from the reference shape to a
 //! steady shape (at rest in extension, tank-treading in shear) or burst.
 
+use super::fold3d::{branch_plot, branch_table, fold_summary};
 use super::output::{json_text, OutputDir};
 use super::provenance::Provenance;
 use super::run::{csv_columns, progress_bar};
@@ -8,6 +9,7 @@ use super::InputError;
 use anyhow::Result;
 use capsim::solve::budget::Deadline;
 use capsim3d::capsule::{Capsule, Clustering, ReferenceShape, Resolution};
+use capsim3d::fold::{fold, FoldOptions};
 use capsim3d::mesh::{section, surface_mesh};
 use capsim3d::observables::axial_semi_axes;
 use capsim3d::problem::{FlowSpec, Problem3d};
@@ -27,13 +29,15 @@ use std::time::Instant;
 pub const DEFAULT_OUT: &str = "out/run3d";
 
 /// The files of run3d, the completeness marker first.
-const RESULT_FILES: [&str; 6] = [
+const RESULT_FILES: [&str; 8] = [
     "summary.json",
     "history.csv",
     "history.svg",
     "sections.svg",
     "surface.vtp",
     "surface.pvd",
+    "branch.csv",
+    "branch.svg",
 ];
 
 /// Flags of `capsim run3d` (every one also a key of the TOML file, '-' as '_').
@@ -125,6 +129,16 @@ pub struct Run3dArgs {
     /// its normal speed is below 1e-2; --tol is then Newton's (the shape's speed, default 1e-8)
     #[arg(long)]
     pub steady: bool,
+    /// Extensional flows: follow the steady branch from --ca, in the half-length along the
+    /// stretching axis, to its fold Ω_c (implies --steady); also writes branch.csv, branch.svg
+    #[arg(long)]
+    pub fold: bool,
+    /// With --fold: the first step in the half-length, units d (default 0.1)
+    #[arg(long)]
+    pub fold_step: Option<f64>,
+    /// With --fold: converged when Ω_c is within this of a solved steady point (default 1e-9)
+    #[arg(long)]
+    pub fold_tol: Option<f64>,
 }
 
 /// The TOML file of run3d: the flags' keys, unknown keys refused.
@@ -156,6 +170,9 @@ struct Run3dFile {
     out: Option<PathBuf>,
     vtk_every: Option<f64>,
     steady: Option<bool>,
+    fold: Option<bool>,
+    fold_step: Option<f64>,
+    fold_tol: Option<f64>,
 }
 
 fn refuse(field: &str, value: impl std::fmt::Display, expected: &str) -> InputError {
@@ -194,10 +211,17 @@ fn positive(field: &str, value: Option<f64>, default: f64) -> Result<f64, InputE
     }
 }
 
-/// The problem, the run's options and the time limit from the flags over the file.
-/// What `resolve` returns: the problem, the transient's options, Newton's options with
-/// `--steady`, the time limit.
-type Resolved = (Problem3d, RunOptions, Option<SteadyOptions>, f64);
+/// What the flags over the file resolve to.
+struct Resolved {
+    problem: Problem3d,
+    /// The transient's options.
+    options: RunOptions,
+    /// Newton's, with `--steady` or `--fold`.
+    newton: Option<SteadyOptions>,
+    /// The fold search's, with `--fold` (its `steady` field is `newton`).
+    fold: Option<FoldOptions>,
+    max_seconds: f64,
+}
 
 /// The normal speed at which `--steady` hands the transient's shape to Newton.
 const STEADY_START: f64 = 1e-2;
@@ -322,7 +346,8 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
         }
         (None, None) => {}
     }
-    let steady = args.steady || file.steady.unwrap_or(false);
+    let fold = args.fold || file.fold.unwrap_or(false);
+    let steady = fold || args.steady || file.steady.unwrap_or(false);
     let problem = Problem3d {
         law,
         shape,
@@ -382,7 +407,8 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
             .map(|(i, j)| (gradient[i][j] - gradient[j][i]).abs())
             .fold(0.0, f64::max);
         if vorticity > 1e-12 {
-            return Err(refuse("steady", "true", &format!("an extensional flow (a symmetric velocity gradient): flow {} has vorticity, its capsule tank-treads (run the transient)", problem.flow.name())));
+            let field = if fold { "fold" } else { "steady" };
+            return Err(refuse(field, "true", &format!("an extensional flow (a symmetric velocity gradient): flow {} has vorticity, its capsule tank-treads (run the transient)", problem.flow.name())));
         }
         Some(SteadyOptions {
             tol: positive("tol", args.tol.or(file.tol), SteadyOptions::default().tol)?,
@@ -391,13 +417,49 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
     } else {
         None
     };
-    Ok((problem, options, newton, max_seconds))
+    let (fold_step, fold_tol) = (
+        args.fold_step.or(file.fold_step),
+        args.fold_tol.or(file.fold_tol),
+    );
+    let fold = match (fold, newton) {
+        (true, Some(steady)) => {
+            let defaults = FoldOptions::default();
+            Some(FoldOptions {
+                step: positive("fold_step", fold_step, defaults.step)?,
+                tol: positive("fold_tol", fold_tol, defaults.tol)?,
+                steady,
+                ..defaults
+            })
+        }
+        _ => {
+            if let Some((field, value)) = [("fold_step", fold_step), ("fold_tol", fold_tol)]
+                .into_iter()
+                .find_map(|(f, v)| v.map(|v| (f, v)))
+            {
+                return Err(refuse(field, value, "--fold too (it sets the fold search)"));
+            }
+            None
+        }
+    };
+    Ok(Resolved {
+        problem,
+        options,
+        newton,
+        fold,
+        max_seconds,
+    })
 }
 
 /// Runs the command; returns the status name.
 pub fn run3d(args: &Run3dArgs) -> Result<String> {
     let file = read_file(&args.config)?;
-    let (problem, mut options, newton, max_seconds) = resolve(args, &file)?;
+    let Resolved {
+        problem,
+        mut options,
+        newton,
+        fold: fold_options,
+        max_seconds,
+    } = resolve(args, &file)?;
     let capsule = problem.build().map_err(|e| InputError(e.to_string()))?;
     let out = OutputDir::prepare(
         &args
@@ -429,8 +491,21 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
             pb.tick();
         }
     });
+    let fold_options = fold_options.map(|f| FoldOptions {
+        steady: SteadyOptions {
+            deadline: options.deadline,
+            ..f.steady
+        },
+        ..f
+    });
+    let transient_ok = result.status != Status::Failed;
+    let fold_result = fold_options.filter(|_| transient_ok).map(|f| {
+        pb.set_message("the steady branch to its fold (Newton–Krylov at each point)");
+        pb.tick();
+        fold(&capsule, &result.surface, &f)
+    });
     let newton_result = newton
-        .filter(|_| result.status != Status::Failed)
+        .filter(|_| transient_ok && fold_options.is_none())
         .map(|newton| {
             pb.set_message("Newton–Krylov on the shape");
             pb.tick();
@@ -438,6 +513,22 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
         });
     pb.finish_and_clear();
     let mut result = result;
+    if let Some(found) = &fold_result {
+        if let Some(best) = found.branch.get(found.best) {
+            let t = result.history.last().map_or(0.0, |h| h.t);
+            result
+                .history
+                .push(observe_state(&capsule, &best.surface, t));
+            result.surface = best.surface.clone();
+        }
+        // The shape written is the best solved point: a steady state.
+        let status = if found.converged {
+            Status::Steady
+        } else {
+            Status::Failed
+        };
+        (result.status, result.reason) = (status, format!("fold: {}", found.reason));
+    }
     if let Some(solved) = &newton_result {
         let t = result.history.last().map_or(0.0, |h| h.t);
         result
@@ -467,12 +558,25 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
             "start": format!("the transient's shape once max |v·n| < {STEADY_START}"),
         });
     }
+    if let (Some(found), Some(f)) = (&fold_result, &fold_options) {
+        summary["fold"] = fold_summary(found, f);
+        // The shape reported is the best solved point of the branch, at its own Ω.
+        if let Some(best) = found.branch.get(found.best) {
+            summary["ca_start"] = json!(capsule.capillary_number());
+            summary["ca"] = json!(best.capillary_number);
+            summary["ca_g"] = json!(3.0 * best.capillary_number);
+        }
+    }
     let comments = vec![
         Provenance::current().one_line(),
         format!("problem: {}", summary["problem"]),
         format!("solver: {}", summary["solver"]),
     ];
     out.write("history.csv", &history_table(&result, &comments))?;
+    if let Some(found) = &fold_result {
+        out.write("branch.csv", &branch_table(found, &comments))?;
+        out.write("branch.svg", branch_plot(found)?.as_bytes())?;
+    }
     out.write(
         "history.svg",
         history_plot(&result, capsule.capillary_number())?.as_bytes(),
@@ -694,6 +798,17 @@ fn print_summary(s: &serde_json::Value, out: &OutputDir) {
         number("inclination_over_pi")
     );
     outln!("  semi-axes           {}", s["semi_axes"]);
+    if let Some(fold) = s.get("fold") {
+        let f = |key: &str| fold[key].as_f64().unwrap_or(f64::NAN);
+        outln!(
+            "  fold Ω_c (Ca_G)     {:.10} ± {:.1e} ({:.10}), {} points: {}",
+            f("ca_critical"),
+            f("ca_critical_error"),
+            f("ca_g_critical"),
+            fold["points"],
+            fold["reason"].as_str().unwrap_or("")
+        );
+    }
     outln!("  tank-treading       {}", s["tank_treading_period"]);
     outln!(
         "  max tension, at     {:.6}, {}",

@@ -1,6 +1,8 @@
 //! `capsim reproduce --quick` end to end: every table and figure of the paper is written, the
 //! tables' numbers parse, the report names every figure with its quoted caption, and the HTML
-//! report is self-contained (figures inlined). Also `capsim validate`: every check passes.
+//! report is self-contained (figures inlined); with `--with-3d`, the 3D section's tables
+//! against the axisymmetric solver and the converged shear values. Also `capsim validate`:
+//! every check passes.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -35,7 +37,7 @@ fn numeric(field: &str) -> bool {
 fn quick_report_has_every_table_and_figure() {
     let dir = temp_dir("quick");
     let out = Command::new(env!("CARGO_BIN_EXE_capsim"))
-        .args(["reproduce", "--quick", "--out"])
+        .args(["reproduce", "--quick", "--with-3d", "--out"])
         .arg(&dir)
         .output()
         .expect("runs");
@@ -46,8 +48,22 @@ fn quick_report_has_every_table_and_figure() {
     );
 
     let figures = [
-        "fig02", "fig03", "fig04a", "fig04b", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10",
-        "fig11", "fig12", "fig13", "fig14", "fig15",
+        "fig02",
+        "fig03",
+        "fig04a",
+        "fig04b",
+        "fig05",
+        "fig06",
+        "fig07",
+        "fig08",
+        "fig09",
+        "fig10",
+        "fig11",
+        "fig12",
+        "fig13",
+        "fig14",
+        "fig15",
+        "fig16_shear_3d",
     ];
     for f in figures {
         let svg = std::fs::read_to_string(dir.join(format!("{f}.svg"))).expect(f);
@@ -69,7 +85,8 @@ fn quick_report_has_every_table_and_figure() {
         assert!(md.contains(&format!("## {t}")), "{t} section");
     }
     assert!(md.contains("## Beyond the paper: the viscosity ratio λ (Tables 4 and 5"));
-    for n in [14, 15] {
+    assert!(md.contains("## Beyond the paper: capsules in three dimensions (Tables 6 and 7"));
+    for n in [14, 15, 16] {
         assert!(
             md.contains(&format!("Figure {n} (beyond the paper")),
             "caption of figure {n}"
@@ -133,6 +150,29 @@ fn quick_report_has_every_table_and_figure() {
         "{transient:?}"
     );
     assert!(time[0] < time[1] && time[1] < time[2], "{time:?}");
+    // Table 6 (3D shear, p = 8): the neo-Hookean sphere at Ca_G = 0.15 against its converged
+    // D₁₂ = 0.27174, θ/π = 0.17171 (p = 16 and 20 agree to 2e-5; p = 8 is 7e-5 / 1e-4 off).
+    let t6 = csv_rows(&dir.join("table6.csv"));
+    assert_eq!(t6.len(), 4, "{t6:?}");
+    let nh = &t6[0];
+    assert_eq!(
+        (nh[0].as_str(), nh[1].as_str(), nh[3].as_str()),
+        ("neo-Hookean", "0.15", "steady")
+    );
+    let (d12, theta): (f64, f64) = (nh[4].parse().unwrap(), nh[5].parse().unwrap());
+    assert!(
+        (d12 - 0.27174).abs() < 7e-4 && (theta - 0.17171).abs() < 1e-3,
+        "{nh:?}"
+    );
+    // Table 7: the axisymmetric D at Ω = 0.02 (`capsim steady --nodes 48`: 0.2390687487) and
+    // the 3D steady shape within 4e-4 of it (−3.7e-5 measured at p = 8, labels clustered).
+    let t7 = csv_rows(&dir.join("table7.csv"));
+    assert_eq!(t7.len(), 1, "{t7:?}");
+    let (d3, daxi): (f64, f64) = (t7[0][4].parse().unwrap(), t7[0][5].parse().unwrap());
+    assert!(
+        (daxi - 0.2390687487).abs() < 1e-8 && (d3 - daxi).abs() < 4e-4,
+        "{t7:?}"
+    );
     let claims = csv_rows(&dir.join("claims.csv"));
     assert!(claims.len() >= 20, "{} claims", claims.len());
     let verdicts = [

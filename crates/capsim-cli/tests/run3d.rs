@@ -21,7 +21,7 @@ fn capsim(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn bad_input_is_refused_naming_the_field() {
-    let cases: [(&[&str], &str); 19] = [
+    let cases: [(&[&str], &str); 22] = [
         (&["--label-clustering", "0.95"], "label_clustering"),
         (&["--label-axis", "1,0,0"], "label_axis"),
         (
@@ -57,6 +57,12 @@ fn bad_input_is_refused_naming_the_field() {
         (&["--tol", "0"], "tol"),
         (&["--law", "skalak", "--skalak-c", "-1"], "skalak_c"),
         (&["--vtk-every", "0.2"], "vtk_every"),
+        (&["--flow", "shear", "--fold"], "fold"),
+        (&["--fold-step", "0.1"], "fold_step"),
+        (
+            &["--flow", "planar", "--fold", "--fold-tol", "-1"],
+            "fold_tol",
+        ),
     ];
     for (args, field) in cases {
         let out = temp_dir(&format!("bad-{field}"));
@@ -202,6 +208,64 @@ fn the_steady_shape_in_extension_by_newton() {
     assert!((d - 0.2390687).abs() < 3e-3, "D = {d}");
     // The volume is imposed to Newton's tol (1e-8): 1.1e-10 measured.
     assert!(summary["volume_drift"].as_f64().unwrap().abs() < 1e-8);
+}
+
+/// `--fold`: the planar-extension fold of the Mooney ψ' = 1 sphere at p = 10 (labels clustered):
+/// converged, the reported Ω_c at or above every solved point and within its error bar of the
+/// best, the files; the fold's Ω_c converges in p to 0.07168 (p = 16; the library's
+/// `tests/fold.rs` has the study), p = 10 is 1.2e-4 below.
+#[test]
+fn the_fold_in_planar_extension() {
+    let out = temp_dir("fold");
+    let res = capsim(&[
+        "run3d",
+        "--flow",
+        "planar",
+        "--law",
+        "mooney",
+        "--psi",
+        "1",
+        "--ca",
+        "0.05",
+        "--degree",
+        "10",
+        "--label-clustering",
+        "0.3",
+        "--fold",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(
+        res.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&res.stdout).unwrap();
+    let fold = &summary["fold"];
+    assert_eq!(fold["converged"], true, "{fold}");
+    let ca_c = fold["ca_critical"].as_f64().unwrap();
+    let error = fold["ca_critical_error"].as_f64().unwrap();
+    assert!((ca_c - 0.07168).abs() < 3e-4 && error < 1e-9, "{fold}");
+    assert!((fold["ca_g_critical"].as_f64().unwrap() - 3.0 * ca_c).abs() < 1e-15);
+    // The summary's shape is the best solved point, at its own Ω.
+    let best = fold["best_solved"]["ca"].as_f64().unwrap();
+    assert_eq!(summary["ca"].as_f64().unwrap(), best);
+    assert_eq!(summary["ca_start"].as_f64().unwrap(), 0.05);
+    assert!(best <= ca_c && ca_c - best <= error);
+    let table = std::fs::read_to_string(out.join("branch.csv")).unwrap();
+    let rows: Vec<Vec<f64>> = table
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len() as u64, fold["points"].as_u64().unwrap());
+    assert!(rows.iter().all(|r| r[1] <= ca_c), "no solved Ω above Ω_c");
+    assert!(rows.windows(2).all(|w| w[0][0] < w[1][0]), "ordered in ℓ");
+    let svg = std::fs::read_to_string(out.join("branch.svg")).unwrap();
+    assert!(svg.contains("</svg>"));
 }
 
 #[test]

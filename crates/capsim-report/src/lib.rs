@@ -13,6 +13,7 @@ pub mod figures;
 pub mod plot;
 mod report;
 pub mod tables;
+pub mod three_d;
 pub mod viscosity;
 pub mod vtk;
 
@@ -260,6 +261,8 @@ pub struct Report {
     pub files: Vec<(String, Vec<u8>)>,
     /// Number of figures.
     pub figures: usize,
+    /// Number of tables (`tableN.csv`).
+    pub tables: usize,
     /// Verdicts of the claims with their counts, in order of first appearance.
     pub verdicts: Vec<(String, usize)>,
     /// Number of claims checked.
@@ -269,8 +272,8 @@ pub struct Report {
 }
 
 /// Computes the study at the resolution `res` and the viscosity ratio `lambda` (the paper's
-/// is 1; `lambda` must lie in [`capsim::problem::VISCOSITY_RATIO_RANGE`]) and renders every
-/// file of the report.
+/// is 1; `lambda` must lie in [`capsim::problem::VISCOSITY_RATIO_RANGE`]), with the 3D
+/// section when `three_d` gives its settings, and renders every file of the report.
 ///
 /// `provenance`: lines saying where the report comes from (program version and commit, command
 /// line, machine), written at the head of every CSV table as `# ` comments and as the report's
@@ -278,13 +281,32 @@ pub struct Report {
 pub fn reproduce(
     res: Resolution,
     lambda: f64,
+    three_d: Option<three_d::Settings3d>,
     pb: &dyn Progress,
     provenance: &[String],
 ) -> Result<Report> {
     let start = Instant::now();
-    let study = Study::compute(res, lambda, pb)?;
+    let mut study = Study::compute(res, lambda, pb)?;
+    let study3d = match three_d {
+        Some(settings) => {
+            pb.message(format!("3D capsules (p = {})", settings.degree));
+            let begin = Instant::now();
+            let computed = three_d::Study3d::compute(settings)?;
+            let label = format!("3D section (p = {})", settings.degree);
+            study.timings.push((label, begin.elapsed().as_secs_f64()));
+            Some(computed)
+        }
+        None => None,
+    };
     pb.message("figures and report".into());
-    let figs = figures_of(&study)?;
+    let mut figs = figures_of(&study)?;
+    if let Some(s3) = &study3d {
+        figs.push(figures::Figure {
+            file: three_d::FIGURE.into(),
+            svg: s3.shear_figure()?,
+            caption: "Figure 16 (beyond the paper): D₁₂ and θ/π of spheres in simple shear against Ca_G = μγ̇a/G_s (3D, Table 6), with the small-deformation limits.".into(),
+        });
+    }
     let commented = |csv: Vec<u8>| -> Vec<u8> {
         let mut text: Vec<u8> = provenance
             .iter()
@@ -304,7 +326,7 @@ pub fn reproduce(
     let claims = claims::claims(&study);
     let claims_csv = commented(csv_text(&claims)?);
     let wall = start.elapsed().as_secs_f64();
-    let doc = report::report(&study, &figs, &claims, wall, provenance)?;
+    let doc = report::report(&study, study3d.as_ref(), &figs, &claims, wall, provenance)?;
     let mut files: Vec<(String, Vec<u8>)> = figs
         .iter()
         .map(|f| (f.file.clone(), f.svg.clone().into_bytes()))
@@ -315,6 +337,10 @@ pub fn reproduce(
     files.push(("table4.csv".into(), t4));
     files.push(("table5.csv".into(), t5));
     files.push(("claims.csv".into(), claims_csv));
+    if let Some(s3) = &study3d {
+        files.push(("table6.csv".into(), commented(csv_text(&s3.shear)?)));
+        files.push(("table7.csv".into(), commented(csv_text(&s3.uniaxial)?)));
+    }
     let title = "capsim: Li, Barthès-Biesel & Helmy (1988) reproduced";
     files.push(("report.html".into(), doc.html_page(title).into_bytes()));
     files.push(("report.md".into(), doc.markdown.into_bytes()));
@@ -325,9 +351,11 @@ pub fn reproduce(
             None => verdicts.push((c.verdict.clone(), 1)),
         }
     }
+    let tables = files.iter().filter(|f| f.0.starts_with("table")).count();
     Ok(Report {
         files,
         figures: figs.len(),
+        tables,
         verdicts,
         claims: claims.len(),
         wall_seconds: wall,

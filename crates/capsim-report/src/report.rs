@@ -239,6 +239,7 @@ fn viscosity_section(doc: &mut Doc, study: &Study) {
 /// The whole report.
 pub fn report(
     study: &Study,
+    study3d: Option<&crate::three_d::Study3d>,
     figs: &[Figure],
     claims: &[Claim],
     wall: f64,
@@ -284,6 +285,9 @@ pub fn report(
     table2_section(&mut doc, study);
     table3_section(&mut doc)?;
     viscosity_section(&mut doc, study);
+    if let Some(s3) = study3d {
+        crate::three_d::section(&mut doc, s3, crate::three_d::FIGURE);
+    }
     doc.heading(2, "Figures");
     for f in figs {
         doc.figure(&f.file, &f.svg, &f.caption);

@@ -259,6 +259,11 @@ impl Capsule {
 
     /// `v = u∞(X) + (1/Ω)(1/8π)∫ G·q dA` at the material points.
     pub fn velocity(&self, surface: &Surface) -> Velocity {
+        self.velocity_at(surface, self.capillary_number)
+    }
+
+    /// The velocity at another capillary number Ω (continuation in Ω).
+    pub fn velocity_at(&self, surface: &Surface, capillary_number: f64) -> Velocity {
         let membrane = self.membrane.state(surface);
         let disturbance = self
             .layer
@@ -267,12 +272,7 @@ impl Capsule {
         let velocity = disturbance
             .iter()
             .zip(points)
-            .map(|(u, x)| {
-                add(
-                    self.flow.velocity(x),
-                    scale(1.0 / self.capillary_number, *u),
-                )
-            })
+            .map(|(u, x)| add(self.flow.velocity(x), scale(1.0 / capillary_number, *u)))
             .collect();
         Velocity { velocity, membrane }
     }

@@ -33,6 +33,7 @@
 pub mod capsule;
 pub mod error;
 pub mod flow;
+pub mod fold;
 pub mod krylov;
 pub mod mechanics;
 pub mod mesh;

@@ -63,6 +63,8 @@ pub struct SteadyResult {
     pub reason: String,
     /// The last shape.
     pub surface: Surface,
+    /// Its Ω (the control's, or the unknown's with a half-length control).
+    pub capillary_number: f64,
     /// The largest material speed after each Newton step (the first: at the start).
     pub speeds: Vec<f64>,
     /// The volume multiplier μ.
@@ -212,68 +214,167 @@ fn null_space(map: &dyn Fn(Vec3) -> [[f64; 3]; 3]) -> Vec<Vec3> {
         .collect()
 }
 
-/// The residual `(v + μn + Σ νₖGₖ as coefficients, (V − V₀)/V₀, ⟨X − X₀, Gₖ⟩)` and the largest
-/// |v|. The unknowns end with μ and the νₖ.
-fn residual(capsule: &Capsule, gauge: &Gauge, unknowns: &[f64], volume: f64) -> (Vec<f64>, f64) {
-    let p = capsule.transform().degree();
-    let extra = 1 + gauge.fields.len();
-    let (shape, multipliers) = unknowns.split_at(unknowns.len() - extra);
-    let surface = unpack(p, shape);
-    let v = capsule.velocity(&surface);
-    let geometry = surface.geometry(capsule.transform());
-    let corrected: Vec<Vec3> = (0..v.velocity.len())
-        .map(|k| {
-            [0, 1, 2].map(|c| {
-                let gauge_part: f64 = gauge
-                    .fields
-                    .iter()
-                    .zip(&multipliers[1..])
-                    .map(|(f, nu)| nu * f[k][c])
-                    .sum();
-                v.velocity[k][c] + multipliers[0] * geometry.points[k].normal[c] + gauge_part
-            })
-        })
-        .collect();
-    let rate = Surface::from_grid(capsule.transform(), &corrected);
-    // The speed of the shape's expansion of degree p (what a time step integrates): the grid
-    // velocity beyond degree p is not an unknown's to cancel.
-    let speed = capsule
-        .transform()
-        .synthesise_many(&rate.position)
+/// What fixes the point on the branch: Ω itself, or (continuation through a fold) the
+/// half-length `ℓ(X) = (3/4π)∫ (X·ê)(ŷ·ê) dΩ_ŷ` along the stretching axis ê, with Ω an unknown.
+/// ℓ is linear in X and is the semi-axis a of an ellipsoid `X = (a ŷ·ê) ê + …` (1 for the
+/// reference sphere); it grows monotonically along the branch, through the fold.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Control {
+    /// Ω fixed.
+    CapillaryNumber(f64),
+    /// ℓ(X) = `value` along `axis` (unit), Ω free.
+    HalfLength {
+        /// ê.
+        axis: Vec3,
+        /// The imposed ℓ.
+        value: f64,
+    },
+}
+
+/// The half-length ℓ(X) of [`Control::HalfLength`] along the unit vector `axis`.
+pub fn half_length(capsule: &Capsule, surface: &Surface, axis: Vec3) -> f64 {
+    let transform = capsule.transform();
+    let grid = transform.grid();
+    let points = transform.synthesise_many(&surface.position);
+    let sum: f64 = points
         .iter()
-        .map(|u| norm(*u))
-        .fold(0.0, f64::max);
-    let mut r = pack(&rate);
-    r.push(geometry.volume() / volume - 1.0);
-    for field in &gauge.fields {
-        let projection: f64 = (0..field.len())
-            .map(|k| {
-                gauge.weights[k] * dot(sub(geometry.points[k].position, gauge.start[k]), field[k])
-            })
-            .sum();
-        r.push(projection);
+        .enumerate()
+        .map(|(k, x)| {
+            let (t, p) = grid.angles(k);
+            let label = [t.sin() * p.cos(), t.sin() * p.sin(), t.cos()];
+            grid.sphere_weight(k / grid.n_phi()) * dot(*x, axis) * dot(label, axis)
+        })
+        .sum();
+    3.0 * sum / (4.0 * std::f64::consts::PI)
+}
+
+/// The steady equations at one point of the branch. The unknowns are the shape's
+/// coefficients, μ, the νₖ and (with a half-length control) Ω; the residual is
+/// `(v + μn + Σ νₖGₖ as coefficients, (V − V₀)/V₀, ⟨X − X₀, Gₖ⟩, ℓ(X) − ℓ₀)`.
+struct System<'a> {
+    capsule: &'a Capsule,
+    gauge: Gauge,
+    volume: f64,
+    control: Control,
+}
+
+impl System<'_> {
+    /// The unknowns after the shape: μ, the νₖ and Ω when it is free.
+    fn extra(&self) -> usize {
+        1 + self.gauge.fields.len() + usize::from(self.free())
     }
-    (r, speed)
+
+    fn free(&self) -> bool {
+        matches!(self.control, Control::HalfLength { .. })
+    }
+
+    /// The unknowns of `surface` at `capillary_number` (Ω is used only when it is free).
+    fn unknowns(&self, surface: &Surface, capillary_number: f64) -> Vec<f64> {
+        let mut y = pack(surface);
+        y.extend(std::iter::repeat_n(0.0, 1 + self.gauge.fields.len()));
+        if self.free() {
+            y.push(capillary_number);
+        }
+        y
+    }
+
+    fn capillary_number(&self, unknowns: &[f64]) -> f64 {
+        match self.control {
+            Control::CapillaryNumber(omega) => omega,
+            Control::HalfLength { .. } => unknowns[unknowns.len() - 1],
+        }
+    }
+
+    /// The residual and the largest speed of the shape's expansion.
+    fn residual(&self, unknowns: &[f64]) -> (Vec<f64>, f64) {
+        let capsule = self.capsule;
+        let gauge = &self.gauge;
+        let p = capsule.transform().degree();
+        let (shape, multipliers) = unknowns.split_at(unknowns.len() - self.extra());
+        let surface = unpack(p, shape);
+        let omega = self.capillary_number(unknowns);
+        if !(omega.is_finite() && omega > 0.0) {
+            return (vec![f64::NAN; unknowns.len()], f64::NAN);
+        }
+        let v = capsule.velocity_at(&surface, omega);
+        let geometry = surface.geometry(capsule.transform());
+        let corrected: Vec<Vec3> = (0..v.velocity.len())
+            .map(|k| {
+                [0, 1, 2].map(|c| {
+                    let gauge_part: f64 = gauge
+                        .fields
+                        .iter()
+                        .zip(&multipliers[1..])
+                        .map(|(f, nu)| nu * f[k][c])
+                        .sum();
+                    v.velocity[k][c] + multipliers[0] * geometry.points[k].normal[c] + gauge_part
+                })
+            })
+            .collect();
+        let rate = Surface::from_grid(capsule.transform(), &corrected);
+        // The speed of the shape's expansion of degree p (what a time step integrates): the
+        // grid velocity beyond degree p is not an unknown's to cancel.
+        let speed = capsule
+            .transform()
+            .synthesise_many(&rate.position)
+            .iter()
+            .map(|u| norm(*u))
+            .fold(0.0, f64::max);
+        let mut r = pack(&rate);
+        r.push(geometry.volume() / self.volume - 1.0);
+        for field in &gauge.fields {
+            let projection: f64 = (0..field.len())
+                .map(|k| {
+                    gauge.weights[k]
+                        * dot(sub(geometry.points[k].position, gauge.start[k]), field[k])
+                })
+                .sum();
+            r.push(projection);
+        }
+        if let Control::HalfLength { axis, value } = self.control {
+            r.push(half_length(capsule, &surface, axis) - value);
+        }
+        (r, speed)
+    }
 }
 
 /// The steady shape of `capsule` from `start` (e.g. a transient's shape on its way), with the
-/// reference shape's volume.
+/// reference shape's volume, at the capsule's Ω.
 pub fn steady_state(capsule: &Capsule, start: &Surface, options: &SteadyOptions) -> SteadyResult {
+    let control = Control::CapillaryNumber(capsule.capillary_number());
+    steady_state_controlled(capsule, start, capsule.capillary_number(), control, options)
+}
+
+/// The steady shape with the point on the branch fixed by `control`, from `start` at
+/// `start_capillary_number` (the first guess of Ω when it is free).
+pub fn steady_state_controlled(
+    capsule: &Capsule,
+    start: &Surface,
+    start_capillary_number: f64,
+    control: Control,
+    options: &SteadyOptions,
+) -> SteadyResult {
     let p = capsule.transform().degree();
-    let volume = capsule.reference().geometry(capsule.transform()).volume();
-    let gauge = Gauge::new(capsule, start);
-    let extra = 1 + gauge.fields.len();
-    let mut y = pack(start);
-    y.extend(std::iter::repeat_n(0.0, extra));
-    let (mut r, mut speed) = residual(capsule, &gauge, &y, volume);
+    let system = System {
+        capsule,
+        gauge: Gauge::new(capsule, start),
+        volume: capsule.reference().geometry(capsule.transform()).volume(),
+        control,
+    };
+    let extra = system.extra();
+    let mut y = system.unknowns(start, start_capillary_number);
+    let (mut r, mut speed) = system.residual(&y);
     let mut evaluations = 1;
     let mut speeds = vec![speed];
     let two_norm = |v: &[f64]| v.iter().map(|a| a * a).sum::<f64>().sqrt();
-    let reason = loop {
-        let constraints = r[r.len() - extra..]
+    let constraints_of = |r: &[f64]| {
+        r[r.len() - extra..]
             .iter()
             .map(|c| c.abs())
-            .fold(0.0, f64::max);
+            .fold(0.0, f64::max)
+    };
+    let reason = loop {
+        let constraints = constraints_of(&r);
         if speed < options.tol && constraints < options.tol {
             break format!("max speed {speed:.2e} and the constraints' residual {constraints:.1e} below tol {:.1e}", options.tol);
         }
@@ -292,7 +393,7 @@ pub fn steady_state(capsule: &Capsule, start: &Surface, options: &SteadyOptions)
             let w_norm = two_norm(w).max(1e-300);
             let h = 1e-7 * (1.0 + y_norm) / w_norm;
             let shifted: Vec<f64> = y.iter().zip(w).map(|(a, b)| a + h * b).collect();
-            let (rs, _) = residual(capsule, &gauge, &shifted, volume);
+            let (rs, _) = system.residual(&shifted);
             rs.iter().zip(&base).map(|(a, b)| (a - b) / h).collect()
         };
         let minus_r: Vec<f64> = r.iter().map(|a| -a).collect();
@@ -311,7 +412,7 @@ pub fn steady_state(capsule: &Capsule, start: &Surface, options: &SteadyOptions)
                 .zip(&solve.solution)
                 .map(|(a, d)| a + damping * d)
                 .collect();
-            let (rt, st) = residual(capsule, &gauge, &trial, volume);
+            let (rt, st) = system.residual(&trial);
             evaluations += 1;
             if rt.iter().all(|v| v.is_finite()) && two_norm(&rt) < two_norm(&r) {
                 break Some((trial, rt, st));
@@ -330,15 +431,13 @@ pub fn steady_state(capsule: &Capsule, start: &Surface, options: &SteadyOptions)
         (y, r, speed) = (trial, rt, st);
         speeds.push(speed);
     };
-    let multipliers = y[y.len() - extra..].to_vec();
+    let capillary_number = system.capillary_number(&y);
+    let multipliers = y[y.len() - extra..y.len() - usize::from(system.free())].to_vec();
     let largest = multipliers.iter().map(|m| m.abs()).fold(0.0, f64::max);
-    let constraints = r[r.len() - extra..]
-        .iter()
-        .map(|c| c.abs())
-        .fold(0.0, f64::max);
+    let constraints = constraints_of(&r);
     let converged =
         speed < options.tol && constraints < options.tol && largest <= options.max_multiplier;
-    let reason = if speed < options.tol && !converged {
+    let reason = if speed < options.tol && constraints < options.tol && !converged {
         format!("a root with nonzero multipliers {multipliers:?}: not a steady state")
     } else {
         reason
@@ -347,6 +446,7 @@ pub fn steady_state(capsule: &Capsule, start: &Surface, options: &SteadyOptions)
         converged,
         reason,
         surface: unpack(p, &y[..y.len() - extra]),
+        capillary_number,
         speeds,
         volume_multiplier: multipliers[0],
         gauge_multipliers: multipliers[1..].to_vec(),

@@ -1,0 +1,81 @@
+//! `capsim run3d --fold`: the steady branch in an extensional flow followed to its fold
+//! (`capsim3d::fold`), written as branch.csv, branch.svg and the summary's `fold` block.
+
+use super::run::csv_columns;
+use anyhow::Result;
+use capsim3d::fold::{BranchPoint, FoldOptions, FoldResult};
+use capsim_report::plot::{line_chart, Curve, Frame};
+use serde_json::json;
+
+/// The summary's `fold` block: Ω_c (and Ca_G = 3Ω_c) with its error bar at this resolution,
+/// the best solved point, the search's settings.
+pub fn fold_summary(result: &FoldResult, options: &FoldOptions) -> serde_json::Value {
+    let best = result.branch.get(result.best);
+    let finite = |v: f64| v.is_finite().then_some(v);
+    json!({
+        "converged": result.converged,
+        "reason": result.reason,
+        "ca_critical": finite(result.capillary_number),
+        "ca_g_critical": finite(3.0 * result.capillary_number),
+        "ca_critical_error": finite(result.error),
+        "best_solved": best.map(|b| json!({
+            "ca": b.capillary_number, "half_length": b.half_length, "semi_axes": b.semi_axes,
+            "deformation": b.deformation, "volume_multiplier": b.volume_multiplier,
+        })),
+        "points": result.branch.len(),
+        "evaluations": result.evaluations,
+        "method": "continuation in the half-length along the stretching axis (Ω an unknown), parabolic steps to the vertex of Ω(ℓ); each point a Newton–Krylov solve",
+        "step": options.step, "tol": options.tol, "max_points": options.max_points,
+        "newton_tol": options.steady.tol, "max_multiplier": options.steady.max_multiplier,
+    })
+}
+
+/// branch.csv: one row per solved point in order of the half-length.
+pub fn branch_table(result: &FoldResult, comments: &[String]) -> Vec<u8> {
+    let b = &result.branch;
+    let column = |name: &'static str, f: fn(&BranchPoint) -> f64| {
+        (name, b.iter().map(f).collect::<Vec<_>>())
+    };
+    let columns = vec![
+        column("half_length", |p| p.half_length),
+        column("ca", |p| p.capillary_number),
+        column("ca_g", |p| 3.0 * p.capillary_number),
+        column("deformation", |p| p.deformation),
+        column("semi_axis_1", |p| p.semi_axes[0]),
+        column("semi_axis_2", |p| p.semi_axes[1]),
+        column("semi_axis_3", |p| p.semi_axes[2]),
+        column("newton_steps", |p| p.newton_steps as f64),
+        column("volume_multiplier", |p| p.volume_multiplier),
+    ];
+    csv_columns(comments, &columns)
+}
+
+/// branch.svg: D against Ω along the branch, the fold's Ω_c as a vertical line.
+pub fn branch_plot(result: &FoldResult) -> Result<String> {
+    let points: Vec<(f64, f64)> = result
+        .branch
+        .iter()
+        .map(|b| (b.capillary_number, b.deformation))
+        .collect();
+    let mut curves = vec![Curve::new("steady branch", points, 0).with_markers()];
+    if result.capillary_number.is_finite() {
+        let (low, high) = result
+            .branch
+            .iter()
+            .map(|b| b.deformation)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), d| {
+                (l.min(d), h.max(d))
+            });
+        let omega = result.capillary_number;
+        curves.push(
+            Curve::new(
+                format!("fold Ω_c = {omega:.8}"),
+                vec![(omega, low), (omega, high)],
+                1,
+            )
+            .dashed(),
+        );
+    }
+    let title = "The steady branch to its fold";
+    line_chart(&Frame::fitted(title, "Ω", "D", &curves), &curves)
+}

@@ -1,0 +1,88 @@
+//! The fold of the steady branch in extension (`capsim3d::fold`), against independent truths:
+//! the half-length ℓ of an ellipsoid is its semi-axis (closed form); at a fold no steady shape
+//! exists just above Ω_c and one does just below it (Newton from the fold's shape at fixed Ω);
+//! the fold of the Mooney ψ' = 1 sphere in uniaxial extension against the axisymmetric
+//! solver's (`capsim critical --law mooney --psi 1 --nodes 48`: Ω_c = 0.0381411058, the
+//! resolutions N = 24 / 36 / 48 agreeing to 1e-13).
+
+use capsim::membrane::Mooney;
+use capsim3d::capsule::{Capsule, Clustering, ReferenceShape, Resolution};
+use capsim3d::flow::LinearFlow;
+use capsim3d::fold::{fold, stretching_axis, FoldOptions, FoldResult};
+use capsim3d::steady::{half_length, steady_state, SteadyOptions};
+use capsim3d::surface::Surface;
+use capsim3d::transient::{run, RunOptions};
+
+fn capsule(flow: LinearFlow, omega: f64, p: usize, alpha: f64) -> Capsule {
+    let mut resolution = Resolution::new(p);
+    resolution.clustering = Some(Clustering {
+        axis: [1.0, 0.0, 0.0],
+        alpha,
+    });
+    let law = Box::new(Mooney::new(1.0).unwrap());
+    Capsule::new(ReferenceShape::Sphere, law, flow, omega, resolution).unwrap()
+}
+
+/// The fold from the transient's shape at Ω (|v·n| < 1e-2).
+fn fold_of(capsule: &Capsule) -> FoldResult {
+    let options = RunOptions {
+        tol: 1e-2,
+        ..RunOptions::default()
+    };
+    let start = run(capsule, &options, &mut |_| {});
+    fold(capsule, &start.surface, &FoldOptions::default())
+}
+
+#[test]
+fn the_half_length_of_an_ellipsoid_is_its_semi_axis() {
+    let c = capsule(LinearFlow::planar_extension(), 0.05, 8, 0.0);
+    let transform = c.transform();
+    let e = Surface::ellipsoid(transform, [1.7, 0.9, 0.6], &capsim3d::surface::IDENTITY);
+    for (axis, a) in [
+        ([1.0, 0.0, 0.0], 1.7),
+        ([0.0, 1.0, 0.0], 0.9),
+        ([0.0, 0.0, 1.0], 0.6),
+    ] {
+        let l = half_length(&c, &e, axis);
+        assert!((l - a).abs() < 1e-14, "{axis:?}: {l}");
+    }
+    assert_eq!(stretching_axis(&c), [1.0, 0.0, 0.0]);
+    let uniaxial = capsule(LinearFlow::uniaxial_extension(), 0.05, 8, 0.0);
+    assert_eq!(stretching_axis(&uniaxial), [1.0, 0.0, 0.0]);
+}
+
+/// Planar extension, Mooney ψ' = 1, p = 10, labels clustered toward x by α = 0.3.
+#[test]
+fn no_steady_shape_beyond_the_planar_fold() {
+    let c = capsule(LinearFlow::planar_extension(), 0.05, 10, 0.3);
+    let found = fold_of(&c);
+    assert!(found.converged, "{}", found.reason);
+    let omega_c = found.capillary_number;
+    // Measured 0.0715617 at p = 10 (p = 16: 0.0716771), the vertex 3e-12 above the best point.
+    assert!((omega_c - 0.07156).abs() < 1e-4, "{omega_c}");
+    assert!(found.error <= 1e-9, "{}", found.error);
+    let best = &found.branch[found.best];
+    assert!(found.branch.iter().all(|b| b.capillary_number <= omega_c));
+    assert!(best.capillary_number <= omega_c && omega_c - best.capillary_number <= found.error);
+    // Newton at fixed Ω from the fold's shape: converges 1e-4 below Ω_c, not 1e-4 above.
+    let newton = SteadyOptions {
+        max_newton: 12,
+        ..SteadyOptions::default()
+    };
+    let below = steady_state(
+        &capsule(LinearFlow::planar_extension(), omega_c - 1e-4, 10, 0.3),
+        &best.surface,
+        &newton,
+    );
+    assert!(below.converged, "{}", below.reason);
+    let above = steady_state(
+        &capsule(LinearFlow::planar_extension(), omega_c + 1e-4, 10, 0.3),
+        &best.surface,
+        &newton,
+    );
+    assert!(
+        !above.converged,
+        "a steady shape above the fold: {:?}",
+        above.speeds
+    );
+}
