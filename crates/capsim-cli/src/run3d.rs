@@ -104,9 +104,13 @@ pub struct Run3dArgs {
     /// Burst when the largest principal stretch exceeds this (default 4)
     #[arg(long)]
     pub burst_stretch: Option<f64>,
-    /// Absolute local error tolerance of a time step, units d (default 1e-7)
+    /// Absolute local error tolerance of a time step, units d (default 1e-8)
     #[arg(long)]
     pub atol: Option<f64>,
+    /// Let the volume drift with the velocity's truncation to degree p (by default the rate's
+    /// discretisation flux is removed: the volume is conserved to the time step's accuracy)
+    #[arg(long)]
+    pub no_volume_correction: bool,
     /// Time limit in seconds (default 900)
     #[arg(long)]
     pub max_seconds: Option<f64>,
@@ -166,6 +170,7 @@ struct Run3dFile {
     window: Option<f64>,
     burst_stretch: Option<f64>,
     atol: Option<f64>,
+    no_volume_correction: Option<bool>,
     max_seconds: Option<f64>,
     out: Option<PathBuf>,
     vtk_every: Option<f64>,
@@ -375,6 +380,8 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
             defaults.burst_stretch,
         )?,
         atol: positive("atol", args.atol.or(file.atol), defaults.atol)?,
+        volume_correction: !(args.no_volume_correction
+            || file.no_volume_correction.unwrap_or(false)),
         frame_interval: match (args.vtk, args.vtk_every.or(file.vtk_every)) {
             (true, every) => Some(positive("vtk_every", every, 0.5)?),
             (false, Some(every)) => {
@@ -671,6 +678,7 @@ fn summary(
             "method": "RKC (capsim::solve::rkc) on the position coefficients",
             "t_max": options.t_max, "tol": options.tol, "shape_tol": options.shape_tol, "window": options.window,
             "burst_stretch": options.burst_stretch, "atol": options.atol, "max_volume_drift": options.max_volume_drift,
+            "volume_correction": options.volume_correction,
             "max_steps": options.max_steps, "vtk_every": options.frame_interval, "max_seconds": max_seconds,
         },
         "provenance": serde_json::to_value(Provenance::current()).unwrap_or_default(),

@@ -282,6 +282,30 @@ impl Capsule {
         let v = self.velocity(surface);
         (Surface::from_grid(self.transform(), &v.velocity), v)
     }
+
+    /// The rate with the volume's discretisation flux removed: `Ẋ − c N`, N the degree-p
+    /// expansion of the normal and c such that the quadrature's volume does not change along
+    /// it ([`Surface::volume_derivative`]). The single layer has no flux, so c is the
+    /// discretisation's flux error (the velocity's truncation to degree p: ~1e-5 Gd at p = 12);
+    /// also returned.
+    pub fn volume_preserving_rate(&self, surface: &Surface) -> (Surface, Velocity, f64) {
+        let transform = self.transform();
+        let (mut rate, v) = self.rate(surface);
+        let geometry = surface.geometry(transform);
+        let normals: Vec<Vec3> = geometry.points.iter().map(|p| p.normal).collect();
+        let normal = Surface::from_grid(transform, &normals);
+        let c = surface.volume_derivative(&rate, transform)
+            / surface.volume_derivative(&normal, transform);
+        for (r, n) in rate.position.iter_mut().zip(&normal.position) {
+            for (a, b) in r.cos.iter_mut().zip(&n.cos) {
+                *a -= c * b;
+            }
+            for (a, b) in r.sin.iter_mut().zip(&n.sin) {
+                *a -= c * b;
+            }
+        }
+        (rate, v, c)
+    }
 }
 
 impl Surface {

@@ -72,6 +72,32 @@ impl Surface {
 
     /// The geometry on the grid of `transform` (of degree ≥ p to sample finely: products of
     /// the geometry are then computed on the finer grid).
+    /// The derivative along `rate` of the quadrature's volume
+    /// `V(X) = (1/3) Σₖ wₖ X·(X_θ × X_φ) / sin θₖ` (`Geometry::volume`): exact for the quadrature,
+    /// `(1/3) Σₖ wₖ [Ẋ·(X_θ × X_φ) + X·(Ẋ_θ × X_φ) + X·(X_θ × Ẋ_φ)] / sin θₖ`.
+    pub fn volume_derivative(&self, rate: &Surface, transform: &SphericalTransform) -> f64 {
+        let d = self.position.each_ref().map(|c| transform.derivatives(c));
+        let r = rate.position.each_ref().map(|c| transform.derivatives(c));
+        let grid = transform.grid();
+        let pick = |g: &[crate::sht::GridDerivatives; 3], k: usize| -> [Vec3; 3] {
+            [
+                [g[0].value[k], g[1].value[k], g[2].value[k]],
+                [g[0].d_theta[k], g[1].d_theta[k], g[2].d_theta[k]],
+                [g[0].d_phi[k], g[1].d_phi[k], g[2].d_phi[k]],
+            ]
+        };
+        let sum: f64 = (0..grid.len())
+            .map(|k| {
+                let i = k / grid.n_phi();
+                let [x, xt, xp] = pick(&d, k);
+                let [v, vt, vp] = pick(&r, k);
+                let triple = dot(v, cross(xt, xp)) + dot(x, cross(vt, xp)) + dot(x, cross(xt, vp));
+                grid.sphere_weight(i) / grid.sin_theta[i] * triple
+            })
+            .sum();
+        sum / 3.0
+    }
+
     pub fn geometry(&self, transform: &SphericalTransform) -> Geometry {
         let d = self.position.each_ref().map(|c| transform.derivatives(c));
         let grid = transform.grid();

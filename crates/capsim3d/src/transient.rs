@@ -30,7 +30,9 @@ pub struct RunOptions {
     pub window: f64,
     /// Burst when the largest principal stretch exceeds this (default 4).
     pub burst_stretch: f64,
-    /// Absolute local error tolerance of a step, units d (default 1e-7).
+    /// Absolute local error tolerance of a step, units d (default 1e-8: with the volume
+    /// correction the volume then drifts by 3.4e-7 to the steady tank-treading shape at
+    /// Ca_G = 0.3, p = 12, by 1.4e-6 at 1e-7).
     pub atol: f64,
     /// The run fails when |V − V₀|/V₀ exceeds this (default 1e-3).
     pub max_volume_drift: f64,
@@ -40,6 +42,11 @@ pub struct RunOptions {
     pub deadline: Deadline,
     /// Keep the surface every this much time (units 1/G) in [`RunResult::frames`].
     pub frame_interval: Option<f64>,
+    /// Remove the velocity's discretisation flux from the rate
+    /// ([`Capsule::volume_preserving_rate`], default true): the volume is then conserved to
+    /// the time integration's accuracy instead of drifting with the truncation of the
+    /// velocity to degree p.
+    pub volume_correction: bool,
 }
 
 impl Default for RunOptions {
@@ -50,11 +57,12 @@ impl Default for RunOptions {
             shape_tol: 1e-5,
             window: 2.0,
             burst_stretch: 4.0,
-            atol: 1e-7,
+            atol: 1e-8,
             max_volume_drift: 1e-3,
             max_steps: 200_000,
             deadline: Deadline::none(),
             frame_interval: None,
+            volume_correction: true,
         }
     }
 }
@@ -208,7 +216,13 @@ pub fn run(
     let reference_geometry = capsule.reference().geometry(capsule.transform());
     let reference = (reference_geometry.volume(), reference_geometry.area());
     let rate = |y: &[f64]| -> (Vec<f64>, Velocity) {
-        let (dx, v) = capsule.rate(&Surface::from_vector(p, y));
+        let surface = Surface::from_vector(p, y);
+        let (dx, v) = if options.volume_correction {
+            let (dx, v, _) = capsule.volume_preserving_rate(&surface);
+            (dx, v)
+        } else {
+            capsule.rate(&surface)
+        };
         (dx.to_vector(), v)
     };
     let f = |y: &[f64]| rate(y).0;
