@@ -8,11 +8,11 @@ use super::run::{csv_columns, progress_bar};
 use super::InputError;
 use anyhow::Result;
 use capsim::solve::budget::Deadline;
-use capsim3d::capsule::{Capsule, Clustering, ReferenceShape, Resolution};
+use capsim3d::capsule::{Capsule, ReferenceShape};
 use capsim3d::fold::{fold, FoldOptions};
 use capsim3d::mesh::{section, surface_mesh};
 use capsim3d::observables::axial_semi_axes;
-use capsim3d::problem::{FlowSpec, Problem3d};
+use capsim3d::problem::{FlowSpec, Keywords3d, Problem3d};
 use capsim3d::sht::SphericalTransform;
 use capsim3d::steady::{steady_state, SteadyOptions};
 use capsim3d::surface::Surface;
@@ -232,134 +232,29 @@ struct Resolved {
 const STEADY_START: f64 = 1e-2;
 
 fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
-    let flow = match (
-        args.velocity_gradient
+    let keywords = Keywords3d {
+        flow: args.flow.clone().or(file.flow.clone()),
+        velocity_gradient: args
+            .velocity_gradient
             .clone()
             .or(file.velocity_gradient.clone()),
-        args.flow.clone().or(file.flow.clone()),
-    ) {
-        (Some(_), Some(name)) => {
-            return Err(refuse(
-                "velocity_gradient",
-                "(given)",
-                &format!("either a flow or a velocity_gradient, not both (flow = {name})"),
-            ))
-        }
-        (Some(g), None) if g.len() == 9 => {
-            FlowSpec::Gradient([[g[0], g[1], g[2]], [g[3], g[4], g[5]], [g[6], g[7], g[8]]])
-        }
-        (Some(g), None) => {
-            return Err(refuse(
-                "velocity_gradient",
-                format!("{g:?}"),
-                "nine numbers, row by row",
-            ))
-        }
-        (None, name) => FlowSpec::named(name.as_deref().unwrap_or("shear"))
-            .map_err(|e| InputError(e.to_string()))?,
+        ca: args.ca.or(file.ca),
+        ca_g: args.ca_g.or(file.ca_g),
+        law: args.law.clone().or(file.law.clone()),
+        psi: args.psi.or(file.psi),
+        skalak_c: args.skalak_c.or(file.skalak_c),
+        shape: args.shape.clone().or(file.shape.clone()),
+        aspect: args.aspect.or(file.aspect),
+        axis: args.axis.clone().or(file.axis.clone()),
+        degree: args.degree.or(file.degree),
+        dealiasing_degree: args.dealiasing_degree.or(file.dealiasing_degree),
+        quadrature_degree: args.quadrature_degree.or(file.quadrature_degree),
+        label_clustering: args.label_clustering.or(file.label_clustering),
+        label_axis: args.label_axis.clone().or(file.label_axis.clone()),
     };
-    let capillary_number = match (args.ca.or(file.ca), args.ca_g.or(file.ca_g)) {
-        (Some(_), Some(g)) => {
-            return Err(refuse(
-                "ca_g",
-                g,
-                "either ca (Ω = μGd/E_s) or ca_g (= 3Ω), not both",
-            ))
-        }
-        (Some(ca), None) => ca,
-        (None, Some(g)) => g / 3.0,
-        (None, None) => 0.1,
-    };
-    let law = capsim::keywords::law_spec(
-        args.law.as_deref().or(file.law.as_deref()),
-        args.psi.or(file.psi),
-        args.skalak_c.or(file.skalak_c),
-    )?;
-    let shape = match args
-        .shape
-        .as_deref()
-        .or(file.shape.as_deref())
-        .unwrap_or("sphere")
-    {
-        "sphere" => {
-            if let Some(a) = args.aspect.or(file.aspect) {
-                return Err(refuse(
-                    "aspect",
-                    a,
-                    "no aspect for shape sphere (give shape = spheroid)",
-                ));
-            }
-            if let Some(axis) = args.axis.clone().or(file.axis.clone()) {
-                return Err(refuse(
-                    "axis",
-                    format!("{axis:?}"),
-                    "no axis for shape sphere (give shape = spheroid)",
-                ));
-            }
-            ReferenceShape::Sphere
-        }
-        "spheroid" => {
-            let axis = args
-                .axis
-                .clone()
-                .or(file.axis.clone())
-                .unwrap_or(vec![1.0, 0.0, 0.0]);
-            if axis.len() != 3 {
-                return Err(refuse("axis", format!("{axis:?}"), "three numbers x,y,z"));
-            }
-            let aspect = args
-                .aspect
-                .or(file.aspect)
-                .ok_or_else(|| refuse("aspect", "(missing)", "the spheroid's a/b in [0.1, 10]"))?;
-            ReferenceShape::Spheroid {
-                aspect,
-                axis: [axis[0], axis[1], axis[2]],
-            }
-        }
-        other => return Err(refuse("shape", other, "sphere or spheroid")),
-    };
-    let degree = args.degree.or(file.degree).unwrap_or(12);
-    let mut resolution = Resolution::new(degree);
-    if let Some(d) = args.dealiasing_degree.or(file.dealiasing_degree) {
-        resolution.dealiasing_degree = d;
-    }
-    if let Some(q) = args.quadrature_degree.or(file.quadrature_degree) {
-        resolution.quadrature_degree = q;
-    }
-    let label_axis = args.label_axis.clone().or(file.label_axis.clone());
-    match (args.label_clustering.or(file.label_clustering), label_axis) {
-        (Some(alpha), axis) => {
-            let axis = axis.unwrap_or(vec![1.0, 0.0, 0.0]);
-            if axis.len() != 3 {
-                return Err(refuse(
-                    "label_axis",
-                    format!("{axis:?}"),
-                    "three numbers x,y,z",
-                ));
-            }
-            resolution.clustering = Some(Clustering {
-                axis: [axis[0], axis[1], axis[2]],
-                alpha,
-            });
-        }
-        (None, Some(axis)) => {
-            return Err(refuse(
-                "label_axis",
-                format!("{axis:?}"),
-                "--label-clustering too (the axis is its)",
-            ));
-        }
-        (None, None) => {}
-    }
+    let problem = keywords.resolve().map_err(|e| InputError(e.to_string()))?;
     let fold = args.fold || file.fold.unwrap_or(false);
     let steady = fold || args.steady || file.steady.unwrap_or(false);
-    let problem = Problem3d {
-        law,
-        shape,
-        flow,
-        capillary_number,
-        resolution,
-    };
     let defaults = RunOptions::default();
     let options = RunOptions {
         t_max: positive("t_max", args.t_max.or(file.t_max), defaults.t_max)?,
@@ -404,16 +299,10 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
     }
     let max_seconds = capsim::keywords::max_seconds(args.max_seconds.or(file.max_seconds))?;
     let newton = if steady {
-        let gradient = problem
-            .flow
-            .flow()
-            .map_err(|e| InputError(e.to_string()))?
-            .gradient;
-        let vorticity = (0..3)
-            .flat_map(|i| (0..3).map(move |j| (i, j)))
-            .map(|(i, j)| (gradient[i][j] - gradient[j][i]).abs())
-            .fold(0.0, f64::max);
-        if vorticity > 1e-12 {
+        let extensional = problem
+            .is_extensional()
+            .map_err(|e| InputError(e.to_string()))?;
+        if !extensional {
             let field = if fold { "fold" } else { "steady" };
             return Err(refuse(field, "true", &format!("an extensional flow (a symmetric velocity gradient): flow {} has vorticity, its capsule tank-treads (run the transient)", problem.flow.name())));
         }

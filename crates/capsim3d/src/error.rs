@@ -11,7 +11,7 @@ pub enum Error3d {
         /// Its value, printed.
         value: String,
         /// The accepted range.
-        expected: &'static str,
+        expected: String,
     },
     /// A membrane law refused by capsim (its message names the parameter).
     #[error("{0}")]
@@ -23,12 +23,12 @@ impl Error3d {
     pub fn invalid(
         field: &'static str,
         value: impl std::fmt::Display,
-        expected: &'static str,
+        expected: impl Into<String>,
     ) -> Self {
         Error3d::Invalid {
             field,
             value: value.to_string(),
-            expected,
+            expected: expected.into(),
         }
     }
 }

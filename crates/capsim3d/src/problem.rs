@@ -1,7 +1,8 @@
 //! The 3D problem as the user states it, resolved into a [`Capsule`]: one specification for
-//! the command line, its TOML file and (later) Python.
+//! the command line, its TOML file and Python ([`Keywords3d`]: the same names, the same
+//! checks, the same messages).
 
-use crate::capsule::{Capsule, ReferenceShape, Resolution};
+use crate::capsule::{Capsule, Clustering, ReferenceShape, Resolution};
 use crate::error::Error3d;
 use crate::flow::LinearFlow;
 use capsim::problem::LawSpec;
@@ -88,5 +89,165 @@ impl Problem3d {
             self.capillary_number,
             self.resolution,
         )
+    }
+}
+
+impl Problem3d {
+    /// True when the flow has no vorticity (a symmetric gradient): the membrane can be at rest,
+    /// so steady shapes and folds are defined (`steady`, `fold`).
+    pub fn is_extensional(&self) -> Result<bool, Error3d> {
+        let g = self.flow.flow()?.gradient;
+        let vorticity = (0..3)
+            .flat_map(|i| (0..3).map(move |j| (i, j)))
+            .map(|(i, j)| (g[i][j] - g[j][i]).abs())
+            .fold(0.0, f64::max);
+        Ok(vorticity <= 1e-12)
+    }
+}
+
+/// The problem's keywords, each optional (the defaults: simple shear, Ca_G = 0.3, neo-Hookean,
+/// a sphere, p = 12), as `capsim run3d`'s flags and TOML keys and `capsim.Problem3d`'s
+/// arguments. A keyword that does not belong with the others is refused, not ignored.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Keywords3d {
+    pub flow: Option<String>,
+    /// Nine numbers, row by row.
+    pub velocity_gradient: Option<Vec<f64>>,
+    /// Ω = μGd/E_s.
+    pub ca: Option<f64>,
+    /// Ca_G = μγ̇a/G_s = 3Ω.
+    pub ca_g: Option<f64>,
+    pub law: Option<String>,
+    pub psi: Option<f64>,
+    pub skalak_c: Option<f64>,
+    /// "sphere" or "spheroid".
+    pub shape: Option<String>,
+    pub aspect: Option<f64>,
+    pub axis: Option<Vec<f64>>,
+    pub degree: Option<usize>,
+    pub dealiasing_degree: Option<usize>,
+    pub quadrature_degree: Option<usize>,
+    pub label_clustering: Option<f64>,
+    pub label_axis: Option<Vec<f64>>,
+}
+
+/// Default Ca_G = μγ̇a/G_s.
+pub const DEFAULT_CA_G: f64 = 0.3;
+
+/// Default spherical-harmonic degree p.
+pub const DEFAULT_DEGREE: usize = 12;
+
+fn three(field: &'static str, v: &[f64]) -> Result<[f64; 3], Error3d> {
+    match v {
+        [a, b, c] => Ok([*a, *b, *c]),
+        _ => Err(Error3d::invalid(
+            field,
+            format!("{v:?}"),
+            "three numbers x,y,z",
+        )),
+    }
+}
+
+impl Keywords3d {
+    fn flow_spec(&self) -> Result<FlowSpec, Error3d> {
+        match (&self.velocity_gradient, &self.flow) {
+            (Some(_), Some(name)) => Err(Error3d::invalid(
+                "velocity_gradient",
+                "(given)",
+                format!("either a flow or a velocity_gradient, not both (flow = {name})"),
+            )),
+            (Some(g), None) if g.len() == 9 => Ok(FlowSpec::Gradient([
+                [g[0], g[1], g[2]],
+                [g[3], g[4], g[5]],
+                [g[6], g[7], g[8]],
+            ])),
+            (Some(g), None) => Err(Error3d::invalid(
+                "velocity_gradient",
+                format!("{g:?}"),
+                "nine numbers, row by row",
+            )),
+            (None, name) => FlowSpec::named(name.as_deref().unwrap_or("shear")),
+        }
+    }
+
+    fn capillary_number(&self) -> Result<f64, Error3d> {
+        match (self.ca, self.ca_g) {
+            (Some(_), Some(g)) => Err(Error3d::invalid(
+                "ca_g",
+                g,
+                "either ca (Ω = μGd/E_s) or ca_g (= 3Ω), not both",
+            )),
+            (Some(ca), None) => Ok(ca),
+            (None, Some(g)) => Ok(g / 3.0),
+            (None, None) => Ok(DEFAULT_CA_G / 3.0),
+        }
+    }
+
+    fn reference_shape(&self) -> Result<ReferenceShape, Error3d> {
+        match self.shape.as_deref().unwrap_or("sphere") {
+            "sphere" => {
+                if let Some(a) = self.aspect {
+                    return Err(Error3d::invalid(
+                        "aspect",
+                        a,
+                        "no aspect for shape sphere (give shape = spheroid)",
+                    ));
+                }
+                if let Some(axis) = &self.axis {
+                    return Err(Error3d::invalid(
+                        "axis",
+                        format!("{axis:?}"),
+                        "no axis for shape sphere (give shape = spheroid)",
+                    ));
+                }
+                Ok(ReferenceShape::Sphere)
+            }
+            "spheroid" => {
+                let axis = three("axis", self.axis.as_deref().unwrap_or(&[1.0, 0.0, 0.0]))?;
+                let aspect = self.aspect.ok_or_else(|| {
+                    Error3d::invalid("aspect", "(missing)", "the spheroid's a/b in [0.1, 10]")
+                })?;
+                Ok(ReferenceShape::Spheroid { aspect, axis })
+            }
+            other => Err(Error3d::invalid("shape", other, "sphere or spheroid")),
+        }
+    }
+
+    fn resolution(&self) -> Result<Resolution, Error3d> {
+        let mut resolution = Resolution::new(self.degree.unwrap_or(DEFAULT_DEGREE));
+        if let Some(d) = self.dealiasing_degree {
+            resolution.dealiasing_degree = d;
+        }
+        if let Some(q) = self.quadrature_degree {
+            resolution.quadrature_degree = q;
+        }
+        match (self.label_clustering, &self.label_axis) {
+            (Some(alpha), axis) => {
+                let axis = three("label_axis", axis.as_deref().unwrap_or(&[1.0, 0.0, 0.0]))?;
+                resolution.clustering = Some(Clustering { axis, alpha });
+            }
+            (None, Some(axis)) => {
+                return Err(Error3d::invalid(
+                    "label_axis",
+                    format!("{axis:?}"),
+                    "--label-clustering too (the axis is its)",
+                ))
+            }
+            (None, None) => {}
+        }
+        Ok(resolution)
+    }
+
+    /// The problem (its capsule is checked by [`Problem3d::build`]).
+    pub fn resolve(&self) -> Result<Problem3d, Error3d> {
+        let law = capsim::keywords::law_spec(self.law.as_deref(), self.psi, self.skalak_c)
+            .map_err(|e| Error3d::Law(e.to_string()))?;
+        Ok(Problem3d {
+            law,
+            shape: self.reference_shape()?,
+            flow: self.flow_spec()?,
+            capillary_number: self.capillary_number()?,
+            resolution: self.resolution()?,
+        })
     }
 }

@@ -1,0 +1,74 @@
+//! The convergence study of the neo-Hookean sphere in simple shear (issue 13, item 7): D₁₂ and
+//! θ/π of the steady tank-treading shape at Ca_G = μγ̇a/G_s = 0.15, 0.3, 0.6 in the degree p
+//! and in the time step (the RKC step's absolute tolerance), a truth by self-convergence:
+//! the finer values must agree with each other better than the coarser, and the coarsest
+//! within the stated bounds. About 15 minutes on two cores:
+//! `cargo test --release -p capsim3d --test shear_convergence -- --ignored --nocapture`.
+
+use capsim::membrane::Mooney;
+use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+use capsim3d::flow::LinearFlow;
+use capsim3d::transient::{run, RunOptions, Status};
+
+/// (D₁₂, θ/π, volume drift) at the end of a run from rest to the steady tank-treading shape.
+fn steady(ca_g: f64, p: usize, atol: f64) -> (f64, f64, f64) {
+    let law = Box::new(Mooney::new(0.0).unwrap());
+    let flow = LinearFlow::simple_shear();
+    let capsule = Capsule::new(
+        ReferenceShape::Sphere,
+        law,
+        flow,
+        ca_g / 3.0,
+        Resolution::new(p),
+    )
+    .unwrap();
+    let options = RunOptions {
+        t_max: 60.0,
+        atol,
+        ..RunOptions::default()
+    };
+    let result = run(&capsule, &options, &mut |_| {});
+    assert_eq!(
+        result.status,
+        Status::Steady,
+        "Ca_G = {ca_g}, p = {p}: {}",
+        result.reason
+    );
+    let last = result.history.last().unwrap();
+    let row = (
+        last.deformation,
+        last.inclination / std::f64::consts::PI,
+        last.volume_drift,
+    );
+    eprintln!(
+        "Ca_G = {ca_g}, p = {p}, atol = {atol:e}: D12, θ/π, drift = {row:?}, t = {:.2}",
+        last.t
+    );
+    row
+}
+
+#[test]
+#[ignore = "convergence study, about 15 minutes: cargo test --release -p capsim3d --test shear_convergence -- --ignored --nocapture"]
+fn d12_and_the_inclination_converge_in_the_degree_and_the_time_step() {
+    for (ca_g, bound) in [(0.15, 2e-4), (0.3, 2e-4), (0.6, 1e-3)] {
+        let coarse = steady(ca_g, 12, 1e-8);
+        let fine = steady(ca_g, 16, 1e-8);
+        let (dd, dt) = ((coarse.0 - fine.0).abs(), (coarse.1 - fine.1).abs());
+        assert!(
+            dd < bound && dt < bound,
+            "Ca_G = {ca_g}: p 12 → 16 moves D12 {dd:e}, θ/π {dt:e}"
+        );
+        assert!(
+            fine.2.abs() < 1e-6,
+            "Ca_G = {ca_g}, p = 16: volume drift {:e}",
+            fine.2
+        );
+    }
+    // The time step at p = 12, Ca_G = 0.3: atol 1e-8 → 1e-9 moves D12 and θ/π by less than the
+    // stopping rule's 1e-5 (the shape's spread over the window).
+    let (a, b) = (steady(0.3, 12, 1e-8), steady(0.3, 12, 1e-9));
+    assert!(
+        (a.0 - b.0).abs() < 1e-5 && (a.1 - b.1).abs() < 1e-5,
+        "{a:?} {b:?}"
+    );
+}
