@@ -14,7 +14,7 @@ use capsim3d::mesh::{section, surface_mesh};
 use capsim3d::observables::axial_semi_axes;
 use capsim3d::problem::{FlowSpec, Keywords3d, Problem3d};
 use capsim3d::sht::SphericalTransform;
-use capsim3d::steady::{steady_state, SteadyOptions};
+use capsim3d::steady::{steady_state, SteadyOptions, TRANSIENT_HANDOVER};
 use capsim3d::surface::Surface;
 use capsim3d::transient::{observe_state, run, RunOptions, RunResult, Status};
 use capsim3d::vector::dot;
@@ -208,12 +208,8 @@ fn read_file(path: &Option<PathBuf>) -> Result<Run3dFile, InputError> {
 }
 
 /// A positive finite setting (flag over file over default).
-fn positive(field: &str, value: Option<f64>, default: f64) -> Result<f64, InputError> {
-    match value {
-        None => Ok(default),
-        Some(v) if v.is_finite() && v > 0.0 => Ok(v),
-        Some(v) => Err(refuse(field, v, "a finite number > 0")),
-    }
+fn positive(field: &'static str, value: Option<f64>, default: f64) -> Result<f64, InputError> {
+    capsim3d::error::positive(field, value, default).map_err(|e| InputError(e.to_string()))
 }
 
 /// What the flags over the file resolve to.
@@ -227,9 +223,6 @@ struct Resolved {
     fold: Option<FoldOptions>,
     max_seconds: f64,
 }
-
-/// The normal speed at which `--steady` hands the transient's shape to Newton.
-const STEADY_START: f64 = 1e-2;
 
 fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
     let keywords = Keywords3d {
@@ -259,7 +252,7 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
     let options = RunOptions {
         t_max: positive("t_max", args.t_max.or(file.t_max), defaults.t_max)?,
         tol: if steady {
-            STEADY_START
+            TRANSIENT_HANDOVER
         } else {
             positive("tol", args.tol.or(file.tol), defaults.tol)?
         },
@@ -451,7 +444,7 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
             "converged": solved.converged, "speeds": solved.speeds, "volume_multiplier": solved.volume_multiplier,
             "gauge_multipliers": solved.gauge_multipliers, "evaluations": solved.evaluations,
             "tol": newton.tol, "forcing": newton.forcing, "max_multiplier": newton.max_multiplier,
-            "start": format!("the transient's shape once max |v·n| < {STEADY_START}"),
+            "start": format!("the transient's shape once max |v·n| < {TRANSIENT_HANDOVER}"),
         });
     }
     if let (Some(found), Some(f)) = (&fold_result, &fold_options) {

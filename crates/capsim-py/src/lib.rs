@@ -10,6 +10,7 @@
 mod compute;
 mod fit;
 mod problem;
+mod problem3d;
 mod results;
 
 use pyo3::prelude::*;
@@ -23,6 +24,10 @@ fn _capsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<results::Branch>()?;
     m.add_class::<results::Critical>()?;
     m.add_class::<fit::Fit>()?;
+    m.add_class::<problem3d::Problem3d>()?;
+    m.add_class::<problem3d::Run3d>()?;
+    m.add_class::<problem3d::Steady3d>()?;
+    m.add_class::<problem3d::Fold3d>()?;
     m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("__commit__", env!("CAPSIM_COMMIT"))?;

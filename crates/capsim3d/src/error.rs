@@ -32,3 +32,13 @@ impl Error3d {
         }
     }
 }
+
+/// A positive finite setting: `value` when given and valid, else `default`; refused naming
+/// `field` otherwise (the command line's and Python's options alike).
+pub fn positive(field: &'static str, value: Option<f64>, default: f64) -> Result<f64, Error3d> {
+    match value {
+        None => Ok(default),
+        Some(v) if v.is_finite() && v > 0.0 => Ok(v),
+        Some(v) => Err(Error3d::invalid(field, v, "a finite number > 0")),
+    }
+}

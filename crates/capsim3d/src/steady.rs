@@ -17,6 +17,12 @@ use crate::surface::Surface;
 use crate::vector::{cross, dot, mat_vec, norm, sub, Vec3};
 use capsim::solve::budget::Deadline;
 
+/// The largest normal speed |v·n| (units Gd) at which a transient from rest hands its shape
+/// to Newton (`run3d --steady`, `capsim.Problem3d.steady`): close enough for quadratic
+/// convergence, long before the transient's own slow approach (or its departure from an
+/// unstable state).
+pub const TRANSIENT_HANDOVER: f64 = 1e-2;
+
 /// Options of the steady solve.
 #[derive(Debug, Clone, Copy)]
 pub struct SteadyOptions {

@@ -18,8 +18,12 @@ from ._capsim import (  # noqa: F401
     Branch,
     Critical,
     Fit,
+    Fold3d,
     Problem,
+    Problem3d,
+    Run3d,
     State,
+    Steady3d,
     SteadyState,
     Transient,
     __commit__,
@@ -30,6 +34,10 @@ from .sweep import sweep  # noqa: F401
 
 __all__ = [
     "Problem",
+    "Problem3d",
+    "Run3d",
+    "Steady3d",
+    "Fold3d",
     "State",
     "SteadyState",
     "Transient",

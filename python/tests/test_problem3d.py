@@ -1,0 +1,98 @@
+"""capsim.Problem3d against the command line and against independent truths: the same inputs
+give the numbers of `capsim run3d` (transient, steady shape, fold), bad keywords raise
+ValueError with the command line's message, and the steady shape in uniaxial extension is the
+axisymmetric solver's (`capsim steady --nodes 48 --ca 0.02`: D = 0.2390687)."""
+
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import capsim
+
+CAPSIM = os.environ.get("CAPSIM_BIN", "target/release/capsim")
+
+
+def run3d(*args, out):
+    cmd = [CAPSIM, "run3d", *args, "--json", "--out", str(out)]
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    return done.returncode, json.loads(done.stdout) if done.stdout else None, done.stderr
+
+
+@pytest.mark.parametrize(
+    "keywords, field",
+    [
+        (dict(degree=1), "degree"),
+        (dict(ca=0.1, ca_g=0.3), "ca_g"),
+        (dict(flow="couette"), "flow"),
+        (dict(velocity_gradient=[1, 0, 0, 0, 1, 0, 0, 0, 1]), "velocity_gradient"),
+        (dict(shape="spheroid"), "aspect"),
+        (dict(label_axis=[1, 0, 0]), "label_axis"),
+        (dict(law="mooney"), "psi"),
+    ],
+)
+def test_bad_keywords_raise_the_clis_message(keywords, field, tmp_path):
+    with pytest.raises(ValueError, match=f"invalid {field} ="):
+        capsim.Problem3d(**keywords)
+
+
+def test_options_are_checked():
+    p = capsim.Problem3d(degree=4)
+    with pytest.raises(ValueError, match="invalid atol ="):
+        p.run(atol=-1)
+    with pytest.raises(ValueError, match="invalid steady ="):
+        p.steady()
+    with pytest.raises(ValueError, match="invalid fold ="):
+        p.fold()
+
+
+def test_the_transient_is_the_clis(tmp_path):
+    p = capsim.Problem3d(ca_g=0.15, degree=6)
+    assert (p.ca_g, p.degree, p.flow) == (0.15, 6, "shear")
+    assert p.ca == pytest.approx(0.05, rel=1e-15)
+    r = p.run(t_max=1.0)
+    code, summary, err = run3d("--ca-g", "0.15", "--degree", "6", "--t-max", "1", out=tmp_path)
+    assert code == 3, err  # unfinished at t_max
+    assert r.status == summary["status"] == "unfinished"
+    assert r.steps == summary["steps"]
+    assert r.deformation_d12[-1] == summary["deformation_d12"]
+    assert r.inclination_over_pi[-1] == summary["inclination_over_pi"]
+    assert r.volume_drift[-1] == summary["volume_drift"]
+    assert list(r.semi_axes) == summary["semi_axes"]
+    assert r.t[0] == 0.0 and r.t[-1] == pytest.approx(1.0, abs=1e-12)
+    assert r.points.shape == (7 * 14, 3)
+    assert r.to_dict()["deformation_d12"] == summary["deformation_d12"]
+
+
+def test_the_steady_shape_in_uniaxial_extension(tmp_path):
+    s = capsim.Problem3d(flow="uniaxial", ca=0.02, degree=8).steady()
+    assert s.converged, s.reason
+    assert s.speeds[-1] < 1e-8
+    # The material points on the axis and the labels' equator: D = (a − b)/(a + b) is 1.5e-3
+    # below the axisymmetric solver's at p = 8 (`tests/steady_extension.rs` has the study).
+    a, b = s.axisymmetric_semi_axes
+    assert (a - b) / (a + b) == pytest.approx(0.2390687, abs=3e-3)
+    # The equivalent ellipsoid is axisymmetric to the grid's departure from the x axis's
+    # symmetry: 4.2e-6 at p = 8.
+    assert s.semi_axes[1] == pytest.approx(s.semi_axes[2], abs=4e-5)
+    code, summary, err = run3d("--flow", "uniaxial", "--ca", "0.02", "--degree", "8",
+                               "--steady", out=tmp_path)
+    assert code == 0, err
+    assert list(s.semi_axes) == summary["semi_axes"]
+    assert s.speeds == summary["newton"]["speeds"]
+
+
+def test_the_fold_is_the_clis(tmp_path):
+    args = dict(flow="planar", law="mooney", psi=1.0, ca=0.05, degree=10, label_clustering=0.3)
+    f = capsim.Problem3d(**args).fold()
+    assert f.converged, f.reason
+    code, summary, err = run3d("--flow", "planar", "--law", "mooney", "--psi", "1", "--ca",
+                               "0.05", "--degree", "10", "--label-clustering", "0.3", "--fold",
+                               out=tmp_path)
+    assert code == 0, err
+    assert f.ca_critical == summary["fold"]["ca_critical"]
+    assert f.ca_g_critical == pytest.approx(3 * f.ca_critical, rel=1e-15)
+    assert np.all(f.ca <= f.ca_critical) and f.ca[f.best] == summary["ca"]
+    assert np.all(np.diff(f.half_length) > 0)
