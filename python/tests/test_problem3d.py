@@ -95,4 +95,6 @@ def test_the_fold_is_the_clis(tmp_path):
     assert f.ca_critical == summary["fold"]["ca_critical"]
     assert f.ca_g_critical == pytest.approx(3 * f.ca_critical, rel=1e-15)
     assert np.all(f.ca <= f.ca_critical) and f.ca[f.best] == summary["ca"]
+    with pytest.raises(ValueError, match="invalid fold_tol ="):
+        capsim.Problem3d(**args).fold(fold_tol=0)
     assert np.all(np.diff(f.half_length) > 0)

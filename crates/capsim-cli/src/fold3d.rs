@@ -10,7 +10,7 @@ use serde_json::json;
 /// The summary's `fold` block: Ω_c (and Ca_G = 3Ω_c) with its error bar at this resolution,
 /// the best solved point, the search's settings.
 pub fn fold_summary(result: &FoldResult, options: &FoldOptions) -> serde_json::Value {
-    let best = result.branch.get(result.best);
+    let best = result.best.and_then(|b| result.branch.get(b));
     let finite = |v: f64| v.is_finite().then_some(v);
     json!({
         "converged": result.converged,

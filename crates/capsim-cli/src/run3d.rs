@@ -403,11 +403,18 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
     pb.finish_and_clear();
     let mut result = result;
     if let Some(found) = &fold_result {
-        if let Some(best) = found.branch.get(found.best) {
+        if let Some(best) = found.best.and_then(|b| found.branch.get(b)) {
+            // Observed at its own Ω (the velocity, hence the normal speed, depends on it).
+            let at_best = Problem3d {
+                capillary_number: best.capillary_number,
+                ..problem.clone()
+            }
+            .build()
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
             let t = result.history.last().map_or(0.0, |h| h.t);
             result
                 .history
-                .push(observe_state(&capsule, &best.surface, t));
+                .push(observe_state(&at_best, &best.surface, t));
             result.surface = best.surface.clone();
         }
         // The shape written is the best solved point: a steady state.
@@ -450,7 +457,7 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
     if let (Some(found), Some(f)) = (&fold_result, &fold_options) {
         summary["fold"] = fold_summary(found, f);
         // The shape reported is the best solved point of the branch, at its own Ω.
-        if let Some(best) = found.branch.get(found.best) {
+        if let Some(best) = found.best.and_then(|b| found.branch.get(b)) {
             summary["ca_start"] = json!(capsule.capillary_number());
             summary["ca"] = json!(best.capillary_number);
             summary["ca_g"] = json!(3.0 * best.capillary_number);
@@ -690,14 +697,21 @@ fn print_summary(s: &serde_json::Value, out: &OutputDir) {
     outln!("  semi-axes           {}", s["semi_axes"]);
     if let Some(fold) = s.get("fold") {
         let f = |key: &str| fold[key].as_f64().unwrap_or(f64::NAN);
-        outln!(
-            "  fold Ω_c (Ca_G)     {:.10} ± {:.1e} ({:.10}), {} points: {}",
-            f("ca_critical"),
-            f("ca_critical_error"),
-            f("ca_g_critical"),
-            fold["points"],
-            fold["reason"].as_str().unwrap_or("")
-        );
+        let reason = fold["reason"].as_str().unwrap_or("");
+        if fold["converged"] == true {
+            outln!(
+                "  fold Ω_c (Ca_G)     {:.10} (+{:.1e}) ({:.10}), {} points: {reason}",
+                f("ca_critical"),
+                f("ca_critical_error"),
+                f("ca_g_critical"),
+                fold["points"]
+            );
+        } else {
+            outln!(
+                "  fold Ω_c            NOT CONVERGED after {} points: {reason}",
+                fold["points"]
+            );
+        }
     }
     outln!("  tank-treading       {}", s["tank_treading_period"]);
     outln!(

@@ -212,8 +212,8 @@ fn the_steady_shape_in_extension_by_newton() {
 
 /// `--fold`: the planar-extension fold of the Mooney ψ' = 1 sphere at p = 10 (labels clustered):
 /// converged, the reported Ω_c at or above every solved point and within its error bar of the
-/// best, the files; the fold's Ω_c converges in p to 0.07168 (p = 16; the library's
-/// `tests/fold.rs` has the study), p = 10 is 1.2e-4 below.
+/// best, the files; the fold's Ω_c converges in p toward 0.0717 (p = 16: 0.0716771, p = 20:
+/// 0.0717071, the README's study), p = 10 is 1.2e-4 below.
 #[test]
 fn the_fold_in_planar_extension() {
     let out = temp_dir("fold");
@@ -247,7 +247,7 @@ fn the_fold_in_planar_extension() {
     assert_eq!(fold["converged"], true, "{fold}");
     let ca_c = fold["ca_critical"].as_f64().unwrap();
     let error = fold["ca_critical_error"].as_f64().unwrap();
-    assert!((ca_c - 0.07168).abs() < 3e-4 && error < 1e-9, "{fold}");
+    assert!((ca_c - 0.0717).abs() < 3e-4 && error < 1e-9, "{fold}");
     assert!((fold["ca_g_critical"].as_f64().unwrap() - 3.0 * ca_c).abs() < 1e-15);
     // The summary's shape is the best solved point, at its own Ω.
     let best = fold["best_solved"]["ca"].as_f64().unwrap();

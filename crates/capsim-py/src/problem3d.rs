@@ -12,9 +12,9 @@ use capsim3d::observables::axial_semi_axes;
 use capsim3d::problem::{FlowSpec, Keywords3d, Problem3d as Spec};
 use capsim3d::steady::{steady_state, SteadyOptions, TRANSIENT_HANDOVER};
 use capsim3d::surface::Surface;
-use capsim3d::transient::{run, RunOptions, RunResult};
+use capsim3d::transient::{run, RunOptions, RunResult, Status};
 use numpy::{PyArray1, PyArrayMethods};
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use serde_json::json;
 
@@ -117,14 +117,19 @@ impl Problem3d {
         )))
     }
 
-    /// The transient to the hand-over speed, for Newton.
-    fn start(&self, deadline: Deadline) -> RunResult {
+    /// The transient to the hand-over speed, for Newton; its failure (or the time limit) as the
+    /// reason.
+    fn start(&self, deadline: Deadline) -> Result<Surface, String> {
         let options = RunOptions {
             tol: TRANSIENT_HANDOVER,
             deadline,
             ..RunOptions::default()
         };
-        run(&self.capsule, &options, &mut |_| {})
+        let result = run(&self.capsule, &options, &mut |_| {});
+        match result.status {
+            Status::Failed => Err(format!("the transient before Newton: {}", result.reason)),
+            _ => Ok(result.surface),
+        }
     }
 }
 
@@ -252,7 +257,8 @@ impl Problem3d {
     }
 
     /// The steady shape in an extensional flow (as `capsim run3d --steady`): the transient to
-    /// max |v·n| < 1e-2, then Newton–Krylov to tol (the shape's speed, default 1e-8).
+    /// max |v·n| < 1e-2, then Newton–Krylov to tol (the shape's speed, default 1e-8). Raises
+    /// RuntimeError when the transient fails first.
     #[pyo3(signature = (*, tol=None, max_seconds=None))]
     fn steady(
         &self,
@@ -269,9 +275,10 @@ impl Problem3d {
             ..d
         };
         let solved = without_gil(py, || {
-            let start = self.start(deadline);
-            steady_state(&self.capsule, &start.surface, &options)
-        })?;
+            self.start(deadline)
+                .map(|start| steady_state(&self.capsule, &start, &options))
+        })?
+        .map_err(PyRuntimeError::new_err)?;
         let geometry = solved.surface.geometry(self.capsule.transform());
         let ellipsoid = capsim3d::observables::EquivalentEllipsoid::of(&geometry);
         let axial = (self.spec.flow == FlowSpec::UniaxialExtension
@@ -291,12 +298,16 @@ impl Problem3d {
     }
 
     /// The fold Ω_c of the steady branch in an extensional flow (as `capsim run3d --fold`):
-    /// continuation from this problem's Ω in the half-length along the stretching axis.
-    #[pyo3(signature = (*, step=None, tol=None, max_seconds=None))]
+    /// continuation from this problem's Ω in the half-length along the stretching axis, in
+    /// steps of fold_step (0.1), converged when Ω_c is within fold_tol (1e-9) of a solved
+    /// point, each point solved by Newton to tol (1e-8). Raises RuntimeError when the
+    /// transient before the first solve fails.
+    #[pyo3(signature = (*, fold_step=None, fold_tol=None, tol=None, max_seconds=None))]
     fn fold(
         &self,
         py: Python<'_>,
-        step: Option<f64>,
+        fold_step: Option<f64>,
+        fold_tol: Option<f64>,
         tol: Option<f64>,
         max_seconds: Option<f64>,
     ) -> PyResult<Fold3d> {
@@ -304,18 +315,20 @@ impl Problem3d {
         let d = FoldOptions::default();
         let deadline = deadline(max_seconds)?;
         let options = FoldOptions {
-            step: positive("step", step, d.step).map_err(value_error)?,
-            tol: positive("tol", tol, d.tol).map_err(value_error)?,
+            step: positive("fold_step", fold_step, d.step).map_err(value_error)?,
+            tol: positive("fold_tol", fold_tol, d.tol).map_err(value_error)?,
             steady: SteadyOptions {
+                tol: positive("tol", tol, d.steady.tol).map_err(value_error)?,
                 deadline,
                 ..d.steady
             },
             ..d
         };
         let found = without_gil(py, || {
-            let start = self.start(deadline);
-            fold(&self.capsule, &start.surface, &options)
-        })?;
+            self.start(deadline)
+                .map(|start| fold(&self.capsule, &start, &options))
+        })?
+        .map_err(PyRuntimeError::new_err)?;
         let column = |f: fn(&capsim3d::fold::BranchPoint) -> f64| {
             PyArray1::from_vec(py, found.branch.iter().map(f).collect()).unbind()
         };
@@ -417,7 +430,8 @@ pub struct Steady3d {
 
 /// The fold of a 3D steady branch: converged, reason, ca_critical (and ca_g_critical = 3Ω_c)
 /// with ca_critical_error (None when not found), the solved points' ca, half_length and
-/// deformation (numpy arrays, in order of the half-length) and the index best of the largest Ω.
+/// deformation (numpy arrays, in order of the half-length) and the index best of the largest Ω
+/// (None when no point was solved).
 #[pyclass(module = "capsim", frozen, get_all)]
 pub struct Fold3d {
     converged: bool,
@@ -428,5 +442,5 @@ pub struct Fold3d {
     ca: Py<PyArray1<f64>>,
     half_length: Py<PyArray1<f64>>,
     deformation: Py<PyArray1<f64>>,
-    best: usize,
+    best: Option<usize>,
 }

@@ -304,7 +304,7 @@ pub fn reproduce(
         figs.push(figures::Figure {
             file: three_d::FIGURE.into(),
             svg: s3.shear_figure()?,
-            caption: "Figure 16 (beyond the paper): D₁₂ and θ/π of spheres in simple shear against Ca_G = μγ̇a/G_s (3D, Table 6), with the small-deformation limits.".into(),
+            caption: "Figure 16 (beyond the paper): D₁₂ and θ/π of spheres in simple shear against Ca_G = μγ̇a/G_s (3D, Table 6: its steady runs), with the small-deformation limits.".into(),
         });
     }
     let commented = |csv: Vec<u8>| -> Vec<u8> {

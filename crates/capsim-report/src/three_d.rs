@@ -218,11 +218,16 @@ impl Study3d {
         })
     }
 
-    /// Figure 16: D₁₂ and θ/π against Ca_G, with the small-deformation limits.
+    /// Figure 16: D₁₂ and θ/π against Ca_G of the steady runs, with the small-deformation
+    /// limits (runs not steady at t_max are in Table 6 only).
     pub fn shear_figure(&self) -> Result<String> {
         let mut curves = Vec::new();
         for (i, name) in SHEAR_LAWS.iter().enumerate() {
-            let rows: Vec<&ShearRow> = self.shear.iter().filter(|r| r.law == *name).collect();
+            let rows: Vec<&ShearRow> = self
+                .shear
+                .iter()
+                .filter(|r| r.law == *name && r.status == "steady")
+                .collect();
             let d = rows.iter().map(|r| (r.ca_g, r.d12)).collect();
             let t = rows
                 .iter()

@@ -287,15 +287,19 @@ impl Capsule {
     /// expansion of the normal and c such that the quadrature's volume does not change along
     /// it ([`Surface::volume_derivative`]). The single layer has no flux, so c is the
     /// discretisation's flux error (the velocity's truncation to degree p: ~1e-5 Gd at p = 12);
-    /// also returned.
+    /// also returned. The velocity returned is corrected too (`v − c n` at the grid points):
+    /// what the surface follows, so that its normal speed is the motion's.
     pub fn volume_preserving_rate(&self, surface: &Surface) -> (Surface, Velocity, f64) {
         let transform = self.transform();
-        let (mut rate, v) = self.rate(surface);
+        let (mut rate, mut v) = self.rate(surface);
         let geometry = surface.geometry(transform);
         let normals: Vec<Vec3> = geometry.points.iter().map(|p| p.normal).collect();
         let normal = Surface::from_grid(transform, &normals);
         let c = surface.volume_derivative(&rate, transform)
             / surface.volume_derivative(&normal, transform);
+        for (u, n) in v.velocity.iter_mut().zip(&normals) {
+            *u = sub(*u, scale(c, *n));
+        }
         for (r, n) in rate.position.iter_mut().zip(&normal.position) {
             for (a, b) in r.cos.iter_mut().zip(&n.cos) {
                 *a -= c * b;

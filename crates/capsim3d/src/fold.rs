@@ -5,8 +5,10 @@
 //! continuation in ℓ with a secant predictor until Ω decreases, then parabolic steps on
 //! Ω(ℓ) toward its vertex, each a converged Newton–Krylov solve. The reported Ω_c is the
 //! vertex of the parabola through the three solved points nearest the top; it is converged
-//! when it lies within `tol` of the largest Ω actually solved (a steady shape exists there,
-//! so Ω_c is at least that: the gap is the error bar at this resolution).
+//! when it lies within `tol` of the largest Ω actually solved. A steady shape exists there (to
+//! Newton's tolerance), so Ω_c is at least that Ω; the gap to the vertex bounds the
+//! interpolation's error near a quadratic top. Neither includes the discretisation's error
+//! (a study in p gives that). An unconverged search reports no Ω_c (NaN).
 
 use crate::capsule::Capsule;
 use crate::observables::EquivalentEllipsoid;
@@ -66,25 +68,31 @@ pub struct FoldResult {
     pub converged: bool,
     /// What happened.
     pub reason: String,
-    /// Ω_c, the vertex of Ω(ℓ) (NaN when the fold was not bracketed).
+    /// Ω_c, the vertex of Ω(ℓ) (NaN unless converged).
     pub capillary_number: f64,
-    /// `|Ω_c − Ω of the best solved point|`: Ω_c lies in [best, best + error] at this resolution.
+    /// The gap `Ω_c − Ω_best` ≥ 0 between the vertex and the best solved point (NaN unless
+    /// converged): Ω_best ≤ Ω_c at this resolution, the vertex Ω_best + gap.
     pub error: f64,
     /// The solved points in order of ℓ.
     pub branch: Vec<BranchPoint>,
-    /// The index in `branch` of the largest Ω solved.
-    pub best: usize,
+    /// The index in `branch` of the largest Ω solved (None when nothing was solved).
+    pub best: Option<usize>,
     /// Velocity evaluations used.
     pub evaluations: usize,
 }
 
-/// The axis of the strain rate's largest eigenvalue (the direction the capsule stretches).
-pub fn stretching_axis(capsule: &Capsule) -> Vec3 {
+/// The axis of the strain rate's largest eigenvalue (the direction the capsule stretches), or
+/// None when that eigenvalue is repeated (biaxial extension: no single axis) or not positive.
+pub fn stretching_axis(capsule: &Capsule) -> Option<Vec3> {
     let e = capsule.flow().strain_rate();
     let matrix = faer::Mat::from_fn(3, 3, |i, j| e[i][j]);
     match matrix.self_adjoint_eigen(faer::Side::Lower) {
         Ok(eigen) => {
-            let u = eigen.U();
+            let (s, u) = (eigen.S(), eigen.U());
+            let scale = s[2].abs().max(s[0].abs());
+            if !(s[2] > 0.0 && s[2] - s[1] > 1e-9 * scale) {
+                return None;
+            }
             let mut axis = [u[(0, 2)], u[(1, 2)], u[(2, 2)]];
             // The sign is a convention: the largest component positive.
             let k = (0..3)
@@ -93,9 +101,9 @@ pub fn stretching_axis(capsule: &Capsule) -> Vec3 {
             if axis[k] < 0.0 {
                 axis = axis.map(|v| -v);
             }
-            axis
+            Some(axis)
         }
-        Err(_) => [1.0, 0.0, 0.0],
+        Err(_) => None,
     }
 }
 
@@ -199,16 +207,15 @@ impl Search<'_> {
         (blend(&near.surface, &other.surface, t), omega)
     }
 
-    fn best(&self) -> usize {
-        (0..self.branch.len())
-            .max_by(|&a, &b| {
-                let (x, y) = (&self.branch[a], &self.branch[b]);
-                x.capillary_number.total_cmp(&y.capillary_number)
-            })
-            .unwrap_or(0)
+    fn best(&self) -> Option<usize> {
+        (0..self.branch.len()).max_by(|&a, &b| {
+            let (x, y) = (&self.branch[a], &self.branch[b]);
+            x.capillary_number.total_cmp(&y.capillary_number)
+        })
     }
 
-    /// Marches in ℓ from the last point until Ω decreases (the top is bracketed).
+    /// Marches in ℓ from the last point until Ω decreases (the top is bracketed); the step is
+    /// halved after a failed solve (given up below step/16) and doubled back after a success.
     fn bracket(&mut self) -> Result<(), String> {
         let mut step = self.options.step;
         loop {
@@ -221,53 +228,50 @@ impl Search<'_> {
             }
             let value = self.branch[n - 1].half_length + step;
             let (guess, omega) = self.predict(value);
-            if let Err(reason) = self.solve(value, &guess, omega) {
-                step *= 0.5;
-                if step < self.options.step / 16.0 {
-                    return Err(reason);
+            match self.solve(value, &guess, omega) {
+                Ok(_) => step = (2.0 * step).min(self.options.step),
+                Err(reason) => {
+                    step *= 0.5;
+                    if step < self.options.step / 16.0 {
+                        return Err(reason);
+                    }
                 }
             }
         }
     }
 
-    /// Parabolic steps toward the vertex of Ω(ℓ).
-    fn refine(&mut self) -> (bool, String, f64, f64) {
-        let mut estimate = f64::NAN;
+    /// Parabolic steps toward the vertex of Ω(ℓ): Ok((Ω_c, gap)) when converged, else the
+    /// reason.
+    fn refine(&mut self) -> Result<(f64, f64, String), String> {
         loop {
-            let best = self.best();
             let n = self.branch.len();
-            if best == 0 || best + 1 == n {
-                return (
-                    false,
-                    "the largest Ω is at an end of the branch: the fold is not bracketed".into(),
-                    f64::NAN,
-                    f64::NAN,
-                );
-            }
+            let best = match self.best() {
+                Some(b) if b > 0 && b + 1 < n => b,
+                _ => {
+                    return Err(
+                        "the largest Ω is at an end of the branch: the fold is not bracketed"
+                            .into(),
+                    )
+                }
+            };
             let triple = [best - 1, best, best + 1]
                 .map(|k| (self.branch[k].half_length, self.branch[k].capillary_number));
             let top = self.branch[best].capillary_number;
             let Some((value, omega)) = vertex(triple) else {
-                return (
-                    false,
-                    "Ω(ℓ) is not concave at its largest solved point".into(),
-                    estimate,
-                    f64::NAN,
-                );
+                return Err("Ω(ℓ) is not concave at its largest solved point".into());
             };
-            estimate = omega;
             let gap = omega - top;
             if gap.abs() <= self.options.tol {
                 let reason = format!(
                     "Ω_c within {gap:.1e} of a solved steady point (tol {:.1e})",
                     self.options.tol
                 );
-                return (true, reason, omega, gap.abs());
+                return Ok((omega, gap.abs(), reason));
             }
             if n >= self.options.max_points {
-                let reason =
-                    format!("{n} points: the vertex is still {gap:.1e} above the best solved Ω");
-                return (false, reason, omega, gap.abs());
+                return Err(format!(
+                    "{n} points: the vertex is still {gap:.1e} above the best solved Ω"
+                ));
             }
             // A vertex on a solved point cannot improve: the parabola is at the solves' noise.
             let spacing = (triple[2].0 - triple[0].0).abs();
@@ -276,13 +280,10 @@ impl Search<'_> {
                 .iter()
                 .any(|b| (b.half_length - value).abs() < 1e-9 * spacing.max(1e-300))
             {
-                let reason = format!("the vertex repeats a solved point, {gap:.1e} above its Ω: the solves' accuracy limits Ω_c");
-                return (false, reason, omega, gap.abs());
+                return Err(format!("the vertex repeats a solved point, {gap:.1e} above its Ω: the solves' accuracy limits Ω_c"));
             }
             let (guess, start) = self.predict(value);
-            if let Err(reason) = self.solve(value, &guess, start) {
-                return (false, reason, omega, gap.abs());
-            }
+            self.solve(value, &guess, start)?;
         }
     }
 }
@@ -290,7 +291,17 @@ impl Search<'_> {
 /// The fold of the steady branch of `capsule` (an extensional flow), starting from the
 /// steady shape at the capsule's Ω found from `start`.
 pub fn fold(capsule: &Capsule, start: &Surface, options: &FoldOptions) -> FoldResult {
-    let axis = stretching_axis(capsule);
+    let Some(axis) = stretching_axis(capsule) else {
+        return FoldResult {
+            converged: false,
+            reason: "the flow has no single stretching axis (its largest strain rate is repeated or not positive)".into(),
+            capillary_number: f64::NAN,
+            error: f64::NAN,
+            branch: vec![],
+            best: None,
+            evaluations: 0,
+        };
+    };
     let mut search = Search {
         capsule,
         axis,
@@ -306,8 +317,9 @@ pub fn fold(capsule: &Capsule, start: &Surface, options: &FoldOptions) -> FoldRe
     } else {
         Err(format!("the first steady solve failed: {}", first.reason))
     };
-    let (converged, reason, capillary_number, error) = match outcome {
-        Ok(()) => search.refine(),
+    let (converged, reason, capillary_number, error) = match outcome.and_then(|()| search.refine())
+    {
+        Ok((omega, gap, reason)) => (true, reason, omega, gap),
         Err(reason) => (false, reason, f64::NAN, f64::NAN),
     };
     FoldResult {

@@ -223,7 +223,8 @@ fn null_space(map: &dyn Fn(Vec3) -> [[f64; 3]; 3]) -> Vec<Vec3> {
 /// What fixes the point on the branch: Ω itself, or (continuation through a fold) the
 /// half-length `ℓ(X) = (3/4π)∫ (X·ê)(ŷ·ê) dΩ_ŷ` along the stretching axis ê, with Ω an unknown.
 /// ℓ is linear in X and is the semi-axis a of an ellipsoid `X = (a ŷ·ê) ê + …` (1 for the
-/// reference sphere); it grows monotonically along the branch, through the fold.
+/// reference sphere with its standard labels; near 1 with clustered labels); it grows
+/// monotonically along the branch, through the fold.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Control {
     /// Ω fixed.

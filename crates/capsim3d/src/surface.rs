@@ -70,8 +70,6 @@ impl Surface {
         self.position[0].degree
     }
 
-    /// The geometry on the grid of `transform` (of degree ≥ p to sample finely: products of
-    /// the geometry are then computed on the finer grid).
     /// The derivative along `rate` of the quadrature's volume
     /// `V(X) = (1/3) Σₖ wₖ X·(X_θ × X_φ) / sin θₖ` (`Geometry::volume`): exact for the quadrature,
     /// `(1/3) Σₖ wₖ [Ẋ·(X_θ × X_φ) + X·(Ẋ_θ × X_φ) + X·(X_θ × Ẋ_φ)] / sin θₖ`.
@@ -98,6 +96,8 @@ impl Surface {
         sum / 3.0
     }
 
+    /// The geometry on the grid of `transform` (of degree ≥ p to sample finely: products of
+    /// the geometry are then computed on the finer grid).
     pub fn geometry(&self, transform: &SphericalTransform) -> Geometry {
         let d = self.position.each_ref().map(|c| transform.derivatives(c));
         let grid = transform.grid();

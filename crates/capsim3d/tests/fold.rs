@@ -1,9 +1,7 @@
 //! The fold of the steady branch in extension (`capsim3d::fold`), against independent truths:
 //! the half-length ℓ of an ellipsoid is its semi-axis (closed form); at a fold no steady shape
-//! exists just above Ω_c and one does just below it (Newton from the fold's shape at fixed Ω);
-//! the fold of the Mooney ψ' = 1 sphere in uniaxial extension against the axisymmetric
-//! solver's (`capsim critical --law mooney --psi 1 --nodes 48`: Ω_c = 0.0381411058, the
-//! resolutions N = 24 / 36 / 48 agreeing to 1e-13).
+//! exists just above Ω_c and one does just below it (Newton from the fold's shape at fixed Ω).
+//! The convergence in p of the planar fold is in the README (a few minutes per degree).
 
 use capsim::membrane::Mooney;
 use capsim3d::capsule::{Capsule, Clustering, ReferenceShape, Resolution};
@@ -46,9 +44,15 @@ fn the_half_length_of_an_ellipsoid_is_its_semi_axis() {
         let l = half_length(&c, &e, axis);
         assert!((l - a).abs() < 1e-14, "{axis:?}: {l}");
     }
-    assert_eq!(stretching_axis(&c), [1.0, 0.0, 0.0]);
+    assert_eq!(stretching_axis(&c), Some([1.0, 0.0, 0.0]));
     let uniaxial = capsule(LinearFlow::uniaxial_extension(), 0.05, 8, 0.0);
-    assert_eq!(stretching_axis(&uniaxial), [1.0, 0.0, 0.0]);
+    assert_eq!(stretching_axis(&uniaxial), Some([1.0, 0.0, 0.0]));
+    // Biaxial extension stretches equally along y and z: no single axis, no fold search.
+    let biaxial = LinearFlow::from_gradient([[-2.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    let b = capsule(biaxial.unwrap(), 0.05, 8, 0.0);
+    assert_eq!(stretching_axis(&b), None);
+    let refused = fold(&b, b.reference(), &FoldOptions::default());
+    assert!(!refused.converged && refused.capillary_number.is_nan() && refused.best.is_none());
 }
 
 /// Planar extension, Mooney ψ' = 1, p = 10, labels clustered toward x by α = 0.3.
@@ -61,7 +65,7 @@ fn no_steady_shape_beyond_the_planar_fold() {
     // Measured 0.0715617 at p = 10 (p = 16: 0.0716771), the vertex 3e-12 above the best point.
     assert!((omega_c - 0.07156).abs() < 1e-4, "{omega_c}");
     assert!(found.error <= 1e-9, "{}", found.error);
-    let best = &found.branch[found.best];
+    let best = &found.branch[found.best.unwrap()];
     assert!(found.branch.iter().all(|b| b.capillary_number <= omega_c));
     assert!(best.capillary_number <= omega_c && omega_c - best.capillary_number <= found.error);
     // Newton at fixed Ω from the fold's shape: converges 1e-4 below Ω_c, not 1e-4 above.
