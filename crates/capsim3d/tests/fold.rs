@@ -22,13 +22,13 @@ fn capsule(flow: LinearFlow, omega: f64, p: usize, alpha: f64) -> Capsule {
 }
 
 /// The fold from the transient's shape at Ω (|v·n| < 1e-2).
-fn fold_of(capsule: &Capsule) -> FoldResult {
-    let options = RunOptions {
+fn fold_of(capsule: &Capsule, options: &FoldOptions) -> FoldResult {
+    let transient = RunOptions {
         tol: 1e-2,
         ..RunOptions::default()
     };
-    let start = run(capsule, &options, &mut |_| {});
-    fold(capsule, &start.surface, &FoldOptions::default())
+    let start = run(capsule, &transient, &mut |_| {});
+    fold(capsule, &start.surface, options)
 }
 
 #[test]
@@ -59,7 +59,7 @@ fn the_half_length_of_an_ellipsoid_is_its_semi_axis() {
 #[test]
 fn no_steady_shape_beyond_the_planar_fold() {
     let c = capsule(LinearFlow::planar_extension(), 0.05, 10, 0.3);
-    let found = fold_of(&c);
+    let found = fold_of(&c, &FoldOptions::default());
     assert!(found.converged, "{}", found.reason);
     let omega_c = found.capillary_number;
     // Measured 0.0715617 at p = 10 (p = 16: 0.0716771), the vertex 3e-12 above the best point.
@@ -89,4 +89,26 @@ fn no_steady_shape_beyond_the_planar_fold() {
         "a steady shape above the fold: {:?}",
         above.speeds
     );
+}
+
+/// The fold of the Mooney ψ' = 1 sphere in uniaxial extension against the axisymmetric
+/// solver's, `capsim critical --law mooney --psi 1 --nodes 48`: Ω_c = 0.0381411058 (N = 24 /
+/// 36 / 48 agree to 1e-13). Newton to a speed of 1e-6: at 1e-8 it stagnates near 2e-7 here
+/// (the hoop-compressed equator's near-neutral modes). Measured at p = 12, α = 0.3:
+/// 0.0381398900 (−1.2e-6), 25 points, 8 minutes.
+#[test]
+#[ignore = "about 8 minutes: cargo test --release -p capsim3d --test fold -- --ignored"]
+fn the_uniaxial_fold_is_the_axisymmetric_solvers() {
+    let c = capsule(LinearFlow::uniaxial_extension(), 0.02, 12, 0.3);
+    let options = FoldOptions {
+        steady: SteadyOptions {
+            tol: 1e-6,
+            ..SteadyOptions::default()
+        },
+        ..FoldOptions::default()
+    };
+    let found = fold_of(&c, &options);
+    assert!(found.converged, "{}", found.reason);
+    let error = found.capillary_number - 0.0381411058;
+    assert!(error.abs() < 1.2e-5, "Ω_c = {}", found.capillary_number);
 }
