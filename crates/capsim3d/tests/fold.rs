@@ -94,12 +94,11 @@ fn no_steady_shape_beyond_the_planar_fold() {
 /// The fold of the Mooney ψ' = 1 sphere in uniaxial extension against the axisymmetric
 /// solver's, `capsim critical --law mooney --psi 1 --nodes 48`: Ω_c = 0.0381411058 (N = 24 /
 /// 36 / 48 agree to 1e-13). Newton to a speed of 1e-6: at 1e-8 it stagnates near 2e-7 here
-/// (the hoop-compressed equator's near-neutral modes). Measured at p = 12, α = 0.3:
-/// 0.0381398900 (−1.2e-6), 25 points, 8 minutes.
-#[test]
-#[ignore = "about 8 minutes: cargo test --release -p capsim3d --test fold -- --ignored"]
-fn the_uniaxial_fold_is_the_axisymmetric_solvers() {
-    let c = capsule(LinearFlow::uniaxial_extension(), 0.02, 12, 0.3);
+/// (the hoop-compressed equator's near-neutral modes). Measured with α = 0.3 at p = 10:
+/// 0.0381393868 (−1.7e-6), 15 points, 1 minute; at p = 12: 0.0381398900 (−1.2e-6), 25
+/// points, 8 minutes (`--ignored`).
+fn uniaxial_fold_error(p: usize) -> f64 {
+    let c = capsule(LinearFlow::uniaxial_extension(), 0.02, p, 0.3);
     let options = FoldOptions {
         steady: SteadyOptions {
             tol: 1e-6,
@@ -108,7 +107,19 @@ fn the_uniaxial_fold_is_the_axisymmetric_solvers() {
         ..FoldOptions::default()
     };
     let found = fold_of(&c, &options);
-    assert!(found.converged, "{}", found.reason);
-    let error = found.capillary_number - 0.0381411058;
-    assert!(error.abs() < 1.2e-5, "Ω_c = {}", found.capillary_number);
+    assert!(found.converged, "p = {p}: {}", found.reason);
+    found.capillary_number - 0.0381411058
+}
+
+#[test]
+fn the_uniaxial_fold_is_the_axisymmetric_solvers() {
+    let error = uniaxial_fold_error(10);
+    assert!(error.abs() < 1.7e-5, "p = 10: {error:e}");
+}
+
+#[test]
+#[ignore = "about 8 minutes: cargo test --release -p capsim3d --test fold -- --ignored"]
+fn the_uniaxial_fold_at_p_12() {
+    let error = uniaxial_fold_error(12);
+    assert!(error.abs() < 1.2e-5, "p = 12: {error:e}");
 }
