@@ -402,7 +402,7 @@ pub fn run_transient_from(
         } else if let Some(filter) = &filter {
             // On the accepted state, after the error estimate: the filter's change is not an
             // error of the step (inside the estimate it collapses the step size).
-            filter.apply(problem, &mut yn);
+            filter.apply(&mut yn);
             (fn_, sn, pn) = rate(problem, &yn);
             evaluations += 1;
         }
@@ -461,21 +461,12 @@ impl PositionFilter {
         }
     }
 
-    /// Filters the positions, then undoes the filter's change of the volume by a uniform
-    /// dilation about the centre: each application removes ~1e-9 of it with the wrinkles'
-    /// modes, which over the 30,000 steps of N = 128 to steady added up to a drift of 3e-5.
-    fn apply(&self, problem: &Problem, y: &mut [f64]) {
+    fn apply(&self, y: &mut [f64]) {
         let m = y.len() / 2;
-        let volume = |y: &[f64]| problem.discretization().volume_and_area(&y[..m], &y[m..]).0;
-        let before = volume(y);
         let x = self.axial.apply(&y[..m]);
         let r = self.radial.apply(&y[m..]);
         y[..m].copy_from_slice(&x);
         y[m..].copy_from_slice(&r);
-        let dilation = (before / volume(y)).cbrt();
-        if dilation.is_finite() {
-            y.iter_mut().for_each(|v| *v *= dilation);
-        }
     }
 }
 
