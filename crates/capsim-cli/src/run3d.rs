@@ -528,7 +528,7 @@ fn summary(
             let (a, b) = axial_semi_axes(&result.surface, [1.0, 0.0, 0.0]);
             json!({"half_length": a, "equatorial_radius": b, "deformation": (a - b) / (a + b)})
         });
-    json!({
+    let mut summary = json!({
         "status": result.status.name(),
         "reason": result.reason,
         "flow": problem.flow.name(),
@@ -571,7 +571,10 @@ fn summary(
             "max_steps": options.max_steps, "vtk_every": options.frame_interval, "max_seconds": max_seconds,
         },
         "provenance": serde_json::to_value(Provenance::current()).unwrap_or_default(),
-    })
+    });
+    // The volume the correction removed: what the drift would have been without it.
+    summary["removed_volume"] = json!(last.removed_volume);
+    summary
 }
 
 fn history_table(result: &RunResult, comments: &[String]) -> Vec<u8> {
@@ -593,6 +596,7 @@ fn history_table(result: &RunResult, comments: &[String]) -> Vec<u8> {
         column("max_stretch", |p| p.max_stretch),
         column("area_change", |p| p.area_change),
         column("volume_drift", |p| p.volume_drift),
+        column("removed_volume", |p| p.removed_volume),
         column("normal_speed", |p| p.normal_speed),
         column("tracer_angle", |p| p.tracer_angle),
     ];

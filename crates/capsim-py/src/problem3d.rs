@@ -348,7 +348,8 @@ impl Problem3d {
 }
 
 /// A 3D transient: status and reason, the history as numpy arrays (t, deformation_d12,
-/// inclination_over_pi, volume_drift, max_tension, max_stretch), the last shape's semi_axes,
+/// inclination_over_pi, volume_drift, removed_volume — the volume the correction took out,
+/// what the drift would have been —, max_tension, max_stretch), the last shape's semi_axes,
 /// the tank-treading period (None before a full turn), steps, and the material points of the
 /// last shape (n × 3).
 #[pyclass(module = "capsim", frozen, get_all)]
@@ -359,6 +360,7 @@ pub struct Run3d {
     deformation_d12: Py<PyArray1<f64>>,
     inclination_over_pi: Py<PyArray1<f64>>,
     volume_drift: Py<PyArray1<f64>>,
+    removed_volume: Py<PyArray1<f64>>,
     max_tension: Py<PyArray1<f64>>,
     max_stretch: Py<PyArray1<f64>>,
     semi_axes: Vec<f64>,
@@ -380,6 +382,7 @@ impl Run3d {
             deformation_d12: column(|p| p.deformation),
             inclination_over_pi: column(|p| p.inclination / std::f64::consts::PI),
             volume_drift: column(|p| p.volume_drift),
+            removed_volume: column(|p| p.removed_volume),
             max_tension: column(|p| p.max_tension),
             max_stretch: column(|p| p.max_stretch),
             semi_axes: h.last().map_or(vec![], |p| p.semi_axes.to_vec()),

@@ -34,7 +34,8 @@ pub struct RunOptions {
     /// correction the volume then drifts by 3.4e-7 to the steady tank-treading shape at
     /// Ca_G = 0.3, p = 12, by 1.4e-6 at 1e-7).
     pub atol: f64,
-    /// The run fails when |V − V₀|/V₀ exceeds this (default 1e-3).
+    /// The run fails when |V − V₀|/V₀ exceeds this, or the volume removed by the correction
+    /// does ([`HistoryPoint::removed_volume`]; default 1e-3).
     pub max_volume_drift: f64,
     /// Most accepted steps (default 200 000).
     pub max_steps: usize,
@@ -91,6 +92,11 @@ pub struct HistoryPoint {
     pub area_change: f64,
     /// Relative volume change V/V₀ − 1.
     pub volume_drift: f64,
+    /// The volume the correction removed so far, relative to V₀ (`∫ c A dt / V₀`, c the
+    /// discretisation's flux per area that [`Capsule::volume_preserving_rate`] takes out):
+    /// what the drift would have been without it, the resolution's measure (0 without the
+    /// correction). The run fails when it passes `max_volume_drift` as the drift would have.
+    pub removed_volume: f64,
     /// Largest |v·n| (the shape's speed), units Gd.
     pub normal_speed: f64,
     /// Largest |v|, units Gd.
@@ -185,6 +191,7 @@ fn observe(
         max_stretch,
         area_change: geometry.area() / reference.1 - 1.0,
         volume_drift: ellipsoid.volume / reference.0 - 1.0,
+        removed_volume: 0.0,
         normal_speed,
         speed,
         tracer_angle: angle,
@@ -215,20 +222,21 @@ pub fn run(
     let p = capsule.transform().degree();
     let reference_geometry = capsule.reference().geometry(capsule.transform());
     let reference = (reference_geometry.volume(), reference_geometry.area());
-    let rate = |y: &[f64]| -> (Vec<f64>, Velocity) {
+    let rate = |y: &[f64]| -> (Vec<f64>, Velocity, f64) {
         let surface = Surface::from_vector(p, y);
-        let (dx, v) = if options.volume_correction {
-            let (dx, v, _) = capsule.volume_preserving_rate(&surface);
-            (dx, v)
+        let (dx, v, c) = if options.volume_correction {
+            capsule.volume_preserving_rate(&surface)
         } else {
-            capsule.rate(&surface)
+            let (dx, v) = capsule.rate(&surface);
+            (dx, v, 0.0)
         };
-        (dx.to_vector(), v)
+        (dx.to_vector(), v, c)
     };
     let f = |y: &[f64]| rate(y).0;
     let mut surface = capsule.start();
     let mut y = surface.to_vector();
-    let (mut f0, mut v0) = rate(&y);
+    let (mut f0, mut v0, mut c0) = rate(&y);
+    let mut removed = 0.0;
     let mut evaluations = 1;
     let mut point = observe(capsule, &surface, &v0, 0.0, reference, 0.0);
     let mut history = vec![point];
@@ -262,7 +270,7 @@ pub fn run(
         }
         let s = stages_for(h, rho).clamp(2, MAX_STAGES);
         let yn = rkc_step(&f, &y, &f0, h, s);
-        let (fn_, vn) = rate(&yn);
+        let (fn_, vn, cn) = rate(&yn);
         evaluations += s;
         let err = local_error(&y, &yn, &f0, &fn_, h, |_| options.atol);
         if !err.is_finite() || err > 1.0 {
@@ -274,9 +282,12 @@ pub fn run(
         t += h;
         steps += 1;
         since_rho += 1;
-        (y, f0, v0) = (yn, fn_, vn);
+        let area = reference.1 * (1.0 + point.area_change);
+        removed += 0.5 * h * (c0 + cn) * area / reference.0;
+        (y, f0, v0, c0) = (yn, fn_, vn, cn);
         surface = Surface::from_vector(p, &y);
         point = observe(capsule, &surface, &v0, t, reference, point.tracer_angle);
+        point.removed_volume = removed;
         history.push(point);
         progress(&point);
         if let Some(at) = next_frame.filter(|&at| t >= at) {
@@ -349,6 +360,15 @@ fn stopping(
             format!(
                 "volume drift {:.2e} beyond {:.1e} at t = {:.4}",
                 point.volume_drift, options.max_volume_drift, point.t
+            ),
+        ));
+    }
+    if point.removed_volume.abs() > options.max_volume_drift {
+        return Some((
+            Status::Failed,
+            format!(
+                "the discretisation's flux removed {:.2e} of the volume, beyond {:.1e}, by t = {:.4}: the resolution is too coarse for this flow",
+                point.removed_volume, options.max_volume_drift, point.t
             ),
         ));
     }

@@ -50,7 +50,8 @@ fn the_volume_derivative_is_exact_for_the_quadrature() {
     );
 }
 
-fn drift(volume_correction: bool) -> f64 {
+/// (drift, removed volume) at t = 5.
+fn drift(volume_correction: bool) -> (f64, f64) {
     let law = Box::new(Mooney::new(0.0).unwrap());
     let flow = LinearFlow::simple_shear();
     let capsule = Capsule::new(ReferenceShape::Sphere, law, flow, 0.2, Resolution::new(8)).unwrap();
@@ -60,14 +61,24 @@ fn drift(volume_correction: bool) -> f64 {
         ..RunOptions::default()
     };
     let result = run(&capsule, &options, &mut |_| {});
-    result.history.last().unwrap().volume_drift
+    let last = result.history.last().unwrap();
+    (last.volume_drift, last.removed_volume)
 }
 
 /// The neo-Hookean sphere in shear at Ca_G = 0.6 (Ω = 0.2), p = 8, t = 5, atol 1e-8: the drift
 /// measured −3.7e-7 corrected (the target 1e-6), −1.64e-4 uncorrected.
 #[test]
 fn the_corrected_rate_conserves_the_volume() {
-    let (with, without) = (drift(true), drift(false));
+    let ((with, removed), (without, none)) = (drift(true), drift(false));
     assert!(with.abs() < 1e-6, "corrected: {with:e}");
-    assert!(without.abs() > 1e-4, "uncorrected: {without:e}");
+    assert!(
+        without.abs() > 1e-4 && none == 0.0,
+        "uncorrected: {without:e}"
+    );
+    // The removed volume is what the uncorrected run lost (measured −1.631e-4 against
+    // −1.637e-4: the runs differ by the correction's own effect on the shape).
+    assert!(
+        (removed - without).abs() < 0.04 * without.abs(),
+        "{removed:e} {without:e}"
+    );
 }
