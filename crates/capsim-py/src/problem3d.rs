@@ -43,43 +43,6 @@ pub struct Problem3d {
     capsule: Capsule,
 }
 
-#[allow(clippy::too_many_arguments)]
-fn keywords(
-    flow: Option<String>,
-    velocity_gradient: Option<Vec<f64>>,
-    ca: Option<f64>,
-    ca_g: Option<f64>,
-    law: Option<String>,
-    psi: Option<f64>,
-    skalak_c: Option<f64>,
-    shape: Option<String>,
-    aspect: Option<f64>,
-    axis: Option<Vec<f64>>,
-    degree: Option<usize>,
-    dealiasing_degree: Option<usize>,
-    quadrature_degree: Option<usize>,
-    label_clustering: Option<f64>,
-    label_axis: Option<Vec<f64>>,
-) -> Keywords3d {
-    Keywords3d {
-        flow,
-        velocity_gradient,
-        ca,
-        ca_g,
-        law,
-        psi,
-        skalak_c,
-        shape,
-        aspect,
-        axis,
-        degree,
-        dealiasing_degree,
-        quadrature_degree,
-        label_clustering,
-        label_axis,
-    }
-}
-
 fn deadline(max_seconds: Option<f64>) -> PyResult<Deadline> {
     let seconds = capsim::keywords::max_seconds(max_seconds)
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
@@ -157,7 +120,7 @@ impl Problem3d {
         label_clustering: Option<f64>,
         label_axis: Option<Vec<f64>>,
     ) -> PyResult<Self> {
-        let spec = keywords(
+        let spec = Keywords3d {
             flow,
             velocity_gradient,
             ca,
@@ -173,7 +136,7 @@ impl Problem3d {
             quadrature_degree,
             label_clustering,
             label_axis,
-        )
+        }
         .resolve()
         .map_err(value_error)?;
         let capsule = spec.build().map_err(value_error)?;
