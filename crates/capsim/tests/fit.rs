@@ -39,7 +39,9 @@ fn the_curve_is_the_steady_branch_up_to_the_fold() {
         worst = worst.max((d - truth).abs());
     }
     println!("largest |D_curve − D_Newton| = {worst:.2e}");
-    assert!(worst < 3e-7, "{worst:e}");
+    // Reached 1.2e-8 (the cubic in chord length; the index-parametrised Fritsch–Carlson
+    // curve gave 2.8e-8 or 6.9e-7 for two step sequences of the same branch).
+    assert!(worst < 1.5e-7, "{worst:e}");
 }
 
 /// SplitMix64 and Box–Muller: reproducible standard normal deviates.

@@ -1,7 +1,8 @@
 //! The steady deformation curve D(Ω) of a problem, from its branch up to the fold, as a
-//! smooth interpolant: the branch points parametrised by their index, Ω and D each by a
-//! monotone cubic (Fritsch–Carlson), inverted for Ω. Near the fold D(Ω) has a square-root
-//! singularity, which the parametrisation by index does not see.
+//! smooth interpolant: the branch points parametrised by the chord length of the curve
+//! (Ω/Ω_scale, D), Ω and D each by the cubic through the four nearest points (fourth order
+//! whatever the continuation's step sequence), Ω inverted by bisection. Near the fold D(Ω)
+//! has a square-root singularity, which the parametrisation by chord length does not see.
 
 use crate::error::CapsimError;
 use crate::problem::Problem;
@@ -10,53 +11,30 @@ use crate::solve::continuation::{trace_branch, ContinuationOptions};
 /// D(Ω) on the stable branch, 0 ≤ Ω ≤ Ω_c.
 #[derive(Debug, Clone)]
 pub struct SteadyCurve {
-    ca: Monotone,
-    deformation: Monotone,
+    /// The chord-length parameter of each point (0 at the origin).
+    chord: Vec<f64>,
+    ca: Vec<f64>,
+    deformation: Vec<f64>,
 }
 
-/// A monotone cubic Hermite interpolant of values at the integers 0, 1, …, n − 1.
-#[derive(Debug, Clone)]
-struct Monotone {
-    values: Vec<f64>,
-    slopes: Vec<f64>,
-}
+/// Ω's scale in the chord length (D ≈ 10 Ω at small deformation: both axes count alike).
+const CA_SCALE: f64 = 0.1;
 
-impl Monotone {
-    /// Fritsch–Carlson slopes: the harmonic mean of the neighbouring secants where they have
-    /// the same sign, 0 at a local extremum, one-sided at the ends.
-    fn new(values: Vec<f64>) -> Self {
-        let n = values.len();
-        let secant: Vec<f64> = values.windows(2).map(|w| w[1] - w[0]).collect();
-        let slopes = (0..n)
-            .map(
-                |k| match (k.checked_sub(1).map(|j| secant[j]), secant.get(k)) {
-                    (None, Some(&s)) | (Some(s), None) => s,
-                    (Some(a), Some(&b)) if a * b > 0.0 => 2.0 * a * b / (a + b),
-                    _ => 0.0,
-                },
-            )
-            .collect();
-        Monotone { values, slopes }
+/// The cubic through the points `(s[j], y[j])`, j < 4, and its derivative at `t` (Lagrange).
+fn cubic(s: &[f64], y: &[f64], t: f64) -> (f64, f64) {
+    let (mut value, mut rate) = (0.0, 0.0);
+    for j in 0..4 {
+        let (mut basis, mut basis_rate) = (1.0, 0.0);
+        for m in (0..4).filter(|&m| m != j) {
+            let denominator = s[j] - s[m];
+            // (b · (t − s_m)/d)' = b'(t − s_m)/d + b/d.
+            basis_rate = (basis_rate * (t - s[m]) + basis) / denominator;
+            basis *= (t - s[m]) / denominator;
+        }
+        value += y[j] * basis;
+        rate += y[j] * basis_rate;
     }
-
-    /// The value and the derivative at the parameter t ∈ [0, n − 1].
-    fn at(&self, t: f64) -> (f64, f64) {
-        let last = self.values.len() - 1;
-        let k = (t.floor() as usize).min(last - 1);
-        let u = t - k as f64;
-        let (y0, y1) = (self.values[k], self.values[k + 1]);
-        let (m0, m1) = (self.slopes[k], self.slopes[k + 1]);
-        let (u2, u3) = (u * u, u * u * u);
-        let value = (2.0 * u3 - 3.0 * u2 + 1.0) * y0
-            + (u3 - 2.0 * u2 + u) * m0
-            + (-2.0 * u3 + 3.0 * u2) * y1
-            + (u3 - u2) * m1;
-        let rate = (6.0 * u2 - 6.0 * u) * y0
-            + (3.0 * u2 - 4.0 * u + 1.0) * m0
-            + (-6.0 * u2 + 6.0 * u) * y1
-            + (3.0 * u2 - 2.0 * u) * m1;
-        (value, rate)
-    }
+    (value, rate)
 }
 
 /// Largest arclength step of the branch behind the curve (the continuation's default is
@@ -94,23 +72,42 @@ impl SteadyCurve {
             .max_by(|a, b| a.1.ca.total_cmp(&b.1.ca))
             .map_or(0, |(k, _)| k);
         let points = &branch.points[..=top];
-        let ca = std::iter::once(0.0)
+        let ca: Vec<f64> = std::iter::once(0.0)
             .chain(points.iter().map(|p| p.ca))
             .collect();
-        let d = std::iter::once(0.0)
+        let d: Vec<f64> = std::iter::once(0.0)
             .chain(points.iter().map(|p| p.deformation))
             .collect();
+        let chord = std::iter::once(0.0)
+            .chain(
+                ca.iter()
+                    .zip(&d)
+                    .collect::<Vec<_>>()
+                    .windows(2)
+                    .scan(0.0, |length, w| {
+                        *length += ((w[1].0 - w[0].0) / CA_SCALE).hypot(w[1].1 - w[0].1);
+                        Some(*length)
+                    }),
+            )
+            .collect();
         Ok(SteadyCurve {
-            ca: Monotone::new(ca),
-            deformation: Monotone::new(d),
+            chord,
+            ca,
+            deformation: d,
         })
+    }
+
+    /// The four points around interval [k, k + 1] (fewer at the ends: the nearest four).
+    fn stencil(&self, k: usize) -> std::ops::Range<usize> {
+        let first = k.saturating_sub(1).min(self.ca.len().saturating_sub(4));
+        first..first + 4
     }
 
     /// Below the branch's first point: the quadratic `D = aΩ + bΩ²` through the origin and
     /// the first two points (D is analytic in Ω there, its error O(Ω³)).
     fn small_deformation(&self, ca: f64) -> (f64, f64) {
-        let (x1, x2) = (self.ca.values[1], self.ca.values[2]);
-        let (y1, y2) = (self.deformation.values[1], self.deformation.values[2]);
+        let (x1, x2) = (self.ca[1], self.ca[2]);
+        let (y1, y2) = (self.deformation[1], self.deformation[2]);
         let b = (y2 / x2 - y1 / x1) / (x2 - x1);
         let a = y1 / x1 - b * x1;
         (a * ca + b * ca * ca, a + 2.0 * b * ca)
@@ -118,7 +115,7 @@ impl SteadyCurve {
 
     /// The largest Ω of the curve (its last branch point, just below the fold Ω_c).
     pub fn ca_max(&self) -> f64 {
-        *self.ca.values.last().unwrap_or(&0.0)
+        *self.ca.last().unwrap_or(&0.0)
     }
 
     /// `(D, dD/dΩ)` at Ω, or None beyond the curve (no stable steady state there).
@@ -126,29 +123,31 @@ impl SteadyCurve {
         if !(0.0..=self.ca_max()).contains(&ca) {
             return None;
         }
-        if ca < self.ca.values[1] {
+        if ca < self.ca[1] {
             return Some(self.small_deformation(ca));
         }
-        let k = self
-            .ca
-            .values
-            .partition_point(|&v| v <= ca)
-            .saturating_sub(1);
-        let last = self.ca.values.len() - 1;
+        let last = self.ca.len() - 1;
+        let k = self.ca.partition_point(|&v| v <= ca).saturating_sub(1);
         let k = k.min(last - 1);
-        // Ω(t) is monotone on [k, k + 1]: bisection, then the values there.
-        let (mut lo, mut hi) = (k as f64, k as f64 + 1.0);
+        // Ω(s_k) ≤ Ω ≤ Ω(s_{k+1}): bisection on the cubic of Ω, then the values there.
+        let points = self.stencil(k);
+        let (s, omega, d) = (
+            &self.chord[points.clone()],
+            &self.ca[points.clone()],
+            &self.deformation[points],
+        );
+        let (mut lo, mut hi) = (self.chord[k], self.chord[k + 1]);
         for _ in 0..60 {
             let mid = 0.5 * (lo + hi);
-            if self.ca.at(mid).0 < ca {
+            if cubic(s, omega, mid).0 < ca {
                 lo = mid;
             } else {
                 hi = mid;
             }
         }
         let t = 0.5 * (lo + hi);
-        let (d, dd) = self.deformation.at(t);
-        let (_, dca) = self.ca.at(t);
-        Some((d, if dca > 0.0 { dd / dca } else { f64::INFINITY }))
+        let (value, dd) = cubic(s, d, t);
+        let (_, dca) = cubic(s, omega, t);
+        Some((value, if dca > 0.0 { dd / dca } else { f64::INFINITY }))
     }
 }
