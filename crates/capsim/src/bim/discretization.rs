@@ -23,7 +23,7 @@
 
 use crate::bim::quadrature::GaussRule;
 use crate::bim::spectral::{coefficient_matrix, evaluation_matrix, node_labels, Matrix, Parity};
-use crate::bim::tables::InterpolationTables;
+use crate::bim::tables::{InterpolationTables, SampleBasis};
 use std::f64::consts::PI;
 
 /// The quadrature parameters of the boundary integral, with their defaults (a
@@ -214,6 +214,10 @@ pub struct Discretization {
     ends_sin_odd: Matrix,
     /// Interpolation rows to every sample (values, label derivatives), built on first use.
     interpolation: [std::sync::OnceLock<InterpolationTables>; 2],
+    /// The quadrature points seen from every node, listed on first use.
+    plan: std::sync::OnceLock<crate::bim::panel::QuadraturePlan>,
+    /// The odd bases at every sample, built on first use.
+    sample_basis: std::sync::OnceLock<SampleBasis>,
     /// The arclength quadrature of the quarter meridian, built on first use.
     arclength: std::sync::OnceLock<ArclengthTable>,
 }
@@ -278,6 +282,8 @@ impl Discretization {
             group_weights,
             coefficients,
             interpolation: Default::default(),
+            sample_basis: Default::default(),
+            plan: Default::default(),
             arclength: Default::default(),
         }
     }
@@ -325,6 +331,17 @@ impl Discretization {
     /// derivatives (d = 1), computed once.
     pub(crate) fn interpolation_tables(&self, d: usize) -> &InterpolationTables {
         self.interpolation[d].get_or_init(|| InterpolationTables::new(self, d))
+    }
+
+    /// The quadrature points seen from every node, listed once.
+    pub(crate) fn quadrature_plan(&self) -> &crate::bim::panel::QuadraturePlan {
+        self.plan
+            .get_or_init(|| crate::bim::panel::QuadraturePlan::new(self))
+    }
+
+    /// The odd-frequency bases at every sample, computed once.
+    pub(crate) fn sample_basis(&self) -> &SampleBasis {
+        self.sample_basis.get_or_init(|| SampleBasis::new(self))
     }
 
     /// The arclength from the pole at the pole, at each node (pole → equator) and at the

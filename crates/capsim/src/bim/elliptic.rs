@@ -108,6 +108,16 @@ pub fn near_singular(m1: f64) -> (f64, f64) {
     (dk + l * ck, 1.0 + m1 * (de + l * ce))
 }
 
+/// `((K, E), (c_K, c_E))` at `m = 1 − m1` for `0 < m1 < NEAR_SINGULAR_M1`: [`near_singular`]
+/// and [`log_coefficients`] from one summation of the series (each equal to its own
+/// function bitwise).
+pub fn near_singular_with_log_coefficients(m1: f64) -> ((f64, f64), (f64, f64)) {
+    debug_assert!(m1 > 1e-100 && m1 < NEAR_SINGULAR_M1);
+    let [ck, dk, ce, de] = series_sums(m1);
+    let l = -0.5 * m1.ln();
+    ((dk + l * ck, 1.0 + m1 * (de + l * ce)), (ck, m1 * ce))
+}
+
 /// [`complete_elliptic_on_branch`] for an m1 carrying derivatives: by the chain rule with
 /// `dK/dm = (E − m₁K)/(2m m₁)`, `dE/dm = (E − K)/(2m)` (DLMF 19.4.1), `dm = −dm₁`. Used on the
 /// closed-form branch only, where m ≥ 0.1 (the form in m₁ keeps its digits as m₁ → 0).

@@ -13,6 +13,7 @@
 
 use crate::bim::discretization::{Discretization, LoadSymmetry, Samples};
 use crate::bim::kernels::{Block, RingKernel, Stokeslet};
+use crate::bim::spectral::Parity;
 use rayon::prelude::*;
 use std::f64::consts::PI;
 
@@ -40,8 +41,11 @@ pub(crate) struct AllSamples {
 impl AllSamples {
     pub(crate) fn of(disc: &Discretization, nodal: [&[f64]; 4], symmetry: LoadSymmetry) -> Self {
         if symmetry == LoadSymmetry::ForeAft && disc.nodes() <= TABULATED_NODES {
-            let sets = [SampleSet::Regular, SampleSet::Singular, SampleSet::Groups];
-            let [regular, singular, groups] = sets.map(|set| tabulated(disc, set, nodal));
+            let on = |set| tabulated(disc, set, nodal);
+            let (singular, (regular, groups)) = rayon::join(
+                || on(SampleSet::Singular),
+                || (on(SampleSet::Regular), on(SampleSet::Groups)),
+            );
             return AllSamples {
                 regular,
                 singular,
@@ -64,37 +68,24 @@ impl AllSamples {
     }
 }
 
-/// Largest resolution whose samples come from the interpolation tables
-/// ([`crate::bim::tables`]) rather than from summing the series at every sample: the tables
-/// cost O(samples · M²) once and 6 · samples · M multiply-adds per evaluation (memory-bound),
-/// the series 8 · samples · M plus two sine–cosine pairs per sample. Measured, one whole
-/// evaluation with tables against series (interleaved, median of 40): 0.84 at N = 16, 0.95 at
-/// 32, 1.09 at 48, 1.18 at 64.
-pub const TABULATED_NODES: usize = 32;
+/// Largest resolution whose samples come from the odd bases tabulated at every sample
+/// ([`crate::bim::tables::SampleBasis`]: 2 · samples · M values, each row applied to three
+/// coefficient vectors) rather than from summing the series with its trigonometric
+/// recurrence at every sample.
+pub const TABULATED_NODES: usize = 128;
 
-/// The samples of a set through the interpolation tables (a fore-aft symmetric density).
+/// The samples of a set through the tabulated bases (a fore-aft symmetric density).
 fn tabulated(disc: &Discretization, set: SampleSet, nodal: [&[f64]; 4]) -> Samples {
     let [x, r, gx, gr] = nodal;
-    let (values, rates) = (disc.interpolation_tables(0), disc.interpolation_tables(1));
-    let axial_rate = rates.apply(set, 0, x);
-    let radial_rate = rates.apply(set, 1, r);
-    let metric: Vec<f64> = axial_rate
-        .iter()
-        .zip(&radial_rate)
-        .map(|(a, b)| (a * a + b * b).sqrt())
-        .collect();
-    let scaled = |g: Vec<f64>| g.iter().zip(&metric).map(|(g, l)| g * l).collect();
-    let (x, fx) = values.apply_to_pair(set, 0, [x, gx]);
-    let (r, fr) = values.apply_to_pair(set, 1, [r, gr]);
-    Samples {
-        x,
-        r,
-        fx: scaled(fx),
-        fr: scaled(fr),
-        metric,
-        axial_rate,
-        radial_rate,
-    }
+    let (a, b) = (
+        disc.coefficients(Parity::CosOdd, x),
+        disc.coefficients(Parity::SinOdd, r),
+    );
+    let (ga, gb) = (
+        disc.coefficients(Parity::CosOdd, gx),
+        disc.coefficients(Parity::SinOdd, gr),
+    );
+    disc.sample_basis().samples(set, [&a, &b, &ga, &gb])
 }
 
 /// One quadrature contribution `weight · block` at sample `q` of a set (the block applied to
@@ -108,21 +99,62 @@ pub(crate) trait Sink {
     }
 }
 
-/// The traversal of the meridian seen from target i at (x0, r0): every quadrature contribution
-/// of the kernel, handed to a sink.
-struct Traversal<'a, K: RingKernel> {
-    kernel: &'a K,
-    disc: &'a Discretization,
-    s: &'a AllSamples,
-    i: usize,
-    x0: f64,
-    r0: f64,
+/// One quadrature point seen from a target: sample `q` of a set with its weight, and the
+/// weight of the log correction when the point lies on a halved panel's half at the target.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Contribution {
+    set: SampleSet,
+    q: usize,
+    weight: f64,
+    log_weight: Option<f64>,
 }
 
-impl<K: RingKernel> Traversal<'_, K> {
-    /// Contribution of the two halved panels p ∈ {i, i+1} touching target i.
-    fn singular_panel(&self, p: usize, sink: &mut impl Sink) {
-        let (disc, s) = (self.disc, &self.s.singular);
+/// The quadrature points seen from every node, in the order the traversal of the hierarchy
+/// visits them: they depend on the labels only, so they are listed once per discretisation.
+#[derive(Debug, Clone)]
+pub(crate) struct QuadraturePlan {
+    targets: Vec<Vec<Contribution>>,
+}
+
+impl QuadraturePlan {
+    /// The plan of `disc`: for each node, the coarsest well-separated groups of the hierarchy,
+    /// level-0 panels near it, the halved singular panels at it.
+    pub(crate) fn new(disc: &Discretization) -> Self {
+        let targets = (0..disc.nodes())
+            .map(|i| {
+                let mut walk = Walk {
+                    disc,
+                    i,
+                    out: Vec::new(),
+                };
+                walk.run();
+                walk.out
+            })
+            .collect();
+        QuadraturePlan { targets }
+    }
+}
+
+/// The walk of the hierarchy seen from target i, listing its contributions.
+struct Walk<'a> {
+    disc: &'a Discretization,
+    i: usize,
+    out: Vec<Contribution>,
+}
+
+impl Walk<'_> {
+    fn push(&mut self, set: SampleSet, q: usize, weight: f64, log_weight: Option<f64>) {
+        self.out.push(Contribution {
+            set,
+            q,
+            weight,
+            log_weight,
+        });
+    }
+
+    /// The two halved panels p ∈ {i, i+1} touching target i.
+    fn singular_panel(&mut self, p: usize) {
+        let disc = self.disc;
         let rule = &disc.singular_rule;
         let n = rule.len();
         let half = 0.5 * disc.panel_length(p);
@@ -131,54 +163,38 @@ impl<K: RingKernel> Traversal<'_, K> {
         for side in 0..2 {
             for j in 0..n {
                 let q = (2 * p + side) * n + j;
-                let (x, r, nrm) = (s.x[q], s.r[q], s.normal(q));
-                let m = self.kernel.block(self.x0, self.r0, x, r, nrm);
-                sink.add(SampleSet::Singular, q, half * rule.weights[j], &m);
-                if side == near_side {
-                    let c = rule.log_correction[if p == self.i { n - 1 - j } else { j }];
-                    let l = self.kernel.log_part(self.x0, self.r0, x, r, nrm);
-                    sink.add_log(SampleSet::Singular, q, half * c, &l);
-                }
+                let log_weight = (side == near_side)
+                    .then(|| half * rule.log_correction[if p == self.i { n - 1 - j } else { j }]);
+                self.push(SampleSet::Singular, q, half * rule.weights[j], log_weight);
             }
         }
     }
 
     /// Plain Gauss over the sample range of a set, weights `w`.
-    fn regular_range(
-        &self,
-        set: SampleSet,
-        w: &[f64],
-        range: std::ops::Range<usize>,
-        sink: &mut impl Sink,
-    ) {
-        let s = self.s.set(set);
+    fn regular_range(&mut self, set: SampleSet, w: &[f64], range: std::ops::Range<usize>) {
         for q in range {
-            let m = self
-                .kernel
-                .block(self.x0, self.r0, s.x[q], s.r[q], s.normal(q));
-            sink.add(set, q, w[q], &m);
+            self.push(set, q, w[q], None);
         }
     }
 
-    /// Adds the panels under group `index` of `level`: the coarsest well-separated groups of
-    /// the hierarchy, level-0 panels near the target, the halved singular panels at it.
-    fn descend(&self, level: usize, index: usize, sink: &mut impl Sink) {
+    /// The panels under group `index` of `level`.
+    fn descend(&mut self, level: usize, index: usize) {
         let disc = self.disc;
         let n = disc.rule.len();
         if level == 0 {
             let p = index;
             if p == self.i || p == self.i + 1 {
-                self.singular_panel(p, sink);
+                self.singular_panel(p);
             } else {
                 let range = p * n..(p + 1) * n;
-                self.regular_range(SampleSet::Regular, &disc.quad_weights, range, sink);
+                self.regular_range(SampleSet::Regular, &disc.quad_weights, range);
             }
             return;
         }
         let g = disc.levels[level - 1][index];
         if g.separated_from(disc.labels()[self.i], disc.options().separation) {
             let range = g.offset..g.offset + n;
-            self.regular_range(SampleSet::Groups, &disc.group_weights, range, sink);
+            self.regular_range(SampleSet::Groups, &disc.group_weights, range);
             return;
         }
         let children = if level == 1 {
@@ -188,13 +204,13 @@ impl<K: RingKernel> Traversal<'_, K> {
         };
         for c in [2 * index, 2 * index + 1] {
             if c < children {
-                self.descend(level - 1, c, sink);
+                self.descend(level - 1, c);
             }
         }
     }
 
     /// Every contribution seen from the target.
-    fn run(&self, sink: &mut impl Sink) {
+    fn run(&mut self) {
         let disc = self.disc;
         let top = disc.levels.len();
         let count = if top == 0 {
@@ -203,7 +219,7 @@ impl<K: RingKernel> Traversal<'_, K> {
             disc.levels[top - 1].len()
         };
         for g in 0..count {
-            self.descend(top, g, sink);
+            self.descend(top, g);
         }
     }
 }
@@ -222,7 +238,7 @@ impl Sink for Velocity<'_> {
 }
 
 /// Visits every quadrature contribution of `kernel` seen from node i of the meridian whose
-/// samples are `s`.
+/// samples are `s` (in the order of the discretisation's [`QuadraturePlan`]).
 pub(crate) fn visit<K: RingKernel>(
     kernel: &K,
     disc: &Discretization,
@@ -232,15 +248,24 @@ pub(crate) fn visit<K: RingKernel>(
     i: usize,
     sink: &mut impl Sink,
 ) {
-    Traversal {
-        kernel,
-        disc,
-        s,
-        i,
-        x0: x[i],
-        r0: r[i],
+    let (x0, r0) = (x[i], r[i]);
+    for c in &disc.quadrature_plan().targets[i] {
+        let samples = s.set(c.set);
+        let (xq, rq) = (samples.x[c.q], samples.r[c.q]);
+        let normal = if K::USES_NORMAL {
+            samples.normal(c.q)
+        } else {
+            (0.0, 0.0)
+        };
+        if let Some(w) = c.log_weight {
+            let (m, l) = kernel.block_and_log_part(x0, r0, xq, rq, normal);
+            sink.add(c.set, c.q, c.weight, &m);
+            sink.add_log(c.set, c.q, w, &l);
+        } else {
+            let m = kernel.block(x0, r0, xq, rq, normal);
+            sink.add(c.set, c.q, c.weight, &m);
+        }
     }
-    .run(sink);
 }
 
 /// Single-layer velocity `(1/8π)∫ M·g dl` at every node, for the meridian through the nodes

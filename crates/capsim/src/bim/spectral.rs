@@ -80,27 +80,27 @@ pub fn dot_pair(a: &[f64], others: [&[f64]; 2]) -> (f64, f64) {
     (b, c)
 }
 
-/// The dot products of `a` with each of `others`, in eight partial sums each.
+/// The dot products of `a` with each of `others`, in eight partial sums each (index loops over
+/// fixed-size blocks, so that the bounds checks fold away and the sums vectorise).
 fn dots<const K: usize>(a: &[f64], others: [&[f64]; K]) -> [f64; K] {
     const LANES: usize = 8;
-    debug_assert!(others.iter().all(|b| b.len() == a.len()));
-    let mut chunks = others.map(|b| b.chunks_exact(LANES));
+    let n = a.len();
+    let others = others.map(|b| &b[..n]);
+    let full = n - n % LANES;
     let mut acc = [[0.0; LANES]; K];
-    let ca = a.chunks_exact(LANES);
-    let rest = ca.remainder();
-    for x in ca {
-        for (acc, ys) in acc.iter_mut().zip(chunks.iter_mut()) {
-            if let Some(y) = ys.next() {
-                for k in 0..LANES {
-                    acc[k] += x[k] * y[k];
-                }
+    for i in (0..full).step_by(LANES) {
+        let x: &[f64; LANES] = a[i..i + LANES].try_into().expect("a block of LANES");
+        for (acc, b) in acc.iter_mut().zip(&others) {
+            let y: &[f64; LANES] = b[i..i + LANES].try_into().expect("a block of LANES");
+            for k in 0..LANES {
+                acc[k] += x[k] * y[k];
             }
         }
     }
     std::array::from_fn(|j| {
-        let tail: f64 = rest
+        let tail: f64 = a[full..]
             .iter()
-            .zip(chunks[j].remainder())
+            .zip(&others[j][full..])
             .map(|(x, y)| x * y)
             .sum();
         acc[j].iter().sum::<f64>() + tail

@@ -2,8 +2,10 @@
 //! computed once per discretisation (the double layer's matrix and the linearisation of the
 //! single layer apply them).
 
-use crate::bim::discretization::Discretization;
+use crate::bim::discretization::{Discretization, Samples};
 use crate::bim::panel::SampleSet;
+use faer::linalg::matmul::matmul;
+use faer::{Accum, Mat, Par};
 
 /// Rows of the interpolation (or of its label derivative) from the nodal values (axial class,
 /// radial class) to every sample of each set, `M` columns each.
@@ -30,29 +32,6 @@ impl InterpolationTables {
         self.nodes
     }
 
-    /// The products of the rows of a set with nodal values of the axial class (0) or the
-    /// radial class (1): the field (or its label derivative) at every sample of the set.
-    pub(crate) fn apply(&self, set: SampleSet, class: usize, values: &[f64]) -> Vec<f64> {
-        self.sets[set_index(set)][class]
-            .chunks_exact(self.nodes)
-            .map(|row| crate::bim::spectral::dot(row, values))
-            .collect()
-    }
-
-    /// [`InterpolationTables::apply`] to two sets of nodal values of the same class, each row
-    /// read once ([`crate::bim::spectral::dot_pair`]).
-    pub(crate) fn apply_to_pair(
-        &self,
-        set: SampleSet,
-        class: usize,
-        values: [&[f64]; 2],
-    ) -> (Vec<f64>, Vec<f64>) {
-        self.sets[set_index(set)][class]
-            .chunks_exact(self.nodes)
-            .map(|row| crate::bim::spectral::dot_pair(row, values))
-            .unzip()
-    }
-
     /// The row of sample q of a set, axial class (0) or radial class (1).
     pub(crate) fn row(&self, set: SampleSet, class: usize, q: usize) -> &[f64] {
         &self.sets[set_index(set)][class][q * self.nodes..(q + 1) * self.nodes]
@@ -64,5 +43,69 @@ fn set_index(set: SampleSet) -> usize {
         SampleSet::Regular => 0,
         SampleSet::Singular => 1,
         SampleSet::Groups => 2,
+    }
+}
+
+/// The odd-frequency bases `cos((2k+1)t)` and `sin((2k+1)t)`, k = 0..M−1, at every sample of
+/// each set, computed once: a fore-aft symmetric field's samples (and label derivatives) are
+/// these matrices applied to its spectral coefficients, one matrix product per basis (faer's,
+/// vectorised for the machine at run time). Half the memory of the nodal
+/// [`InterpolationTables`] of values and rates.
+#[derive(Debug, Clone)]
+pub(crate) struct SampleBasis {
+    /// Per set (regular, singular, groups): the cosines and the sines, samples × M.
+    sets: [[Mat<f64>; 2]; 3],
+}
+
+impl SampleBasis {
+    /// The bases at the samples of `disc`.
+    pub(crate) fn new(disc: &Discretization) -> Self {
+        let m = disc.nodes();
+        let sets = [SampleSet::Regular, SampleSet::Singular, SampleSet::Groups].map(|set| {
+            let labels = disc.sample_labels(set);
+            let basis = |f: fn(f64) -> f64| {
+                Mat::from_fn(labels.len(), m, |q, k| f((2 * k + 1) as f64 * labels[q]))
+            };
+            [basis(f64::cos), basis(f64::sin)]
+        });
+        SampleBasis { sets }
+    }
+
+    /// The samples of a set of the meridian and density whose coefficients are `a` (x, CosOdd),
+    /// `b` (r, SinOdd), `ga` (g_x, CosOdd) and `gb` (g_r, SinOdd): `x = Σ a_k cos`,
+    /// `x_t = −Σ (2k+1) a_k sin`, `r = Σ b_k sin`, `r_t = Σ (2k+1) b_k cos`, the density
+    /// times the metric |x_t|.
+    pub(crate) fn samples(&self, set: SampleSet, coefficients: [&[f64]; 4]) -> Samples {
+        let [a, b, ga, gb] = coefficients;
+        let m = a.len();
+        let rate = |k: usize| (2 * k + 1) as f64;
+        // Columns: x, r_t, g_x against the cosines; −x_t, r, g_r against the sines.
+        let on_cos = Mat::from_fn(m, 3, |k, j| [a[k], rate(k) * b[k], ga[k]][j]);
+        let on_sin = Mat::from_fn(m, 3, |k, j| [rate(k) * a[k], b[k], gb[k]][j]);
+        let [cos, sin] = &self.sets[set_index(set)];
+        let product = |basis: &Mat<f64>, rhs: &Mat<f64>| {
+            let mut out = Mat::<f64>::zeros(basis.nrows(), 3);
+            matmul(out.as_mut(), Accum::Replace, basis, rhs, 1.0, Par::Seq);
+            out
+        };
+        let (c, s) = (product(cos, &on_cos), product(sin, &on_sin));
+        let column = |p: &Mat<f64>, j: usize| p.col(j).iter().copied().collect::<Vec<f64>>();
+        let axial_rate: Vec<f64> = s.col(0).iter().map(|v| -v).collect();
+        let radial_rate = column(&c, 1);
+        let metric: Vec<f64> = axial_rate
+            .iter()
+            .zip(&radial_rate)
+            .map(|(a, b)| (a * a + b * b).sqrt())
+            .collect();
+        let scaled = |g: Vec<f64>| g.iter().zip(&metric).map(|(g, l)| g * l).collect();
+        Samples {
+            x: column(&c, 0),
+            r: column(&s, 1),
+            fx: scaled(column(&c, 2)),
+            fr: scaled(column(&s, 2)),
+            metric,
+            axial_rate,
+            radial_rate,
+        }
     }
 }

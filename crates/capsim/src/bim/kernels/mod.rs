@@ -13,10 +13,24 @@ pub use stokeslet::Block;
 /// The source point carries its outward unit normal `n = (nx, ns)`, which a kernel of the double
 /// layer contracts with.
 pub trait RingKernel: Sync {
+    /// Whether the kernel reads the source normal (a caller may pass `(0, 0)` when not).
+    const USES_NORMAL: bool = true;
     /// The kernel block at a non-coincident pair.
     fn block(&self, x0: f64, s0: f64, x: f64, s: f64, n: (f64, f64)) -> Block;
     /// The coefficient block L of `ln|t − t₀|` near the target.
     fn log_part(&self, x0: f64, s0: f64, x: f64, s: f64, n: (f64, f64)) -> Block;
+    /// [`RingKernel::block`] and [`RingKernel::log_part`] at the same pair (a kernel may share
+    /// their common work).
+    fn block_and_log_part(
+        &self,
+        x0: f64,
+        s0: f64,
+        x: f64,
+        s: f64,
+        n: (f64, f64),
+    ) -> (Block, Block) {
+        (self.block(x0, s0, x, s, n), self.log_part(x0, s0, x, s, n))
+    }
 }
 
 /// The ring Stokeslet M of the single layer, [`stokeslet::ring_stokeslet`].
@@ -24,6 +38,19 @@ pub trait RingKernel: Sync {
 pub struct Stokeslet;
 
 impl RingKernel for Stokeslet {
+    const USES_NORMAL: bool = false;
+
+    fn block_and_log_part(
+        &self,
+        x0: f64,
+        s0: f64,
+        x: f64,
+        s: f64,
+        _n: (f64, f64),
+    ) -> (Block, Block) {
+        stokeslet::ring_stokeslet_with_log_part(x0, s0, x, s)
+    }
+
     fn block(&self, x0: f64, s0: f64, x: f64, s: f64, _n: (f64, f64)) -> Block {
         stokeslet::ring_stokeslet(x0, s0, x, s)
     }

@@ -34,6 +34,7 @@
 use crate::bim::dual::{Dual3, Scalar};
 use crate::bim::elliptic::{
     complete_elliptic_scalar, log_coefficients, log_coefficients_scalar, near_branch,
+    near_singular_with_log_coefficients,
 };
 use std::f64::consts::PI;
 
@@ -229,6 +230,24 @@ pub fn ring_stokeslet_log_part(x0: f64, s0: f64, x: f64, s: f64) -> Block {
     let (ck, ce) = log_coefficients(m1);
     let (af, ae) = pair.coefficients();
     combine(&af, &ae, -ck, -ce)
+}
+
+/// [`ring_stokeslet`] and [`ring_stokeslet_log_part`] at the same pair: the pair's invariants,
+/// the coefficient matrices and, on the branch near the singularity, the series of the
+/// elliptic integrals computed once for both (each block equal to its own function's bitwise).
+pub fn ring_stokeslet_with_log_part(x0: f64, s0: f64, x: f64, s: f64) -> (Block, Block) {
+    let pair = Pair::new(x0, s0, x, s);
+    let m1 = pair.rh2 / pair.den;
+    let near = near_branch(m1) && m1 > 1e-100;
+    if s0 == 0.0 || s == 0.0 || 4.0 * s * s0 / pair.den < SMALL_M || !near {
+        return (
+            ring_stokeslet(x0, s0, x, s),
+            ring_stokeslet_log_part(x0, s0, x, s),
+        );
+    }
+    let ((f, e), (ck, ce)) = near_singular_with_log_coefficients(m1);
+    let (af, ae) = pair.coefficients();
+    (combine(&af, &ae, f, e), combine(&af, &ae, -ck, -ce))
 }
 
 #[cfg(test)]
