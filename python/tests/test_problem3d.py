@@ -46,6 +46,9 @@ def test_options_are_checked():
         p.steady()
     with pytest.raises(ValueError, match="invalid fold ="):
         p.fold()
+    planar = capsim.Problem3d(degree=4, flow="planar")
+    with pytest.raises(ValueError, match="invalid full_turn ="):
+        planar.run(full_turn=True)
 
 
 def test_the_transient_is_the_clis(tmp_path):

@@ -111,6 +111,11 @@ pub struct Run3dArgs {
     /// discretisation flux is removed: the volume is conserved to the time step's accuracy)
     #[arg(long)]
     pub no_volume_correction: bool,
+    /// Declare the shape steady only once it has held still over a whole turn of the tracer,
+    /// so that the tank-treading period is measured (shear flows: a velocity gradient with
+    /// vorticity; not with --steady)
+    #[arg(long)]
+    pub full_turn: bool,
     /// Time limit in seconds (default 900)
     #[arg(long)]
     pub max_seconds: Option<f64>,
@@ -171,6 +176,7 @@ struct Run3dFile {
     burst_stretch: Option<f64>,
     atol: Option<f64>,
     no_volume_correction: Option<bool>,
+    full_turn: Option<bool>,
     max_seconds: Option<f64>,
     out: Option<PathBuf>,
     vtk_every: Option<f64>,
@@ -270,6 +276,7 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
         atol: positive("atol", args.atol.or(file.atol), defaults.atol)?,
         volume_correction: !(args.no_volume_correction
             || file.no_volume_correction.unwrap_or(false)),
+        full_turn: args.full_turn || file.full_turn.unwrap_or(false),
         frame_interval: match (args.vtk, args.vtk_every.or(file.vtk_every)) {
             (true, every) => Some(positive("vtk_every", every, 0.5)?),
             (false, Some(every)) => {
@@ -291,6 +298,26 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
         ));
     }
     let max_seconds = capsim::keywords::max_seconds(args.max_seconds.or(file.max_seconds))?;
+    if options.full_turn {
+        let extensional = problem
+            .is_extensional()
+            .map_err(|e| InputError(e.to_string()))?;
+        if extensional || steady {
+            return Err(refuse(
+                "full_turn",
+                "true",
+                &format!(
+                    "a transient in a flow with vorticity (the tracer turns with it): flow {} {}",
+                    problem.flow.name(),
+                    if steady {
+                        "is solved by Newton here (--steady / --fold)"
+                    } else {
+                        "has none"
+                    }
+                ),
+            ));
+        }
+    }
     let newton = if steady {
         let extensional = problem
             .is_extensional()
@@ -567,7 +594,7 @@ fn summary(
             "method": "RKC (capsim::solve::rkc) on the position coefficients",
             "t_max": options.t_max, "tol": options.tol, "shape_tol": options.shape_tol, "window": options.window,
             "burst_stretch": options.burst_stretch, "atol": options.atol, "max_volume_drift": options.max_volume_drift,
-            "volume_correction": options.volume_correction,
+            "volume_correction": options.volume_correction, "full_turn": options.full_turn,
             "max_steps": options.max_steps, "vtk_every": options.frame_interval, "max_seconds": max_seconds,
         },
         "provenance": serde_json::to_value(Provenance::current()).unwrap_or_default(),

@@ -21,7 +21,7 @@ fn capsim(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn bad_input_is_refused_naming_the_field() {
-    let cases: [(&[&str], &str); 22] = [
+    let cases: [(&[&str], &str); 23] = [
         (&["--label-clustering", "0.95"], "label_clustering"),
         (&["--label-axis", "1,0,0"], "label_axis"),
         (
@@ -58,6 +58,7 @@ fn bad_input_is_refused_naming_the_field() {
         (&["--law", "skalak", "--skalak-c", "-1"], "skalak_c"),
         (&["--vtk-every", "0.2"], "vtk_every"),
         (&["--flow", "shear", "--fold"], "fold"),
+        (&["--flow", "planar", "--full-turn"], "full_turn"),
         (&["--fold-step", "0.1"], "fold_step"),
         (
             &["--flow", "planar", "--fold", "--fold-tol", "-1"],
@@ -111,6 +112,7 @@ fn a_short_shear_run_writes_every_file() {
     assert!((summary["ca"].as_f64().unwrap() - 0.05).abs() < 1e-15);
     assert_eq!(summary["problem"]["degree"], 6);
     assert_eq!(summary["solver"]["t_max"], 1.0);
+    assert_eq!(summary["solver"]["full_turn"], false);
     assert!((summary["time"].as_f64().unwrap() - 1.0).abs() < 1e-12);
     let d12 = summary["deformation_d12"].as_f64().unwrap();
     assert!(d12 > 0.1 && d12 < 0.4, "D12 = {d12}");

@@ -179,9 +179,11 @@ impl Problem3d {
 
     /// The transient from the reference shape (as `capsim run3d`): to a steady shape (max
     /// |v·n| < tol, or D12, θ/π and the semi-axes within shape_tol over window), a burst, t_max
-    /// or a failure. volume_correction removes the rate's discretisation flux (default True).
+    /// or a failure. volume_correction removes the rate's discretisation flux (default True);
+    /// full_turn waits until the shape has held still over a whole turn of the tracer, so that
+    /// the tank-treading period is measured (default False; flows with vorticity only).
     #[pyo3(signature = (*, t_max=None, tol=None, shape_tol=None, window=None,
-        burst_stretch=None, atol=None, volume_correction=true, max_seconds=None))]
+        burst_stretch=None, atol=None, volume_correction=true, full_turn=false, max_seconds=None))]
     #[allow(clippy::too_many_arguments)]
     fn run(
         &self,
@@ -193,6 +195,7 @@ impl Problem3d {
         burst_stretch: Option<f64>,
         atol: Option<f64>,
         volume_correction: bool,
+        full_turn: bool,
         max_seconds: Option<f64>,
     ) -> PyResult<Run3d> {
         let d = RunOptions::default();
@@ -205,9 +208,17 @@ impl Problem3d {
                 .map_err(value_error)?,
             atol: positive("atol", atol, d.atol).map_err(value_error)?,
             volume_correction,
+            full_turn,
             deadline: deadline(max_seconds)?,
             ..d
         };
+        if full_turn && self.spec.is_extensional().map_err(value_error)? {
+            return Err(value_error(Error3d::invalid(
+                "full_turn",
+                "True",
+                "a flow with vorticity (the tracer turns with it)",
+            )));
+        }
         if options.burst_stretch <= 1.0 {
             return Err(value_error(Error3d::invalid(
                 "burst_stretch",

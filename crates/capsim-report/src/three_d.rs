@@ -123,6 +123,8 @@ fn shear_row(name: &str, ca_g: f64, s: &Settings3d) -> Result<ShearRow> {
     .map_err(|e| anyhow!("{e}"))?;
     let options = RunOptions {
         t_max: s.t_max,
+        // The tank-treading period needs one turn of the tracer (about 4π/γ̇).
+        full_turn: true,
         ..RunOptions::default()
     };
     let result = run(&capsule, &options, &mut |_| {});

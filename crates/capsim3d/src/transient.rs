@@ -48,6 +48,11 @@ pub struct RunOptions {
     /// the time integration's accuracy instead of drifting with the truncation of the
     /// velocity to degree p.
     pub volume_correction: bool,
+    /// Declare a steady state only after the tracer has made one full turn about the
+    /// vorticity axis (default false), so that [`RunResult::tank_treading_period`] is measured
+    /// for a capsule that settles before one turn. A flow without rotation never turns it:
+    /// leave this off there.
+    pub full_turn: bool,
 }
 
 impl Default for RunOptions {
@@ -64,6 +69,7 @@ impl Default for RunOptions {
             deadline: Deadline::none(),
             frame_interval: None,
             volume_correction: true,
+            full_turn: false,
         }
     }
 }
@@ -128,24 +134,58 @@ pub struct RunResult {
 }
 
 impl RunResult {
-    /// The tank-treading period: the time of the tracer's last full turn (interpolated
-    /// crossings of its unwrapped angle), if it made one.
+    /// The tank-treading period: the time of the tracer's last full turn, if it made one. The
+    /// time at which the tracer's unwrapped angle was one turn short of its last value is the
+    /// cubic through the four history points around that crossing, as a function of the
+    /// angle (the angle advances monotonically; linear interpolation between the accepted
+    /// steps erred by 5e-4 of the period at the default tolerances).
     pub fn tank_treading_period(&self) -> Option<f64> {
-        let last = self.history.last()?;
-        let turned = last.tracer_angle - self.history[0].tracer_angle;
-        if turned.abs() < 2.0 * std::f64::consts::PI {
-            return None;
-        }
-        let back = last.tracer_angle - 2.0 * std::f64::consts::PI * turned.signum();
-        let crossing = self
-            .history
-            .windows(2)
-            .rev()
-            .find(|w| (w[0].tracer_angle - back) * (w[1].tracer_angle - back) <= 0.0)?;
-        let f = (back - crossing[0].tracer_angle)
-            / (crossing[1].tracer_angle - crossing[0].tracer_angle);
-        Some(last.t - (crossing[0].t + f * (crossing[1].t - crossing[0].t)))
+        last_turn(&self.history)
     }
+}
+
+/// [`RunResult::tank_treading_period`] of a history.
+pub fn last_turn(h: &[HistoryPoint]) -> Option<f64> {
+    let last = h.last()?;
+    let turned = last.tracer_angle - h[0].tracer_angle;
+    if turned.abs() < 2.0 * std::f64::consts::PI {
+        return None;
+    }
+    let back = last.tracer_angle - 2.0 * std::f64::consts::PI * turned.signum();
+    let k = (0..h.len() - 1)
+        .rev()
+        .find(|&k| (h[k].tracer_angle - back) * (h[k + 1].tracer_angle - back) <= 0.0)?;
+    let first = k.saturating_sub(1).min(h.len().saturating_sub(4));
+    let points = &h[first..(first + 4).min(h.len())];
+    let crossing = if points.len() == 4 {
+        inverse_cubic(points, back)
+    } else {
+        None
+    };
+    let crossing = crossing.unwrap_or_else(|| {
+        let (a, b) = (&h[k], &h[k + 1]);
+        let f = (back - a.tracer_angle) / (b.tracer_angle - a.tracer_angle);
+        a.t + f * (b.t - a.t)
+    });
+    Some(last.t - crossing)
+}
+
+/// The time at which the tracer's angle is `angle`, by the Lagrange cubic of t in the angle
+/// through four history points (None when two of their angles coincide).
+fn inverse_cubic(points: &[HistoryPoint], angle: f64) -> Option<f64> {
+    let mut t = 0.0;
+    for (j, pj) in points.iter().enumerate() {
+        let mut basis = 1.0;
+        for (m, pm) in points.iter().enumerate().filter(|&(m, _)| m != j) {
+            let gap = pj.tracer_angle - pm.tracer_angle;
+            if gap == 0.0 || m == j {
+                return None;
+            }
+            basis *= (angle - pm.tracer_angle) / gap;
+        }
+        t += pj.t * basis;
+    }
+    t.is_finite().then_some(t)
 }
 
 /// The observables of a surface with its velocity.
@@ -372,7 +412,21 @@ fn stopping(
             ),
         ));
     }
-    if point.normal_speed < options.tol {
+    // With `full_turn`, steady only once the shape has held still over a whole turn of the
+    // tracer (the window stretched to the last turn), so that the period is the steady one.
+    let (may_stop, window) = if options.full_turn {
+        match last_turn(history) {
+            Some(turn) => {
+                let window = options.window.max(turn);
+                let still = shape_spread(history, window).is_some_and(|s| s < options.shape_tol);
+                (still, window)
+            }
+            None => (false, options.window),
+        }
+    } else {
+        (true, options.window)
+    };
+    if may_stop && point.normal_speed < options.tol {
         return Some((
             Status::Steady,
             format!(
@@ -381,10 +435,12 @@ fn stopping(
             ),
         ));
     }
-    if let Some(spread) = shape_spread(history, options.window).filter(|&s| s < options.shape_tol) {
+    if let Some(spread) =
+        shape_spread(history, window).filter(|&s| may_stop && s < options.shape_tol)
+    {
         return Some((
             Status::Steady,
-            format!("the shape (D12, θ/π, semi-axes) varied by {spread:.1e} < shape_tol {:.1e} over the last {} time units", options.shape_tol, options.window),
+            format!("the shape (D12, θ/π, semi-axes) varied by {spread:.1e} < shape_tol {:.1e} over the last {window:.3} time units", options.shape_tol),
         ));
     }
     if point.max_stretch > options.burst_stretch {

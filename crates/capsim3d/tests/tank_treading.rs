@@ -45,3 +45,41 @@ fn the_period_tends_to_the_rigid_spheres_4_pi() {
         "extrapolated relative gap {limit:e} ({coarse:e}, {fine:e})"
     );
 }
+
+/// A capsule that settles before one turn: with the default tolerances the run is steady
+/// before the tracer has come back (no period); with `full_turn` it runs on until it has, and
+/// the shape has held still over the whole last turn, and the period is the strict run's (the
+/// rigid sphere's 4π/γ̇ to the gap above, 8.2e-5 at Ω = 0.001).
+#[test]
+fn a_full_turn_is_awaited_when_asked() {
+    let capsule = |omega| {
+        Capsule::new(
+            ReferenceShape::Sphere,
+            Box::new(Mooney::new(0.0).unwrap()),
+            LinearFlow::simple_shear(),
+            omega,
+            Resolution::new(4),
+        )
+        .unwrap()
+    };
+    let early = run(&capsule(0.001), &RunOptions::default(), &mut |_| {});
+    assert_eq!(early.status.name(), "steady");
+    assert!(early.tank_treading_period().is_none(), "{}", early.reason);
+    let options = RunOptions {
+        full_turn: true,
+        ..RunOptions::default()
+    };
+    let turned = run(&capsule(0.001), &options, &mut |_| {});
+    assert_eq!(turned.status.name(), "steady", "{}", turned.reason);
+    let period = turned.tank_treading_period().expect("one full turn");
+    println!(
+        "period / 4π − 1 = {:.2e}, {}",
+        period / (4.0 * PI) - 1.0,
+        turned.reason
+    );
+    // The strict run's gap at Ω = 0.001 (tolerances 1e-14, t = 14): 8.2e-5; reached 8.6e-5.
+    assert!(
+        (period / (4.0 * PI) - 1.0 - 8.2e-5).abs() < 2e-5,
+        "{period}"
+    );
+}
