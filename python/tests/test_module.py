@@ -61,7 +61,8 @@ def test_transient_is_the_clis(tmp_path):
     for key in SAME:
         assert record[key] == summary[key], key
     history = table(tmp_path / "history.csv")
-    for name in ["t", "deformation", "equator_tension", "min_tension", "max_speed"]:
+    for name in ["t", "deformation", "equator_tension", "min_tension", "max_speed",
+                 "roughness", "roughness_ratio"]:
         assert np.array_equal(run.history[name], history[name]), name
 
 

@@ -188,6 +188,11 @@ fn history_table(
         columns.push(("min_tension", h.iter().map(|p| p.min_tension).collect()));
     }
     columns.push(("max_speed", h.iter().map(|p| p.max_speed).collect()));
+    columns.push(("roughness", h.iter().map(|p| p.roughness).collect()));
+    columns.push((
+        "roughness_ratio",
+        h.iter().map(|p| p.roughness_ratio).collect(),
+    ));
     csv_columns(&provenance_comments(problem, solver), &columns)
 }
 

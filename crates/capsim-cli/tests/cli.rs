@@ -274,7 +274,7 @@ fn a_run_writes_all_files_and_the_summary_keys() {
     let history = std::fs::read_to_string(out.join("history.csv")).unwrap();
     assert_eq!(
         header(&history),
-        "t,deformation,equator_tension,min_tension,max_speed"
+        "t,deformation,equator_tension,min_tension,max_speed,roughness,roughness_ratio"
     );
     assert_eq!(summary["solver"]["t_max"], 50.0);
     assert_eq!(summary["solver"]["max_seconds"], 900.0);

@@ -313,7 +313,9 @@ impl SteadyState {
 /// A transient (Problem.run): a State (the final shape) with its history, one row per accepted
 /// step: t (units 1/G), deformation, equator_tension, min_tension (the smallest principal
 /// tension; negative where the membrane is compressed), max_speed (units Gd), max_stretch,
-/// max_relative_speed (the paper's convergence measure).
+/// max_relative_speed (the paper's convergence measure), roughness (the amplitude of the upper
+/// half of the positions' spectrum, units d) and roughness_ratio (its mean square per mode over
+/// the band below's, root of: above 1 when wrinkles turn the spectrum up).
 #[pyclass(module = "capsim", extends = State, frozen)]
 pub struct Transient {
     result: TransientResult,
@@ -347,6 +349,8 @@ impl Transient {
                 ("max_speed", column(|p| p.max_speed)),
                 ("max_stretch", column(|p| p.max_stretch)),
                 ("max_relative_speed", column(|p| p.max_relative_speed)),
+                ("roughness", column(|p| p.roughness)),
+                ("roughness_ratio", column(|p| p.roughness_ratio)),
             ],
         )
     }

@@ -13,3 +13,4 @@ pub mod rkc;
 pub mod stability;
 pub mod steady;
 pub mod transient;
+pub mod wrinkles;

@@ -22,6 +22,7 @@ use crate::solve::budget::Deadline;
 use crate::solve::rkc::{
     local_error, rkc_step, spectral_radius, stages_for, step_factor, MAX_STAGES,
 };
+use crate::solve::wrinkles::{PositionFilter, Roughness};
 
 /// Why a run stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -70,6 +71,11 @@ pub struct TransientOptions {
     /// The run fails when the relative volume change |V − V₀|/V₀ exceeds this (default
     /// [`MAX_VOLUME_DRIFT`]).
     pub max_volume_drift: f64,
+    /// The run fails as wrinkled when the positions' [`HistoryPoint::roughness`] exceeds this
+    /// while the spectrum turns up ([`HistoryPoint::roughness_ratio`] above 1; default
+    /// [`MAX_ROUGHNESS`]).
+    #[cfg_attr(feature = "serde", serde(default = "default_max_roughness"))]
+    pub max_roughness: f64,
     /// Wall-clock limit, checked every step (default none).
     #[cfg_attr(feature = "serde", serde(skip))]
     pub deadline: Deadline,
@@ -86,6 +92,11 @@ pub struct TransientOptions {
     pub spectral_filter: SpectralFilter,
 }
 
+#[cfg(feature = "serde")]
+fn default_max_roughness() -> f64 {
+    MAX_ROUGHNESS
+}
+
 /// The regularisation of a transient at fine resolution. A membrane without bending stiffness
 /// wrinkles under compression at a rate growing with the wavenumber (see [`MAX_VOLUME_DRIFT`]);
 /// the sphere in elongational flow is compressed at its poles early on, and from round-off the
@@ -94,16 +105,24 @@ pub struct TransientOptions {
 /// exp(−36 ((η − η_c)/(1 − η_c))²) (to round-off at the last mode) after every accepted step,
 /// so that the unresolved modes stay at round-off. It is not physics: it removes what a
 /// bending modulus would (the well-posed problem), at wavenumbers the resolution does not
-/// claim to resolve. Measured on the default problem (Ω = 0.05, to steady): N = 64 without the
-/// filter D = 0.4650824 with volume drift 1.4e-5 (the wrinkles' trace), with it D = 0.4650833,
-/// drift 7.9e-7 (N = 32: 0.4650833, 8.3e-7); N = 96 fails at t = 0.169 without it (drift
-/// −5e-3) and reaches t = 0.5 with D = 0.3900596, drift −1.9e-6, as N = 64 (0.3900599).
+/// claim to resolve. Measured on the default problem (Ω = 0.05, to steady, [`SpectralFilter::Auto`]):
+/// D = 0.465083309 / 0.465083304 / 0.465083287 with volume drift 8.4e-7 / 7.9e-7 / 7.6e-7 at
+/// N = 32 / 64 / 128 (steady: 0.4650835 at N = 128, the transient stopping at the speed 1e-6),
+/// in 884 / 869 / 914 steps. Without the filter N = 64 wrinkles (the roughness reaches 1e-6 by
+/// t = 0.16, 7e-5 by t = 0.24, and D is 8e-6 off at t = 0.5), and so does N = 96 (O(1) waves).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum SpectralFilter {
-    /// The filter with the cut [`DEFAULT_FILTER_CUT`] from [`FILTER_FROM_NODES`] nodes on, none
-    /// below (where the wrinkles stay below the resolution's accuracy).
+    /// The filter that keeps the first [`FILTER_KEPT_MODES`] modes whole, from
+    /// [`FILTER_FROM_NODES`] nodes on (none below, where the wrinkles stay below the
+    /// resolution's accuracy): the cut η_c = 32/M is a fixed wavenumber, as a bending modulus
+    /// would damp the waves below a fixed length whatever the resolution, so that the runs
+    /// converge in N to one regularised problem. (A cut at a fixed fraction of the modes lets
+    /// the wrinkles in at N = 128: their growth rate ∝ k, and the kept waves' k doubles; the
+    /// roughness reached 1e-5 by t = 0.2, the steps shrank, and the run to steady took 30,846
+    /// steps and 17 minutes with a volume drift of 3.1e-5 and D 2.2e-6 off; with the fixed
+    /// wavenumber it takes 914 steps, 23 s on two threads.)
     #[default]
     Auto,
     /// No filter.
@@ -112,8 +131,8 @@ pub enum SpectralFilter {
     Cut(f64),
 }
 
-/// The cut of [`SpectralFilter::Auto`]: the upper half of the modes is damped.
-pub const DEFAULT_FILTER_CUT: f64 = 0.5;
+/// The modes that [`SpectralFilter::Auto`] keeps whole: the upper half at N = 64.
+pub const FILTER_KEPT_MODES: usize = 32;
 /// The resolution from which [`SpectralFilter::Auto`] filters.
 pub const FILTER_FROM_NODES: usize = 64;
 
@@ -121,7 +140,9 @@ impl SpectralFilter {
     /// The cut applied at `nodes` material points, if any.
     pub fn cut_at(self, nodes: usize) -> Option<f64> {
         match self {
-            SpectralFilter::Auto => (nodes >= FILTER_FROM_NODES).then_some(DEFAULT_FILTER_CUT),
+            SpectralFilter::Auto => {
+                (nodes >= FILTER_FROM_NODES).then(|| FILTER_KEPT_MODES as f64 / nodes as f64)
+            }
             SpectralFilter::Off => None,
             SpectralFilter::Cut(c) => Some(c),
         }
@@ -165,9 +186,26 @@ pub const MAX_STEPS: usize = 100_000;
 /// round-off reach 1e-8 of the radius at N = 48, 1e-5 at N = 64 and O(1) at N ≥ 96, where the
 /// far-field quadrature no longer resolves them and their spurious flux drains the volume (a
 /// run at N = 128 lost 1.7 % and ended "steady"; without the far-field groups the volume holds
-/// but the wrinkles grow the same). Steady states are not affected (tensions positive, no
+/// but the wrinkles grow the same). The roughness ([`MAX_ROUGHNESS`]) flags them earlier, and
+/// [`SpectralFilter`] keeps them out. Steady states are not affected (tensions positive, no
 /// unstable mode at N = 64…128).
 pub const MAX_VOLUME_DRIFT: f64 = 5e-3;
+
+/// Default limit of [`HistoryPoint::roughness`], the amplitude of the upper half of the
+/// positions' spectrum, in units of the length scale; the run fails as wrinkled beyond it only
+/// where the spectrum turns up ([`HistoryPoint::roughness_ratio`] > 1). Measured to t = 0.5:
+/// - the default problem (sphere, Ω = 0.05): roughness at most 4e-4 at N = 8, 2e-6 at N = 16,
+///   3e-10 at N = 32 (the smooth shape's tail, ratio ≤ 0.09), 1e-14 at N = 96 and 128 with the
+///   filter; without it, wrinkles at N = 64 and 96 (the roughness passes 1e-6 at t = 0.16 /
+///   0.10 with ratio 1.5 / 1.7, then grows to 7e-5 / 4e-4);
+/// - the C¹ slug (aspect 2) starts at 2e-4 (N = 32) and 1e-3 (N = 16), ratio ≤ 0.18;
+/// - the disk (aspect 0.5) is compressed at its rim (σ ≈ −0.15) and wrinkles at N = 32 and 48
+///   (ratio 1 at roughness 4e-3 / 1e-3, t = 0.14 / 0.09; at N = 32 its stretch would reach the
+///   burst threshold at t = 0.17: a spurious burst); at N = 16 it is under-resolved (ratio
+///   0.45);
+/// - a capsule past the fold on its way to burst (Ω = 0.084, N = 24, D = 0.82): 1e-4, ratio
+///   0.09.
+pub const MAX_ROUGHNESS: f64 = 1e-6;
 
 /// Smallest time step that the RKC stability bound may impose (units 1/G) before the run is
 /// refused as too stiff for explicit time stepping.
@@ -183,6 +221,7 @@ impl Default for TransientOptions {
             atol: 1e-10,
             max_steps: MAX_STEPS,
             max_volume_drift: MAX_VOLUME_DRIFT,
+            max_roughness: MAX_ROUGHNESS,
             deadline: Deadline::none(),
             frame_interval: None,
             spectral_filter: SpectralFilter::Auto,
@@ -207,6 +246,13 @@ pub struct HistoryPoint {
     /// Negative: the membrane is compressed there, and without bending stiffness a compressed
     /// membrane wrinkles (see [`MAX_VOLUME_DRIFT`]).
     pub min_tension: f64,
+    /// The amplitude of the upper half of the node positions' spectrum (units d; see
+    /// [`crate::solve::wrinkles`]): the wrinkles' measure, and a smooth shape's truncation.
+    pub roughness: f64,
+    /// The roughness over the amplitude of the band of modes below it (see
+    /// [`crate::solve::wrinkles`]): below 1 for a smooth shape, above 1 when wrinkles turn
+    /// the spectrum up.
+    pub roughness_ratio: f64,
     /// The paper's convergence measure (§4): max over the nodes of |v| / |v∞| (the node speed
     /// relative to the local undisturbed velocity; normal speeds for a drop). The paper calls
     /// a shape steady when it falls below 2.5 %.
@@ -284,6 +330,8 @@ fn rate(problem: &Problem, y: &[f64]) -> (Vec<f64>, f64, HistoryPoint) {
                 .chain(&ev.membrane.tension_phi)
                 .fold(f64::INFINITY, |a, &b| a.min(b))
         },
+        roughness: f64::NAN,
+        roughness_ratio: f64::NAN,
     };
     (dy, speed, point)
 }
@@ -346,7 +394,9 @@ pub fn run_transient_from(
     let m = problem.nodes();
     let f = |y: &[f64]| rate(problem, y).0;
     let mut y: Vec<f64> = start.to_vector();
+    let roughness = Roughness::new(m);
     let (mut f0, mut speed, mut point) = rate(problem, &y);
+    (point.roughness, point.roughness_ratio) = roughness.of(&y);
     let mut evaluations = 1;
     let mut history = vec![point];
     let mut t = 0.0;
@@ -364,7 +414,7 @@ pub fn run_transient_from(
         .spectral_filter
         .cut_at(m)
         .filter(|_| !problem.is_fluid())
-        .map(|cut| PositionFilter::new(problem, cut));
+        .map(|cut| PositionFilter::new(problem.discretization().labels(), cut));
     let (status, reason) = loop {
         if let Some(stop) = stopping(problem, &y, opts, speed, &point, t, h, &history) {
             break stop;
@@ -415,7 +465,13 @@ pub fn run_transient_from(
         y = yn;
         f0 = fn_;
         speed = sn;
-        point = HistoryPoint { t, ..pn };
+        let (rough, ratio) = roughness.of(&y);
+        point = HistoryPoint {
+            t,
+            roughness: rough,
+            roughness_ratio: ratio,
+            ..pn
+        };
         history.push(point);
         frames.after_step(t, &y, m);
         observe(&point);
@@ -432,41 +488,6 @@ pub fn run_transient_from(
         rejected,
         evaluations,
         time: t,
-    }
-}
-
-/// The spectral filter of the node positions ([`TransientOptions::spectral_filter`]): one
-/// matrix per class (x: cos odd, r: sin odd), nodal values to filtered nodal values.
-struct PositionFilter {
-    axial: crate::bim::spectral::Matrix,
-    radial: crate::bim::spectral::Matrix,
-}
-
-impl PositionFilter {
-    fn new(problem: &Problem, cut: f64) -> Self {
-        use crate::bim::spectral::{filtered_evaluation_matrix, Parity};
-        let m = problem.nodes();
-        let labels = problem.discretization().labels();
-        let factor = move |k: usize| {
-            let eta = k as f64 / m as f64;
-            if eta <= cut {
-                1.0
-            } else {
-                (-36.0 * ((eta - cut) / (1.0 - cut)).powi(2)).exp()
-            }
-        };
-        PositionFilter {
-            axial: filtered_evaluation_matrix(Parity::CosOdd, m, labels, 0, &factor),
-            radial: filtered_evaluation_matrix(Parity::SinOdd, m, labels, 0, &factor),
-        }
-    }
-
-    fn apply(&self, y: &mut [f64]) {
-        let m = y.len() / 2;
-        let x = self.axial.apply(&y[..m]);
-        let r = self.radial.apply(&y[m..]);
-        y[..m].copy_from_slice(&x);
-        y[m..].copy_from_slice(&r);
     }
 }
 
@@ -563,6 +584,22 @@ fn stopping(
         );
         return Some((Status::Failed, reason));
     }
+    // A smooth shape too elongated for N (a capsule past the fold on its way to burst, a C¹
+    // reference shape) has a large but decaying tail; wrinkles turn the spectrum up.
+    let wrinkled = point.roughness > opts.max_roughness && point.roughness_ratio > 1.0;
+    if point.roughness.is_nan() || wrinkled {
+        let reason = format!(
+            "the shape wrinkled: the upper half of its spectrum reached {:.2e} (limit {:.0e}), \
+             {:.1} times the band below, at t = {t:.4}: the shape is no longer resolved at \
+             N = {}{}",
+            point.roughness,
+            opts.max_roughness,
+            point.roughness_ratio,
+            problem.nodes(),
+            compression_note(history)
+        );
+        return Some((Status::Failed, reason));
+    }
     if speed < opts.tol {
         let reason = format!("max surface speed {speed:.2e} below tol {:.1e}", opts.tol);
         return Some((Status::Steady, reason));
@@ -596,8 +633,8 @@ fn compression_note(history: &[HistoryPoint]) -> String {
     match worst {
         Some(p) => format!(
             "; the membrane was compressed (min tension {:.3} at t = {:.3}), and without \
-             bending stiffness it wrinkles there at a rate that grows with N: use fewer nodes \
-             (N ≤ 64)",
+             bending stiffness it wrinkles there at a rate that grows with N: filter the shape \
+             (spectral_filter auto or a cut) or use fewer nodes",
             p.min_tension, p.t
         ),
         None => String::new(),
