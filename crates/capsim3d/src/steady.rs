@@ -431,7 +431,10 @@ pub fn steady_state_controlled(
         };
         let Some((trial, rt, st)) = accepted else {
             break format!(
-                "the Newton step does not reduce the residual (GMRES reached {:.1e})",
+                "Newton stagnated at the max speed {speed:.2e} (tol {:.1e}) after {} steps: \
+                 the step does not reduce the residual (GMRES reached {:.1e})",
+                options.tol,
+                speeds.len() - 1,
                 solve.relative_residual
             );
         };
