@@ -8,6 +8,7 @@ import io
 import json
 import os
 import subprocess
+import signal
 import threading
 import time
 
@@ -146,12 +147,18 @@ def test_the_gil_is_released_while_computing():
 
 def test_ctrl_c_interrupts_a_long_computation():
     p = capsim.Problem(nodes=64)
-    timer = threading.Timer(0.3, _thread.interrupt_main)
-    timer.start()
-    start = time.perf_counter()
-    with pytest.raises(KeyboardInterrupt):
-        p.run(t_max=1e3, tol=1e-14)
-    assert time.perf_counter() - start < 5.0
-    timer.join()
+    # Python's own Ctrl-C handler, also where the test runner was started with SIGINT
+    # ignored (a background job without job control): interrupt_main does nothing then.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        timer = threading.Timer(0.3, _thread.interrupt_main)
+        timer.start()
+        start = time.perf_counter()
+        with pytest.raises(KeyboardInterrupt):
+            p.run(t_max=1e3, tol=1e-14)
+        assert time.perf_counter() - start < 5.0
+        timer.join()
+    finally:
+        signal.signal(signal.SIGINT, previous)
     # The next computation is not interrupted.
     assert capsim.Problem(nodes=8).steady().status == "steady"
