@@ -66,6 +66,7 @@ pub mod fit;
 pub mod flow;
 pub mod geometry;
 pub mod keywords;
+pub mod load_jacobian;
 pub mod mechanics;
 pub mod membrane;
 pub mod observables;

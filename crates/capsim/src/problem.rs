@@ -384,6 +384,25 @@ impl Problem {
         self.reference_volume
     }
 
+    /// ∂(q_x, q_r)/∂(x, r) of [`Problem::mechanics`]'s load at the node positions of
+    /// `geometry` with its membrane state ([`crate::load_jacobian::load_jacobian`]); `None`
+    /// with the paper's misprinted tangential load (not linearised).
+    pub fn load_jacobian(
+        &self,
+        geometry: &Geometry,
+        membrane: &MembraneState,
+    ) -> Option<faer::Mat<f64>> {
+        (!self.spec.paper_qs_factor).then(|| {
+            crate::load_jacobian::load_jacobian(
+                &self.disc,
+                geometry,
+                membrane,
+                &self.reference,
+                &*self.law,
+            )
+        })
+    }
+
     /// Geometry and membrane mechanics of a meridian, eqs. (3.6)–(3.11).
     pub fn mechanics(&self, m: &Meridian) -> (Geometry, MembraneState) {
         let geometry = Geometry::new(&self.disc, &m.x, &m.r);

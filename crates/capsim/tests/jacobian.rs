@@ -1,7 +1,8 @@
 //! Newton's Jacobian from the linearised velocity (`solve::jacobian`), for capsules and drops at
 //! λ = 1 and λ ≠ 1, against fourth-order central differences of the velocity evaluation (the truth: the same discrete operator, differenced
 //! with a step where truncation and round-off are both below 1e-9), and the quadratic
-//! convergence it gives Newton.
+//! convergence it gives Newton; the membrane load's exact linearisation against differences of
+//! the load.
 
 mod common;
 
@@ -112,4 +113,51 @@ fn newton_converges_quadratically_with_it() {
         }
     }
     assert!(r.len() <= 6, "{r:?}");
+}
+
+/// The exact linearisation of the membrane load (`Problem::load_jacobian`) against
+/// fourth-order central differences of the load itself (`Problem::mechanics`), on the 1.4:1
+/// spheroid's nodes for every law: max |J − J_fd| / max |J_fd|.
+#[test]
+fn the_load_jacobian_is_the_derivative_of_the_load() {
+    for (law, nodes) in [
+        (LawSpec::NeoHookean, 16),
+        (LawSpec::NeoHookean, 48),
+        (LawSpec::Mooney { psi: 1.0 }, 24),
+        (LawSpec::Mooney { psi: 0.2 }, 24),
+        (LawSpec::Skalak { c: 10.0 }, 24),
+        (LawSpec::Drop, 24),
+    ] {
+        let problem = common::sphere(law, 0.05, nodes);
+        let shape = Shape::isovolumic(ShapeKind::Spheroid, 1.4).unwrap();
+        let (x, r) = shape.node_positions(problem.discretization().labels());
+        let y = Meridian::new(x, r);
+        let (geometry, membrane) = problem.mechanics(&y);
+        let exact = problem.load_jacobian(&geometry, &membrane).unwrap();
+        let m = nodes;
+        let load = |w: &[f64]| {
+            let (_, q) = problem.mechanics(&Meridian::from_vector(w, m));
+            q.load_x.into_iter().chain(q.load_r).collect::<Vec<f64>>()
+        };
+        let base = y.to_vector();
+        let (mut worst, mut scale) = (0.0f64, 0.0f64);
+        for k in 0..2 * m {
+            let h = 1e-4 * base[k].abs().max(0.1) / m as f64;
+            let at = |d: f64| {
+                let mut w = base.clone();
+                w[k] += d;
+                load(&w)
+            };
+            let (p1, n1, p2, n2) = (at(h), at(-h), at(2.0 * h), at(-2.0 * h));
+            for i in 0..2 * m {
+                let fd = (8.0 * (p1[i] - n1[i]) - (p2[i] - n2[i])) / (12.0 * h);
+                worst = worst.max((exact[(i, k)] - fd).abs());
+                scale = scale.max(fd.abs());
+            }
+        }
+        let e = worst / scale;
+        println!("{} N = {nodes}: relative error {e:.1e}", law.name());
+        // Reached: 5.6e-12 … 2.8e-11 (the differences' own accuracy).
+        assert!(e < 3e-10, "{} N = {nodes}: {e:e}", law.name());
+    }
 }

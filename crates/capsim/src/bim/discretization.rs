@@ -433,6 +433,18 @@ impl Discretization {
         self.breaks[p + 1] - self.breaks[p]
     }
 
+    /// The differentiation matrices at the nodes: first and second label derivatives of the
+    /// axial class, of the radial class, and the first of the even scalar class.
+    pub(crate) fn differentiation_matrices(&self) -> [&Matrix; 5] {
+        [
+            &self.d_cos_odd[0],
+            &self.d_cos_odd[1],
+            &self.d_sin_odd[0],
+            &self.d_sin_odd[1],
+            &self.d_cos_even,
+        ]
+    }
+
     /// First and second label derivatives at the nodes of an axial-class field (x).
     pub fn axial_derivatives(&self, x: &[f64]) -> (Vec<f64>, Vec<f64>) {
         (self.d_cos_odd[0].apply(x), self.d_cos_odd[1].apply(x))

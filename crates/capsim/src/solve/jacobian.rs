@@ -9,9 +9,10 @@
 //!
 //! with `(G, S)` the linearised single layer ([`crate::bim::linearisation`]: one traversal of
 //! the panels) and `∂q/∂y` the Jacobian of the membrane load at the nodes, a local and spectral
-//! function of the positions, by fourth-order central differences (4 × 2M mechanics
-//! evaluations, each O(M²), against the 2M velocity evaluations of a difference Jacobian); `∂v∞/∂y` by central
-//! differences too (exact for the linear imposed flows). The steady equations are a cheap,
+//! function of the positions, linearised exactly ([`crate::load_jacobian`]: the chain rule
+//! through the differentiation matrices, one matrix product; by fourth-order central
+//! differences, 4 × 2M mechanics evaluations, with the paper's misprinted tangential load);
+//! `∂v∞/∂y` by central differences (exact for the linear imposed flows). The steady equations are a cheap,
 //! local function of (y, v) ([`crate::solve::steady`]): their Jacobian is their difference
 //! quotient at fixed v plus their (linear) v-part applied to ∂v/∂y.
 //!
@@ -120,10 +121,14 @@ fn right_hand_side_jacobian(
     let disc = problem.discretization();
     let (geometric, operator) =
         single_layer_linearisation(disc, &y.x, &y.r, &membrane.load_x, &membrane.load_r);
-    let load = position_differences(y, 2 * m, |z| {
-        let (_, q) = problem.mechanics(z);
-        q.load_x.into_iter().chain(q.load_r).collect()
-    });
+    let load = problem
+        .load_jacobian(&Geometry::new(disc, &y.x, &y.r), membrane)
+        .unwrap_or_else(|| {
+            position_differences(y, 2 * m, |z| {
+                let (_, q) = problem.mechanics(z);
+                q.load_x.into_iter().chain(q.load_r).collect()
+            })
+        });
     let mut j = (geometric + operator * load) * faer::Scale(1.0 / ca);
     let flow = problem.flow();
     for i in 0..m {
