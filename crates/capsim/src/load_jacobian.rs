@@ -29,6 +29,108 @@ use faer::{Accum, Mat, Par};
 /// The relative step of the law's partial derivatives in the stretches.
 const STRETCH_STEP: f64 = 1e-3;
 
+/// The label derivatives of the positions at the nodes and the differentiation matrices: the
+/// first-order change of the local geometry when one node moves.
+struct GeometryVariation<'a> {
+    geom: &'a Geometry,
+    matrices: [&'a crate::bim::spectral::Matrix; 5],
+    xt: Vec<f64>,
+    xtt: Vec<f64>,
+    rt: Vec<f64>,
+    rtt: Vec<f64>,
+}
+
+/// The change of the geometry at node j per unit displacement of coordinate k (x_k for k < M,
+/// r_{k−M} otherwise).
+struct Variation {
+    /// δr_j (1 when k is node j's radius).
+    radius: f64,
+    /// δh, δt, δn, δK_s, δK_φ.
+    metric: f64,
+    tangent: (f64, f64),
+    normal: (f64, f64),
+    curvature_s: f64,
+    curvature_phi: f64,
+}
+
+impl<'a> GeometryVariation<'a> {
+    fn new(disc: &'a Discretization, geom: &'a Geometry) -> Self {
+        let (xt, xtt) = disc.axial_derivatives(&geom.x);
+        let (rt, rtt) = disc.radial_derivatives(&geom.r);
+        GeometryVariation {
+            geom,
+            matrices: disc.differentiation_matrices(),
+            xt,
+            xtt,
+            rt,
+            rtt,
+        }
+    }
+
+    fn nodes(&self) -> usize {
+        self.geom.x.len()
+    }
+
+    /// δx_t, δr_t only (the metric's change).
+    fn rates(&self, j: usize, k: usize) -> (f64, f64) {
+        let m = self.nodes();
+        let [d1x, _, d1r, _, _] = self.matrices;
+        if k < m {
+            (d1x.get(j, k), 0.0)
+        } else {
+            (0.0, d1r.get(j, k - m))
+        }
+    }
+
+    fn metric(&self, j: usize, k: usize) -> f64 {
+        let (dxt, drt) = self.rates(j, k);
+        (self.xt[j] * dxt + self.rt[j] * drt) / self.geom.metric[j]
+    }
+
+    fn at(&self, j: usize, k: usize) -> Variation {
+        let m = self.nodes();
+        let [_, d2x, _, d2r, _] = self.matrices;
+        let (dxt, drt) = self.rates(j, k);
+        let (dxtt, drtt) = if k < m {
+            (d2x.get(j, k), 0.0)
+        } else {
+            (0.0, d2r.get(j, k - m))
+        };
+        let (xt, rt, xtt, rtt) = (self.xt[j], self.rt[j], self.xtt[j], self.rtt[j]);
+        let g = self.geom;
+        let (h, r) = (g.metric[j], g.r[j]);
+        let dh = (xt * dxt + rt * drt) / h;
+        let dr = if k == m + j { 1.0 } else { 0.0 };
+        let normal = (drt / h - rt * dh / (h * h), -dxt / h + xt * dh / (h * h));
+        let ks = g.curvature_s[j];
+        Variation {
+            radius: dr,
+            metric: dh,
+            tangent: (-dxt / h + xt * dh / (h * h), -drt / h + rt * dh / (h * h)),
+            normal,
+            curvature_s: (dxt * rtt + xt * drtt - drt * xtt - rt * dxtt) / (h * h * h)
+                - 3.0 * ks * dh / h,
+            curvature_phi: normal.1 / r - g.normal[j].1 * dr / (r * r),
+        }
+    }
+}
+
+/// ∂(n_x, n_r)/∂(x, r) of the outward unit normal at the nodes (3.6): rows n_x (0..M) then
+/// n_r, columns x then r.
+pub fn normal_jacobian(disc: &Discretization, geom: &Geometry) -> Mat<f64> {
+    let variation = GeometryVariation::new(disc, geom);
+    let m = geom.x.len();
+    let mut jacobian = Mat::<f64>::zeros(2 * m, 2 * m);
+    for k in 0..2 * m {
+        for j in 0..m {
+            let (nx, nr) = variation.at(j, k).normal;
+            jacobian[(j, k)] = nx;
+            jacobian[(m + j, k)] = nr;
+        }
+    }
+    jacobian
+}
+
 /// ∂(q_x, q_r)/∂(x, r) at the nodes: rows q_x (0..M) then q_r, columns x (0..M) then r, for
 /// the geometry `geom` and the membrane state `membrane` computed from it (the paper's
 /// tangential load, without the misprinted 1/λ_s² factor).
@@ -40,18 +142,8 @@ pub fn load_jacobian(
     law: &dyn MembraneLaw,
 ) -> Mat<f64> {
     let m = geom.x.len();
-    let [d1x, d2x, d1r, d2r, d1s] = disc.differentiation_matrices();
-    let (xt, xtt) = disc.axial_derivatives(&geom.x);
-    let (rt, rtt) = disc.radial_derivatives(&geom.r);
+    let variation = GeometryVariation::new(disc, geom);
     let dts = disc.scalar_derivative(&membrane.tension_s);
-    // Column k perturbs x_k (k < M) or r_{k−M}: the label derivatives' columns.
-    let column = |j: usize, k: usize| -> (f64, f64, f64, f64) {
-        if k < m {
-            (d1x.get(j, k), d2x.get(j, k), 0.0, 0.0)
-        } else {
-            (0.0, 0.0, d1r.get(j, k - m), d2r.get(j, k - m))
-        }
-    };
     let partials: Vec<[f64; 4]> = (0..m)
         .map(|j| tension_partials(law, membrane.stretch_s[j], membrane.stretch_phi[j]))
         .collect();
@@ -60,9 +152,7 @@ pub fn load_jacobian(
     let mut delta_phi = Mat::<f64>::zeros(m, 2 * m);
     for k in 0..2 * m {
         for j in 0..m {
-            let (dxt, _, drt, _) = column(j, k);
-            let dh = (xt[j] * dxt + rt[j] * drt) / geom.metric[j];
-            let dl_s = dh / reference.metric[j];
+            let dl_s = variation.metric(j, k) / reference.metric[j];
             let dl_phi = if k == m + j {
                 1.0 / reference.r[j]
             } else {
@@ -73,6 +163,7 @@ pub fn load_jacobian(
             delta_phi[(j, k)] = ps * dl_s + pp * dl_phi;
         }
     }
+    let d1s = variation.matrices[4];
     let derivative = Mat::from_fn(m, m, |i, j| d1s.get(i, j));
     let mut delta_dts = Mat::<f64>::zeros(m, 2 * m);
     matmul(
@@ -86,31 +177,21 @@ pub fn load_jacobian(
     let mut jacobian = Mat::<f64>::zeros(2 * m, 2 * m);
     for k in 0..2 * m {
         for j in 0..m {
-            let (dxt, dxtt, drt, drtt) = column(j, k);
-            let dr = if k == m + j { 1.0 } else { 0.0 };
+            let v = variation.at(j, k);
             let (h, r) = (geom.metric[j], geom.r[j]);
-            let dh = (xt[j] * dxt + rt[j] * drt) / h;
             let (tx, tr) = geom.tangent[j];
             let (nx, nr) = geom.normal[j];
-            let dtx = -dxt / h + xt[j] * dh / (h * h);
-            let dtr = -drt / h + rt[j] * dh / (h * h);
-            let dnx = drt / h - rt[j] * dh / (h * h);
-            let dnr = -dxt / h + xt[j] * dh / (h * h);
-            let ks = geom.curvature_s[j];
-            let kp = geom.curvature_phi[j];
-            let dks = (dxt * rtt[j] + xt[j] * drtt - drt * xtt[j] - rt[j] * dxtt) / (h * h * h)
-                - 3.0 * ks * dh / h;
-            let dkp = dnr / r - nr * dr / (r * r);
+            let (ks, kp) = (geom.curvature_s[j], geom.curvature_phi[j]);
             let (s, p) = (membrane.tension_s[j], membrane.tension_phi[j]);
             let (ds, dp) = (delta_s[(j, k)], delta_phi[(j, k)]);
             let (qs, qn) = (membrane.load_s[j], membrane.load_n[j]);
             let dqs = -delta_dts[(j, k)] / h
-                + dts[j] * dh / (h * h)
-                + (dtr / r - tr * dr / (r * r)) * (s - p)
+                + dts[j] * v.metric / (h * h)
+                + (v.tangent.1 / r - tr * v.radius / (r * r)) * (s - p)
                 + tr / r * (ds - dp);
-            let dqn = -(dks * s + ks * ds + dkp * p + kp * dp);
-            jacobian[(j, k)] = dqs * tx + qs * dtx + dqn * nx + qn * dnx;
-            jacobian[(m + j, k)] = dqs * tr + qs * dtr + dqn * nr + qn * dnr;
+            let dqn = -(v.curvature_s * s + ks * ds + v.curvature_phi * p + kp * dp);
+            jacobian[(j, k)] = dqs * tx + qs * v.tangent.0 + dqn * nx + qn * v.normal.0;
+            jacobian[(m + j, k)] = dqs * tr + qs * v.tangent.1 + dqn * nr + qn * v.normal.1;
         }
     }
     jacobian

@@ -8,6 +8,8 @@ mod common;
 
 use capsim::geometry::meridian::Meridian;
 use capsim::geometry::shape::{Shape, ShapeKind};
+use capsim::geometry::Geometry;
+use capsim::load_jacobian::normal_jacobian;
 use capsim::problem::{LawSpec, Problem, ProblemSpec};
 use capsim::solve::jacobian::velocity_jacobian;
 use capsim::solve::newton::NewtonOptions;
@@ -115,9 +117,44 @@ fn newton_converges_quadratically_with_it() {
     assert!(r.len() <= 6, "{r:?}");
 }
 
+/// max |J − J_fd| / max |J_fd| of `exact` against fourth-order central differences of `f` in
+/// the node positions y (step 1e-4 · max(|y_k|, 0.1) / M).
+fn difference_error(
+    y: &Meridian,
+    exact: &faer::Mat<f64>,
+    f: impl Fn(&Meridian) -> Vec<f64>,
+) -> f64 {
+    let m = y.len();
+    let base = y.to_vector();
+    let (mut worst, mut scale) = (0.0f64, 0.0f64);
+    for k in 0..2 * m {
+        let h = 1e-4 * base[k].abs().max(0.1) / m as f64;
+        let at = |d: f64| {
+            let mut w = base.clone();
+            w[k] += d;
+            f(&Meridian::from_vector(&w, m))
+        };
+        let (p1, n1, p2, n2) = (at(h), at(-h), at(2.0 * h), at(-2.0 * h));
+        for i in 0..2 * m {
+            let fd = (8.0 * (p1[i] - n1[i]) - (p2[i] - n2[i])) / (12.0 * h);
+            worst = worst.max((exact[(i, k)] - fd).abs());
+            scale = scale.max(fd.abs());
+        }
+    }
+    worst / scale
+}
+
+/// The 1.4:1 spheroid's nodes for `problem` (its own reference shape stays its own).
+fn spheroid_nodes(problem: &Problem) -> Meridian {
+    let shape = Shape::isovolumic(ShapeKind::Spheroid, 1.4).unwrap();
+    let (x, r) = shape.node_positions(problem.discretization().labels());
+    Meridian::new(x, r)
+}
+
 /// The exact linearisation of the membrane load (`Problem::load_jacobian`) against
 /// fourth-order central differences of the load itself (`Problem::mechanics`), on the 1.4:1
-/// spheroid's nodes for every law: max |J − J_fd| / max |J_fd|.
+/// spheroid's nodes for every law; and of the outward normal (`load_jacobian::normal_jacobian`,
+/// a capsule's steady equations) against differences of `Geometry::new`.
 #[test]
 fn the_load_jacobian_is_the_derivative_of_the_load() {
     for (law, nodes) in [
@@ -129,35 +166,26 @@ fn the_load_jacobian_is_the_derivative_of_the_load() {
         (LawSpec::Drop, 24),
     ] {
         let problem = common::sphere(law, 0.05, nodes);
-        let shape = Shape::isovolumic(ShapeKind::Spheroid, 1.4).unwrap();
-        let (x, r) = shape.node_positions(problem.discretization().labels());
-        let y = Meridian::new(x, r);
+        let y = spheroid_nodes(&problem);
         let (geometry, membrane) = problem.mechanics(&y);
         let exact = problem.load_jacobian(&geometry, &membrane).unwrap();
-        let m = nodes;
-        let load = |w: &[f64]| {
-            let (_, q) = problem.mechanics(&Meridian::from_vector(w, m));
-            q.load_x.into_iter().chain(q.load_r).collect::<Vec<f64>>()
-        };
-        let base = y.to_vector();
-        let (mut worst, mut scale) = (0.0f64, 0.0f64);
-        for k in 0..2 * m {
-            let h = 1e-4 * base[k].abs().max(0.1) / m as f64;
-            let at = |d: f64| {
-                let mut w = base.clone();
-                w[k] += d;
-                load(&w)
-            };
-            let (p1, n1, p2, n2) = (at(h), at(-h), at(2.0 * h), at(-2.0 * h));
-            for i in 0..2 * m {
-                let fd = (8.0 * (p1[i] - n1[i]) - (p2[i] - n2[i])) / (12.0 * h);
-                worst = worst.max((exact[(i, k)] - fd).abs());
-                scale = scale.max(fd.abs());
-            }
-        }
-        let e = worst / scale;
+        let e = difference_error(&y, &exact, |z| {
+            let (_, q) = problem.mechanics(z);
+            q.load_x.into_iter().chain(q.load_r).collect()
+        });
         println!("{} N = {nodes}: relative error {e:.1e}", law.name());
         // Reached: 5.6e-12 … 2.8e-11 (the differences' own accuracy).
         assert!(e < 3e-10, "{} N = {nodes}: {e:e}", law.name());
     }
+    let problem = common::sphere(LawSpec::NeoHookean, 0.05, 32);
+    let disc = problem.discretization();
+    let y = spheroid_nodes(&problem);
+    let exact = normal_jacobian(disc, &Geometry::new(disc, &y.x, &y.r));
+    let e = difference_error(&y, &exact, |z| {
+        let n = Geometry::new(disc, &z.x, &z.r).normal;
+        n.iter().map(|n| n.0).chain(n.iter().map(|n| n.1)).collect()
+    });
+    println!("the normal, N = 32: relative error {e:.1e}");
+    // Reached: 1.0e-10.
+    assert!(e < 1e-9, "the normal: {e:e}");
 }

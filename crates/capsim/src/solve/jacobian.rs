@@ -29,6 +29,7 @@ use crate::bim::double_layer::{deflation, viscosity_ratio_operator};
 use crate::bim::linearisation::{double_layer_linearisation, single_layer_linearisation};
 use crate::geometry::meridian::Meridian;
 use crate::geometry::Geometry;
+use crate::load_jacobian::normal_jacobian;
 use crate::mechanics::MembraneState;
 use crate::problem::{Evaluation, Problem};
 use crate::solve::steady::{
@@ -157,10 +158,22 @@ pub(crate) fn steady_jacobian(problem: &Problem, w: &[f64], dca: &[f64]) -> Opti
     let velocity = ev.velocity();
     let disc = problem.discretization();
     // The local part at fixed velocity, then the velocity part through ∂v/∂y.
-    let local = position_differences(&u.meridian, 2 * m + 1, |z| {
-        let geometry = Geometry::new(disc, &z.x, &z.r);
-        equations(problem, z, &geometry, u.multiplier, &velocity)
-    });
+    let local = if problem.is_fluid() {
+        position_differences(&u.meridian, 2 * m + 1, |z| {
+            let geometry = Geometry::new(disc, &z.x, &z.r);
+            equations(problem, z, &geometry, u.multiplier, &velocity)
+        })
+    } else {
+        // A capsule's equations v + μ n: at fixed v, μ ∂n/∂y (exact; the volume row below).
+        let normal = normal_jacobian(disc, &ev.geometry);
+        Mat::from_fn(2 * m + 1, 2 * m, |i, k| {
+            if i < 2 * m {
+                u.multiplier * normal[(i, k)]
+            } else {
+                0.0
+            }
+        })
+    };
     let mut j = Mat::<f64>::zeros(2 * m + 1, 2 * m + 2);
     for k in 0..2 * m {
         let column: Vec<f64> = (0..2 * m).map(|i| dv[(i, k)]).collect();
