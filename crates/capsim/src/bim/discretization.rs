@@ -414,13 +414,18 @@ impl Discretization {
 
     /// Spectral coefficients of nodal values in the given class.
     pub fn coefficients(&self, parity: Parity, values: &[f64]) -> Vec<f64> {
+        self.coefficient_map(parity).apply(values)
+    }
+
+    /// The map from nodal values to spectral coefficients in the given class.
+    pub(crate) fn coefficient_map(&self, parity: Parity) -> &Matrix {
         let i = match parity {
             Parity::CosOdd => 0,
             Parity::SinOdd => 1,
             Parity::CosEven => 2,
             Parity::SinEven => 3,
         };
-        self.coefficients[i].apply(values)
+        &self.coefficients[i]
     }
 
     /// Number of panels (2M + 1).

@@ -4,6 +4,7 @@
 
 use crate::bim::discretization::{Discretization, Samples};
 use crate::bim::panel::SampleSet;
+use crate::bim::spectral::Parity;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, Par};
 
@@ -17,12 +18,17 @@ pub struct InterpolationTables {
 }
 
 impl InterpolationTables {
-    /// The tables of `disc` for the d-th label derivative.
+    /// The tables of `disc` for the d-th label derivative (d = 0 or 1): from the tabulated
+    /// odd bases ([`SampleBasis`]) by one matrix product per class up to
+    /// [`crate::bim::panel::TABULATED_NODES`] nodes, from the bases' closed forms beyond.
     pub fn new(disc: &Discretization, d: usize) -> Self {
         let nodes = disc.nodes();
         let sets = [SampleSet::Regular, SampleSet::Singular, SampleSet::Groups].map(|set| {
-            let labels = disc.sample_labels(set);
-            disc.interpolation_rows(&labels, d)
+            if nodes <= crate::bim::panel::TABULATED_NODES && d <= 1 {
+                disc.sample_basis().interpolation_rows(disc, set, d)
+            } else {
+                disc.interpolation_rows(&disc.sample_labels(set), d)
+            }
         });
         InterpolationTables { sets, nodes }
     }
@@ -71,6 +77,55 @@ impl SampleBasis {
         SampleBasis { sets }
     }
 
+    /// The rows of the interpolation (d = 0) or of its label derivative (d = 1) from the nodal
+    /// values to the samples of a set, axial class (CosOdd) and radial class (SinOdd),
+    /// row-major: `Φ C`, Φ the basis (or its derivative, `−(2k+1) sin` and `(2k+1) cos`) and C
+    /// the nodal-values-to-coefficients map.
+    pub(crate) fn interpolation_rows(
+        &self,
+        disc: &Discretization,
+        set: SampleSet,
+        d: usize,
+    ) -> [Vec<f64>; 2] {
+        let [cos, sin] = &self.sets[set_index(set)];
+        let m = disc.nodes();
+        let rows = |basis: &Mat<f64>, parity: Parity, sign: f64| {
+            let c = disc.coefficient_map(parity);
+            let scale = |k: usize| {
+                if d == 0 {
+                    1.0
+                } else {
+                    sign * (2 * k + 1) as f64
+                }
+            };
+            let coefficients = Mat::from_fn(m, m, |k, j| scale(k) * c.get(k, j));
+            let mut out = Mat::<f64>::zeros(basis.nrows(), m);
+            matmul(
+                out.as_mut(),
+                Accum::Replace,
+                basis,
+                &coefficients,
+                1.0,
+                Par::Seq,
+            );
+            (0..basis.nrows())
+                .flat_map(|q| (0..m).map(move |j| (q, j)))
+                .map(|(q, j)| out[(q, j)])
+                .collect::<Vec<f64>>()
+        };
+        if d == 0 {
+            [
+                rows(cos, Parity::CosOdd, 1.0),
+                rows(sin, Parity::SinOdd, 1.0),
+            ]
+        } else {
+            [
+                rows(sin, Parity::CosOdd, -1.0),
+                rows(cos, Parity::SinOdd, 1.0),
+            ]
+        }
+    }
+
     /// The samples of a set of the meridian and density whose coefficients are `a` (x, CosOdd),
     /// `b` (r, SinOdd), `ga` (g_x, CosOdd) and `gb` (g_r, SinOdd): `x = Σ a_k cos`,
     /// `x_t = −Σ (2k+1) a_k sin`, `r = Σ b_k sin`, `r_t = Σ (2k+1) b_k cos`, the density
@@ -106,6 +161,39 @@ impl SampleBasis {
             metric,
             axial_rate,
             radial_rate,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bim::discretization::QuadratureOptions;
+
+    /// The tables from the tabulated bases equal the rows from the bases' closed forms
+    /// (`spectral::evaluation_matrix`), values and label derivatives, to round-off.
+    #[test]
+    fn the_tables_from_the_bases_are_the_closed_form_rows() {
+        for m in [8, 32, 64] {
+            let disc = Discretization::new(m, &QuadratureOptions::default());
+            for d in [0, 1] {
+                for set in [SampleSet::Regular, SampleSet::Singular, SampleSet::Groups] {
+                    let fast = disc.sample_basis().interpolation_rows(&disc, set, d);
+                    let closed = disc.interpolation_rows(&disc.sample_labels(set), d);
+                    for class in 0..2 {
+                        let scale = closed[class].iter().fold(0.0f64, |a, b| a.max(b.abs()));
+                        let worst = fast[class]
+                            .iter()
+                            .zip(&closed[class])
+                            .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+                        // Reached: 5.1e-15 of the largest entry (M = 64, d = 1).
+                        assert!(
+                            worst < 5e-14 * scale,
+                            "M = {m}, d = {d}, {set:?}, class {class}: {worst:e} of {scale}"
+                        );
+                    }
+                }
+            }
         }
     }
 }
