@@ -19,7 +19,7 @@ pub struct InterpolationTables {
 
 impl InterpolationTables {
     /// The tables of `disc` for the d-th label derivative (d = 0 or 1): from the tabulated
-    /// odd bases ([`SampleBasis`]) by one matrix product per class up to
+    /// odd bases (the crate-private `SampleBasis`) by one matrix product per class up to
     /// [`crate::bim::panel::TABULATED_NODES`] nodes, from the bases' closed forms beyond.
     pub fn new(disc: &Discretization, d: usize) -> Self {
         let nodes = disc.nodes();

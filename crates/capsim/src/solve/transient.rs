@@ -72,8 +72,8 @@ pub struct TransientOptions {
     /// [`MAX_VOLUME_DRIFT`]).
     pub max_volume_drift: f64,
     /// The run fails as wrinkled when the positions' [`HistoryPoint::roughness`] exceeds this
-    /// while the spectrum turns up ([`HistoryPoint::roughness_ratio`] above 1; default
-    /// [`MAX_ROUGHNESS`]).
+    /// (or ten times its start's) while the spectrum has turned up
+    /// ([`HistoryPoint::roughness_ratio`] above [`WRINKLED_RATIO`]; default [`MAX_ROUGHNESS`]).
     #[cfg_attr(feature = "serde", serde(default = "default_max_roughness"))]
     pub max_roughness: f64,
     /// Wall-clock limit, checked every step (default none).
@@ -192,20 +192,26 @@ pub const MAX_STEPS: usize = 100_000;
 pub const MAX_VOLUME_DRIFT: f64 = 5e-3;
 
 /// Default limit of [`HistoryPoint::roughness`], the amplitude of the upper half of the
-/// positions' spectrum, in units of the length scale; the run fails as wrinkled beyond it only
-/// where the spectrum turns up ([`HistoryPoint::roughness_ratio`] > 1). Measured to t = 0.5:
+/// positions' spectrum, in units of the length scale; the run fails as wrinkled beyond it (or
+/// beyond ten times the start's, for the C¹ shapes) only where the spectrum has turned up
+/// ([`HistoryPoint::roughness_ratio`] > [`WRINKLED_RATIO`]). Measured to t = 0.5:
 /// - the default problem (sphere, Ω = 0.05): roughness at most 4e-4 at N = 8, 2e-6 at N = 16,
 ///   3e-10 at N = 32 (the smooth shape's tail, ratio ≤ 0.09), 1e-14 at N = 96 and 128 with the
 ///   filter; without it, wrinkles at N = 64 and 96 (the roughness passes 1e-6 at t = 0.16 /
 ///   0.10 with ratio 1.5 / 1.7, then grows to 7e-5 / 4e-4);
 /// - the C¹ slug (aspect 2) starts at 2e-4 (N = 32) and 1e-3 (N = 16), ratio ≤ 0.18;
-/// - the disk (aspect 0.5) is compressed at its rim (σ ≈ −0.15) and wrinkles at N = 32 and 48
-///   (ratio 1 at roughness 4e-3 / 1e-3, t = 0.14 / 0.09; at N = 32 its stretch would reach the
-///   burst threshold at t = 0.17: a spurious burst); at N = 16 it is under-resolved (ratio
-///   0.45);
+/// - the disks are compressed at their rim: aspect 0.71 near its fold (the report's Table 2
+///   transients, N = 24, Ω = 0.076–0.092) reaches 1.7e-3 with a flat spectrum (ratio 1.000–1.001,
+///   a spike at the rim) at t ≈ 0.13 and then recovers; aspect 0.5 at Ω = 0.05 reaches ratio
+///   1.07 / 1.19 at N = 32 / 48 (N = 48 and 64 then fail on their volume); at N = 16 0.45;
 /// - a capsule past the fold on its way to burst (Ω = 0.084, N = 24, D = 0.82): 1e-4, ratio
 ///   0.09.
 pub const MAX_ROUGHNESS: f64 = 1e-6;
+
+/// The [`HistoryPoint::roughness_ratio`] above which the spectrum has turned up: wrinkles spread
+/// over the compressed region (1.5–1.7 measured), not a smooth tail (below 0.5) or a flat
+/// spectrum (1, a spike at one node; see [`MAX_ROUGHNESS`]).
+pub const WRINKLED_RATIO: f64 = 1.25;
 
 /// Smallest time step that the RKC stability bound may impose (units 1/G) before the run is
 /// refused as too stiff for explicit time stepping.
@@ -249,9 +255,9 @@ pub struct HistoryPoint {
     /// The amplitude of the upper half of the node positions' spectrum (units d; see
     /// [`crate::solve::wrinkles`]): the wrinkles' measure, and a smooth shape's truncation.
     pub roughness: f64,
-    /// The roughness over the amplitude of the band of modes below it (see
-    /// [`crate::solve::wrinkles`]): below 1 for a smooth shape, above 1 when wrinkles turn
-    /// the spectrum up.
+    /// The roughness per mode over the band of modes below it (see
+    /// [`crate::solve::wrinkles`]): below 0.5 for a smooth shape, 1 for a flat spectrum, above
+    /// [`WRINKLED_RATIO`] when wrinkles have turned the spectrum up.
     pub roughness_ratio: f64,
     /// The paper's convergence measure (§4): max over the nodes of |v| / |v∞| (the node speed
     /// relative to the local undisturbed velocity; normal speeds for a drop). The paper calls
@@ -586,14 +592,15 @@ fn stopping(
     }
     // A smooth shape too elongated for N (a capsule past the fold on its way to burst, a C¹
     // reference shape) has a large but decaying tail; wrinkles turn the spectrum up.
-    let wrinkled = point.roughness > opts.max_roughness && point.roughness_ratio > 1.0;
+    let limit = opts.max_roughness.max(10.0 * history[0].roughness);
+    let wrinkled = point.roughness > limit && point.roughness_ratio > WRINKLED_RATIO;
     if point.roughness.is_nan() || wrinkled {
         let reason = format!(
             "the shape wrinkled: the upper half of its spectrum reached {:.2e} (limit {:.0e}), \
              {:.1} times the band below, at t = {t:.4}: the shape is no longer resolved at \
              N = {}{}",
             point.roughness,
-            opts.max_roughness,
+            limit,
             point.roughness_ratio,
             problem.nodes(),
             compression_note(history)
