@@ -23,36 +23,12 @@ const STEP: f64 = 1e-5;
 /// reference shape stays its own, so the membrane is loaded).
 fn jacobian_error(problem: &Problem) -> f64 {
     let ca = problem.capillary_number();
-    let shape = Shape::isovolumic(ShapeKind::Spheroid, 1.4).unwrap();
-    let (x, r) = shape.node_positions(problem.discretization().labels());
-    let y = Meridian::new(x, r);
-    let m = problem.nodes();
+    let y = spheroid_nodes(problem);
     let analytic = velocity_jacobian(problem, &y, ca).expect("λ = 1");
-    let v = |w: &[f64]| {
-        let ev = problem.evaluate_at(&Meridian::from_vector(w, m), ca);
-        ev.velocity_x
-            .into_iter()
-            .chain(ev.velocity_r)
-            .collect::<Vec<f64>>()
-    };
-    let base = y.to_vector();
-    let (mut worst, mut scale) = (0.0f64, 0.0f64);
-    for k in 0..2 * m {
-        let h = STEP * base[k].abs().max(0.1);
-        let at = |d: f64| {
-            let mut w = base.clone();
-            w[k] += d;
-            v(&w)
-        };
-        let (p1, n1, p2, n2) = (at(h), at(-h), at(2.0 * h), at(-2.0 * h));
-        for i in 0..2 * m {
-            // Fourth-order central difference.
-            let fd = (8.0 * (p1[i] - n1[i]) - (p2[i] - n2[i])) / (12.0 * h);
-            worst = worst.max((analytic[(i, k)] - fd).abs());
-            scale = scale.max(fd.abs());
-        }
-    }
-    worst / scale
+    difference_error(&y, &analytic, STEP, |z| {
+        let ev = problem.evaluate_at(z, ca);
+        ev.velocity_x.into_iter().chain(ev.velocity_r).collect()
+    })
 }
 
 #[test]
@@ -66,7 +42,7 @@ fn the_linearised_velocity_is_the_derivative_of_the_evaluation() {
     ] {
         let e = jacobian_error(&common::sphere(law, 0.05, nodes));
         println!("{} N = {nodes}: relative error {e:.1e}", law.name());
-        // Reached: 3.6e-11 … 3.0e-10 (near the differences' own accuracy: their stencils
+        // Reached: 2.3e-11 … 7.9e-11 (near the differences' own accuracy: their stencils
         // cross the kernels' branch switches, the linearisation's do not).
         assert!(e < 3e-9, "{} N = {nodes}: {e:e}", law.name());
     }
@@ -89,8 +65,7 @@ fn at_any_viscosity_ratio_too() {
         .unwrap();
         let e = jacobian_error(&p);
         println!("{} λ = {lambda}: relative error {e:.1e}", law.name());
-        // Reached: 3.0e-11 … 8.6e-10 (2.8e-9 before the kernels' difference stencils were kept
-        // on one branch).
+        // Reached: 1.3e-10 … 3.7e-9.
         assert!(e < 1e-8, "{} λ = {lambda}: {e:e}", law.name());
     }
 }
@@ -118,17 +93,18 @@ fn newton_converges_quadratically_with_it() {
 }
 
 /// max |J − J_fd| / max |J_fd| of `exact` against fourth-order central differences of `f` in
-/// the node positions y (step 1e-4 · max(|y_k|, 0.1) / M).
+/// the node positions y, with the step `relative_step` · max(|y_k|, 0.1).
 fn difference_error(
     y: &Meridian,
     exact: &faer::Mat<f64>,
+    relative_step: f64,
     f: impl Fn(&Meridian) -> Vec<f64>,
 ) -> f64 {
     let m = y.len();
     let base = y.to_vector();
     let (mut worst, mut scale) = (0.0f64, 0.0f64);
     for k in 0..2 * m {
-        let h = 1e-4 * base[k].abs().max(0.1) / m as f64;
+        let h = relative_step * base[k].abs().max(0.1);
         let at = |d: f64| {
             let mut w = base.clone();
             w[k] += d;
@@ -169,7 +145,7 @@ fn the_load_jacobian_is_the_derivative_of_the_load() {
         let y = spheroid_nodes(&problem);
         let (geometry, membrane) = problem.mechanics(&y);
         let exact = problem.load_jacobian(&geometry, &membrane).unwrap();
-        let e = difference_error(&y, &exact, |z| {
+        let e = difference_error(&y, &exact, 1e-4 / nodes as f64, |z| {
             let (_, q) = problem.mechanics(z);
             q.load_x.into_iter().chain(q.load_r).collect()
         });
@@ -181,7 +157,7 @@ fn the_load_jacobian_is_the_derivative_of_the_load() {
     let disc = problem.discretization();
     let y = spheroid_nodes(&problem);
     let exact = normal_jacobian(disc, &Geometry::new(disc, &y.x, &y.r));
-    let e = difference_error(&y, &exact, |z| {
+    let e = difference_error(&y, &exact, 1e-4 / 32.0, |z| {
         let n = Geometry::new(disc, &z.x, &z.r).normal;
         n.iter().map(|n| n.0).chain(n.iter().map(|n| n.1)).collect()
     });

@@ -30,7 +30,6 @@ use crate::bim::linearisation::{double_layer_linearisation, single_layer_lineari
 use crate::geometry::meridian::Meridian;
 use crate::geometry::Geometry;
 use crate::load_jacobian::normal_jacobian;
-use crate::mechanics::MembraneState;
 use crate::problem::{Evaluation, Problem};
 use crate::solve::steady::{
     equations, equations_velocity_part, multiplier_and_ca_columns, SteadyUnknowns,
@@ -94,7 +93,7 @@ pub fn velocity_jacobian(problem: &Problem, y: &Meridian, ca: f64) -> Option<Mat
 /// [`velocity_jacobian`] with the evaluation `ev` at (y, ca) already done.
 fn linearised_velocity(problem: &Problem, y: &Meridian, ca: f64, ev: &Evaluation) -> Mat<f64> {
     let m = problem.nodes();
-    let right_hand_side = right_hand_side_jacobian(problem, y, ca, &ev.membrane);
+    let right_hand_side = right_hand_side_jacobian(problem, y, ca, ev);
     let lambda = problem.spec().viscosity_ratio;
     if lambda == 1.0 {
         return right_hand_side;
@@ -112,18 +111,13 @@ fn linearised_velocity(problem: &Problem, y: &Meridian, ca: f64, ev: &Evaluation
 }
 
 /// ∂b/∂y of the λ = 1 velocity `b = v∞ + S[q]/Ω` (see the module docs).
-fn right_hand_side_jacobian(
-    problem: &Problem,
-    y: &Meridian,
-    ca: f64,
-    membrane: &MembraneState,
-) -> Mat<f64> {
+fn right_hand_side_jacobian(problem: &Problem, y: &Meridian, ca: f64, ev: &Evaluation) -> Mat<f64> {
     let m = problem.nodes();
     let disc = problem.discretization();
     let (geometric, operator) =
-        single_layer_linearisation(disc, &y.x, &y.r, &membrane.load_x, &membrane.load_r);
+        single_layer_linearisation(disc, &y.x, &y.r, &ev.membrane.load_x, &ev.membrane.load_r);
     let load = problem
-        .load_jacobian(&Geometry::new(disc, &y.x, &y.r), membrane)
+        .load_jacobian(&ev.geometry, &ev.membrane)
         .unwrap_or_else(|| {
             position_differences(y, 2 * m, |z| {
                 let (_, q) = problem.mechanics(z);
