@@ -129,3 +129,102 @@ fn constant_pressure_makes_no_flow() {
         assert!(acc[0].abs() < 1e-12 && acc[1].abs() < 1e-12, "{acc:?}");
     }
 }
+
+/// Sources around the target (0.1, 0.7) in turn at distances ρ from `rho_min` to 0.2
+/// (log-uniform) and 0.3 to 0.6 in pseudo-random directions (σ > 0.01), and at axial distances
+/// 2 to 4 with σ < 0.35, and how many
+/// fall on each branch of the kernel: the azimuthal rule (m < 0.1), the expansions about
+/// m₁ = 0 (m₁ < 0.1), the AGM (otherwise).
+fn sources_on_every_branch(rho_min: f64) -> (Vec<f64>, Vec<f64>, [usize; 3]) {
+    let (x0, s0) = (0.1, 0.7);
+    let mut seed: u64 = 88;
+    let mut rnd = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut x, mut s, mut branches) = (Vec::new(), Vec::new(), [0; 3]);
+    while x.len() < capsim::bim::kernels::stokeslet_batch::BATCH {
+        let (xj, sj) = if x.len() % 3 == 2 {
+            (x0 + (2.0 + 2.0 * rnd()).copysign(rnd() - 0.5), 0.35 * rnd())
+        } else {
+            let (low, high) = [(rho_min, 0.2), (0.3, 0.6)][x.len() % 3];
+            let rho = low * (high / low).powf(rnd());
+            let angle = 2.0 * PI * rnd();
+            (x0 + rho * angle.cos(), s0 + rho * angle.sin())
+        };
+        if sj <= 0.01 {
+            continue;
+        }
+        let den = (xj - x0).powi(2) + (sj + s0).powi(2);
+        let (m, m1) = (
+            4.0 * sj * s0 / den,
+            ((xj - x0).powi(2) + (sj - s0).powi(2)) / den,
+        );
+        branches[if m < 0.1 {
+            0
+        } else if m1 < 0.1 {
+            1
+        } else {
+            2
+        }] += 1;
+        x.push(xj);
+        s.push(sj);
+    }
+    (x, s, branches)
+}
+
+#[test]
+fn batched_kernel_matches_quadrature_on_every_branch() {
+    // The branch-sorted batch (K and E by the AGM away from the singularity) against the
+    // brute-force azimuthal quadrature of the 3-D Stokeslet (independent of any elliptic
+    // integral), at 64 sources on all three branches. ρ ≥ 0.02 keeps the quadrature resolved.
+    // Measured: 6.1e-15.
+    use capsim::bim::kernels::stokeslet_batch::ring_stokeslets;
+    use capsim::validation::exact::ring_stokeslet_by_quadrature;
+    let (x, s, branches) = sources_on_every_branch(0.02);
+    assert!(branches.iter().all(|&b| b >= 8), "{branches:?}");
+    let mut out = vec![[[0.0; 2]; 2]; x.len()];
+    ring_stokeslets(0.1, 0.7, &x, &s, &mut out);
+    let mut worst: f64 = 0.0;
+    for j in 0..x.len() {
+        let truth = ring_stokeslet_by_quadrature(0.1, 0.7, x[j], s[j]);
+        for a in 0..2 {
+            for b in 0..2 {
+                let e = (out[j][a][b] - truth[a][b]).abs() / (1.0 + truth[a][b].abs());
+                worst = worst.max(e);
+            }
+        }
+    }
+    println!("branches {branches:?}: worst relative difference {worst:.1e}");
+    assert!(worst < 5e-14, "{worst:.2e}");
+}
+
+#[test]
+fn batched_kernel_equals_the_pairwise_kernel_to_rounding() {
+    // Down to ρ = 1e-7 from the target (the log singularity), the batch against the kernel
+    // pair by pair (ellipke's polynomials on the far branch instead of the AGM). Near the target
+    // the closed form's terms grow like 1/ρ and cancel, so two roundings of it differ by
+    // ≈ ε/ρ: the difference is measured in units of 1 + 1/ρ. Measured: 6.5e-15.
+    use capsim::bim::kernels::stokeslet_batch::ring_stokeslets;
+    let (x, s, branches) = sources_on_every_branch(1e-7);
+    assert!(branches.iter().all(|&b| b >= 8), "{branches:?}");
+    let mut out = vec![[[0.0; 2]; 2]; x.len()];
+    ring_stokeslets(0.1, 0.7, &x, &s, &mut out);
+    let mut worst: f64 = 0.0;
+    for j in 0..x.len() {
+        let pairwise = ring_stokeslet(0.1, 0.7, x[j], s[j]);
+        let cancellation = 1.0 + 1.0 / (x[j] - 0.1).hypot(s[j] - 0.7);
+        for a in 0..2 {
+            for b in 0..2 {
+                let e = (out[j][a][b] - pairwise[a][b]).abs()
+                    / (1.0 + pairwise[a][b].abs())
+                    / cancellation;
+                worst = worst.max(e);
+            }
+        }
+    }
+    println!("branches {branches:?}: worst relative difference {worst:.1e}");
+    assert!(worst < 5e-14, "{worst:.2e}");
+}

@@ -63,7 +63,7 @@ const SERIES_MAX_M1: f64 = 0.125;
 /// ```
 ///
 /// Per n: `[c_n, c_n d_n, e_n, e_n (d_n − 1/((2n+1)(2n+2)))]`.
-const SERIES: [[f64; 4]; SERIES_TERMS] = series_coefficients();
+pub(crate) const SERIES: [[f64; 4]; SERIES_TERMS] = series_coefficients();
 
 const fn series_coefficients() -> [[f64; 4]; SERIES_TERMS] {
     let mut out = [[0.0; 4]; SERIES_TERMS];

@@ -12,6 +12,7 @@
 //! every other panel uses plain Gauss–Legendre.
 
 use crate::bim::discretization::{Discretization, LoadSymmetry, Samples};
+use crate::bim::kernels::stokeslet_batch::BATCH;
 use crate::bim::kernels::{Block, RingKernel, Stokeslet};
 use crate::bim::spectral::Parity;
 use rayon::prelude::*;
@@ -239,7 +240,9 @@ impl Sink for Velocity<'_> {
 }
 
 /// Visits every quadrature contribution of `kernel` seen from node i of the meridian whose
-/// samples are `s` (in the order of the discretisation's [`QuadraturePlan`]).
+/// samples are `s` (in the order of the discretisation's [`QuadraturePlan`]). The plain
+/// contributions of each run of [`BATCH`] are evaluated together ([`RingKernel::blocks`]), the
+/// log-corrected ones (the halved panels at the target) one by one.
 pub(crate) fn visit<K: RingKernel>(
     kernel: &K,
     disc: &Discretization,
@@ -250,21 +253,36 @@ pub(crate) fn visit<K: RingKernel>(
     sink: &mut impl Sink,
 ) {
     let (x0, r0) = (x[i], r[i]);
-    for c in &disc.quadrature_plan().targets[i] {
-        let samples = s.set(c.set);
-        let (xq, rq) = (samples.x[c.q], samples.r[c.q]);
-        let normal = if K::USES_NORMAL {
-            samples.normal(c.q)
+    let mut xs = [0.0; BATCH];
+    let mut rs = [0.0; BATCH];
+    let mut normals = [(0.0, 0.0); BATCH];
+    let mut blocks = [[[0.0; 2]; 2]; BATCH];
+    let normal = |samples: &Samples, q: usize| {
+        if K::USES_NORMAL {
+            samples.normal(q)
         } else {
             (0.0, 0.0)
-        };
-        if let Some(w) = c.log_weight {
-            let (m, l) = kernel.block_and_log_part(x0, r0, xq, rq, normal);
-            sink.add(c.set, c.q, c.weight, &m);
-            sink.add_log(c.set, c.q, w, &l);
-        } else {
-            let m = kernel.block(x0, r0, xq, rq, normal);
-            sink.add(c.set, c.q, c.weight, &m);
+        }
+    };
+    for run in disc.quadrature_plan().targets[i].chunks(BATCH) {
+        let mut n = 0;
+        for c in run.iter().filter(|c| c.log_weight.is_none()) {
+            let samples = s.set(c.set);
+            (xs[n], rs[n], normals[n]) = (samples.x[c.q], samples.r[c.q], normal(samples, c.q));
+            n += 1;
+        }
+        kernel.blocks(x0, r0, &xs[..n], &rs[..n], &normals[..n], &mut blocks[..n]);
+        let mut plain = blocks[..n].iter();
+        for c in run {
+            if let Some(w) = c.log_weight {
+                let samples = s.set(c.set);
+                let (xq, rq) = (samples.x[c.q], samples.r[c.q]);
+                let (m, l) = kernel.block_and_log_part(x0, r0, xq, rq, normal(samples, c.q));
+                sink.add(c.set, c.q, c.weight, &m);
+                sink.add_log(c.set, c.q, w, &l);
+            } else if let Some(m) = plain.next() {
+                sink.add(c.set, c.q, c.weight, m);
+            }
         }
     }
 }

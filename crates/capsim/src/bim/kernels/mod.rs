@@ -3,6 +3,7 @@
 //! `impl RingKernel`.
 
 pub mod stokeslet;
+pub mod stokeslet_batch;
 pub mod stresslet;
 
 pub use stokeslet::Block;
@@ -31,6 +32,13 @@ pub trait RingKernel: Sync {
     ) -> (Block, Block) {
         (self.block(x0, s0, x, s, n), self.log_part(x0, s0, x, s, n))
     }
+    /// `out[j] =` [`RingKernel::block`] at the sources `(x[j], s[j])` with normals `n[j]` (at
+    /// most [`stokeslet_batch::BATCH`]); a kernel may evaluate them together.
+    fn blocks(&self, x0: f64, s0: f64, x: &[f64], s: &[f64], n: &[(f64, f64)], out: &mut [Block]) {
+        for j in 0..out.len() {
+            out[j] = self.block(x0, s0, x[j], s[j], n[j]);
+        }
+    }
 }
 
 /// The ring Stokeslet M of the single layer, [`stokeslet::ring_stokeslet`].
@@ -53,6 +61,10 @@ impl RingKernel for Stokeslet {
 
     fn block(&self, x0: f64, s0: f64, x: f64, s: f64, _n: (f64, f64)) -> Block {
         stokeslet::ring_stokeslet(x0, s0, x, s)
+    }
+
+    fn blocks(&self, x0: f64, s0: f64, x: &[f64], s: &[f64], _n: &[(f64, f64)], out: &mut [Block]) {
+        stokeslet_batch::ring_stokeslets(x0, s0, x, s, out);
     }
 
     fn log_part(&self, x0: f64, s0: f64, x: f64, s: f64, _n: (f64, f64)) -> Block {

@@ -42,13 +42,13 @@ use std::f64::consts::PI;
 pub type Block = [[f64; 2]; 2];
 
 /// Below this parameter m the azimuthal trapezoidal rule replaces the closed forms.
-const SMALL_M: f64 = 0.1;
+pub(crate) const SMALL_M: f64 = 0.1;
 /// Trapezoidal intervals on [0, π] for small m: the integrands' Fourier coefficients decay like
 /// qⁿ with q = ε/(1 + √(1 − ε²)), ε = m/(2 − m) < 0.053, so the error is ≈ q^{16} < 1e-25.
-const AZIMUTHAL_INTERVALS: usize = 8;
+pub(crate) const AZIMUTHAL_INTERVALS: usize = 8;
 
 /// Trapezoidal weights and cos ω at ω_j = jπ/n, j = 0..=n.
-const AZIMUTHAL_RULE: [(f64, f64); AZIMUTHAL_INTERVALS + 1] = [
+pub(crate) const AZIMUTHAL_RULE: [(f64, f64); AZIMUTHAL_INTERVALS + 1] = [
     (0.5, 1.0),
     (1.0, 0.923_879_532_511_286_7),
     (1.0, std::f64::consts::FRAC_1_SQRT_2),
