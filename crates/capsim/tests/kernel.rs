@@ -180,7 +180,7 @@ fn batched_kernel_matches_quadrature_on_every_branch() {
     // The branch-sorted batch (K and E by the AGM away from the singularity) against the
     // brute-force azimuthal quadrature of the 3-D Stokeslet (independent of any elliptic
     // integral), at 64 sources on all three branches. ρ ≥ 0.02 keeps the quadrature resolved.
-    // Measured: 6.1e-15.
+    // Measured: 5.3e-15.
     use capsim::bim::kernels::stokeslet_batch::ring_stokeslets;
     use capsim::validation::exact::ring_stokeslet_by_quadrature;
     let (x, s, branches) = sources_on_every_branch(0.02);
@@ -204,24 +204,37 @@ fn batched_kernel_matches_quadrature_on_every_branch() {
 #[test]
 fn batched_kernel_equals_the_pairwise_kernel_to_rounding() {
     // Down to ρ = 1e-7 from the target (the log singularity), the batch against the kernel
-    // pair by pair (ellipke's polynomials on the far branch instead of the AGM). Near the target
+    // pair by pair (ellipke's polynomials on the far branch instead of the AGM), and the batch
+    // with log coefficients against the pairwise kernel and log coefficient. Near the target
     // the closed form's terms grow like 1/ρ and cancel, so two roundings of it differ by
-    // ≈ ε/ρ: the difference is measured in units of 1 + 1/ρ. Measured: 6.5e-15.
-    use capsim::bim::kernels::stokeslet_batch::ring_stokeslets;
+    // ≈ ε/ρ: the difference is measured in units of 1 + 1/ρ. Measured: 5.1e-15.
+    use capsim::bim::kernels::stokeslet::ring_stokeslet_with_log_part;
+    use capsim::bim::kernels::stokeslet_batch::{ring_stokeslets, ring_stokeslets_with_log_part};
     let (x, s, branches) = sources_on_every_branch(1e-7);
     assert!(branches.iter().all(|&b| b >= 8), "{branches:?}");
-    let mut out = vec![[[0.0; 2]; 2]; x.len()];
+    let n = x.len();
+    let (mut out, mut with_log, mut log) = (
+        vec![[[0.0; 2]; 2]; n],
+        vec![[[0.0; 2]; 2]; n],
+        vec![[[0.0; 2]; 2]; n],
+    );
     ring_stokeslets(0.1, 0.7, &x, &s, &mut out);
+    ring_stokeslets_with_log_part(0.1, 0.7, &x, &s, &mut with_log, &mut log);
     let mut worst: f64 = 0.0;
-    for j in 0..x.len() {
-        let pairwise = ring_stokeslet(0.1, 0.7, x[j], s[j]);
+    for j in 0..n {
+        let (pairwise, pairwise_log) = ring_stokeslet_with_log_part(0.1, 0.7, x[j], s[j]);
         let cancellation = 1.0 + 1.0 / (x[j] - 0.1).hypot(s[j] - 0.7);
-        for a in 0..2 {
-            for b in 0..2 {
-                let e = (out[j][a][b] - pairwise[a][b]).abs()
-                    / (1.0 + pairwise[a][b].abs())
-                    / cancellation;
-                worst = worst.max(e);
+        for (got, want) in [
+            (out[j], pairwise),
+            (with_log[j], pairwise),
+            (log[j], pairwise_log),
+        ] {
+            for a in 0..2 {
+                for b in 0..2 {
+                    let e =
+                        (got[a][b] - want[a][b]).abs() / (1.0 + want[a][b].abs()) / cancellation;
+                    worst = worst.max(e);
+                }
             }
         }
     }

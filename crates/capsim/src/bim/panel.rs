@@ -240,9 +240,10 @@ impl Sink for Velocity<'_> {
 }
 
 /// Visits every quadrature contribution of `kernel` seen from node i of the meridian whose
-/// samples are `s` (in the order of the discretisation's [`QuadraturePlan`]). The plain
-/// contributions of each run of [`BATCH`] are evaluated together ([`RingKernel::blocks`]), the
-/// log-corrected ones (the halved panels at the target) one by one.
+/// samples are `s` (in the order of the discretisation's [`QuadraturePlan`]). The kernel is
+/// evaluated for runs of up to [`BATCH`] contributions at once ([`RingKernel::blocks`], and
+/// [`RingKernel::blocks_and_log_parts`] for the log-corrected ones on the halved panels at the
+/// target).
 pub(crate) fn visit<K: RingKernel>(
     kernel: &K,
     disc: &Discretization,
@@ -252,37 +253,121 @@ pub(crate) fn visit<K: RingKernel>(
     i: usize,
     sink: &mut impl Sink,
 ) {
-    let (x0, r0) = (x[i], r[i]);
-    let mut xs = [0.0; BATCH];
-    let mut rs = [0.0; BATCH];
-    let mut normals = [(0.0, 0.0); BATCH];
-    let mut blocks = [[[0.0; 2]; 2]; BATCH];
-    let normal = |samples: &Samples, q: usize| {
-        if K::USES_NORMAL {
-            samples.normal(q)
-        } else {
-            (0.0, 0.0)
-        }
-    };
+    RUNS.with_borrow_mut(|runs| visit_with(kernel, disc, s, (x[i], r[i]), i, sink, runs));
+}
+
+/// The arrays of [`visit`], kept per thread (zeroing them for every target cost 3 % of an
+/// evaluation).
+struct Runs {
+    plain: Sources,
+    corrected: Sources,
+    log_parts: [Block; BATCH],
+}
+
+thread_local! {
+    static RUNS: std::cell::RefCell<Runs> = std::cell::RefCell::new(Runs {
+        plain: Sources::new(),
+        corrected: Sources::new(),
+        log_parts: [[[0.0; 2]; 2]; BATCH],
+    });
+}
+
+fn visit_with<K: RingKernel>(
+    kernel: &K,
+    disc: &Discretization,
+    s: &AllSamples,
+    (x0, r0): (f64, f64),
+    i: usize,
+    sink: &mut impl Sink,
+    runs: &mut Runs,
+) {
+    let Runs {
+        plain,
+        corrected,
+        log_parts,
+    } = runs;
     for run in disc.quadrature_plan().targets[i].chunks(BATCH) {
-        let mut n = 0;
-        for c in run.iter().filter(|c| c.log_weight.is_none()) {
+        plain.len = 0;
+        corrected.len = 0;
+        for c in run {
             let samples = s.set(c.set);
-            (xs[n], rs[n], normals[n]) = (samples.x[c.q], samples.r[c.q], normal(samples, c.q));
-            n += 1;
+            let to = if c.log_weight.is_some() {
+                &mut *corrected
+            } else {
+                &mut *plain
+            };
+            to.push::<K>(samples, c.q);
         }
-        kernel.blocks(x0, r0, &xs[..n], &rs[..n], &normals[..n], &mut blocks[..n]);
-        let mut plain = blocks[..n].iter();
+        plain.evaluate(kernel, x0, r0, None);
+        corrected.evaluate(kernel, x0, r0, Some(log_parts));
+        let (mut p, mut q) = (0, 0);
         for c in run {
             if let Some(w) = c.log_weight {
-                let samples = s.set(c.set);
-                let (xq, rq) = (samples.x[c.q], samples.r[c.q]);
-                let (m, l) = kernel.block_and_log_part(x0, r0, xq, rq, normal(samples, c.q));
-                sink.add(c.set, c.q, c.weight, &m);
-                sink.add_log(c.set, c.q, w, &l);
-            } else if let Some(m) = plain.next() {
-                sink.add(c.set, c.q, c.weight, m);
+                sink.add(c.set, c.q, c.weight, &corrected.blocks[q]);
+                sink.add_log(c.set, c.q, w, &log_parts[q]);
+                q += 1;
+            } else {
+                sink.add(c.set, c.q, c.weight, &plain.blocks[p]);
+                p += 1;
             }
+        }
+    }
+}
+
+/// The source points of one run of contributions and their kernel blocks.
+struct Sources {
+    len: usize,
+    x: [f64; BATCH],
+    r: [f64; BATCH],
+    normals: [(f64, f64); BATCH],
+    blocks: [Block; BATCH],
+}
+
+impl Sources {
+    fn new() -> Self {
+        Sources {
+            len: 0,
+            x: [0.0; BATCH],
+            r: [0.0; BATCH],
+            normals: [(0.0, 0.0); BATCH],
+            blocks: [[[0.0; 2]; 2]; BATCH],
+        }
+    }
+
+    fn push<K: RingKernel>(&mut self, samples: &Samples, q: usize) {
+        let n = self.len;
+        self.x[n] = samples.x[q];
+        self.r[n] = samples.r[q];
+        if K::USES_NORMAL {
+            self.normals[n] = samples.normal(q);
+        }
+        self.len += 1;
+    }
+
+    /// The blocks at the sources (and their log parts into `log_parts`).
+    fn evaluate<K: RingKernel>(
+        &mut self,
+        kernel: &K,
+        x0: f64,
+        r0: f64,
+        log_parts: Option<&mut [Block; BATCH]>,
+    ) {
+        let n = self.len;
+        if n == 0 {
+            return;
+        }
+        let (x, r, normals) = (&self.x[..n], &self.r[..n], &self.normals[..n]);
+        match log_parts {
+            Some(l) => kernel.blocks_and_log_parts(
+                x0,
+                r0,
+                x,
+                r,
+                normals,
+                &mut self.blocks[..n],
+                &mut l[..n],
+            ),
+            None => kernel.blocks(x0, r0, x, r, normals, &mut self.blocks[..n]),
         }
     }
 }

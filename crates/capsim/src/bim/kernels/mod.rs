@@ -39,6 +39,22 @@ pub trait RingKernel: Sync {
             out[j] = self.block(x0, s0, x[j], s[j], n[j]);
         }
     }
+    /// `(out[j], log_out[j]) =` [`RingKernel::block_and_log_part`] at the sources
+    /// `(x[j], s[j])` with normals `n[j]` (at most [`stokeslet_batch::BATCH`]).
+    fn blocks_and_log_parts(
+        &self,
+        x0: f64,
+        s0: f64,
+        x: &[f64],
+        s: &[f64],
+        n: &[(f64, f64)],
+        out: &mut [Block],
+        log_out: &mut [Block],
+    ) {
+        for j in 0..out.len() {
+            (out[j], log_out[j]) = self.block_and_log_part(x0, s0, x[j], s[j], n[j]);
+        }
+    }
 }
 
 /// The ring Stokeslet M of the single layer, [`stokeslet::ring_stokeslet`].
@@ -65,6 +81,19 @@ impl RingKernel for Stokeslet {
 
     fn blocks(&self, x0: f64, s0: f64, x: &[f64], s: &[f64], _n: &[(f64, f64)], out: &mut [Block]) {
         stokeslet_batch::ring_stokeslets(x0, s0, x, s, out);
+    }
+
+    fn blocks_and_log_parts(
+        &self,
+        x0: f64,
+        s0: f64,
+        x: &[f64],
+        s: &[f64],
+        _n: &[(f64, f64)],
+        out: &mut [Block],
+        log_out: &mut [Block],
+    ) {
+        stokeslet_batch::ring_stokeslets_with_log_part(x0, s0, x, s, out, log_out);
     }
 
     fn log_part(&self, x0: f64, s0: f64, x: f64, s: f64, _n: (f64, f64)) -> Block {

@@ -13,12 +13,17 @@
 //! steps leave c₅ < 4e-14 and a relative error below 1e-15 in K and E (measured against
 //! `ellip::ellipke`, `tests/kernel.rs`).
 
-use super::stokeslet::{ring_stokeslet, Block, AZIMUTHAL_INTERVALS, AZIMUTHAL_RULE, SMALL_M};
+use super::stokeslet::{
+    ring_stokeslet, ring_stokeslet_log_part, ring_stokeslet_with_log_part, Block,
+    AZIMUTHAL_INTERVALS, AZIMUTHAL_RULE, SMALL_M,
+};
 use crate::bim::elliptic::{near_branch, SERIES};
 use std::f64::consts::PI;
 
 /// Largest number of sources of one call.
 pub const BATCH: usize = 64;
+/// Pairs of one register block (a multiple of it fills [`BATCH`]).
+const LANES: usize = 8;
 
 /// AGM steps on the far branch (see the module docs).
 const AGM_STEPS: usize = 5;
@@ -27,11 +32,43 @@ const AGM_STEPS: usize = 5;
 /// coincident with the target. Equal to the scalar kernel to rounding (the AGM instead of
 /// `ellipke` on the far branch, reciprocals instead of divisions).
 pub fn ring_stokeslets(x0: f64, s0: f64, x: &[f64], s: &[f64], out: &mut [Block]) {
+    dispatch(x0, s0, x, s, out, None);
+}
+
+/// [`ring_stokeslets`] and the log coefficients `log_out[j] = L(x₀, σ₀; x[j], σ[j])`
+/// ([`super::stokeslet::ring_stokeslet_log_part`]) at the same sources, from one summation of
+/// the series where the pair is near the singularity (as
+/// [`super::stokeslet::ring_stokeslet_with_log_part`], pair by pair elsewhere).
+pub fn ring_stokeslets_with_log_part(
+    x0: f64,
+    s0: f64,
+    x: &[f64],
+    s: &[f64],
+    out: &mut [Block],
+    log_out: &mut [Block],
+) {
+    dispatch(x0, s0, x, s, out, Some(log_out));
+}
+
+fn dispatch(
+    x0: f64,
+    s0: f64,
+    x: &[f64],
+    s: &[f64],
+    out: &mut [Block],
+    log_out: Option<&mut [Block]>,
+) {
     let n = x.len();
-    assert!(n <= BATCH && s.len() == n && out.len() == n, "batch shape");
+    let shape = s.len() == n && out.len() == n && log_out.as_ref().is_none_or(|l| l.len() == n);
+    assert!(n <= BATCH && shape, "batch shape");
     if s0 == 0.0 {
         for j in 0..n {
             out[j] = ring_stokeslet(x0, s0, x[j], s[j]);
+        }
+        if let Some(log_out) = log_out {
+            for j in 0..n {
+                log_out[j] = ring_stokeslet_log_part(x0, s0, x[j], s[j]);
+            }
         }
         return;
     }
@@ -41,6 +78,7 @@ pub fn ring_stokeslets(x0: f64, s0: f64, x: &[f64], s: &[f64], out: &mut [Block]
             target: (x0, s0),
             sources: (x, s),
             out,
+            log_out,
         })
     });
 }
@@ -52,6 +90,7 @@ struct Call<'a> {
     target: (f64, f64),
     sources: (&'a [f64], &'a [f64]),
     out: &'a mut [Block],
+    log_out: Option<&'a mut [Block]>,
 }
 
 impl pulp::WithSimd for Call<'_> {
@@ -61,7 +100,7 @@ impl pulp::WithSimd for Call<'_> {
     fn with_simd<S: pulp::Simd>(self, _simd: S) {
         let (x0, s0) = self.target;
         let (x, s) = self.sources;
-        batch(self.workspace, x0, s0, x, s, self.out);
+        batch(self.workspace, x0, s0, x, s, self.out, self.log_out);
     }
 }
 
@@ -69,18 +108,29 @@ impl pulp::WithSimd for Call<'_> {
 /// kernel at N = 16).
 struct Workspace {
     branches: [Branch; 3],
-    k: [f64; BATCH],
-    e: [f64; BATCH],
+    elliptic: Elliptic,
     m1: [f64; BATCH],
     log: [f64; BATCH],
     integrals: [[f64; BATCH]; 5],
 }
 
+/// K, E and their log coefficients `(2/π)K(m₁)`, `(2/π)[K(m₁) − E(m₁)]` at a branch's pairs.
+struct Elliptic {
+    k: [f64; BATCH],
+    e: [f64; BATCH],
+    log_k: [f64; BATCH],
+    log_e: [f64; BATCH],
+}
+
 thread_local! {
     static WORKSPACE: std::cell::RefCell<Workspace> = std::cell::RefCell::new(Workspace {
         branches: [Branch::new(), Branch::new(), Branch::new()],
-        k: [0.0; BATCH],
-        e: [0.0; BATCH],
+        elliptic: Elliptic {
+            k: [0.0; BATCH],
+            e: [0.0; BATCH],
+            log_k: [0.0; BATCH],
+            log_e: [0.0; BATCH],
+        },
         m1: [0.0; BATCH],
         log: [0.0; BATCH],
         integrals: [[0.0; BATCH]; 5],
@@ -96,6 +146,7 @@ struct Branch {
     rh2: [f64; BATCH],
     den: [f64; BATCH],
     m: [[f64; BATCH]; 4],
+    log: [[f64; BATCH]; 4],
 }
 
 impl Branch {
@@ -108,6 +159,7 @@ impl Branch {
             rh2: [0.0; BATCH],
             den: [0.0; BATCH],
             m: [[0.0; BATCH]; 4],
+            log: [[0.0; BATCH]; 4],
         }
     }
 
@@ -123,15 +175,23 @@ impl Branch {
     }
 
     #[inline(always)]
-    fn scatter(&self, out: &mut [Block]) {
-        for k in 0..self.len {
-            out[self.index[k]] = [[self.m[0][k], self.m[1][k]], [self.m[2][k], self.m[3][k]]];
+    fn scatter(blocks: &[[f64; BATCH]; 4], index: &[usize], out: &mut [Block]) {
+        for (k, &j) in index.iter().enumerate() {
+            out[j] = [[blocks[0][k], blocks[1][k]], [blocks[2][k], blocks[3][k]]];
         }
     }
 }
 
 #[inline(always)]
-fn batch(w: &mut Workspace, x0: f64, s0: f64, x: &[f64], s: &[f64], out: &mut [Block]) {
+fn batch(
+    w: &mut Workspace,
+    x0: f64,
+    s0: f64,
+    x: &[f64],
+    s: &[f64],
+    out: &mut [Block],
+    mut log_out: Option<&mut [Block]>,
+) {
     let [azimuthal, near, far] = &mut w.branches;
     for b in [&mut *azimuthal, &mut *near, &mut *far] {
         b.len = 0;
@@ -141,9 +201,16 @@ fn batch(w: &mut Workspace, x0: f64, s0: f64, x: &[f64], s: &[f64], out: &mut [B
         let rh2 = xh * xh + (sj - s0) * (sj - s0);
         let den = xh * xh + (sj + s0) * (sj + s0);
         let m1 = rh2 / den;
-        if sj == 0.0 || m1 < 1e-100 {
+        let azimuthal_branch = 4.0 * sj * s0 / den < SMALL_M;
+        if let Some(log_out) = log_out.as_deref_mut() {
+            if sj == 0.0 || m1 < 1e-100 || azimuthal_branch || !near_branch(m1) {
+                (out[j], log_out[j]) = ring_stokeslet_with_log_part(x0, s0, x[j], sj);
+            } else {
+                near.push(j, xh, sj, rh2, den);
+            }
+        } else if sj == 0.0 || m1 < 1e-100 {
             out[j] = ring_stokeslet(x0, s0, x[j], sj);
-        } else if 4.0 * sj * s0 / den < SMALL_M {
+        } else if azimuthal_branch {
             azimuthal.push(j, xh, sj, rh2, den);
         } else if near_branch(m1) {
             near.push(j, xh, sj, rh2, den);
@@ -152,49 +219,55 @@ fn batch(w: &mut Workspace, x0: f64, s0: f64, x: &[f64], s: &[f64], out: &mut [B
         }
     }
     by_azimuthal_quadrature(s0, azimuthal, &mut w.integrals);
-    near_elliptic(near, &mut w.m1, &mut w.log, &mut w.k, &mut w.e);
-    closed_form(s0, near, &w.k, &w.e);
-    far_elliptic(far, &mut w.k, &mut w.e);
-    closed_form(s0, far, &w.k, &w.e);
+    near_elliptic(near, &mut w.m1, &mut w.log, &mut w.elliptic);
+    if let Some(log_out) = log_out {
+        closed_form::<true>(s0, near, &w.elliptic);
+        Branch::scatter(&near.log, &near.index[..near.len], log_out);
+    } else {
+        closed_form::<false>(s0, near, &w.elliptic);
+    }
+    far_elliptic(far, &mut w.elliptic);
+    closed_form::<false>(s0, far, &w.elliptic);
     for b in [&*azimuthal, &*near, &*far] {
-        b.scatter(out);
+        Branch::scatter(&b.m, &b.index[..b.len], out);
     }
 }
 
 /// K and E on the near branch from the expansions about m₁ = 0 (as
 /// [`crate::bim::elliptic::near_singular`]); the logarithms first, in their own loop.
 #[inline(always)]
-fn near_elliptic(
-    b: &Branch,
-    m1: &mut [f64; BATCH],
-    l: &mut [f64; BATCH],
-    k: &mut [f64; BATCH],
-    e: &mut [f64; BATCH],
-) {
+fn near_elliptic(b: &Branch, m1: &mut [f64; BATCH], log: &mut [f64; BATCH], out: &mut Elliptic) {
     let n = b.len;
     for j in 0..n {
         m1[j] = b.rh2[j] / b.den[j];
-        l[j] = -0.5 * m1[j].ln();
+        log[j] = -0.5 * m1[j].ln();
     }
-    // Horner's rule on the four series of `SERIES`, the pairs innermost.
-    let mut sums = [[0.0; BATCH]; 4];
-    for row in SERIES.iter().rev() {
-        for (sum, c) in sums.iter_mut().zip(row) {
-            for j in 0..n {
-                sum[j] = sum[j] * m1[j] + c;
+    // Horner's rule on the four series of `SERIES`, four pairs at a time in registers (the
+    // lanes past n compute on stale entries and are not read).
+    for j0 in (0..n).step_by(LANES) {
+        let z: [f64; LANES] = std::array::from_fn(|l| m1[j0 + l]);
+        let mut sums = [[0.0; LANES]; 4];
+        for row in SERIES.iter().rev() {
+            for (sum, c) in sums.iter_mut().zip(row) {
+                for l in 0..LANES {
+                    sum[l] = sum[l] * z[l] + c;
+                }
             }
         }
-    }
-    let [ck, dk, ce, de] = &sums;
-    for j in 0..n {
-        k[j] = dk[j] + l[j] * ck[j];
-        e[j] = 1.0 + m1[j] * (de[j] + l[j] * ce[j]);
+        let [ck, dk, ce, de] = sums;
+        for l in 0..LANES {
+            out.k[j0 + l] = dk[l] + log[j0 + l] * ck[l];
+            out.e[j0 + l] = 1.0 + z[l] * (de[l] + log[j0 + l] * ce[l]);
+            out.log_k[j0 + l] = ck[l];
+            out.log_e[j0 + l] = z[l] * ce[l];
+        }
     }
 }
 
 /// K and E on the far branch by [`AGM_STEPS`] steps of the AGM (module docs).
 #[inline(always)]
-fn far_elliptic(b: &Branch, k: &mut [f64; BATCH], e: &mut [f64; BATCH]) {
+fn far_elliptic(b: &Branch, out: &mut Elliptic) {
+    let (k, e) = (&mut out.k, &mut out.e);
     for j in 0..b.len {
         let m1 = b.rh2[j] / b.den[j];
         let (mut a, mut g) = (1.0, m1.sqrt());
@@ -214,15 +287,16 @@ fn far_elliptic(b: &Branch, k: &mut [f64; BATCH], e: &mut [f64; BATCH]) {
 }
 
 /// The closed form `M = A_F K + A_E E` (the coefficients of [`super::stokeslet`]'s module docs)
-/// at the branch's pairs, given K and E there.
+/// at the branch's pairs, given K and E there; with `LOG` also the log coefficient
+/// `L = −A_F (2/π)K(m₁) − A_E (2/π)[K(m₁) − E(m₁)]`.
 #[inline(always)]
-fn closed_form(s0: f64, b: &mut Branch, k: &[f64; BATCH], e: &[f64; BATCH]) {
+fn closed_form<const LOG: bool>(s0: f64, b: &mut Branch, elliptic: &Elliptic) {
     let inv_s0 = 1.0 / s0;
     let s02 = s0 * s0;
     for j in 0..b.len {
-        let (xh, s, rh2) = (b.xh[j], b.s[j], b.rh2[j]);
+        let (xh, s) = (b.xh[j], b.s[j]);
         let inv_sq = 1.0 / b.den[j].sqrt();
-        let inv_rh2 = 1.0 / rh2;
+        let inv_rh2 = 1.0 / b.rh2[j];
         let xh2 = xh * xh;
         let s2 = s * s;
         let cxx = 4.0 * s * inv_sq;
@@ -230,13 +304,23 @@ fn closed_form(s0: f64, b: &mut Branch, k: &[f64; BATCH], e: &[f64; BATCH]) {
         let csx = -2.0 * s * inv_s0 * inv_sq * xh;
         let css = 2.0 * inv_s0 * inv_sq;
         let d = s02 - s2;
-        let (f, ee) = (k[j], e[j]);
-        b.m[0][j] = cxx * (f + xh2 * inv_rh2 * ee);
-        b.m[1][j] = cxs * (f - (xh2 + d) * inv_rh2 * ee);
-        b.m[2][j] = csx * (f - (xh2 - d) * inv_rh2 * ee);
-        b.m[3][j] = css
-            * ((2.0 * xh2 + s02 + s2) * f
-                - (2.0 * xh2 * xh2 + 3.0 * xh2 * (s02 + s2) + d * d) * inv_rh2 * ee);
+        let af = [cxx, cxs, csx, css * (2.0 * xh2 + s02 + s2)];
+        let ae = [
+            cxx * xh2 * inv_rh2,
+            -cxs * (xh2 + d) * inv_rh2,
+            -csx * (xh2 - d) * inv_rh2,
+            -css * (2.0 * xh2 * xh2 + 3.0 * xh2 * (s02 + s2) + d * d) * inv_rh2,
+        ];
+        let (k, e) = (elliptic.k[j], elliptic.e[j]);
+        for c in 0..4 {
+            b.m[c][j] = af[c] * k + ae[c] * e;
+        }
+        if LOG {
+            let (lk, le) = (elliptic.log_k[j], elliptic.log_e[j]);
+            for c in 0..4 {
+                b.log[c][j] = -(af[c] * lk + ae[c] * le);
+            }
+        }
     }
 }
 
