@@ -275,3 +275,114 @@ fn the_double_layer_matrix_is_the_integrator() {
     println!("matrix vs integrator: {worst:.1e}");
     assert!(worst < 1e-13);
 }
+
+/// A source point (x, σ) with its unit normal.
+type Source = (f64, f64, (f64, f64));
+
+/// 256 sources around the target (0.1, 0.7) with pseudo-random unit normals, in turn at
+/// distances ρ from `rho_min` to 0.2 (log-uniform) and 0.5 to 1 in pseudo-random directions
+/// (σ > 0.01), at axial distances 3 to 5 with σ < 0.3 and 2 to 3 with σ in [0.3, 0.8], and how many fall on
+/// each branch of the kernel: the closed forms near the singularity (m₁ < 0.1) and with the
+/// AGM (m₁ < 0.7), the trapezoidal rule for m ≤ 0.1 and for m > 0.1.
+fn sources_on_every_branch(rho_min: f64) -> (Vec<Source>, [usize; 4]) {
+    let (x0, s0) = (0.1, 0.7);
+    let mut seed: u64 = 4242;
+    let mut rnd = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut sources, mut branches) = (Vec::new(), [0; 4]);
+    while sources.len() < 256 {
+        let (angle, normal) = (2.0 * PI * rnd(), 2.0 * PI * rnd());
+        let side = (rnd() - 0.5).signum();
+        let (x, s) = match sources.len() % 4 {
+            0 => {
+                let rho = rho_min * (0.2 / rho_min).powf(rnd());
+                (x0 + rho * angle.cos(), s0 + rho * angle.sin())
+            }
+            1 => {
+                let rho = 0.5 + 0.5 * rnd();
+                (x0 + rho * angle.cos(), s0 + rho * angle.sin())
+            }
+            2 => (x0 + side * (3.0 + 2.0 * rnd()), 0.3 * rnd()),
+            _ => (x0 + side * (2.0 + rnd()), 0.3 + 0.5 * rnd()),
+        };
+        if s <= 0.01 {
+            continue;
+        }
+        let den = (x - x0).powi(2) + (s + s0).powi(2);
+        let rho2 = (x - x0).powi(2) + (s - s0).powi(2);
+        let (m, m1) = (4.0 * s * s0 / den, rho2 / den);
+        let branch = match (m1 < 0.1, m1 < 0.7, m <= 0.1) {
+            (true, _, _) => 0,
+            (false, true, _) => 1,
+            (false, false, true) => 2,
+            (false, false, false) => 3,
+        };
+        branches[branch] += 1;
+        sources.push((x, s, (normal.cos(), normal.sin())));
+    }
+    (sources, branches)
+}
+
+/// The batched kernel at the sources, 64 at a time.
+fn batched(sources: &[Source]) -> Vec<[[f64; 2]; 2]> {
+    use capsim::bim::kernels::stresslet_batch::ring_stresslets;
+    let mut out = vec![[[0.0; 2]; 2]; sources.len()];
+    for (run, o) in sources.chunks(64).zip(out.chunks_mut(64)) {
+        let x: Vec<f64> = run.iter().map(|p| p.0).collect();
+        let s: Vec<f64> = run.iter().map(|p| p.1).collect();
+        let n: Vec<(f64, f64)> = run.iter().map(|p| p.2).collect();
+        ring_stresslets(0.1, 0.7, &x, &s, &n, o);
+    }
+    out
+}
+
+#[test]
+fn the_batched_kernel_is_the_ring_integral_on_every_branch() {
+    // The branch-sorted batch (K and E by the AGM away from the singularity) against the
+    // brute-force ring integral of the stresslet, at sources on all four branches (ρ ≥ 0.05
+    // keeps the brute force resolved). Measured: 1.5e-14.
+    let (sources, branches) = sources_on_every_branch(0.05);
+    assert!(branches.iter().all(|&b| b >= 10), "{branches:?}");
+    let out = batched(&sources);
+    let mut worst: f64 = 0.0;
+    for (q, &(x, s, (nx, ns))) in out.iter().zip(&sources) {
+        let exact = brute_force(0.1, 0.7, x, s, nx, ns);
+        let scale = exact.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+        for a in 0..2 {
+            for b in 0..2 {
+                worst = worst.max((q[a][b] - exact[a][b]).abs() / scale);
+            }
+        }
+    }
+    println!("branches {branches:?}: largest relative difference {worst:.1e}");
+    assert!(worst < 2e-13, "{worst:.2e}");
+}
+
+#[test]
+fn the_batched_kernel_equals_the_pairwise_kernel_to_rounding() {
+    // Down to ρ = 1e-6 (the log singularity), the batch against the kernel pair by pair
+    // (ellipke's polynomials instead of the AGM), relative to the block's largest entry.
+    // Measured: 1.1e-14.
+    let (sources, branches) = sources_on_every_branch(1e-6);
+    assert!(branches.iter().all(|&b| b >= 10), "{branches:?}");
+    let out = batched(&sources);
+    let mut worst: f64 = 0.0;
+    for (q, &(x, s, (nx, ns))) in out.iter().zip(&sources) {
+        let pairwise = ring_stresslet(0.1, 0.7, x, s, nx, ns);
+        let scale = pairwise
+            .iter()
+            .flatten()
+            .fold(0.0f64, |a, v| a.max(v.abs()));
+        for a in 0..2 {
+            for b in 0..2 {
+                worst = worst.max((q[a][b] - pairwise[a][b]).abs() / scale);
+            }
+        }
+    }
+    println!("branches {branches:?}: largest relative difference {worst:.1e}");
+    assert!(worst < 1e-13, "{worst:.2e}");
+}

@@ -37,23 +37,43 @@ struct Rows<'a> {
     tables: &'a InterpolationTables,
     s: &'a AllSamples,
     rows: [Vec<f64>; 2],
+    arch: pulp::Arch,
 }
 
 impl Sink for Rows<'_> {
     fn add(&mut self, set: SampleSet, q: usize, weight: f64, block: &Block) {
-        let m = self.tables.nodes();
         let metric = match set {
             SampleSet::Regular => self.s.regular.metric[q],
             SampleSet::Singular => self.s.singular.metric[q],
             SampleSet::Groups => self.s.groups.metric[q],
         };
         let w = weight * metric;
-        for beta in 0..2 {
-            let e = self.tables.row(set, beta, q);
-            for alpha in 0..2 {
-                let c = w * block[alpha][beta];
-                let row = &mut self.rows[alpha][beta * m..(beta + 1) * m];
-                for (r, ej) in row.iter_mut().zip(e) {
+        self.arch.dispatch(RowUpdate {
+            rows: &mut self.rows,
+            interpolation: [self.tables.row(set, 0, q), self.tables.row(set, 1, q)],
+            block: block.map(|row| row.map(|b| w * b)),
+        });
+    }
+}
+
+/// `rows[α][β-th half] += block[α][β] · interpolation[β]`: the four multiply-adds over the
+/// nodes of one contribution, compiled for the CPU's vector width (pulp's dispatch).
+struct RowUpdate<'a> {
+    rows: &'a mut [Vec<f64>; 2],
+    interpolation: [&'a [f64]; 2],
+    block: Block,
+}
+
+impl pulp::WithSimd for RowUpdate<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        let m = self.interpolation[0].len();
+        for (alpha, row) in self.rows.iter_mut().enumerate() {
+            for (beta, e) in self.interpolation.iter().enumerate() {
+                let c = self.block[alpha][beta];
+                for (r, ej) in row[beta * m..(beta + 1) * m].iter_mut().zip(*e) {
                     *r += c * ej;
                 }
             }
@@ -75,6 +95,7 @@ pub fn double_layer_matrix(disc: &Discretization, x: &[f64], r: &[f64]) -> Mat<f
                 tables,
                 s: &samples,
                 rows: [vec![0.0; 2 * m], vec![0.0; 2 * m]],
+                arch: pulp::Arch::new(),
             };
             visit(&Stresslet, disc, &samples, x, r, i, &mut sink);
             sink.rows

@@ -2,9 +2,11 @@
 //! ([`crate::bim::panel`]) serves every operator: a new operator is one kernel file and one
 //! `impl RingKernel`.
 
+pub(crate) mod batch;
 pub mod stokeslet;
 pub mod stokeslet_batch;
 pub mod stresslet;
+pub mod stresslet_batch;
 
 pub use stokeslet::Block;
 
@@ -113,5 +115,9 @@ impl RingKernel for Stresslet {
 
     fn log_part(&self, x0: f64, s0: f64, x: f64, s: f64, n: (f64, f64)) -> Block {
         stresslet::ring_stresslet_log_part(x0, s0, x, s, n.0, n.1)
+    }
+
+    fn blocks(&self, x0: f64, s0: f64, x: &[f64], s: &[f64], n: &[(f64, f64)], out: &mut [Block]) {
+        stresslet_batch::ring_stresslets(x0, s0, x, s, n, out);
     }
 }

@@ -4,35 +4,22 @@
 //! give them), reorganised for throughput: the pairs are sorted by branch (azimuthal quadrature
 //! for m < 0.1, the closed form with the expansions about m₁ = 0 for m₁ < 0.1, the closed form
 //! with the AGM elsewhere) and each branch is a loop without calls over contiguous arrays, which
-//! the compiler vectorises. The loops are compiled for AVX2 and FMA as well, and the variant is
-//! chosen at run time from the CPU's features (`pulp::Arch`).
-//!
-//! On the closed-form branch away from the singularity (m, m₁ ≥ 0.1) K and E come from the
-//! arithmetic–geometric mean (DLMF 19.8.1, 19.8.6): `a₀ = 1`, `b₀ = √m₁`, `c₀² = m`,
-//! `K = π/(2 a_n)`, `E = K (1 − Σ_{j=0}^{n} 2^{j−1} c_j²)`. At m₁ ≥ 0.1, `AGM_STEPS` = 5
-//! steps leave c₅ < 4e-14 and a relative error below 1e-15 in K and E (measured against
-//! `ellip::ellipke`, `tests/kernel.rs`).
+//! the compiler vectorises (the crate's `bim::kernels::batch`).
 
+pub use super::batch::BATCH;
+use super::batch::{Branch, Elliptic};
 use super::stokeslet::{
     ring_stokeslet, ring_stokeslet_log_part, ring_stokeslet_with_log_part, Block,
     AZIMUTHAL_INTERVALS, AZIMUTHAL_RULE, SMALL_M,
 };
-use crate::bim::elliptic::{near_branch, SERIES};
+use crate::bim::elliptic::near_branch;
 use std::f64::consts::PI;
-
-/// Largest number of sources of one call.
-pub const BATCH: usize = 64;
-/// Pairs of one register block (a multiple of it fills [`BATCH`]).
-const LANES: usize = 8;
-
-/// AGM steps on the far branch (see the module docs).
-const AGM_STEPS: usize = 5;
 
 /// `out[j] = M(x₀, σ₀; x[j], σ[j])` ([`ring_stokeslet`]) for up to [`BATCH`] sources, none
 /// coincident with the target. Equal to the scalar kernel to rounding (the AGM instead of
 /// `ellipke` on the far branch, reciprocals instead of divisions).
 pub fn ring_stokeslets(x0: f64, s0: f64, x: &[f64], s: &[f64], out: &mut [Block]) {
-    dispatch(x0, s0, x, s, out, None);
+    evaluate(x0, s0, x, s, out, None);
 }
 
 /// [`ring_stokeslets`] and the log coefficients `log_out[j] = L(x₀, σ₀; x[j], σ[j])`
@@ -47,10 +34,10 @@ pub fn ring_stokeslets_with_log_part(
     out: &mut [Block],
     log_out: &mut [Block],
 ) {
-    dispatch(x0, s0, x, s, out, Some(log_out));
+    evaluate(x0, s0, x, s, out, Some(log_out));
 }
 
-fn dispatch(
+fn evaluate(
     x0: f64,
     s0: f64,
     x: &[f64],
@@ -73,7 +60,7 @@ fn dispatch(
         return;
     }
     WORKSPACE.with_borrow_mut(|workspace| {
-        pulp::Arch::new().dispatch(Call {
+        super::batch::dispatch(Call {
             workspace,
             target: (x0, s0),
             sources: (x, s),
@@ -109,77 +96,15 @@ impl pulp::WithSimd for Call<'_> {
 struct Workspace {
     branches: [Branch; 3],
     elliptic: Elliptic,
-    m1: [f64; BATCH],
-    log: [f64; BATCH],
     integrals: [[f64; BATCH]; 5],
-}
-
-/// K, E and their log coefficients `(2/π)K(m₁)`, `(2/π)[K(m₁) − E(m₁)]` at a branch's pairs.
-struct Elliptic {
-    k: [f64; BATCH],
-    e: [f64; BATCH],
-    log_k: [f64; BATCH],
-    log_e: [f64; BATCH],
 }
 
 thread_local! {
     static WORKSPACE: std::cell::RefCell<Workspace> = std::cell::RefCell::new(Workspace {
         branches: [Branch::new(), Branch::new(), Branch::new()],
-        elliptic: Elliptic {
-            k: [0.0; BATCH],
-            e: [0.0; BATCH],
-            log_k: [0.0; BATCH],
-            log_e: [0.0; BATCH],
-        },
-        m1: [0.0; BATCH],
-        log: [0.0; BATCH],
+        elliptic: Elliptic::new(),
         integrals: [[0.0; BATCH]; 5],
     });
-}
-
-/// The pairs of one branch, copied contiguously, and their blocks.
-struct Branch {
-    len: usize,
-    index: [usize; BATCH],
-    xh: [f64; BATCH],
-    s: [f64; BATCH],
-    rh2: [f64; BATCH],
-    den: [f64; BATCH],
-    m: [[f64; BATCH]; 4],
-    log: [[f64; BATCH]; 4],
-}
-
-impl Branch {
-    fn new() -> Self {
-        Branch {
-            len: 0,
-            index: [0; BATCH],
-            xh: [0.0; BATCH],
-            s: [0.0; BATCH],
-            rh2: [0.0; BATCH],
-            den: [0.0; BATCH],
-            m: [[0.0; BATCH]; 4],
-            log: [[0.0; BATCH]; 4],
-        }
-    }
-
-    #[inline(always)]
-    fn push(&mut self, j: usize, xh: f64, s: f64, rh2: f64, den: f64) {
-        let k = self.len;
-        self.index[k] = j;
-        self.xh[k] = xh;
-        self.s[k] = s;
-        self.rh2[k] = rh2;
-        self.den[k] = den;
-        self.len += 1;
-    }
-
-    #[inline(always)]
-    fn scatter(blocks: &[[f64; BATCH]; 4], index: &[usize], out: &mut [Block]) {
-        for (k, &j) in index.iter().enumerate() {
-            out[j] = [[blocks[0][k], blocks[1][k]], [blocks[2][k], blocks[3][k]]];
-        }
-    }
 }
 
 #[inline(always)]
@@ -206,83 +131,30 @@ fn batch(
             if sj == 0.0 || m1 < 1e-100 || azimuthal_branch || !near_branch(m1) {
                 (out[j], log_out[j]) = ring_stokeslet_with_log_part(x0, s0, x[j], sj);
             } else {
-                near.push(j, xh, sj, rh2, den);
+                near.push(j, xh, sj, rh2, den, (0.0, 0.0));
             }
         } else if sj == 0.0 || m1 < 1e-100 {
             out[j] = ring_stokeslet(x0, s0, x[j], sj);
         } else if azimuthal_branch {
-            azimuthal.push(j, xh, sj, rh2, den);
+            azimuthal.push(j, xh, sj, rh2, den, (0.0, 0.0));
         } else if near_branch(m1) {
-            near.push(j, xh, sj, rh2, den);
+            near.push(j, xh, sj, rh2, den, (0.0, 0.0));
         } else {
-            far.push(j, xh, sj, rh2, den);
+            far.push(j, xh, sj, rh2, den, (0.0, 0.0));
         }
     }
     by_azimuthal_quadrature(s0, azimuthal, &mut w.integrals);
-    near_elliptic(near, &mut w.m1, &mut w.log, &mut w.elliptic);
+    w.elliptic.near_singular(near);
     if let Some(log_out) = log_out {
         closed_form::<true>(s0, near, &w.elliptic);
-        Branch::scatter(&near.log, &near.index[..near.len], log_out);
+        near.scatter(true, log_out);
     } else {
         closed_form::<false>(s0, near, &w.elliptic);
     }
-    far_elliptic(far, &mut w.elliptic);
+    w.elliptic.by_agm(far);
     closed_form::<false>(s0, far, &w.elliptic);
     for b in [&*azimuthal, &*near, &*far] {
-        Branch::scatter(&b.m, &b.index[..b.len], out);
-    }
-}
-
-/// K and E on the near branch from the expansions about m₁ = 0 (as
-/// [`crate::bim::elliptic::near_singular`]); the logarithms first, in their own loop.
-#[inline(always)]
-fn near_elliptic(b: &Branch, m1: &mut [f64; BATCH], log: &mut [f64; BATCH], out: &mut Elliptic) {
-    let n = b.len;
-    for j in 0..n {
-        m1[j] = b.rh2[j] / b.den[j];
-        log[j] = -0.5 * m1[j].ln();
-    }
-    // Horner's rule on the four series of `SERIES`, four pairs at a time in registers (the
-    // lanes past n compute on stale entries and are not read).
-    for j0 in (0..n).step_by(LANES) {
-        let z: [f64; LANES] = std::array::from_fn(|l| m1[j0 + l]);
-        let mut sums = [[0.0; LANES]; 4];
-        for row in SERIES.iter().rev() {
-            for (sum, c) in sums.iter_mut().zip(row) {
-                for l in 0..LANES {
-                    sum[l] = sum[l] * z[l] + c;
-                }
-            }
-        }
-        let [ck, dk, ce, de] = sums;
-        for l in 0..LANES {
-            out.k[j0 + l] = dk[l] + log[j0 + l] * ck[l];
-            out.e[j0 + l] = 1.0 + z[l] * (de[l] + log[j0 + l] * ce[l]);
-            out.log_k[j0 + l] = ck[l];
-            out.log_e[j0 + l] = z[l] * ce[l];
-        }
-    }
-}
-
-/// K and E on the far branch by [`AGM_STEPS`] steps of the AGM (module docs).
-#[inline(always)]
-fn far_elliptic(b: &Branch, out: &mut Elliptic) {
-    let (k, e) = (&mut out.k, &mut out.e);
-    for j in 0..b.len {
-        let m1 = b.rh2[j] / b.den[j];
-        let (mut a, mut g) = (1.0, m1.sqrt());
-        let mut sum = 0.5 * (1.0 - m1);
-        let mut power = 0.5;
-        for _ in 0..AGM_STEPS {
-            let c = 0.5 * (a - g);
-            let next = 0.5 * (a + g);
-            g = (a * g).sqrt();
-            a = next;
-            power *= 2.0;
-            sum += power * c * c;
-        }
-        k[j] = PI / (2.0 * a);
-        e[j] = k[j] * (1.0 - sum);
+        b.scatter(false, out);
     }
 }
 
@@ -296,7 +168,7 @@ fn closed_form<const LOG: bool>(s0: f64, b: &mut Branch, elliptic: &Elliptic) {
     for j in 0..b.len {
         let (xh, s) = (b.xh[j], b.s[j]);
         let inv_sq = 1.0 / b.den[j].sqrt();
-        let inv_rh2 = 1.0 / b.rh2[j];
+        let inv_rh2 = 1.0 / b.rho2[j];
         let xh2 = xh * xh;
         let s2 = s * s;
         let cxx = 4.0 * s * inv_sq;

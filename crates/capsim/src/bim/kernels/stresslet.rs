@@ -64,7 +64,7 @@ pub const CLOSED_FORM_M1: f64 = 0.7;
 /// `q = ε/(1 + √(1 − ε²))`, and the rule with n intervals (2n on the period) is exact up to the
 /// coefficient 2n − 3 (the u^k factors have degree ≤ 3): n is chosen so that q^{2n−3} < 1e-18
 /// at the largest m of its band.
-const TRAPEZOID_BANDS: [(f64, usize); 2] = [(0.1, 8), (0.3, 12)];
+pub(crate) const TRAPEZOID_BANDS: [(f64, usize); 2] = [(0.1, 8), (0.3, 12)];
 
 /// Geometry of a target/source pair with the source normal.
 #[derive(Debug, Clone, Copy)]
@@ -167,37 +167,57 @@ impl Pair {
         ]
     }
 
-    /// Coefficients of `ln β` in `[H0, H1, H2, H3]` (see the module docs).
+    /// Coefficients of `ln β` in `[H0, H1, H2, H3]` (see the module docs): the series
+    /// `Σ_l a_kl β^{2l}` of [`log_series`] summed until a term falls below 1e-17 of the sum.
     fn log_integrals(&self) -> [f64; 4] {
         let ss4 = 4.0 * self.s * self.s0;
         let beta2 = self.rho2 / ss4;
         let pre = 4.0 / (ss4 * ss4 * ss4.sqrt());
         let mut out = [0.0; 4];
-        for (k, o) in out.iter_mut().enumerate() {
-            // Σ_{l ≥ max(0, k−2)} c_{l+2−k} binom(−5/2, l) β^{2l}, c_j advanced with l.
+        for (k, (o, coefficients)) in out.iter_mut().zip(log_series()).enumerate() {
             let first = k.saturating_sub(2);
-            let (mut binom, mut power) = (1.0, 1.0); // binom(−5/2, l), β^{2l}
-            for l in 0..first {
-                binom *= (-2.5 - l as f64) / (l as f64 + 1.0);
-                power *= beta2;
-            }
-            let mut c = c_j(first + 2 - k);
+            let mut power = beta2.powi(first as i32);
             let mut sum = 0.0;
-            for l in first..first + 400 {
-                let term = c * binom * power;
+            for a in &coefficients[first..] {
+                let term = a * power;
                 sum += term;
                 if term.abs() <= 1e-17 * sum.abs() {
                     break;
                 }
-                let j = (l + 2 - k) as f64;
-                c *= (j + 0.5) / (j + 1.0);
-                binom *= (-2.5 - l as f64) / (l as f64 + 1.0);
                 power *= beta2;
             }
             *o = -pre * 2f64.powi(k as i32) * sum;
         }
         out
     }
+}
+
+/// Terms of the log coefficients' series kept at most (β < 1; the series of a pair on a
+/// panel at the target stops after a few dozen).
+const LOG_SERIES_TERMS: usize = 400;
+
+/// The coefficients `a_kl = c_{l+2−k} binom(−5/2, l)` (l ≥ max(0, k − 2), zero below) of the
+/// log coefficients' series `Σ_l a_kl β^{2l}` in `H_k` (module docs), computed once.
+fn log_series() -> &'static [Vec<f64>; 4] {
+    static SERIES: std::sync::OnceLock<[Vec<f64>; 4]> = std::sync::OnceLock::new();
+    SERIES.get_or_init(|| {
+        std::array::from_fn(|k| {
+            let first = k.saturating_sub(2);
+            let mut binom = 1.0; // binom(−5/2, l)
+            let mut c = c_j(first + 2 - k);
+            (0..first + LOG_SERIES_TERMS)
+                .map(|l| {
+                    let a = if l < first { 0.0 } else { c * binom };
+                    if l >= first {
+                        let j = (l + 2 - k) as f64;
+                        c *= (j + 0.5) / (j + 1.0);
+                    }
+                    binom *= (-2.5 - l as f64) / (l as f64 + 1.0);
+                    a
+                })
+                .collect()
+        })
+    })
 }
 
 /// `c_j = (½)_j / j!`, the coefficients of `(1 − s²)^{−1/2}`.
@@ -212,7 +232,7 @@ fn with_u(omega: f64, w: f64) -> (f64, f64) {
 }
 
 /// The trapezoidal rules on [0, π] of the bands, as `(u_j, w_j)`, computed once.
-fn trapezoid_rules() -> &'static [Vec<(f64, f64)>] {
+pub(crate) fn trapezoid_rules() -> &'static [Vec<(f64, f64)>] {
     static RULES: std::sync::OnceLock<Vec<Vec<(f64, f64)>>> = std::sync::OnceLock::new();
     RULES.get_or_init(|| {
         TRAPEZOID_BANDS
