@@ -53,25 +53,30 @@ fn the_filtered_run_at_n_64_agrees_with_n_32_and_the_unfiltered_one_wrinkles() {
         "{drift32:e} {rough32:e}"
     );
     let (_, filtered, drift, rough) = run(64, to(0.5, SpectralFilter::Auto));
-    // Measured: |ΔD| 1.7e-8, drift 6.9e-7, roughness 3.3e-10.
+    // Measured: |ΔD| 1.7e-8, drift 6.9e-7, roughness 1.9e-10.
     assert!((filtered - d32).abs() < 2e-7, "{filtered} against {d32}");
     assert!(drift.abs() < 7e-6 && rough < 3e-9, "{drift:e} {rough:e}");
     // Without the filter the wrinkles grow from round-off: the roughness passes 1e-6 at
-    // t = 0.158 with the spectrum turned up, and the run fails there.
+    // t = 0.191 with the spectrum turned up (1.4 times the band below), and the run fails
+    // there. When they pass it depends on the round-off that seeds them: with the kernel
+    // evaluated pair by pair (ellipke's piecewise polynomials) it was t = 0.158.
     let (r, _, _, _) = run(64, to(0.5, SpectralFilter::Off));
     assert_eq!(r.status, Status::Failed);
     assert!(
-        r.reason.contains("wrinkled") && r.time < 0.2,
+        r.reason.contains("wrinkled") && r.time < 0.3,
         "{}",
         r.reason
     );
-    // With the check off it runs on, the roughness reaches 7e-5 and D is 8.3e-6 off at t = 0.5.
+    // With the check off it runs on and the wrinkles keep growing: the roughness reaches
+    // 4.3e-6 at t = 0.5, 2e4 times the filtered run's (D is then 7e-8 off; 8.3e-6 off, with
+    // the roughness at 7e-5, from the pairwise kernel's larger seed).
     let unchecked = TransientOptions {
         max_roughness: f64::INFINITY,
         ..to(0.5, SpectralFilter::Off)
     };
     let (_, unfiltered, _, rough_off) = run(64, unchecked);
-    assert!((unfiltered - d32).abs() > 3e-6 && rough_off > 1e-5);
+    println!("unchecked: D {:.1e} off", (unfiltered - d32).abs());
+    assert!(rough_off > 1e-6 && rough_off > 1e3 * rough, "{rough_off:e}");
 }
 
 /// Issue 11's transient that lost volume at N = 128: to steady, D converges in N and agrees

@@ -101,39 +101,48 @@ pub(crate) trait Sink {
     }
 }
 
-/// One quadrature point seen from a target: sample `q` of a set with its weight, and the
-/// weight of the log correction when the point lies on a halved panel's half at the target.
+/// One quadrature point seen from a target: sample `q` of a set with its weight.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Contribution {
     set: SampleSet,
     q: usize,
     weight: f64,
-    log_weight: Option<f64>,
+}
+
+/// A quadrature point on a halved panel's half at the target, with the weight of its log
+/// correction.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Corrected {
+    at: Contribution,
+    log_weight: f64,
 }
 
 /// The quadrature points seen from every node, in the order the traversal of the hierarchy
-/// visits them: they depend on the labels only, so they are listed once per discretisation.
+/// visits them (the plain ones and the log-corrected ones apart): they depend on the labels
+/// only, so they are listed once per discretisation.
 #[derive(Debug, Clone)]
 pub(crate) struct QuadraturePlan {
-    targets: Vec<Vec<Contribution>>,
+    plain: Vec<Vec<Contribution>>,
+    corrected: Vec<Vec<Corrected>>,
 }
 
 impl QuadraturePlan {
     /// The plan of `disc`: for each node, the coarsest well-separated groups of the hierarchy,
     /// level-0 panels near it, the halved singular panels at it.
     pub(crate) fn new(disc: &Discretization) -> Self {
-        let targets = (0..disc.nodes())
+        let (plain, corrected) = (0..disc.nodes())
             .map(|i| {
                 let mut walk = Walk {
                     disc,
                     i,
-                    out: Vec::new(),
+                    plain: Vec::new(),
+                    corrected: Vec::new(),
                 };
                 walk.run();
-                walk.out
+                (walk.plain, walk.corrected)
             })
-            .collect();
-        QuadraturePlan { targets }
+            .unzip();
+        QuadraturePlan { plain, corrected }
     }
 }
 
@@ -141,17 +150,17 @@ impl QuadraturePlan {
 struct Walk<'a> {
     disc: &'a Discretization,
     i: usize,
-    out: Vec<Contribution>,
+    plain: Vec<Contribution>,
+    corrected: Vec<Corrected>,
 }
 
 impl Walk<'_> {
     fn push(&mut self, set: SampleSet, q: usize, weight: f64, log_weight: Option<f64>) {
-        self.out.push(Contribution {
-            set,
-            q,
-            weight,
-            log_weight,
-        });
+        let at = Contribution { set, q, weight };
+        match log_weight {
+            Some(log_weight) => self.corrected.push(Corrected { at, log_weight }),
+            None => self.plain.push(at),
+        }
     }
 
     /// The two halved panels p ∈ {i, i+1} touching target i.
@@ -240,10 +249,10 @@ impl Sink for Velocity<'_> {
 }
 
 /// Visits every quadrature contribution of `kernel` seen from node i of the meridian whose
-/// samples are `s` (in the order of the discretisation's [`QuadraturePlan`]). The kernel is
-/// evaluated for runs of up to [`BATCH`] contributions at once ([`RingKernel::blocks`], and
-/// [`RingKernel::blocks_and_log_parts`] for the log-corrected ones on the halved panels at the
-/// target).
+/// samples are `s` (in the order of the discretisation's [`QuadraturePlan`]: the plain ones,
+/// then the log-corrected ones on the halved panels at the target). The kernel is evaluated
+/// for runs of up to [`BATCH`] contributions at once ([`RingKernel::blocks`], and
+/// [`RingKernel::blocks_and_log_parts`] for the log-corrected ones).
 pub(crate) fn visit<K: RingKernel>(
     kernel: &K,
     disc: &Discretization,
@@ -286,30 +295,26 @@ fn visit_with<K: RingKernel>(
         corrected,
         log_parts,
     } = runs;
-    for run in disc.quadrature_plan().targets[i].chunks(BATCH) {
+    let plan = disc.quadrature_plan();
+    for run in plan.plain[i].chunks(BATCH) {
         plain.len = 0;
-        corrected.len = 0;
         for c in run {
-            let samples = s.set(c.set);
-            let to = if c.log_weight.is_some() {
-                &mut *corrected
-            } else {
-                &mut *plain
-            };
-            to.push::<K>(samples, c.q);
+            plain.push::<K>(s.set(c.set), c.q);
         }
         plain.evaluate(kernel, x0, r0, None);
-        corrected.evaluate(kernel, x0, r0, Some(log_parts));
-        let (mut p, mut q) = (0, 0);
+        for (c, m) in run.iter().zip(&plain.blocks) {
+            sink.add(c.set, c.q, c.weight, m);
+        }
+    }
+    for run in plan.corrected[i].chunks(BATCH) {
+        corrected.len = 0;
         for c in run {
-            if let Some(w) = c.log_weight {
-                sink.add(c.set, c.q, c.weight, &corrected.blocks[q]);
-                sink.add_log(c.set, c.q, w, &log_parts[q]);
-                q += 1;
-            } else {
-                sink.add(c.set, c.q, c.weight, &plain.blocks[p]);
-                p += 1;
-            }
+            corrected.push::<K>(s.set(c.at.set), c.at.q);
+        }
+        corrected.evaluate(kernel, x0, r0, Some(log_parts));
+        for ((c, m), l) in run.iter().zip(&corrected.blocks).zip(log_parts.iter()) {
+            sink.add(c.at.set, c.at.q, c.at.weight, m);
+            sink.add_log(c.at.set, c.at.q, c.log_weight, l);
         }
     }
 }

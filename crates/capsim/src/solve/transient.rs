@@ -109,7 +109,9 @@ fn default_max_roughness() -> f64 {
 /// D = 0.465083309 / 0.465083304 / 0.465083287 with volume drift 8.4e-7 / 7.9e-7 / 7.6e-7 at
 /// N = 32 / 64 / 128 (steady: 0.4650835 at N = 128, the transient stopping at the speed 1e-6),
 /// in 884 / 869 / 914 steps. Without the filter N = 64 wrinkles (the roughness reaches 1e-6 by
-/// t = 0.16, 7e-5 by t = 0.24, and D is 8e-6 off at t = 0.5), and so does N = 96 (O(1) waves).
+/// t = 0.19 and 4e-6 by t = 0.5), and so does N = 96 (O(1) waves). How soon depends on the
+/// round-off that seeds the wrinkles: with the kernel evaluated pair by pair (before the
+/// batched kernels) N = 64 passed 1e-6 at t = 0.16 and reached 7e-5, with D 8e-6 off, at 0.5.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
@@ -197,8 +199,8 @@ pub const MAX_VOLUME_DRIFT: f64 = 5e-3;
 /// ([`HistoryPoint::roughness_ratio`] > [`WRINKLED_RATIO`]). Measured to t = 0.5:
 /// - the default problem (sphere, Ω = 0.05): roughness at most 4e-4 at N = 8, 2e-6 at N = 16,
 ///   3e-10 at N = 32 (the smooth shape's tail, ratio ≤ 0.09), 1e-14 at N = 96 and 128 with the
-///   filter; without it, wrinkles at N = 64 and 96 (the roughness passes 1e-6 at t = 0.16 /
-///   0.10 with ratio 1.5 / 1.7, then grows to 7e-5 / 4e-4);
+///   filter; without it, wrinkles at N = 64 and 96 (the roughness passes 1e-6 at t = 0.19 /
+///   0.10 with ratio 1.4 / 1.7, and keeps growing: N = 64 to 4e-6 by t = 0.5);
 /// - the C¹ slug (aspect 2) starts at 2e-4 (N = 32) and 1e-3 (N = 16), ratio ≤ 0.18;
 /// - the disks are compressed at their rim: aspect 0.71 near its fold (the report's Table 2
 ///   transients, N = 24, Ω = 0.076–0.092) reaches 1.7e-3 with a flat spectrum (ratio 1.000–1.001,

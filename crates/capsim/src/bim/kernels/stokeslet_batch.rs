@@ -94,14 +94,40 @@ impl pulp::WithSimd for Call<'_> {
 /// The arrays of one call, kept per thread (zeroing them at every call cost more than the
 /// kernel at N = 16).
 struct Workspace {
-    branches: [Branch; 3],
+    /// Indexed by [`AZIMUTHAL`], [`NEAR`], [`FAR`], [`PAIRWISE`].
+    branches: [Branch; 4],
+    pairs: Pairs,
     elliptic: Elliptic,
     integrals: [[f64; BATCH]; 5],
 }
 
+/// The branches of a call: the azimuthal rule, the closed form near the singularity and away
+/// from it, and the pairs left to the pairwise kernel (the axis, coincidence, and with log
+/// coefficients every pair off the near branch).
+const AZIMUTHAL: usize = 0;
+const NEAR: usize = 1;
+const FAR: usize = 2;
+const PAIRWISE: usize = 3;
+
+/// The invariants of a call's pairs (as [`Branch`]'s) and their parameters m₁ and m.
+struct Pairs {
+    xh: [f64; BATCH],
+    rho2: [f64; BATCH],
+    den: [f64; BATCH],
+    m1: [f64; BATCH],
+    m: [f64; BATCH],
+}
+
 thread_local! {
     static WORKSPACE: std::cell::RefCell<Workspace> = std::cell::RefCell::new(Workspace {
-        branches: [Branch::new(), Branch::new(), Branch::new()],
+        branches: [Branch::new(), Branch::new(), Branch::new(), Branch::new()],
+        pairs: Pairs {
+            xh: [0.0; BATCH],
+            rho2: [0.0; BATCH],
+            den: [0.0; BATCH],
+            m1: [0.0; BATCH],
+            m: [0.0; BATCH],
+        },
         elliptic: Elliptic::new(),
         integrals: [[0.0; BATCH]; 5],
     });
@@ -117,30 +143,44 @@ fn batch(
     out: &mut [Block],
     mut log_out: Option<&mut [Block]>,
 ) {
-    let [azimuthal, near, far] = &mut w.branches;
-    for b in [&mut *azimuthal, &mut *near, &mut *far] {
+    for b in w.branches.iter_mut() {
         b.len = 0;
     }
-    for j in 0..x.len() {
+    // The pairs' invariants in one vectorised loop, then each pair's branch (pair by pair when
+    // none of the batched ones applies) without jumps.
+    let n = x.len();
+    let p = &mut w.pairs;
+    for j in 0..n {
         let (xh, sj) = (x[j] - x0, s[j]);
-        let rh2 = xh * xh + (sj - s0) * (sj - s0);
-        let den = xh * xh + (sj + s0) * (sj + s0);
-        let m1 = rh2 / den;
-        let azimuthal_branch = 4.0 * sj * s0 / den < SMALL_M;
-        if let Some(log_out) = log_out.as_deref_mut() {
-            if sj == 0.0 || m1 < 1e-100 || azimuthal_branch || !near_branch(m1) {
-                (out[j], log_out[j]) = ring_stokeslet_with_log_part(x0, s0, x[j], sj);
-            } else {
-                near.push(j, xh, sj, rh2, den, (0.0, 0.0));
-            }
-        } else if sj == 0.0 || m1 < 1e-100 {
-            out[j] = ring_stokeslet(x0, s0, x[j], sj);
-        } else if azimuthal_branch {
-            azimuthal.push(j, xh, sj, rh2, den, (0.0, 0.0));
-        } else if near_branch(m1) {
-            near.push(j, xh, sj, rh2, den, (0.0, 0.0));
+        p.xh[j] = xh;
+        p.rho2[j] = xh * xh + (sj - s0) * (sj - s0);
+        p.den[j] = xh * xh + (sj + s0) * (sj + s0);
+        p.m1[j] = p.rho2[j] / p.den[j];
+        p.m[j] = 4.0 * sj * s0 / p.den[j];
+    }
+    let with_log = log_out.is_some();
+    for j in 0..n {
+        let (m1, azimuthal) = (p.m1[j], p.m[j] < SMALL_M);
+        let near = near_branch(m1);
+        let pairwise = s[j] == 0.0 || m1 < 1e-100 || (with_log && (azimuthal || !near));
+        let class = if pairwise {
+            PAIRWISE
+        } else if azimuthal {
+            AZIMUTHAL
+        } else if near {
+            NEAR
         } else {
-            far.push(j, xh, sj, rh2, den, (0.0, 0.0));
+            FAR
+        };
+        w.branches[class].push(j, p.xh[j], s[j], p.rho2[j], p.den[j], (0.0, 0.0));
+    }
+    let [azimuthal, near, far, pairwise] = &mut w.branches;
+    for &j in &pairwise.index[..pairwise.len] {
+        match log_out.as_deref_mut() {
+            Some(log_out) => {
+                (out[j], log_out[j]) = ring_stokeslet_with_log_part(x0, s0, x[j], s[j])
+            }
+            None => out[j] = ring_stokeslet(x0, s0, x[j], s[j]),
         }
     }
     by_azimuthal_quadrature(s0, azimuthal, &mut w.integrals);
