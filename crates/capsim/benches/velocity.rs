@@ -40,7 +40,7 @@ fn deformed_state(n: usize) -> (Problem, Meridian) {
     deformed_state_at(n, 1.0)
 }
 
-#[divan::bench(args = [16, 32, 64, 128, 256], sample_count = 20)]
+#[divan::bench(args = [16, 32, 64, 128, 256], sample_count = 200)]
 fn velocity_evaluation(bencher: divan::Bencher, n: usize) {
     let (problem, m) = deformed_state(n);
     bencher.bench(|| problem.evaluate(divan::black_box(&m)));
