@@ -67,6 +67,18 @@ def test_the_transient_is_the_clis(tmp_path):
     assert r.t[0] == 0.0 and r.t[-1] == pytest.approx(1.0, abs=1e-12)
     assert r.points.shape == (7 * 14, 3)
     assert r.to_dict()["deformation_d12"] == summary["deformation_d12"]
+    assert r.shape_spread is None and summary["shape_spread"] is None  # t_max < window
+
+
+def test_the_shape_spread_is_the_clis(tmp_path):
+    # Still deforming over the last 0.5 time units: the same spread as the CLI's.
+    r = capsim.Problem3d(ca_g=0.15, degree=6).run(t_max=1.0, window=0.5)
+    code, summary, err = run3d(
+        "--ca-g", "0.15", "--degree", "6", "--t-max", "1", "--window", "0.5", out=tmp_path
+    )
+    assert code == 3, err
+    assert r.shape_spread == summary["shape_spread"] > 1e-3
+    assert r.to_dict()["shape_spread"] == summary["shape_spread"]
 
 
 def test_the_steady_shape_in_uniaxial_extension(tmp_path):

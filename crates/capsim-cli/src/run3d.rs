@@ -601,6 +601,9 @@ fn summary(
     });
     // The volume the correction removed: what the drift would have been without it.
     summary["removed_volume"] = json!(last.removed_volume);
+    // The shape's remaining motion over the stopping rule's window: the error bar of the final
+    // D12, θ/π and semi-axes (null when the run was shorter than the window).
+    summary["shape_spread"] = json!(result.shape_spread);
     summary
 }
 

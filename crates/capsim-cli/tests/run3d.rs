@@ -116,6 +116,12 @@ fn a_short_shear_run_writes_every_file() {
     assert!((summary["time"].as_f64().unwrap() - 1.0).abs() < 1e-12);
     let d12 = summary["deformation_d12"].as_f64().unwrap();
     assert!(d12 > 0.1 && d12 < 0.4, "D12 = {d12}");
+    // The run is shorter than the stopping rule's window (2 / γ̇): no spread to report.
+    assert!(
+        summary["shape_spread"].is_null(),
+        "{}",
+        summary["shape_spread"]
+    );
     let on_disk: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(on_disk, summary);
@@ -136,6 +142,71 @@ fn a_short_shear_run_writes_every_file() {
     let frames = pvd.matches("<DataSet").count();
     assert_eq!(frames, 5, "frames at 0, 0.25, 0.5, 0.75 and 1.0: {pvd}");
     assert!(out.join("surface").join("frame_0004.vtp").exists());
+}
+
+#[test]
+fn an_unfinished_shear_run_reports_the_shape_s_spread() {
+    // Still deforming at t_max = 1 over the last 0.5 / γ̇: the summary's shape_spread is the
+    // largest max − min over that window of D12, θ/π and the semi-axes, computed here from
+    // history.csv, and the reason says the final values carry it.
+    let out = temp_dir("spread");
+    let config = out.with_extension("toml");
+    std::fs::write(
+        &config,
+        "degree = 6\nca_g = 0.15\nt_max = 1.0\nwindow = 0.5\n",
+    )
+    .unwrap();
+    let res = capsim(&[
+        "run3d",
+        "--config",
+        config.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(
+        res.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&res.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&res.stdout).unwrap();
+    let spread = summary["shape_spread"].as_f64().unwrap();
+    let reason = summary["reason"].as_str().unwrap();
+    assert!(
+        reason.contains("still varied by") && reason.contains("carry that spread"),
+        "{reason}"
+    );
+    let history = std::fs::read_to_string(out.join("history.csv")).unwrap();
+    let mut lines = history.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let end = rows.last().unwrap()[0];
+    let recent: Vec<&Vec<f64>> = rows.iter().filter(|r| r[0] >= end - 0.5).collect();
+    let columns = [
+        "deformation_d12",
+        "inclination_over_pi",
+        "semi_axis_1",
+        "semi_axis_2",
+        "semi_axis_3",
+    ];
+    let from_history = columns
+        .iter()
+        .map(|name| {
+            let c = header.iter().position(|h| h == name).unwrap();
+            let values = recent.iter().map(|r| r[c]);
+            values.clone().fold(f64::NEG_INFINITY, f64::max) - values.fold(f64::INFINITY, f64::min)
+        })
+        .fold(0.0, f64::max);
+    // Measured: 6.7e-2 (the still-growing D12), far above shape_tol (1e-5).
+    println!("shape_spread {spread:e}, from history.csv {from_history:e}");
+    assert!(spread > 1e-3, "{spread:e}");
+    assert!(
+        (spread - from_history).abs() <= 1e-12 * spread,
+        "{spread:e} against {from_history:e}"
+    );
 }
 
 #[test]

@@ -324,8 +324,9 @@ impl Problem3d {
 /// A 3D transient: status and reason, the history as numpy arrays (t, deformation_d12,
 /// inclination_over_pi, volume_drift, removed_volume — the volume the correction took out,
 /// what the drift would have been —, max_tension, max_stretch), the last shape's semi_axes,
-/// the tank-treading period (None before a full turn), steps, and the material points of the
-/// last shape (n × 3).
+/// the tank-treading period (None before a full turn), the shape_spread (the error bar of the
+/// final shape, None for a run shorter than the stopping rule's window), steps, and the
+/// material points of the last shape (n × 3).
 #[pyclass(module = "capsim", frozen, get_all)]
 pub struct Run3d {
     status: String,
@@ -339,6 +340,7 @@ pub struct Run3d {
     max_stretch: Py<PyArray1<f64>>,
     semi_axes: Vec<f64>,
     tank_treading_period: Option<f64>,
+    shape_spread: Option<f64>,
     steps: usize,
     points: Py<PyAny>,
 }
@@ -361,6 +363,7 @@ impl Run3d {
             max_stretch: column(|p| p.max_stretch),
             semi_axes: h.last().map_or(vec![], |p| p.semi_axes.to_vec()),
             tank_treading_period: result.tank_treading_period(),
+            shape_spread: result.shape_spread,
             steps: result.steps,
             points: points(py, capsule, &result.surface),
         }
@@ -382,7 +385,8 @@ impl Run3d {
                 "deformation_d12": last(&self.deformation_d12),
                 "inclination_over_pi": last(&self.inclination_over_pi),
                 "volume_drift": last(&self.volume_drift), "semi_axes": self.semi_axes,
-                "tank_treading_period": self.tank_treading_period, "steps": self.steps,
+                "tank_treading_period": self.tank_treading_period,
+                "shape_spread": self.shape_spread, "steps": self.steps,
             }),
         )
     }

@@ -139,7 +139,7 @@ fn shear_row(name: &str, ca_g: f64, s: &Settings3d) -> Result<ShearRow> {
         status: result.status.name().into(),
         d12: last.deformation,
         inclination_over_pi: last.inclination / std::f64::consts::PI,
-        shape_spread: capsim3d::transient::shape_spread(&result.history, options.window),
+        shape_spread: result.shape_spread,
         tank_treading_period: result.tank_treading_period(),
         volume_drift: last.volume_drift,
         time: last.t,

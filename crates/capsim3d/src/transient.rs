@@ -131,6 +131,11 @@ pub struct RunResult {
     pub evaluations: usize,
     /// The surfaces at the frame times `(t, surface)`.
     pub frames: Vec<(f64, Surface)>,
+    /// The spread of D₁₂, θ/π and the semi-axes over the stopping rule's last window
+    /// ([`shape_spread`]; the window stretched to the tracer's last turn with `full_turn`),
+    /// when the run covered it: the error bar of the final shape from its remaining motion.
+    /// Above `shape_tol` when the run ended unfinished with the shape still breathing.
+    pub shape_spread: Option<f64>,
 }
 
 impl RunResult {
@@ -339,6 +344,7 @@ pub fn run(
     if frames.last().is_none_or(|(ft, _)| *ft < t) && options.frame_interval.is_some() {
         frames.push((t, surface.clone()));
     }
+    let shape_spread = shape_spread(&history, spread_window(&history, options).1);
     RunResult {
         status,
         reason,
@@ -348,6 +354,7 @@ pub fn run(
         rejected,
         evaluations,
         frames,
+        shape_spread,
     }
 }
 
@@ -375,6 +382,23 @@ pub fn shape_spread(history: &[HistoryPoint], window: f64) -> Option<f64> {
         worst = worst.max(spread(&|h| h.semi_axes[k]));
     }
     Some(worst)
+}
+
+/// Whether the run may stop as steady, and the window of its shape spread: with `full_turn`,
+/// only once the shape has held still over a whole turn of the tracer (the window stretched to
+/// the last turn), so that the period is the steady one.
+fn spread_window(history: &[HistoryPoint], options: &RunOptions) -> (bool, f64) {
+    if !options.full_turn {
+        return (true, options.window);
+    }
+    match last_turn(history) {
+        Some(turn) => {
+            let window = options.window.max(turn);
+            let still = shape_spread(history, window).is_some_and(|s| s < options.shape_tol);
+            (still, window)
+        }
+        None => (false, options.window),
+    }
 }
 
 fn stopping(
@@ -412,20 +436,7 @@ fn stopping(
             ),
         ));
     }
-    // With `full_turn`, steady only once the shape has held still over a whole turn of the
-    // tracer (the window stretched to the last turn), so that the period is the steady one.
-    let (may_stop, window) = if options.full_turn {
-        match last_turn(history) {
-            Some(turn) => {
-                let window = options.window.max(turn);
-                let still = shape_spread(history, window).is_some_and(|s| s < options.shape_tol);
-                (still, window)
-            }
-            None => (false, options.window),
-        }
-    } else {
-        (true, options.window)
-    };
+    let (may_stop, window) = spread_window(history, options);
     if may_stop && point.normal_speed < options.tol {
         return Some((
             Status::Steady,
@@ -453,10 +464,17 @@ fn stopping(
         ));
     }
     if point.t >= options.t_max {
+        let still_moving = match shape_spread(history, window) {
+            Some(spread) => format!(
+                "; the shape (D12, θ/π, semi-axes) still varied by {spread:.1e} over the last {window:.3} time units (shape_tol {:.1e}): the final values carry that spread",
+                options.shape_tol
+            ),
+            None => String::new(),
+        };
         return Some((
             Status::Unfinished,
             format!(
-                "t_max = {} reached, max normal speed {:.2e}",
+                "t_max = {} reached, max normal speed {:.2e}{still_moving}",
                 options.t_max, point.normal_speed
             ),
         ));
