@@ -4,7 +4,7 @@
 //! with its multiplier μ joins the residual and the volume `V = V₀` the equations; μ must
 //! vanish at a true steady state (a root with μ ≠ 0 is refused). The Jacobian–vector
 //! products are forward differences of the velocity; the linear systems are solved by
-//! restarted GMRES to a relative residual `forcing` (inexact Newton, Eisenstat–Walker's
+//! GMRES (restarted only past `restart` products) to a relative residual `forcing` (inexact Newton, Eisenstat–Walker's
 //! idea in its simplest fixed form); the step is halved until the residual decreases.
 //! Rotations of the labels (and about the axis of a uniaxial flow) leave the equations
 //! invariant: the Jacobian is singular along them, and GMRES, started from zero, takes the
@@ -33,7 +33,12 @@ pub struct SteadyOptions {
     pub max_newton: usize,
     /// GMRES's relative residual per Newton step.
     pub forcing: f64,
-    /// GMRES restart length and most products per Newton step.
+    /// GMRES restart length and most products per Newton step. Restarting loses the Krylov
+    /// space that resolves the near-neutral modes of a hoop-compressed shape: with restarts
+    /// every 80 products (at most 400) the Mooney ψ' = 1 sphere in uniaxial extension at
+    /// Ω = 0.02, p = 12 stagnated at the speed 2e-7 for 28 Newton steps (11,674 products);
+    /// without them (the default, 1000 ≥ the unknowns up to p = 17) it converges in three
+    /// steps (582 products, speeds 1e-2, 1.5e-5, 4.6e-8, 4e-11).
     pub restart: usize,
     /// Most Jacobian–vector products per Newton step.
     pub max_products: usize,
@@ -52,8 +57,8 @@ impl Default for SteadyOptions {
             tol: 1e-8,
             max_newton: 30,
             forcing: 1e-3,
-            restart: 80,
-            max_products: 400,
+            restart: 1000,
+            max_products: 2000,
             max_multiplier: 1e-4,
             deadline: Deadline::none(),
         }

@@ -22,8 +22,19 @@ fn solve_at(
     resolution: Resolution,
     start_speed: f64,
 ) -> (Capsule, SteadyResult) {
+    solve_with(0.0, flow, omega, resolution, start_speed)
+}
+
+/// The steady state of the Mooney sphere with nonlinearity ψ' (0: neo-Hookean).
+fn solve_with(
+    psi: f64,
+    flow: LinearFlow,
+    omega: f64,
+    resolution: Resolution,
+    start_speed: f64,
+) -> (Capsule, SteadyResult) {
     let p = resolution.degree;
-    let law = Box::new(Mooney::new(0.0).unwrap());
+    let law = Box::new(Mooney::new(psi).unwrap());
     let capsule = Capsule::new(ReferenceShape::Sphere, law, flow, omega, resolution).unwrap();
     let start = run(
         &capsule,
@@ -63,6 +74,32 @@ fn uniaxial_steady_state_against_the_axisymmetric_solver() {
         steady.volume_multiplier
     );
     assert!(error.abs() < 1.4e-3 && error < 0.0, "p = 12: {error:e}");
+}
+
+#[test]
+fn the_hoop_compressed_mooney_sphere_converges_quadratically() {
+    // The Mooney ψ' = 1 sphere in uniaxial extension at Ω = 0.02, p = 10: its compressed
+    // equator has near-neutral modes that a restarted GMRES (80 products per cycle, at most
+    // 400) could not resolve: Newton stagnated at the speed 1e-7 and ended unconverged after
+    // 30 steps. Without restarts it converges quadratically: 1.1e-2, 1.3e-5, 3.9e-7, 4e-10
+    // measured. Its D against the axisymmetric solver's (`capsim steady --law mooney --psi 1
+    // --ca 0.02 --nodes 48`: 0.2551352033, N = 32 agrees to 4e-11): −7.7e-4 at p = 10
+    // (−2.3e-4 at p = 12).
+    let (_, steady) = solve_with(
+        1.0,
+        LinearFlow::uniaxial_extension(),
+        0.02,
+        Resolution::new(10),
+        1e-2,
+    );
+    let s = &steady.speeds;
+    println!("speeds {s:?}");
+    assert!(s.len() <= 5 && s[s.len() - 1] < 1e-8, "{s:?}");
+    assert!(s[1] < 1e-2 * s[0] && s[3] < 1e-2 * s[2], "{s:?}");
+    let (a, b) = axial_semi_axes(&steady.surface, [1.0, 0.0, 0.0]);
+    let error = (a - b) / (a + b) - 0.2551352032914999;
+    println!("D error {error:e}");
+    assert!(error.abs() < 1.5e-3, "{error:e}");
 }
 
 #[test]
