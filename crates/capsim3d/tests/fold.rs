@@ -93,20 +93,14 @@ fn no_steady_shape_beyond_the_planar_fold() {
 
 /// The fold of the Mooney ψ' = 1 sphere in uniaxial extension against the axisymmetric
 /// solver's, `capsim critical --law mooney --psi 1 --nodes 48`: Ω_c = 0.0381411058 (N = 24 /
-/// 36 / 48 agree to 1e-13). Newton to a speed of 1e-6: at 1e-8 it stagnates near 2e-7 here
-/// (the hoop-compressed equator's near-neutral modes). Measured with α = 0.3 at p = 10:
-/// 0.0381393868 (−1.7e-6), 15 points, 1 minute; at p = 12: 0.0381398900 (−1.2e-6), 25
-/// points, 8 minutes (`--ignored`).
+/// 36 / 48 agree to 1e-13). Newton to its default speed 1e-8 (with GMRES restarted every 80
+/// products it stagnated near 2e-7 here, at the hoop-compressed equator's near-neutral modes,
+/// and this test ran Newton to 1e-6). Measured with α = 0.3 at p = 10: 0.0381393868 (−1.7e-6),
+/// 15 points, 29 s; at p = 12 (Newton to 1e-6): 0.0381398900 (−1.2e-6), 25 points, 8 minutes
+/// (`--ignored`).
 fn uniaxial_fold_error(p: usize) -> f64 {
     let c = capsule(LinearFlow::uniaxial_extension(), 0.02, p, 0.3);
-    let options = FoldOptions {
-        steady: SteadyOptions {
-            tol: 1e-6,
-            ..SteadyOptions::default()
-        },
-        ..FoldOptions::default()
-    };
-    let found = fold_of(&c, &options);
+    let found = fold_of(&c, &FoldOptions::default());
     assert!(found.converged, "p = {p}: {}", found.reason);
     found.capillary_number - 0.0381411058
 }
