@@ -96,8 +96,7 @@ fn no_steady_shape_beyond_the_planar_fold() {
 /// 36 / 48 agree to 1e-13). Newton to its default speed 1e-8 (with GMRES restarted every 80
 /// products it stagnated near 2e-7 here, at the hoop-compressed equator's near-neutral modes,
 /// and this test ran Newton to 1e-6). Measured with α = 0.3 at p = 10: 0.0381393868 (−1.7e-6),
-/// 15 points, 29 s; at p = 12 (Newton to 1e-6): 0.0381398900 (−1.2e-6), 25 points, 8 minutes
-/// (`--ignored`).
+/// 15 points, 29 s; at p = 12: 0.0381398903 (−1.2e-6), 15 points, 68 s (`--ignored`).
 fn uniaxial_fold_error(p: usize) -> f64 {
     let c = capsule(LinearFlow::uniaxial_extension(), 0.02, p, 0.3);
     let found = fold_of(&c, &FoldOptions::default());
@@ -112,7 +111,7 @@ fn the_uniaxial_fold_is_the_axisymmetric_solvers() {
 }
 
 #[test]
-#[ignore = "about 8 minutes: cargo test --release -p capsim3d --test fold -- --ignored"]
+#[ignore = "about a minute: cargo test --release -p capsim3d --test fold -- --ignored"]
 fn the_uniaxial_fold_at_p_12() {
     let error = uniaxial_fold_error(12);
     assert!(error.abs() < 1.2e-5, "p = 12: {error:e}");
