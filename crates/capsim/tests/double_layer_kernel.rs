@@ -286,13 +286,7 @@ type Source = (f64, f64, (f64, f64));
 /// AGM (m₁ < 0.7), the trapezoidal rule for m ≤ 0.1 and for m > 0.1.
 fn sources_on_every_branch(rho_min: f64) -> (Vec<Source>, [usize; 4]) {
     let (x0, s0) = (0.1, 0.7);
-    let mut seed: u64 = 4242;
-    let mut rnd = || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rnd = capsim::validation::uniform_sequence(4242);
     let (mut sources, mut branches) = (Vec::new(), [0; 4]);
     while sources.len() < 256 {
         let (angle, normal) = (2.0 * PI * rnd(), 2.0 * PI * rnd());

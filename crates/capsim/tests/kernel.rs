@@ -137,13 +137,7 @@ fn constant_pressure_makes_no_flow() {
 /// m₁ = 0 (m₁ < 0.1), the AGM (otherwise).
 fn sources_on_every_branch(rho_min: f64) -> (Vec<f64>, Vec<f64>, [usize; 3]) {
     let (x0, s0) = (0.1, 0.7);
-    let mut seed: u64 = 88;
-    let mut rnd = || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rnd = capsim::validation::uniform_sequence(88);
     let (mut x, mut s, mut branches) = (Vec::new(), Vec::new(), [0; 3]);
     while x.len() < capsim::bim::kernels::stokeslet_batch::BATCH {
         let (xj, sj) = if x.len() % 3 == 2 {

@@ -140,13 +140,7 @@ pub fn translating_sphere_error(m: usize) -> f64 {
 pub fn ring_stokeslet_error(pairs: usize) -> f64 {
     use crate::bim::kernels::stokeslet::ring_stokeslet;
     use crate::validation::exact::ring_stokeslet_by_quadrature;
-    let mut seed: u64 = 2026;
-    let mut rnd = || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rnd = crate::validation::uniform_sequence(2026);
     let mut worst: f64 = 0.0;
     for _ in 0..pairs {
         let (x0, s0, x, s) = (
