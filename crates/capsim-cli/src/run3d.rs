@@ -89,6 +89,15 @@ pub struct Run3dArgs {
     /// The axis of --label-clustering, x,y,z (default 1,0,0: uniaxial extension's axis)
     #[arg(long, value_delimiter = ',')]
     pub label_axis: Option<Vec<f64>>,
+    /// Labels also clustered toward the plane normal to --label-plane-normal by β in [0, 0.9]
+    /// (a sphere only; for flattened shapes: planar extension's fold, with --label-clustering
+    /// 0.3 and --quadrature-degree 2p)
+    #[arg(long)]
+    pub label_plane_clustering: Option<f64>,
+    /// The normal of --label-plane-clustering's plane, x,y,z (default 0,1,0: planar
+    /// extension's compressed axis)
+    #[arg(long, value_delimiter = ',')]
+    pub label_plane_normal: Option<Vec<f64>>,
     /// Final time, units 1/G (default 30)
     #[arg(long)]
     pub t_max: Option<f64>,
@@ -169,6 +178,8 @@ struct Run3dFile {
     quadrature_degree: Option<usize>,
     label_clustering: Option<f64>,
     label_axis: Option<Vec<f64>>,
+    label_plane_clustering: Option<f64>,
+    label_plane_normal: Option<Vec<f64>>,
     t_max: Option<f64>,
     tol: Option<f64>,
     shape_tol: Option<f64>,
@@ -250,6 +261,11 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
         quadrature_degree: args.quadrature_degree.or(file.quadrature_degree),
         label_clustering: args.label_clustering.or(file.label_clustering),
         label_axis: args.label_axis.clone().or(file.label_axis.clone()),
+        label_plane_clustering: args.label_plane_clustering.or(file.label_plane_clustering),
+        label_plane_normal: args
+            .label_plane_normal
+            .clone()
+            .or(file.label_plane_normal.clone()),
     };
     let problem = keywords.resolve().map_err(|e| InputError(e.to_string()))?;
     let fold = args.fold || file.fold.unwrap_or(false);
@@ -555,6 +571,16 @@ fn summary(
             let (a, b) = axial_semi_axes(&result.surface, [1.0, 0.0, 0.0]);
             json!({"half_length": a, "equatorial_radius": b, "deformation": (a - b) / (a + b)})
         });
+    let problem_json = json!({
+        "flow": problem.flow.name(), "velocity_gradient": gradient, "ca": omega, "law": problem.law.name(),
+        "psi": problem.law.psi(), "skalak_c": problem.law.skalak_c(), "shape": shape, "aspect": aspect, "axis": axis,
+        "degree": problem.resolution.degree, "dealiasing_degree": problem.resolution.dealiasing_degree,
+        "quadrature_degree": problem.resolution.quadrature_degree,
+        "label_clustering": problem.resolution.clustering.map(|c| c.alpha),
+        "label_axis": problem.resolution.clustering.map(|c| c.axis),
+        "label_plane_clustering": problem.resolution.plane_clustering.map(|c| c.alpha),
+        "label_plane_normal": problem.resolution.plane_clustering.map(|c| c.axis),
+    });
     let mut summary = json!({
         "status": result.status.name(),
         "reason": result.reason,
@@ -582,14 +608,7 @@ fn summary(
         "evaluations": result.evaluations,
         "time": last.t,
         "wall_seconds": wall,
-        "problem": {
-            "flow": problem.flow.name(), "velocity_gradient": gradient, "ca": omega, "law": problem.law.name(),
-            "psi": problem.law.psi(), "skalak_c": problem.law.skalak_c(), "shape": shape, "aspect": aspect, "axis": axis,
-            "degree": problem.resolution.degree, "dealiasing_degree": problem.resolution.dealiasing_degree,
-            "quadrature_degree": problem.resolution.quadrature_degree,
-            "label_clustering": problem.resolution.clustering.map(|c| c.alpha),
-            "label_axis": problem.resolution.clustering.map(|c| c.axis),
-        },
+        "problem": problem_json,
         "solver": {
             "method": "RKC (capsim::solve::rkc) on the position coefficients",
             "t_max": options.t_max, "tol": options.tol, "shape_tol": options.shape_tol, "window": options.window,

@@ -21,9 +21,15 @@ fn capsim(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn bad_input_is_refused_naming_the_field() {
-    let cases: [(&[&str], &str); 23] = [
+    let cases: [(&[&str], &str); 26] = [
         (&["--label-clustering", "0.95"], "label_clustering"),
         (&["--label-axis", "1,0,0"], "label_axis"),
+        (&["--label-plane-clustering", "0.95"], "label_plane_clustering"),
+        (&["--label-plane-normal", "0,1,0"], "label_plane_normal"),
+        (
+            &["--label-plane-clustering", "0.3", "--label-plane-normal", "0,0,0"],
+            "label_plane_clustering",
+        ),
         (
             &[
                 "--shape",

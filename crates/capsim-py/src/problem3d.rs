@@ -26,7 +26,8 @@ fn value_error(e: Error3d) -> PyErr {
 ///
 /// ``Problem3d(flow="shear", velocity_gradient=None, ca=None, ca_g=None, law="neo-hookean",
 /// psi=None, skalak_c=None, shape="sphere", aspect=None, axis=None, degree=12,
-/// dealiasing_degree=None, quadrature_degree=None, label_clustering=None, label_axis=None)``
+/// dealiasing_degree=None, quadrature_degree=None, label_clustering=None, label_axis=None,
+/// label_plane_clustering=None, label_plane_normal=None)``
 ///
 /// - flow: "shear" (u = γ̇(y, 0, 0)), "planar" ((x, −y, 0)) or "uniaxial" ((2x, −y, −z)), or
 ///   velocity_gradient: nine numbers row by row (traceless).
@@ -34,7 +35,8 @@ fn value_error(e: Error3d) -> PyErr {
 /// - law: "neo-hookean", "mooney" (psi = ψ'), "skalak" (skalak_c = C, default 1).
 /// - shape: "sphere" or "spheroid" (aspect a/b, axis x,y,z; isovolumic).
 /// - degree: spherical-harmonic degree p (2–64); label_clustering α in [0, 0.9] toward the
-///   ends of label_axis (default x).
+///   ends of label_axis (default x); label_plane_clustering β in [0, 0.9] toward the plane
+///   normal to label_plane_normal (default y: planar extension's flattened fold shape).
 ///
 /// A bad value raises ValueError with the command line's message (the field and the range).
 #[pyclass(module = "capsim", frozen)]
@@ -101,7 +103,8 @@ impl Problem3d {
     #[new]
     #[pyo3(signature = (*, flow=None, velocity_gradient=None, ca=None, ca_g=None, law=None,
         psi=None, skalak_c=None, shape=None, aspect=None, axis=None, degree=None,
-        dealiasing_degree=None, quadrature_degree=None, label_clustering=None, label_axis=None))]
+        dealiasing_degree=None, quadrature_degree=None, label_clustering=None, label_axis=None,
+        label_plane_clustering=None, label_plane_normal=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         flow: Option<String>,
@@ -119,6 +122,8 @@ impl Problem3d {
         quadrature_degree: Option<usize>,
         label_clustering: Option<f64>,
         label_axis: Option<Vec<f64>>,
+        label_plane_clustering: Option<f64>,
+        label_plane_normal: Option<Vec<f64>>,
     ) -> PyResult<Self> {
         let spec = Keywords3d {
             flow,
@@ -136,6 +141,8 @@ impl Problem3d {
             quadrature_degree,
             label_clustering,
             label_axis,
+            label_plane_clustering,
+            label_plane_normal,
         }
         .resolve()
         .map_err(value_error)?;

@@ -76,24 +76,45 @@ pub struct Resolution {
     /// ends are resolved (1 − α)⁻¹ times finer — the axisymmetric solver's map, for shapes
     /// stretched along a known axis (uniaxial extension). None: the sphere's own labels.
     pub clustering: Option<Clustering>,
+    /// Labels also clustered toward the plane normal to an axis (a sphere only): the label at
+    /// polar angle θ' about that axis sits at θ' + (β/2) sin 2θ', so that the plane's great
+    /// circle is resolved (1 − β)⁻¹ times finer and the axis's ends (1 + β) times coarser —
+    /// for shapes flattened along the axis, whose rim in the plane is sharp (planar
+    /// extension compresses y: its fold shape has semi-axes 2.42, 0.98, 0.42). Applied
+    /// before [`Resolution::clustering`], which keeps the plane's circle when its axis lies in
+    /// the plane. None: no clustering toward a plane.
+    pub plane_clustering: Option<Clustering>,
 }
 
-/// Label clustering toward the ends of an axis (see [`Resolution::clustering`]).
+/// Label clustering toward the ends of an axis, or toward the plane normal to it (see
+/// [`Resolution::clustering`] and [`Resolution::plane_clustering`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Clustering {
     /// The axis (need not be unit).
     pub axis: Vec3,
-    /// α in [0, 0.9].
+    /// The strength, in [0, 0.9].
     pub alpha: f64,
 }
 
 impl Clustering {
-    /// The reference sphere's point of the label ŷ.
+    /// The reference sphere's point of the label ŷ, clustered toward the axis's ends.
     pub fn map(&self, label: Vec3) -> Vec3 {
+        self.polar_map(label, self.alpha)
+    }
+
+    /// The reference sphere's point of the label ŷ, clustered toward the plane normal to the
+    /// axis.
+    pub fn map_toward_plane(&self, label: Vec3) -> Vec3 {
+        self.polar_map(label, -self.alpha)
+    }
+
+    /// The polar angle θ about the axis turned to θ − (a/2) sin 2θ (a diffeomorphism of the
+    /// sphere for |a| < 1, analytic: g is odd about both poles), the azimuth kept.
+    fn polar_map(&self, label: Vec3, a: f64) -> Vec3 {
         let e = scale(1.0 / norm(self.axis), self.axis);
         let along = dot(label, e).clamp(-1.0, 1.0);
         let theta = along.acos();
-        let g = theta - 0.5 * self.alpha * (2.0 * theta).sin();
+        let g = theta - 0.5 * a * (2.0 * theta).sin();
         let across = sub(label, scale(along, e));
         let width = norm(across);
         let radial = if width > 1e-300 {
@@ -102,6 +123,19 @@ impl Clustering {
             [0.0; 3]
         };
         add(scale(g.cos(), e), radial)
+    }
+
+    /// The strength and the axis checked: `field` names the input.
+    fn check(&self, field: &'static str) -> Result<(), Error3d> {
+        let axis_ok = self.axis.iter().all(|v| v.is_finite()) && norm(self.axis) > 0.0;
+        if !(0.0..=0.9).contains(&self.alpha) || !axis_ok {
+            return Err(Error3d::invalid(
+                field,
+                self.alpha,
+                "a strength in [0, 0.9] and a nonzero axis",
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -115,6 +149,7 @@ impl Resolution {
             dealiasing_degree: 2 * degree,
             quadrature_degree: degree,
             clustering: None,
+            plane_clustering: None,
         }
     }
 
@@ -142,6 +177,47 @@ impl Resolution {
         }
         Ok(())
     }
+}
+
+/// The reference sphere in clustered labels ([`Resolution::plane_clustering`] then
+/// [`Resolution::clustering`]); the map is analytic but not band-limited, so it is expanded at
+/// the dealiasing degree.
+fn clustered_sphere(shape: ReferenceShape, resolution: &Resolution) -> Result<Surface, Error3d> {
+    let (ends, plane) = (resolution.clustering, resolution.plane_clustering);
+    let field = if ends.is_some() {
+        "label_clustering"
+    } else {
+        "label_plane_clustering"
+    };
+    if shape != ReferenceShape::Sphere {
+        let alpha = ends.or(plane).map_or(0.0, |c| c.alpha);
+        return Err(Error3d::invalid(
+            field,
+            alpha,
+            "a reference sphere (clustered spheroid labels are not implemented)",
+        ));
+    }
+    if let Some(c) = ends {
+        c.check("label_clustering")?;
+    }
+    if let Some(c) = plane {
+        c.check("label_plane_clustering")?;
+    }
+    let fine = SphericalTransform::new(resolution.dealiasing_degree);
+    let points: Vec<Vec3> = (0..fine.grid().len())
+        .map(|k| {
+            let (t, p) = fine.grid().angles(k);
+            let mut label = [t.sin() * p.cos(), t.sin() * p.sin(), t.cos()];
+            if let Some(c) = plane {
+                label = c.map_toward_plane(label);
+            }
+            if let Some(c) = ends {
+                label = c.map(label);
+            }
+            label
+        })
+        .collect();
+    Ok(Surface::from_grid(&fine, &points))
 }
 
 /// A capsule in a linear flow.
@@ -182,35 +258,11 @@ impl Capsule {
             ));
         }
         let layer = SingleLayer::new(resolution.degree, resolution.quadrature_degree);
-        let reference = match resolution.clustering {
-            None => shape.surface(layer.transform())?,
-            Some(clustering) => {
-                if shape != ReferenceShape::Sphere {
-                    return Err(Error3d::invalid(
-                        "label_clustering",
-                        clustering.alpha,
-                        "a reference sphere (clustered spheroid labels are not implemented)",
-                    ));
-                }
-                let axis_ok =
-                    clustering.axis.iter().all(|v| v.is_finite()) && norm(clustering.axis) > 0.0;
-                if !(0.0..=0.9).contains(&clustering.alpha) || !axis_ok {
-                    return Err(Error3d::invalid(
-                        "label_clustering",
-                        clustering.alpha,
-                        "α in [0, 0.9] and a nonzero label_axis",
-                    ));
-                }
-                // The map is analytic but not band-limited: expanded at the dealiasing degree.
-                let fine = SphericalTransform::new(resolution.dealiasing_degree);
-                let points: Vec<Vec3> = (0..fine.grid().len())
-                    .map(|k| {
-                        let (t, p) = fine.grid().angles(k);
-                        clustering.map([t.sin() * p.cos(), t.sin() * p.sin(), t.cos()])
-                    })
-                    .collect();
-                Surface::from_grid(&fine, &points)
-            }
+        let reference = if resolution.clustering.is_none() && resolution.plane_clustering.is_none()
+        {
+            shape.surface(layer.transform())?
+        } else {
+            clustered_sphere(shape, &resolution)?
         };
         let membrane = Membrane::new(
             &reference,

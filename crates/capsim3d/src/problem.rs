@@ -5,6 +5,7 @@
 use crate::capsule::{Capsule, Clustering, ReferenceShape, Resolution};
 use crate::error::Error3d;
 use crate::flow::LinearFlow;
+use crate::vector::Vec3;
 use capsim::problem::LawSpec;
 
 /// The imposed flow by name or gradient.
@@ -129,6 +130,8 @@ pub struct Keywords3d {
     pub quadrature_degree: Option<usize>,
     pub label_clustering: Option<f64>,
     pub label_axis: Option<Vec<f64>>,
+    pub label_plane_clustering: Option<f64>,
+    pub label_plane_normal: Option<Vec<f64>>,
 }
 
 /// Default Ca_G = μγ̇a/G_s.
@@ -145,6 +148,27 @@ fn three(field: &'static str, v: &[f64]) -> Result<[f64; 3], Error3d> {
             format!("{v:?}"),
             "three numbers x,y,z",
         )),
+    }
+}
+
+/// A label clustering from its strength and axis keywords (the axis `default` when not
+/// given); an axis without its strength is refused.
+fn clustering(
+    (strength_field, strength): (&'static str, Option<f64>),
+    (axis_field, axis): (&'static str, Option<&[f64]>),
+    default: Vec3,
+) -> Result<Option<Clustering>, Error3d> {
+    match (strength, axis) {
+        (Some(alpha), axis) => {
+            let axis = axis.map_or(Ok(default), |v| three(axis_field, v))?;
+            Ok(Some(Clustering { axis, alpha }))
+        }
+        (None, Some(axis)) => Err(Error3d::invalid(
+            axis_field,
+            format!("{axis:?}"),
+            format!("{strength_field} too (the axis is its)"),
+        )),
+        (None, None) => Ok(None),
     }
 }
 
@@ -221,20 +245,16 @@ impl Keywords3d {
         if let Some(q) = self.quadrature_degree {
             resolution.quadrature_degree = q;
         }
-        match (self.label_clustering, &self.label_axis) {
-            (Some(alpha), axis) => {
-                let axis = three("label_axis", axis.as_deref().unwrap_or(&[1.0, 0.0, 0.0]))?;
-                resolution.clustering = Some(Clustering { axis, alpha });
-            }
-            (None, Some(axis)) => {
-                return Err(Error3d::invalid(
-                    "label_axis",
-                    format!("{axis:?}"),
-                    "--label-clustering too (the axis is its)",
-                ))
-            }
-            (None, None) => {}
-        }
+        resolution.clustering = clustering(
+            ("label_clustering", self.label_clustering),
+            ("label_axis", self.label_axis.as_deref()),
+            [1.0, 0.0, 0.0],
+        )?;
+        resolution.plane_clustering = clustering(
+            ("label_plane_clustering", self.label_plane_clustering),
+            ("label_plane_normal", self.label_plane_normal.as_deref()),
+            [0.0, 1.0, 0.0],
+        )?;
         Ok(resolution)
     }
 
