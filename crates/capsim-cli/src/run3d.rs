@@ -1,7 +1,7 @@
 //! `capsim run3d`: the 3D capsule in any linear flow (capsim3d), from the reference shape to a
 //! steady shape (at rest in extension, tank-treading in shear) or burst.
 
-use super::fold3d::{branch_plot, branch_table, fold_summary};
+use super::fold3d::{branch_plot, branch_table, fold_study, fold_summary};
 use super::output::{json_text, OutputDir};
 use super::provenance::Provenance;
 use super::run::{csv_columns, progress_bar};
@@ -157,6 +157,11 @@ pub struct Run3dArgs {
     /// With --fold: converged when Ω_c is within this of a solved steady point (default 1e-9)
     #[arg(long)]
     pub fold_tol: Option<f64>,
+    /// With --fold: the fold also at these lower degrees, increasing, at least two (e.g.
+    /// 12,16 with --degree 20), the dealiasing and quadrature degrees in proportion: Ω_c's error
+    /// bar from the study in p (capsim's mesh-study rule; a study that does not converge fails)
+    #[arg(long, value_delimiter = ',')]
+    pub fold_degrees: Option<Vec<usize>>,
 }
 
 /// The TOML file of run3d: the flags' keys, unknown keys refused.
@@ -195,6 +200,7 @@ struct Run3dFile {
     fold: Option<bool>,
     fold_step: Option<f64>,
     fold_tol: Option<f64>,
+    fold_degrees: Option<Vec<usize>>,
 }
 
 fn refuse(field: &str, value: impl std::fmt::Display, expected: &str) -> InputError {
@@ -238,6 +244,8 @@ struct Resolved {
     newton: Option<SteadyOptions>,
     /// The fold search's, with `--fold` (its `steady` field is `newton`).
     fold: Option<FoldOptions>,
+    /// The degrees of the fold's study in p, the finest last (with `--fold-degrees`).
+    fold_degrees: Option<Vec<usize>>,
     max_seconds: f64,
 }
 
@@ -373,13 +381,49 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
             None
         }
     };
+    let fold_degrees = fold_study_degrees(
+        args.fold_degrees.clone().or(file.fold_degrees.clone()),
+        fold.is_some(),
+        problem.resolution.degree,
+    )?;
     Ok(Resolved {
         problem,
         options,
         newton,
         fold,
+        fold_degrees,
         max_seconds,
     })
+}
+
+/// The study's degrees: the lower ones given, increasing, at least two, below `degree`, with
+/// `--fold`; then `degree`.
+fn fold_study_degrees(
+    lower: Option<Vec<usize>>,
+    fold: bool,
+    degree: usize,
+) -> Result<Option<Vec<usize>>, InputError> {
+    let Some(mut degrees) = lower else {
+        return Ok(None);
+    };
+    let shown = format!("{degrees:?}");
+    if !fold {
+        return Err(refuse(
+            "fold_degrees",
+            shown,
+            "--fold too (it adds the fold's study in p)",
+        ));
+    }
+    let increasing = degrees.windows(2).all(|w| w[0] < w[1]);
+    if degrees.len() < 2 || !increasing || degrees[0] < 2 || degrees[degrees.len() - 1] >= degree {
+        return Err(refuse(
+            "fold_degrees",
+            shown,
+            &format!("at least two increasing degrees in [2, {degree}) (below --degree {degree})"),
+        ));
+    }
+    degrees.push(degree);
+    Ok(Some(degrees))
 }
 
 /// Runs the command; returns the status name.
@@ -390,6 +434,7 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
         mut options,
         newton,
         fold: fold_options,
+        fold_degrees,
         max_seconds,
     } = resolve(args, &file)?;
     let capsule = problem.build().map_err(|e| InputError(e.to_string()))?;
@@ -443,6 +488,17 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
             pb.tick();
             steady_state(&capsule, &result.surface, &newton)
         });
+    let study = match (&fold_result, &fold_options, &fold_degrees) {
+        (Some(finest), Some(f), Some(degrees)) => Some(fold_study(
+            &problem,
+            &result.surface,
+            f,
+            degrees,
+            finest,
+            &pb,
+        )?),
+        _ => None,
+    };
     pb.finish_and_clear();
     let mut result = result;
     if let Some(found) = &fold_result {
@@ -467,6 +523,12 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
             Status::Failed
         };
         (result.status, result.reason) = (status, format!("fold: {}", found.reason));
+        if let Some(study) = &study {
+            if !study.converged() {
+                result.status = Status::Failed;
+                result.reason = format!("fold: {}; {}", found.reason, study.verdict());
+            }
+        }
     }
     if let Some(solved) = &newton_result {
         let t = result.history.last().map_or(0.0, |h| h.t);
@@ -499,6 +561,9 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
     }
     if let (Some(found), Some(f)) = (&fold_result, &fold_options) {
         summary["fold"] = fold_summary(found, f);
+        if let Some(study) = &study {
+            summary["fold_study"] = study.summary();
+        }
         // The shape reported is the best solved point of the branch, at its own Ω.
         if let Some(best) = found.best.and_then(|b| found.branch.get(b)) {
             summary["ca_start"] = json!(capsule.capillary_number());
@@ -764,6 +829,19 @@ fn print_summary(s: &serde_json::Value, out: &OutputDir) {
                 "  fold Ω_c            NOT CONVERGED after {} points: {reason}",
                 fold["points"]
             );
+        }
+    }
+    if let Some(study) = s.get("fold_study") {
+        let f = |key: &str| study[key].as_f64().unwrap_or(f64::NAN);
+        let verdict = study["verdict"].as_str().unwrap_or("");
+        if study["converged"] == true {
+            outln!(
+                "  Ω_c over p          {:.8} ± {:.1e}: {verdict}",
+                f("ca_critical_estimate"),
+                f("ca_critical_error")
+            );
+        } else {
+            outln!("  Ω_c over p          NOT CONVERGED: {verdict}");
         }
     }
     outln!("  tank-treading       {}", s["tank_treading_period"]);

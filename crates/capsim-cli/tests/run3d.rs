@@ -21,13 +21,45 @@ fn capsim(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn bad_input_is_refused_naming_the_field() {
-    let cases: [(&[&str], &str); 26] = [
+    let cases: [(&[&str], &str); 30] = [
+        (
+            &["--flow", "planar", "--fold-degrees", "8,10"],
+            "fold_degrees",
+        ),
+        (
+            &["--flow", "planar", "--fold", "--fold-degrees", "8"],
+            "fold_degrees",
+        ),
+        (
+            &[
+                "--flow",
+                "planar",
+                "--fold",
+                "--degree",
+                "12",
+                "--fold-degrees",
+                "8,12",
+            ],
+            "fold_degrees",
+        ),
+        (
+            &["--flow", "planar", "--fold", "--fold-degrees", "10,8"],
+            "fold_degrees",
+        ),
         (&["--label-clustering", "0.95"], "label_clustering"),
         (&["--label-axis", "1,0,0"], "label_axis"),
-        (&["--label-plane-clustering", "0.95"], "label_plane_clustering"),
+        (
+            &["--label-plane-clustering", "0.95"],
+            "label_plane_clustering",
+        ),
         (&["--label-plane-normal", "0,1,0"], "label_plane_normal"),
         (
-            &["--label-plane-clustering", "0.3", "--label-plane-normal", "0,0,0"],
+            &[
+                "--label-plane-clustering",
+                "0.3",
+                "--label-plane-normal",
+                "0,0,0",
+            ],
             "label_plane_clustering",
         ),
         (
@@ -292,7 +324,9 @@ fn the_steady_shape_in_extension_by_newton() {
 /// `--fold`: the planar-extension fold of the Mooney ψ' = 1 sphere at p = 10 (labels clustered):
 /// converged, the reported Ω_c at or above every solved point and within its error bar of the
 /// best, the files; the fold's Ω_c converges in p toward 0.0717 (p = 16: 0.0716771, p = 20:
-/// 0.0717071, the README's study), p = 10 is 1.2e-4 below.
+/// 0.0717071, the README's study), p = 10 is 1.2e-4 below. With `--fold-degrees 5,6` the
+/// study in p fails: p = 5 and 6 cannot hold the volume (multiplier ~2e-4 at the first solve,
+/// above 1e-4), so there is no estimate and the run exits 4 though its own fold converged.
 #[test]
 fn the_fold_in_planar_extension() {
     let out = temp_dir("fold");
@@ -311,17 +345,28 @@ fn the_fold_in_planar_extension() {
         "--label-clustering",
         "0.3",
         "--fold",
+        "--fold-degrees",
+        "5,6",
         "--out",
         out.to_str().unwrap(),
         "--json",
     ]);
     assert_eq!(
         res.status.code(),
-        Some(0),
+        Some(4),
         "{}",
         String::from_utf8_lossy(&res.stderr)
     );
     let summary: serde_json::Value = serde_json::from_slice(&res.stdout).unwrap();
+    let study = &summary["fold_study"];
+    assert_eq!(study["degrees"], serde_json::json!([5, 6, 10]), "{study}");
+    assert_eq!(study["fold_converged"], serde_json::json!([false, false, true]));
+    assert_eq!(study["converged"], false);
+    assert!(study["ca_critical_estimate"].is_null() && study["ca_critical_error"].is_null());
+    assert_eq!(study["dealiasing_degrees"], serde_json::json!([10, 12, 20]));
+    assert_eq!(summary["status"], "failed");
+    let reason = summary["reason"].as_str().unwrap();
+    assert!(reason.contains("a fold did not converge"), "{reason}");
     let fold = &summary["fold"];
     assert_eq!(fold["converged"], true, "{fold}");
     let ca_c = fold["ca_critical"].as_f64().unwrap();

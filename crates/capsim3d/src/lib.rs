@@ -34,6 +34,7 @@ pub mod capsule;
 pub mod error;
 pub mod flow;
 pub mod fold;
+pub mod fold_study;
 pub mod krylov;
 pub mod mechanics;
 pub mod mesh;
