@@ -100,14 +100,24 @@ def test_the_steady_shape_in_uniaxial_extension(tmp_path):
 
 
 def test_the_fold_is_the_clis(tmp_path):
+    # With a study in p whose coarse folds fail (p = 5, 6 cannot hold the volume): the study
+    # is not converged and has no estimate, in Python as in the CLI (which exits 4).
     args = dict(flow="planar", law="mooney", psi=1.0, ca=0.05, degree=10, label_clustering=0.3)
-    f = capsim.Problem3d(**args).fold()
+    f = capsim.Problem3d(**args).fold(degrees=[5, 6])
     assert f.converged, f.reason
     code, summary, err = run3d("--flow", "planar", "--law", "mooney", "--psi", "1", "--ca",
                                "0.05", "--degree", "10", "--label-clustering", "0.3", "--fold",
-                               out=tmp_path)
-    assert code == 0, err
+                               "--fold-degrees", "5,6", out=tmp_path)
+    assert code == 4, err
     assert f.ca_critical == summary["fold"]["ca_critical"]
+    study = summary["fold_study"]
+    assert f.study.degrees == study["degrees"] == [5, 6, 10]
+    assert f.study.ca_critical == study["ca_critical"]
+    assert f.study.fold_converged == study["fold_converged"] == [False, False, True]
+    assert f.study.converged is False and f.study.ca_critical_estimate is None
+    assert f.study.verdict == study["verdict"]
+    with pytest.raises(ValueError, match="invalid fold_degrees ="):
+        capsim.Problem3d(**args).fold(degrees=[8])
     assert f.ca_g_critical == pytest.approx(3 * f.ca_critical, rel=1e-15)
     assert np.all(f.ca <= f.ca_critical) and f.ca[f.best] == summary["ca"]
     with pytest.raises(ValueError, match="invalid fold_tol ="):

@@ -3,9 +3,8 @@
 
 use super::run::csv_columns;
 use anyhow::Result;
-use capsim::solve::fold::MeshEstimate;
 use capsim3d::fold::{BranchPoint, FoldOptions, FoldResult};
-use capsim3d::fold_study::{at_degree, degree_estimate, fold_at_degree};
+use capsim3d::fold_study::{degree_study, DegreeStudy};
 use capsim3d::problem::Problem3d;
 use capsim3d::surface::Surface;
 use capsim_report::plot::{line_chart, Curve, Frame};
@@ -35,16 +34,8 @@ pub fn fold_summary(result: &FoldResult, options: &FoldOptions) -> serde_json::V
     })
 }
 
-/// The fold's study in p (`--fold-degrees`): Ω_c at each degree and the estimate.
-pub struct FoldStudy {
-    degrees: Vec<usize>,
-    /// (Ω_c, converged, the search's reason, dealiasing and quadrature degrees) per degree.
-    folds: Vec<(f64, bool, String, usize, usize)>,
-    estimate: Option<MeshEstimate>,
-}
-
-/// The folds at the lower `degrees` (the last is the finest, `finest`'s), each from `start`
-/// resized, then the estimate.
+/// The fold's study in p (`--fold-degrees`; `capsim3d::fold_study::degree_study`), its
+/// progress on the bar.
 pub fn fold_study(
     problem: &Problem3d,
     start: &Surface,
@@ -52,82 +43,39 @@ pub fn fold_study(
     degrees: &[usize],
     finest: &FoldResult,
     pb: &ProgressBar,
-) -> Result<FoldStudy> {
-    let (lower, _) = degrees.split_at(degrees.len() - 1);
-    let mut results = Vec::with_capacity(lower.len());
-    for &degree in lower {
-        pb.set_message(format!("the fold's study in p: the fold at p = {degree}"));
+) -> Result<DegreeStudy> {
+    degree_study(problem, start, options, degrees, finest, &mut |line| {
+        pb.set_message(line);
         pb.tick();
-        results.push(
-            fold_at_degree(problem, degree, start, options).map_err(|e| anyhow::anyhow!("{e}"))?,
-        );
-    }
-    let all: Vec<&FoldResult> = results.iter().chain([finest]).collect();
-    let estimate = degree_estimate(degrees, &all);
-    let folds = degrees
-        .iter()
-        .zip(&all)
-        .map(|(&d, f)| {
-            let r = at_degree(&problem.resolution, d);
-            let reason = f.reason.clone();
-            (
-                f.capillary_number,
-                f.converged,
-                reason,
-                r.dealiasing_degree,
-                r.quadrature_degree,
-            )
-        })
-        .collect();
-    Ok(FoldStudy {
-        degrees: degrees.to_vec(),
-        folds,
-        estimate,
     })
+    .map_err(|e| anyhow::anyhow!("{e}"))
 }
 
-impl FoldStudy {
-    /// True when every fold and the estimate converged.
-    pub fn converged(&self) -> bool {
-        self.estimate.as_ref().is_some_and(|e| e.converged)
-    }
-
-    /// One line for the run's reason.
-    pub fn verdict(&self) -> String {
-        let values: Vec<String> = self.folds.iter().map(|f| format!("{:.8}", f.0)).collect();
-        let what = if self.folds.iter().all(|f| f.1) {
-            "the changes do not contract"
-        } else {
-            "a fold did not converge"
-        };
-        let verdict = if self.converged() { "converged" } else { what };
-        format!(
-            "the study in p = {:?} ({}): {verdict}",
-            self.degrees,
-            values.join(", ")
-        )
-    }
-
-    /// The summary's `fold_study` block.
-    pub fn summary(&self) -> serde_json::Value {
-        let finite = |v: f64| v.is_finite().then_some(v);
-        let e = self.estimate.as_ref();
-        json!({
-            "degrees": self.degrees,
-            "ca_critical": self.folds.iter().map(|f| finite(f.0)).collect::<Vec<_>>(),
-            "fold_converged": self.folds.iter().map(|f| f.1).collect::<Vec<_>>(),
-            "reasons": self.folds.iter().map(|f| f.2.clone()).collect::<Vec<_>>(),
-            "dealiasing_degrees": self.folds.iter().map(|f| f.3).collect::<Vec<_>>(),
-            "quadrature_degrees": self.folds.iter().map(|f| f.4).collect::<Vec<_>>(),
-            "converged": self.converged(),
-            "ca_critical_estimate": e.map(|e| e.value),
-            "ca_critical_error": e.map(|e| e.error),
-            "ca_critical_extrapolated": e.map(|e| e.richardson),
-            "observed_order": e.and_then(|e| e.order),
-            "rule": "capsim's mesh-study rule (capsim::solve::fold::MeshEstimate): the error is the larger of the last change and the distance to the extrapolation; converged when every fold converged and the changes contract (observed order > 1)",
-            "verdict": self.verdict(),
-        })
-    }
+/// The summary's `fold_study` block.
+pub fn study_summary(study: &DegreeStudy) -> serde_json::Value {
+    let finite = |v: f64| v.is_finite().then_some(v);
+    let e = study.estimate.as_ref();
+    json!({
+        "degrees": study.degrees,
+        "ca_critical": study.capillary_numbers.iter().map(|&v| finite(v)).collect::<Vec<_>>(),
+        "fold_converged": study.folds_converged,
+        "reasons": study.reasons,
+        "dealiasing_degrees": study.resolutions.iter().map(|r| r.dealiasing_degree).collect::<Vec<_>>(),
+        "quadrature_degrees": study.resolutions.iter().map(|r| r.quadrature_degree).collect::<Vec<_>>(),
+        "converged": study.converged(),
+        "ca_critical_estimate": e.map(|e| e.value),
+        "ca_critical_error": finite(study.error()),
+        "rule_error": e.map(|e| e.error),
+        "ca_critical_extrapolated": e.map(|e| e.richardson),
+        "observed_order": e.and_then(|e| e.order),
+        "quadrature_check": study.check.as_ref().map(|c| json!({
+            "degree": c.resolution.degree, "quadrature_degree": c.resolution.quadrature_degree,
+            "ca_critical": finite(c.capillary_number), "converged": c.converged,
+            "reason": c.reason, "change": finite(c.change),
+        })),
+        "rule": "capsim's mesh-study rule (capsim::solve::fold::MeshEstimate) over the degrees, the quadrature degree in proportion; then the second-finest degree's fold with the quadrature degree raised by a third. The error is the larger of the rule's (its last change or the distance to the extrapolation) and the check's change; converged when every fold converged, the changes contract (observed order > 1) and the check's fold converged",
+        "verdict": study.verdict(),
+    })
 }
 
 /// branch.csv: one row per solved point in order of the half-length.

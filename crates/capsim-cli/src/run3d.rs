@@ -1,7 +1,7 @@
 //! `capsim run3d`: the 3D capsule in any linear flow (capsim3d), from the reference shape to a
 //! steady shape (at rest in extension, tank-treading in shear) or burst.
 
-use super::fold3d::{branch_plot, branch_table, fold_study, fold_summary};
+use super::fold3d::{branch_plot, branch_table, fold_study, fold_summary, study_summary};
 use super::output::{json_text, OutputDir};
 use super::provenance::Provenance;
 use super::run::{csv_columns, progress_bar};
@@ -10,6 +10,7 @@ use anyhow::Result;
 use capsim::solve::budget::Deadline;
 use capsim3d::capsule::{Capsule, ReferenceShape};
 use capsim3d::fold::{fold, FoldOptions};
+use capsim3d::fold_study::study_degrees;
 use capsim3d::mesh::{section, surface_mesh};
 use capsim3d::observables::axial_semi_axes;
 use capsim3d::problem::{FlowSpec, Keywords3d, Problem3d};
@@ -396,34 +397,25 @@ fn resolve(args: &Run3dArgs, file: &Run3dFile) -> Result<Resolved, InputError> {
     })
 }
 
-/// The study's degrees: the lower ones given, increasing, at least two, below `degree`, with
-/// `--fold`; then `degree`.
+/// The study's degrees (`capsim3d::fold_study::study_degrees`), with `--fold` only.
 fn fold_study_degrees(
     lower: Option<Vec<usize>>,
     fold: bool,
     degree: usize,
 ) -> Result<Option<Vec<usize>>, InputError> {
-    let Some(mut degrees) = lower else {
+    let Some(lower) = lower else {
         return Ok(None);
     };
-    let shown = format!("{degrees:?}");
     if !fold {
         return Err(refuse(
             "fold_degrees",
-            shown,
+            format!("{lower:?}"),
             "--fold too (it adds the fold's study in p)",
         ));
     }
-    let increasing = degrees.windows(2).all(|w| w[0] < w[1]);
-    if degrees.len() < 2 || !increasing || degrees[0] < 2 || degrees[degrees.len() - 1] >= degree {
-        return Err(refuse(
-            "fold_degrees",
-            shown,
-            &format!("at least two increasing degrees in [2, {degree}) (below --degree {degree})"),
-        ));
-    }
-    degrees.push(degree);
-    Ok(Some(degrees))
+    study_degrees(&lower, degree)
+        .map(Some)
+        .map_err(|e| InputError(e.to_string()))
 }
 
 /// Runs the command; returns the status name.
@@ -562,7 +554,7 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
     if let (Some(found), Some(f)) = (&fold_result, &fold_options) {
         summary["fold"] = fold_summary(found, f);
         if let Some(study) = &study {
-            summary["fold_study"] = study.summary();
+            summary["fold_study"] = study_summary(study);
         }
         // The shape reported is the best solved point of the branch, at its own Ω.
         if let Some(best) = found.best.and_then(|b| found.branch.get(b)) {

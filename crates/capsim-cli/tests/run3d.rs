@@ -360,7 +360,10 @@ fn the_fold_in_planar_extension() {
     let summary: serde_json::Value = serde_json::from_slice(&res.stdout).unwrap();
     let study = &summary["fold_study"];
     assert_eq!(study["degrees"], serde_json::json!([5, 6, 10]), "{study}");
-    assert_eq!(study["fold_converged"], serde_json::json!([false, false, true]));
+    assert_eq!(
+        study["fold_converged"],
+        serde_json::json!([false, false, true])
+    );
     assert_eq!(study["converged"], false);
     assert!(study["ca_critical_estimate"].is_null() && study["ca_critical_error"].is_null());
     assert_eq!(study["dealiasing_degrees"], serde_json::json!([10, 12, 20]));

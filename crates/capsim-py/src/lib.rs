@@ -28,6 +28,7 @@ fn _capsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<problem3d::Run3d>()?;
     m.add_class::<problem3d::Steady3d>()?;
     m.add_class::<problem3d::Fold3d>()?;
+    m.add_class::<problem3d::FoldStudy3d>()?;
     m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("__commit__", env!("CAPSIM_COMMIT"))?;

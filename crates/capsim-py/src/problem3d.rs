@@ -8,6 +8,7 @@ use capsim3d::capsule::Capsule;
 use capsim3d::capsule::ReferenceShape;
 use capsim3d::error::{positive, Error3d};
 use capsim3d::fold::{fold, FoldOptions};
+use capsim3d::fold_study::{degree_study, study_degrees, DegreeStudy};
 use capsim3d::observables::axial_semi_axes;
 use capsim3d::problem::{FlowSpec, Keywords3d, Problem3d as Spec};
 use capsim3d::steady::{steady_state, SteadyOptions, TRANSIENT_HANDOVER};
@@ -281,9 +282,11 @@ impl Problem3d {
     /// The fold Ω_c of the steady branch in an extensional flow (as `capsim run3d --fold`):
     /// continuation from this problem's Ω in the half-length along the stretching axis, in
     /// steps of fold_step (0.1), converged when Ω_c is within fold_tol (1e-9) of a solved
-    /// point, each point solved by Newton to tol (1e-8). Raises RuntimeError when the
-    /// transient before the first solve fails.
-    #[pyo3(signature = (*, fold_step=None, fold_tol=None, tol=None, max_seconds=None))]
+    /// point, each point solved by Newton to tol (1e-8). With degrees (lower degrees,
+    /// increasing, at least two, as run3d's --fold-degrees) also the fold at each of them and
+    /// Ω_c's study in p (`study`: a FoldStudy3d); otherwise `study` is None. Raises
+    /// RuntimeError when the transient before the first solve fails.
+    #[pyo3(signature = (*, fold_step=None, fold_tol=None, tol=None, max_seconds=None, degrees=None))]
     fn fold(
         &self,
         py: Python<'_>,
@@ -291,8 +294,13 @@ impl Problem3d {
         fold_tol: Option<f64>,
         tol: Option<f64>,
         max_seconds: Option<f64>,
+        degrees: Option<Vec<usize>>,
     ) -> PyResult<Fold3d> {
         self.extensional("fold")?;
+        let degrees = degrees
+            .map(|lower| study_degrees(&lower, self.spec.resolution.degree))
+            .transpose()
+            .map_err(value_error)?;
         let d = FoldOptions::default();
         let deadline = deadline(max_seconds)?;
         let options = FoldOptions {
@@ -305,9 +313,17 @@ impl Problem3d {
             },
             ..d
         };
-        let found = without_gil(py, || {
-            self.start(deadline)
-                .map(|start| fold(&self.capsule, &start, &options))
+        let (found, study) = without_gil(py, || {
+            let start = self.start(deadline)?;
+            let found = fold(&self.capsule, &start, &options);
+            let study = match &degrees {
+                Some(degrees) => Some(
+                    degree_study(&self.spec, &start, &options, degrees, &found, &mut |_| {})
+                        .map_err(|e| e.to_string())?,
+                ),
+                None => None,
+            };
+            Ok::<_, String>((found, study))
         })?
         .map_err(PyRuntimeError::new_err)?;
         let column = |f: fn(&capsim3d::fold::BranchPoint) -> f64| {
@@ -324,6 +340,9 @@ impl Problem3d {
             half_length: column(|b| b.half_length),
             deformation: column(|b| b.deformation),
             best: found.best,
+            study: study
+                .map(|s| Py::new(py, FoldStudy3d::from(&s)))
+                .transpose()?,
         })
     }
 }
@@ -418,8 +437,10 @@ pub struct Steady3d {
 
 /// The fold of a 3D steady branch: converged, reason, ca_critical (and ca_g_critical = 3Ω_c)
 /// with ca_critical_error (None when not found), the solved points' ca, half_length and
-/// deformation (numpy arrays, in order of the half-length) and the index best of the largest Ω
-/// (None when no point was solved).
+/// deformation (numpy arrays, in order of the half-length), the index best of the largest Ω
+/// (None when no point was solved) and study, Ω_c's study in p (a FoldStudy3d, with
+/// `fold(degrees=...)`; else None). The Ω_c error of one fold is its search's at that degree,
+/// not the discretisation's: the study gives that.
 #[pyclass(module = "capsim", frozen, get_all)]
 pub struct Fold3d {
     converged: bool,
@@ -431,4 +452,53 @@ pub struct Fold3d {
     half_length: Py<PyArray1<f64>>,
     deformation: Py<PyArray1<f64>>,
     best: Option<usize>,
+    study: Option<Py<FoldStudy3d>>,
+}
+
+/// Ω_c's study in p (`Problem3d.fold(degrees=...)`, run3d's `fold_study` block): the degrees,
+/// each fold's ca_critical (None where it did not converge) and fold_converged, the estimate
+/// ca_critical_estimate ± ca_critical_error (the larger of capsim's mesh-study rule's,
+/// rule_error, and the change of the quadrature check: the second-finest degree's fold with
+/// the quadrature degree raised by a third, quadrature_check_ca_critical; None when a fold
+/// failed), ca_critical_extrapolated, observed_order, converged and the verdict.
+#[pyclass(module = "capsim", frozen, get_all)]
+pub struct FoldStudy3d {
+    degrees: Vec<usize>,
+    ca_critical: Vec<Option<f64>>,
+    fold_converged: Vec<bool>,
+    converged: bool,
+    ca_critical_estimate: Option<f64>,
+    ca_critical_error: Option<f64>,
+    rule_error: Option<f64>,
+    quadrature_check_ca_critical: Option<f64>,
+    ca_critical_extrapolated: Option<f64>,
+    observed_order: Option<f64>,
+    verdict: String,
+}
+
+impl From<&DegreeStudy> for FoldStudy3d {
+    fn from(s: &DegreeStudy) -> Self {
+        let e = s.estimate.as_ref();
+        FoldStudy3d {
+            degrees: s.degrees.clone(),
+            ca_critical: s
+                .capillary_numbers
+                .iter()
+                .map(|&v| v.is_finite().then_some(v))
+                .collect(),
+            fold_converged: s.folds_converged.clone(),
+            converged: s.converged(),
+            ca_critical_estimate: e.map(|e| e.value),
+            ca_critical_error: Some(s.error()).filter(|v| v.is_finite()),
+            rule_error: e.map(|e| e.error),
+            quadrature_check_ca_critical: s
+                .check
+                .as_ref()
+                .map(|c| c.capillary_number)
+                .filter(|v| v.is_finite()),
+            ca_critical_extrapolated: e.map(|e| e.richardson),
+            observed_order: e.and_then(|e| e.order),
+            verdict: s.verdict(),
+        }
+    }
 }

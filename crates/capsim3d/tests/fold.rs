@@ -116,3 +116,66 @@ fn the_uniaxial_fold_at_p_12() {
     let error = uniaxial_fold_error(12);
     assert!(error.abs() < 1.2e-5, "p = 12: {error:e}");
 }
+
+/// The planar fold's study in p (`capsim3d::fold_study`, `run3d --fold-degrees`): Mooney
+/// ψ' = 1, labels clustered toward the x ends (α = 0.3) and toward the plane y = 0 (β = 0.5:
+/// the fold shape is flattened along y, semi-axes 2.42, 0.98, 0.42), the quadrature degree
+/// 1.5p. The truth is self-convergence in p and in the quadrature degree, checked against an
+/// independent sequence:
+/// - measured at p = 12 / 16 / 20: 0.0717329436, 0.0717294723, 0.0717291668 (changes 3.5e-6
+///   then 3.1e-7: the rule's bar 3.1e-7);
+/// - at p = 16 with q = 32 instead of 24: 0.0717270656, 2.4e-6 lower — the rule alone was
+///   fooled, the study's bar is that change;
+/// - the older sequence in labels clustered toward x only, quadrature degree p (0.0716089,
+///   0.0716771, 0.0717071 at p = 12 / 16 / 20, converging from below by 0.44 per 4 degrees,
+///   README), extrapolates geometrically to 0.0717307, within its own 3e-5.
+#[test]
+#[ignore = "about 20 minutes: cargo test --release -p capsim3d --test fold -- --ignored"]
+fn the_planar_fold_converges_in_the_degree() {
+    use capsim3d::fold_study::{degree_study, fold_at_degree, study_degrees};
+    use capsim3d::problem::Keywords3d;
+    let problem = Keywords3d {
+        flow: Some("planar".into()),
+        law: Some("mooney".into()),
+        psi: Some(1.0),
+        ca: Some(0.05),
+        degree: Some(20),
+        quadrature_degree: Some(30),
+        label_clustering: Some(0.3),
+        label_plane_clustering: Some(0.5),
+        ..Keywords3d::default()
+    }
+    .resolve()
+    .unwrap();
+    let degrees = study_degrees(&[12, 16], 20).unwrap();
+    let transient = RunOptions {
+        tol: 1e-2,
+        ..RunOptions::default()
+    };
+    let coarse = fold_study_capsule(&problem, 12);
+    let start = run(&coarse, &transient, &mut |_| {}).surface;
+    let options = FoldOptions::default();
+    let finest = fold_at_degree(&problem, 20, &start, &options).unwrap();
+    let study = degree_study(&problem, &start, &options, &degrees, &finest, &mut |line| {
+        eprintln!("{line}")
+    })
+    .unwrap();
+    eprintln!("{}", study.verdict());
+    let estimate = study.estimate.clone().unwrap();
+    let check = study.check.clone().unwrap();
+    assert!(study.converged(), "{}", study.verdict());
+    assert_eq!(check.resolution.quadrature_degree, 32);
+    assert!(estimate.error < 1e-6 && check.change.abs() > estimate.error);
+    assert!(study.error() < 5e-6, "{}", study.error());
+    assert!((estimate.value - 0.0717307).abs() < 3e-5);
+}
+
+/// The capsule of `problem` at degree p (the study's proportions).
+fn fold_study_capsule(problem: &capsim3d::problem::Problem3d, p: usize) -> Capsule {
+    capsim3d::problem::Problem3d {
+        resolution: capsim3d::fold_study::at_degree(&problem.resolution, p),
+        ..problem.clone()
+    }
+    .build()
+    .unwrap()
+}
