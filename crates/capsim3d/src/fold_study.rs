@@ -7,8 +7,8 @@
 //! spectral convergence — when the degrees are equally spaced.
 //!
 //! The quadrature degree grows with p in the study, so the rule alone can be fooled when the
-//! quadrature's error and the degree's partly cancel: in planar extension's fold (flat, the
-//! faces 0.84 apart, a near-singular interaction for the turned rule) the Mooney ψ' = 1 study
+//! quadrature's error and the degree's partly cancel: in planar extension's fold (flat, its
+//! faces 0.84 apart — likely a near-singular interaction for the turned rule) the Mooney ψ' = 1 study
 //! at p = 12 / 16 / 20 with q = 1.5p changes by 3.5e-6 then 3.1e-7, while at p = 16 raising q
 //! from 24 to 32 moves Ω_c by 2.4e-6. So the study also solves the fold at the second-finest
 //! degree with the quadrature degree raised by a third ([`check_resolution`]), and its error
