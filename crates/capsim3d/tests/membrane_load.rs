@@ -1,7 +1,8 @@
 //! The 3D membrane load against independent truths: a uniformly inflated sphere and spheroid
 //! (isotropic tension T: q = −2TH n with the closed-form curvature of the ellipsoid), zero net
-//! force and torque on any deformed shape (q is a divergence, τ symmetric), and the virtual
-//! work `∫ q·δX dA = −δ∫ W dA₀` against differences of the strain energy.
+//! force and torque on any deformed shape (q is a divergence, τ symmetric) — also the check
+//! of the dealiasing —, and the virtual work `∫ q·δX dA = −δ∫ W dA₀` against differences of
+//! the strain energy.
 
 use capsim::membrane::{MembraneLaw, Mooney, Skalak};
 use capsim3d::mechanics::Membrane;
@@ -143,6 +144,37 @@ fn the_net_force_and_torque_of_the_load_vanish() {
             );
             assert!(norm(torque) < 5e-15, "p = {p}: torque {:e}", norm(torque));
         }
+    }
+}
+
+/// |∫ q dA| of the neo-Hookean load on the deformed sphere at degree p, its products formed on
+/// the grid of degree `dealiasing`.
+fn net_force(p: usize, dealiasing: usize) -> f64 {
+    let transform = SphericalTransform::new(p);
+    let reference = Surface::sphere(&transform, 1.0);
+    let current = deformed(&transform, 0.0, |_| [0.0; 3]);
+    let law = Box::new(Mooney::new(0.0).unwrap());
+    let state = Membrane::new(&reference, law, p, dealiasing).state(&current);
+    let geometry = current.geometry(&transform);
+    norm([0, 1, 2].map(|c| geometry.integrate(state.load.iter().map(|q| q[c]))))
+}
+
+#[test]
+fn the_products_are_dealiased() {
+    // The net force vanishes in the continuum. Formed on the degree-p grid the membrane's
+    // products alias; on the grid of degree 2p they are resolved, and 3p changes nothing (the
+    // rest is the load's truncation to p). Measured |F| at dealiasing degree p / 2p / 3p:
+    // p = 12 1.9e-6 / 2.23e-8 / 2.23e-8, p = 24 1.5e-12 / 2.02e-14 / 2.04e-14.
+    for p in [12, 24] {
+        let [aliased, dealiased, finer] = [p, 2 * p, 3 * p].map(|d| net_force(p, d));
+        assert!(
+            aliased > 20.0 * dealiased,
+            "p = {p}: {aliased:e} vs {dealiased:e}"
+        );
+        assert!(
+            (finer - dealiased).abs() < 0.05 * dealiased,
+            "p = {p}: {dealiased:e} vs {finer:e}"
+        );
     }
 }
 

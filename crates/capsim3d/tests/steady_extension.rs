@@ -103,12 +103,40 @@ fn the_hoop_compressed_mooney_sphere_converges_quadratically() {
 }
 
 #[test]
-#[ignore = "convergence study in p, about two minutes: cargo test --release -p capsim3d --test steady_extension -- --ignored"]
+fn uniaxial_steady_state_within_1e_4_of_the_axisymmetric_one_at_p_16() {
+    // Issue 13's target: within 1e-4 at moderate p. Measured −2.17e-5 at p = 16.
+    let (_, error) = uniaxial(16);
+    assert!(error.abs() < 1e-4, "p = 16: {error:e}");
+}
+
+/// The uniaxial steady D at Ω = 0.05 in labels clustered toward the axis (α = 0.3) minus the
+/// axisymmetric solver's (`capsim steady --nodes 48 --ca 0.05`: 0.4650834627).
+fn clustered_uniaxial_error(p: usize) -> f64 {
+    let mut resolution = Resolution::new(p);
+    resolution.clustering = Some(Clustering {
+        axis: [1.0, 0.0, 0.0],
+        alpha: 0.3,
+    });
+    let (_, steady) = solve_at(LinearFlow::uniaxial_extension(), 0.05, resolution, 1e-2);
+    let (a, b) = axial_semi_axes(&steady.surface, [1.0, 0.0, 0.0]);
+    (a - b) / (a + b) - 0.465083462680292
+}
+
+#[test]
+#[ignore = "convergence study in p, about three minutes: cargo test --release -p capsim3d --test steady_extension -- --ignored"]
 fn uniaxial_steady_state_converges_to_the_axisymmetric_one() {
     let errors = [12, 16, 20].map(|p| uniaxial(p).1);
     assert!(
-        errors[1].abs() < 2.2e-4 && errors[2].abs() < 4e-5,
+        errors[1].abs() < 1e-4 && errors[2].abs() < 4e-5,
         "{errors:?}"
+    );
+    // Ω = 0.05, labels clustered: measured −1.1e-4 / −3.5e-5 at p = 16 / 20 (README), within
+    // the issue's 1e-4 at p = 20.
+    let clustered = [16, 20].map(clustered_uniaxial_error);
+    eprintln!("Ω = 0.02: {errors:?}; Ω = 0.05 clustered, p = 16 / 20: {clustered:?}");
+    assert!(
+        clustered[1].abs() < 1e-4 && clustered[1].abs() < clustered[0].abs() / 2.0,
+        "{clustered:?}"
     );
     assert!(
         errors[1].abs() < errors[0].abs() / 3.0 && errors[2].abs() < errors[1].abs() / 3.0,
