@@ -2,7 +2,7 @@
 //! θ/π of the steady tank-treading shape at Ca_G = μγ̇a/G_s = 0.15, 0.3, 0.6 in the degree p
 //! and in the time step (the RKC step's absolute tolerance), a truth by self-convergence:
 //! the finer values must agree with each other better than the coarser, and the coarsest
-//! within the stated bounds. About 15 minutes on two cores:
+//! within the stated bounds. About 30 minutes on two cores (p = 20 takes 3–6 minutes a run):
 //! `cargo test --release -p capsim3d --test shear_convergence -- --ignored --nocapture`.
 
 use capsim::membrane::Mooney;
@@ -52,7 +52,7 @@ fn steady(ca_g: f64, p: usize, atol: f64) -> (f64, f64, f64) {
 }
 
 #[test]
-#[ignore = "convergence study, about 15 minutes: cargo test --release -p capsim3d --test shear_convergence -- --ignored --nocapture"]
+#[ignore = "convergence study, about 30 minutes: cargo test --release -p capsim3d --test shear_convergence -- --ignored --nocapture"]
 fn d12_and_the_inclination_converge_in_the_degree_and_the_time_step() {
     for (ca_g, bound) in [(0.15, 2e-4), (0.3, 2e-4), (0.6, 1e-3)] {
         let coarse = steady(ca_g, 12, 1e-8);
@@ -67,6 +67,20 @@ fn d12_and_the_inclination_converge_in_the_degree_and_the_time_step() {
             "Ca_G = {ca_g}, p = 16: volume drift {:e}",
             fine.2
         );
+        // p = 20 (measured with `capsim run3d --ca-g C --degree 20 --t-max 60`, the same
+        // options): at Ca_G = 0.3 and 0.6 the changes contract (D12 −2.1e-5 → −3e-6 and
+        // −5.2e-5 → −1.5e-5, θ/π 2.8e-5 → 3e-6 and 1.4e-4 → 2.8e-5); at 0.15 they are at the
+        // stopping rule's level (1e-6 then −1.5e-5), so only bounded.
+        let finest = steady(ca_g, 20, 1e-8);
+        let (ed, et) = ((finest.0 - fine.0).abs(), (finest.1 - fine.1).abs());
+        if ca_g > 0.2 {
+            assert!(
+                ed < dd && et < dt,
+                "Ca_G = {ca_g}: p 16 → 20 moves D12 {ed:e}, θ/π {et:e} (12 → 16: {dd:e}, {dt:e})"
+            );
+        } else {
+            assert!(ed < 5e-5 && et < 5e-5, "Ca_G = {ca_g}: {ed:e}, {et:e}");
+        }
     }
     // The time step at p = 12, Ca_G = 0.3: atol 1e-8 → 1e-9 moves D12 and θ/π by less than the
     // stopping rule's 1e-5 (the shape's spread over the window).
