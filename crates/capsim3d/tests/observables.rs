@@ -1,5 +1,6 @@
 //! Observables against closed forms: the equivalent ellipsoid of an exact ellipsoid is itself
-//! (semi-axes, D₁₂ = (a − b)/(a + b), inclination), wherever its centre.
+//! (semi-axes, D₁₂ = (a − b)/(a + b), inclination), wherever its centre; the largest stretch
+//! and tension, where it acts, the area and volume changes of a stretched sphere.
 
 use capsim3d::observables::EquivalentEllipsoid;
 use capsim3d::sht::SphericalTransform;
@@ -37,4 +38,53 @@ fn an_ellipsoid_turned_in_the_shear_plane_is_its_own_equivalent_ellipsoid() {
         "{}",
         plane.inclination
     );
+}
+
+/// The membrane observables of a sphere stretched into the spheroid (x, y, a z) against closed
+/// forms: the meridian is stretched by √(cos²θ + a² sin²θ) ≤ a and the parallels not at all,
+/// so the largest principal stretch is a and the largest tension T₁(a, 1) of the law, both on
+/// the equator z = 0 (a node of the Gauss–Legendre grid at even p); the area change is the
+/// prolate spheroid's 2π(1 + a asin(e)/e)/(4π) − 1 with e = √(1 − 1/a²), the volume's a − 1.
+#[test]
+fn the_membrane_observables_of_a_stretched_sphere() {
+    use capsim::membrane::{MembraneLaw, Mooney};
+    use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+    use capsim3d::flow::LinearFlow;
+    use capsim3d::transient::observe_state;
+    let a: f64 = 1.3;
+    let law = Mooney::new(0.0).unwrap();
+    let capsule = Capsule::new(
+        ReferenceShape::Sphere,
+        Box::new(law),
+        LinearFlow::simple_shear(),
+        0.1,
+        Resolution::new(12),
+    )
+    .unwrap();
+    let transform = capsule.transform();
+    let points: Vec<Vec3> = transform
+        .synthesise_many(&capsule.reference().position)
+        .iter()
+        .map(|x| [x[0], x[1], a * x[2]])
+        .collect();
+    let stretched = Surface::from_grid(transform, &points);
+    let h = observe_state(&capsule, &stretched, 0.0);
+    let e = (1.0 - 1.0 / (a * a)).sqrt();
+    let area = 2.0 * std::f64::consts::PI * (1.0 + a * e.asin() / e);
+    let (t1, _) = law.tensions(a, 1.0);
+    eprintln!(
+        "max stretch {:e}, max tension {:e} at z = {:e}, area {:e}, volume {:e}",
+        h.max_stretch - a,
+        h.max_tension - t1,
+        h.max_tension_at[2],
+        h.area_change - (area / (4.0 * std::f64::consts::PI) - 1.0),
+        h.volume_drift - (a - 1.0)
+    );
+    // Measured: 9e-15, 6e-15, z = 5e-16, area 2.8e-14, volume 3e-15 (p = 12).
+    assert!((h.max_stretch - a).abs() < 1e-13);
+    assert!((h.max_tension - t1).abs() < 1e-13);
+    let at = h.max_tension_at;
+    assert!(at[2].abs() < 5e-15 && ((at[0] * at[0] + at[1] * at[1]).sqrt() - 1.0).abs() < 5e-14);
+    assert!((h.area_change - (area / (4.0 * std::f64::consts::PI) - 1.0)).abs() < 3e-13);
+    assert!((h.volume_drift - (a - 1.0)).abs() < 3e-14);
 }
