@@ -426,3 +426,40 @@ fn the_time_limit_stops_the_run_and_the_newton_solve() {
     );
     assert!(summary["wall_seconds"].as_f64().unwrap() < 20.0);
 }
+
+/// The file's unknown keys are refused (exit 2, the key named, no files), and the printed
+/// summary gives both capillary numbers: Ω = μGd/E_s and the 3D papers' Ca_G = μγ̇a/G_s = 3Ω.
+#[test]
+fn a_bad_file_key_is_refused_and_both_capillary_numbers_are_printed() {
+    let out = temp_dir("toml-key");
+    let config = out.with_extension("bad.toml");
+    std::fs::write(&config, "degree = 4\nbogus = 1\n").unwrap();
+    let res = capsim(&[
+        "run3d",
+        "--config",
+        config.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&res.stderr);
+    assert_eq!(res.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("unknown field `bogus`"), "{stderr}");
+    assert!(!out.exists());
+    let res = capsim(&[
+        "run3d",
+        "--degree",
+        "4",
+        "--ca",
+        "0.1",
+        "--t-max",
+        "0.05",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&res.stdout);
+    assert_eq!(res.status.code(), Some(3), "{stdout}");
+    assert!(
+        stdout.contains("Ω = μGd/E_s = 0.100000 (Ca_G = μγ̇a/G_s = 0.300000)"),
+        "{stdout}"
+    );
+}
