@@ -91,8 +91,8 @@ pub struct Run3dArgs {
     #[arg(long, value_delimiter = ',')]
     pub label_axis: Option<Vec<f64>>,
     /// Labels also clustered toward the plane normal to --label-plane-normal by β in [0, 0.9]
-    /// (a sphere only; for flattened shapes: planar extension's fold, with --label-clustering
-    /// 0.3 and --quadrature-degree 2p)
+    /// (a sphere only; for flattened shapes: planar extension's fold, β = 0.5 with
+    /// --label-clustering 0.3 and --quadrature-degree 1.5p)
     #[arg(long)]
     pub label_plane_clustering: Option<f64>,
     /// The normal of --label-plane-clustering's plane, x,y,z (default 0,1,0: planar
@@ -160,7 +160,8 @@ pub struct Run3dArgs {
     pub fold_tol: Option<f64>,
     /// With --fold: the fold also at these lower degrees, increasing, at least two (e.g.
     /// 12,16 with --degree 20), the dealiasing and quadrature degrees in proportion: Ω_c's error
-    /// bar from the study in p (capsim's mesh-study rule; a study that does not converge fails)
+    /// bar from the study in p (capsim's mesh-study rule and a quadrature check; a study that
+    /// does not converge fails; the whole study shares --max-seconds)
     #[arg(long, value_delimiter = ',')]
     pub fold_degrees: Option<Vec<usize>>,
 }
