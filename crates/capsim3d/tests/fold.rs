@@ -130,7 +130,7 @@ fn the_uniaxial_fold_at_p_12() {
 ///   0.0716771, 0.0717071 at p = 12 / 16 / 20, converging from below by 0.44 per 4 degrees,
 ///   README), extrapolates geometrically to 0.0717307, within its own 3e-5.
 #[test]
-#[ignore = "about 20 minutes: cargo test --release -p capsim3d --test fold -- --ignored"]
+#[ignore = "about 10 minutes: cargo test --release -p capsim3d --test fold -- --ignored"]
 fn the_planar_fold_converges_in_the_degree() {
     use capsim3d::fold_study::{degree_study, fold_at_degree, study_degrees};
     use capsim3d::problem::Keywords3d;
