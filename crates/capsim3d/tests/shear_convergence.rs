@@ -2,7 +2,7 @@
 //! θ/π of the steady tank-treading shape at Ca_G = μγ̇a/G_s = 0.15, 0.3, 0.6 in the degree p
 //! and in the time step (the RKC step's absolute tolerance), a truth by self-convergence:
 //! the finer values must agree with each other better than the coarser, and the coarsest
-//! within the stated bounds. About 30 minutes on two cores (p = 20 takes 3–6 minutes a run):
+//! within the stated bounds. About 21 minutes on two cores (1278 s in session 14; p = 20 takes 3–6 minutes a run):
 //! `cargo test --release -p capsim3d --test shear_convergence -- --ignored --nocapture`.
 
 use capsim::membrane::Mooney;
@@ -52,7 +52,7 @@ fn steady(ca_g: f64, p: usize, atol: f64) -> (f64, f64, f64) {
 }
 
 #[test]
-#[ignore = "convergence study, about 30 minutes: cargo test --release -p capsim3d --test shear_convergence -- --ignored --nocapture"]
+#[ignore = "convergence study, about 21 minutes: cargo test --release -p capsim3d --test shear_convergence -- --ignored --nocapture"]
 fn d12_and_the_inclination_converge_in_the_degree_and_the_time_step() {
     for (ca_g, bound) in [(0.15, 2e-4), (0.3, 2e-4), (0.6, 1e-3)] {
         let coarse = steady(ca_g, 12, 1e-8);
