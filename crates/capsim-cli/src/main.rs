@@ -119,13 +119,11 @@ pub fn clean_message(text: &str) -> String {
     format!("{}…", &line[..cut])
 }
 
-/// The exit status of a run's or a steady solve's status (see the crate docs).
+/// The exit status of a run's or a steady solve's status, from the one outcome enum
+/// ([`capsim::solve::transient::Status::exit_code`]; see the crate docs).
 fn exit_code(status: &str) -> ExitCode {
-    match status {
-        "unfinished" => ExitCode::from(3),
-        "failed" => ExitCode::from(4),
-        _ => ExitCode::SUCCESS,
-    }
+    let status = capsim::solve::transient::Status::from_name(status);
+    ExitCode::from(status.map_or(0, |s| s.exit_code()))
 }
 
 /// Parses the command line and runs the command.

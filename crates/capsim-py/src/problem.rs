@@ -77,7 +77,7 @@ pub fn nodes_keyword(nodes: Option<i64>) -> PyResult<Option<usize>> {
                 value_error(capsim::CapsimError::invalid(
                     "nodes",
                     n,
-                    &format!(
+                    format!(
                         "an integer in [{}, {}]",
                         capsim::problem::MIN_NODES,
                         capsim::problem::MAX_NODES

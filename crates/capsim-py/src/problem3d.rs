@@ -6,7 +6,7 @@ use crate::results::json_to_python;
 use capsim::solve::budget::Deadline;
 use capsim3d::capsule::Capsule;
 use capsim3d::capsule::ReferenceShape;
-use capsim3d::error::{positive, Error3d};
+use capsim3d::error::{positive, CapsimError};
 use capsim3d::fold::{fold, FoldOptions};
 use capsim3d::fold_study::{degree_study, study_degrees, DegreeStudy};
 use capsim3d::observables::axial_semi_axes;
@@ -19,7 +19,7 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use serde_json::json;
 
-fn value_error(e: Error3d) -> PyErr {
+fn value_error(e: CapsimError) -> PyErr {
     PyValueError::new_err(e.to_string())
 }
 
@@ -73,7 +73,7 @@ impl Problem3d {
         if self.spec.is_extensional().map_err(value_error)? {
             return Ok(());
         }
-        Err(value_error(Error3d::invalid(
+        Err(value_error(CapsimError::invalid(
             method,
             "true",
             format!(
@@ -221,14 +221,14 @@ impl Problem3d {
             ..d
         };
         if full_turn && self.spec.is_extensional().map_err(value_error)? {
-            return Err(value_error(Error3d::invalid(
+            return Err(value_error(CapsimError::invalid(
                 "full_turn",
                 "True",
                 "a flow with vorticity (the tracer turns with it)",
             )));
         }
         if options.burst_stretch <= 1.0 {
-            return Err(value_error(Error3d::invalid(
+            return Err(value_error(CapsimError::invalid(
                 "burst_stretch",
                 options.burst_stretch,
                 "a stretch > 1",

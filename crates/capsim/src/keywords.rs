@@ -5,7 +5,7 @@
 
 use crate::error::CapsimError;
 use crate::geometry::shape::{Shape, ShapeKind};
-use crate::problem::{DiscretizationOptions, LawSpec, ProblemSpec};
+use crate::problem::{DiscretizationOptions, ProblemSpec};
 use crate::solve::transient::TransientOptions;
 
 /// Default number of material points on the quarter meridian.
@@ -109,14 +109,6 @@ pub struct ProblemKeywords {
     pub paper_qs_factor: bool,
 }
 
-fn refused(field: &str, value: impl std::fmt::Display, reason: &str) -> CapsimError {
-    CapsimError::Refused {
-        field: field.into(),
-        value: value.to_string(),
-        reason: reason.into(),
-    }
-}
-
 impl ProblemKeywords {
     /// The specification: defaults filled in, every field checked ([`ProblemSpec::validate`]),
     /// `default_nodes` where `nodes` is absent.
@@ -148,7 +140,7 @@ impl ProblemKeywords {
             }
         }
         match (self.semi_axes, self.aspect) {
-            (Some([a, b]), Some(_)) => Err(refused(
+            (Some([a, b]), Some(_)) => Err(CapsimError::refused(
                 "semi_axes",
                 format!("{a},{b}"),
                 "give either aspect or semi_axes, not both",
@@ -156,7 +148,7 @@ impl ProblemKeywords {
             (Some([a, b]), None) => Shape::with_semi_axes(kind, a, b),
             (None, Some(a)) => Shape::isovolumic(kind, a),
             (None, None) if kind == ShapeKind::Sphere => Ok(Shape::unit_sphere()),
-            (None, None) => Err(refused(
+            (None, None) => Err(CapsimError::refused(
                 "aspect",
                 "(missing)",
                 &format!("shape {name} needs aspect A/B (slug ≥ 1, disk ≤ 1) or semi_axes A,B"),
@@ -165,63 +157,12 @@ impl ProblemKeywords {
     }
 }
 
-/// The law of a name (default neo-Hookean) with its parameters; a parameter of another law is
-/// refused rather than ignored.
-pub fn law_spec(
-    name: Option<&str>,
-    psi: Option<f64>,
-    skalak_c: Option<f64>,
-) -> Result<LawSpec, CapsimError> {
-    let law = match name.unwrap_or("neo-hookean") {
-        "mooney" => match psi {
-            Some(psi) => LawSpec::Mooney { psi },
-            None => {
-                return Err(refused(
-                    "psi",
-                    "(missing)",
-                    "law mooney needs ψ' in [0, 1] (0 is neo-Hookean)",
-                ))
-            }
-        },
-        "neo-hookean" | "neohookean" | "nh" => LawSpec::NeoHookean,
-        "skalak" => LawSpec::Skalak {
-            c: skalak_c.unwrap_or(1.0),
-        },
-        "drop" | "laplace" => LawSpec::Drop,
-        other => {
-            return Err(CapsimError::invalid(
-                "law",
-                other,
-                "one of mooney, neo-hookean, skalak, drop",
-            ))
-        }
-    };
-    if let (Some(p), false) = (psi, matches!(law, LawSpec::Mooney { .. })) {
-        return Err(refused(
-            "psi",
-            p,
-            &format!(
-                "ψ' belongs to the Mooney law (law = mooney), not {}",
-                law.name()
-            ),
-        ));
-    }
-    if let (Some(c), None) = (skalak_c, law.skalak_c()) {
-        return Err(refused(
-            "skalak_c",
-            c,
-            &format!(
-                "C belongs to the Skalak law (law = skalak), not {}",
-                law.name()
-            ),
-        ));
-    }
-    Ok(law)
-}
+pub use capsim_core::membrane::law_spec;
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::problem::LawSpec;
 
     #[test]
     fn defaults_are_the_papers_sphere_and_bad_keywords_name_their_field() {

@@ -61,18 +61,17 @@
 #![warn(missing_docs)]
 
 pub mod bim;
-pub mod error;
 pub mod fit;
 pub mod flow;
 pub mod geometry;
 pub mod keywords;
 pub mod load_jacobian;
 pub mod mechanics;
-pub mod membrane;
 pub mod observables;
 pub mod problem;
 pub mod solve;
 pub mod surface;
 pub mod validation;
 
+pub use capsim_core::{error, membrane};
 pub use error::CapsimError;

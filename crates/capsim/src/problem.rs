@@ -20,7 +20,8 @@ use crate::geometry::meridian::Meridian;
 use crate::geometry::shape::Shape;
 use crate::geometry::Geometry;
 use crate::mechanics::{MembraneState, ReferenceNodes};
-use crate::membrane::{Laplace, MembraneLaw, Mooney, Skalak};
+use crate::membrane::MembraneLaw;
+pub use capsim_core::membrane::LawSpec;
 use std::f64::consts::PI;
 
 /// Fewest material points accepted on the quarter meridian.
@@ -36,71 +37,6 @@ pub const VISCOSITY_RATIO_RANGE: std::ops::RangeInclusive<f64> = 0.0..=1e4;
 /// (D ≈ 19Ω) is below the discretisation's accuracy and the transient's stiffness unbounded;
 /// above 1e3 every capsule bursts at once.
 pub const CAPILLARY_NUMBER_RANGE: std::ops::RangeInclusive<f64> = 1e-6..=1e3;
-
-/// The interface law with its parameters.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub enum LawSpec {
-    /// Neo-Hookean membrane (Mooney with ψ' = 0), E_s = 3G_s.
-    NeoHookean,
-    /// Mooney membrane with nonlinearity ψ' ∈ [0, 1], eq. (3.9).
-    Mooney {
-        /// ψ'.
-        psi: f64,
-    },
-    /// Skalak membrane with area-dilatation parameter C ≥ 0.
-    Skalak {
-        /// C.
-        c: f64,
-    },
-    /// A drop: constant isotropic tension γ (Laplace law); the interface is not material.
-    Drop,
-}
-
-impl LawSpec {
-    /// Name in the outputs: `neo-hookean`, `mooney`, `skalak`, `drop`.
-    pub fn name(&self) -> &'static str {
-        match self {
-            LawSpec::NeoHookean => "neo-hookean",
-            LawSpec::Mooney { .. } => "mooney",
-            LawSpec::Skalak { .. } => "skalak",
-            LawSpec::Drop => "drop",
-        }
-    }
-
-    /// True for a fluid interface (a drop): its nodes move with the normal velocity only and
-    /// its steady state is `v·n = 0`.
-    pub fn is_fluid(&self) -> bool {
-        matches!(self, LawSpec::Drop)
-    }
-
-    /// ψ' of a Mooney law (0 for neo-Hookean), `None` for the other laws.
-    pub fn psi(&self) -> Option<f64> {
-        match *self {
-            LawSpec::NeoHookean => Some(0.0),
-            LawSpec::Mooney { psi } => Some(psi),
-            _ => None,
-        }
-    }
-
-    /// C of a Skalak law, `None` for the other laws.
-    pub fn skalak_c(&self) -> Option<f64> {
-        match *self {
-            LawSpec::Skalak { c } => Some(c),
-            _ => None,
-        }
-    }
-
-    /// The constitutive law, its parameters checked.
-    pub fn law(&self) -> Result<Box<dyn MembraneLaw>, CapsimError> {
-        Ok(match *self {
-            LawSpec::NeoHookean => Box::new(Mooney::new(0.0)?),
-            LawSpec::Mooney { psi } => Box::new(Mooney::new(psi)?),
-            LawSpec::Skalak { c } => Box::new(Skalak::new(c)?),
-            LawSpec::Drop => Box::new(Laplace),
-        })
-    }
-}
 
 /// The imposed flow far from the particle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -227,7 +163,7 @@ impl ProblemSpec {
             return Err(CapsimError::invalid(
                 "nodes",
                 nodes,
-                &format!("an integer in [{MIN_NODES}, {most}]{also}"),
+                format!("an integer in [{MIN_NODES}, {most}]{also}"),
             ));
         }
         self.discretization.quadrature.validate()?;

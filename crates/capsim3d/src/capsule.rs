@@ -3,14 +3,14 @@
 //! axisymmetric solver's scales: lengths by d, velocities by Gd, tensions by E_s,
 //! `Ω = μGd/E_s`).
 
-use crate::error::Error3d;
+use crate::error::CapsimError;
 use crate::flow::LinearFlow;
 use crate::mechanics::{Membrane, MembraneState};
 use crate::sht::{triangle_len, Coefficients, SphericalTransform};
 use crate::single_layer::SingleLayer;
 use crate::surface::{rotation, Surface, IDENTITY};
 use crate::vector::{add, cross, dot, norm, scale, sub, Vec3};
-use capsim::membrane::MembraneLaw;
+use capsim_core::membrane::MembraneLaw;
 
 /// The unstressed shape, isovolumic with the unit sphere (V = 4π/3).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -29,15 +29,19 @@ pub enum ReferenceShape {
 
 impl ReferenceShape {
     /// The shape's surface at degree p (exact: the maps are of degree 1).
-    pub fn surface(&self, transform: &SphericalTransform) -> Result<Surface, Error3d> {
+    pub fn surface(&self, transform: &SphericalTransform) -> Result<Surface, CapsimError> {
         match *self {
             ReferenceShape::Sphere => Ok(Surface::sphere(transform, 1.0)),
             ReferenceShape::Spheroid { aspect, axis } => {
                 if !(aspect.is_finite() && (0.1..=10.0).contains(&aspect)) {
-                    return Err(Error3d::invalid("aspect", aspect, "a number in [0.1, 10]"));
+                    return Err(CapsimError::invalid(
+                        "aspect",
+                        aspect,
+                        "a number in [0.1, 10]",
+                    ));
                 }
                 if !(axis.iter().all(|v| v.is_finite()) && norm(axis) > 0.0) {
-                    return Err(Error3d::invalid(
+                    return Err(CapsimError::invalid(
                         "axis",
                         format!("{axis:?}"),
                         "a finite nonzero vector",
@@ -126,10 +130,10 @@ impl Clustering {
     }
 
     /// The strength and the axis checked: `field` names the input.
-    fn check(&self, field: &'static str) -> Result<(), Error3d> {
+    fn check(&self, field: &'static str) -> Result<(), CapsimError> {
         let axis_ok = self.axis.iter().all(|v| v.is_finite()) && norm(self.axis) > 0.0;
         if !(0.0..=0.9).contains(&self.alpha) || !axis_ok {
-            return Err(Error3d::invalid(
+            return Err(CapsimError::invalid(
                 field,
                 self.alpha,
                 "a strength in [0, 0.9] and a nonzero axis",
@@ -153,23 +157,23 @@ impl Resolution {
         }
     }
 
-    fn check(&self) -> Result<(), Error3d> {
+    fn check(&self) -> Result<(), CapsimError> {
         if !(2..=64).contains(&self.degree) {
-            return Err(Error3d::invalid(
+            return Err(CapsimError::invalid(
                 "degree",
                 self.degree,
                 "an integer in [2, 64]",
             ));
         }
         if self.dealiasing_degree < self.degree || self.dealiasing_degree > 128 {
-            return Err(Error3d::invalid(
+            return Err(CapsimError::invalid(
                 "dealiasing_degree",
                 self.dealiasing_degree,
                 "an integer in [degree, 128]",
             ));
         }
         if self.quadrature_degree < self.degree || self.quadrature_degree > 128 {
-            return Err(Error3d::invalid(
+            return Err(CapsimError::invalid(
                 "quadrature_degree",
                 self.quadrature_degree,
                 "an integer in [degree, 128]",
@@ -182,7 +186,10 @@ impl Resolution {
 /// The reference sphere in clustered labels ([`Resolution::plane_clustering`] then
 /// [`Resolution::clustering`]); the map is analytic but not band-limited, so it is expanded at
 /// the dealiasing degree.
-fn clustered_sphere(shape: ReferenceShape, resolution: &Resolution) -> Result<Surface, Error3d> {
+fn clustered_sphere(
+    shape: ReferenceShape,
+    resolution: &Resolution,
+) -> Result<Surface, CapsimError> {
     let (ends, plane) = (resolution.clustering, resolution.plane_clustering);
     let field = if ends.is_some() {
         "label_clustering"
@@ -191,7 +198,7 @@ fn clustered_sphere(shape: ReferenceShape, resolution: &Resolution) -> Result<Su
     };
     if shape != ReferenceShape::Sphere {
         let alpha = ends.or(plane).map_or(0.0, |c| c.alpha);
-        return Err(Error3d::invalid(
+        return Err(CapsimError::invalid(
             field,
             alpha,
             "a reference sphere (clustered spheroid labels are not implemented)",
@@ -248,10 +255,10 @@ impl Capsule {
         flow: LinearFlow,
         capillary_number: f64,
         resolution: Resolution,
-    ) -> Result<Self, Error3d> {
+    ) -> Result<Self, CapsimError> {
         resolution.check()?;
         if !(capillary_number.is_finite() && capillary_number > 0.0 && capillary_number <= 100.0) {
-            return Err(Error3d::invalid(
+            return Err(CapsimError::invalid(
                 "ca",
                 capillary_number,
                 "a number in (0, 100]",

@@ -1,7 +1,7 @@
 //! Imposed linear flows `u∞ = L·x` (units of Gd, G the flow's rate): simple shear, planar and
 //! uniaxial extension, or any traceless velocity gradient L.
 
-use crate::error::Error3d;
+use crate::error::CapsimError;
 use crate::vector::{mat_vec, Vec3};
 
 /// A linear flow `u∞(x) = L·x` with `tr L = 0`.
@@ -35,14 +35,14 @@ impl LinearFlow {
     }
 
     /// Any velocity gradient: finite and traceless (incompressible) to 1e-12 of its size.
-    pub fn from_gradient(gradient: [[f64; 3]; 3]) -> Result<Self, Error3d> {
+    pub fn from_gradient(gradient: [[f64; 3]; 3]) -> Result<Self, CapsimError> {
         let size = gradient
             .iter()
             .flatten()
             .map(|v| v.abs())
             .fold(0.0, f64::max);
         if !gradient.iter().flatten().all(|v| v.is_finite()) || size == 0.0 {
-            return Err(Error3d::invalid(
+            return Err(CapsimError::invalid(
                 "velocity_gradient",
                 format!("{gradient:?}"),
                 "nine finite numbers, not all zero",
@@ -50,7 +50,7 @@ impl LinearFlow {
         }
         let trace = gradient[0][0] + gradient[1][1] + gradient[2][2];
         if trace.abs() > 1e-12 * size {
-            return Err(Error3d::invalid(
+            return Err(CapsimError::invalid(
                 "velocity_gradient",
                 format!("{gradient:?}"),
                 "a traceless matrix (incompressible flow)",

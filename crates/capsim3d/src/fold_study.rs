@@ -15,11 +15,11 @@
 //! bar is the larger of the rule's and that change.
 
 use crate::capsule::Resolution;
-use crate::error::Error3d;
+use crate::error::CapsimError;
 use crate::fold::{fold, FoldOptions, FoldResult};
 use crate::problem::Problem3d;
 use crate::surface::Surface;
-use capsim::solve::fold::MeshEstimate;
+use capsim_core::continuation::MeshEstimate;
 
 /// The resolution of `resolution` at another degree: the dealiasing and quadrature degrees
 /// kept in proportion to p (rounded, at least p), the label maps the same.
@@ -40,7 +40,7 @@ pub fn fold_at_degree(
     degree: usize,
     start: &Surface,
     options: &FoldOptions,
-) -> Result<FoldResult, Error3d> {
+) -> Result<FoldResult, CapsimError> {
     let capsule = Problem3d {
         resolution: at_degree(&problem.resolution, degree),
         ..problem.clone()
@@ -62,11 +62,11 @@ pub fn check_resolution(resolution: &Resolution) -> Resolution {
 
 /// The study's degrees: the `lower` ones (increasing, at least two, in [2, degree)) then
 /// `degree`; refused naming `fold_degrees` otherwise.
-pub fn study_degrees(lower: &[usize], degree: usize) -> Result<Vec<usize>, Error3d> {
+pub fn study_degrees(lower: &[usize], degree: usize) -> Result<Vec<usize>, CapsimError> {
     let increasing = lower.windows(2).all(|w| w[0] < w[1]);
     let in_range = lower.first().is_some_and(|&d| d >= 2) && lower.last() < Some(&degree);
     if lower.len() < 2 || !increasing || !in_range {
-        return Err(Error3d::invalid(
+        return Err(CapsimError::invalid(
             "fold_degrees",
             format!("{lower:?}"),
             format!("at least two increasing degrees in [2, {degree}) (below the degree {degree})"),
@@ -119,7 +119,7 @@ pub fn degree_study(
     degrees: &[usize],
     finest: &FoldResult,
     observe: &mut dyn FnMut(String),
-) -> Result<DegreeStudy, Error3d> {
+) -> Result<DegreeStudy, CapsimError> {
     let (lower, _) = degrees.split_at(degrees.len().saturating_sub(1));
     let mut folds = Vec::with_capacity(lower.len());
     for &degree in lower {

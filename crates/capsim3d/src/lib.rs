@@ -17,7 +17,7 @@
 //! tank-treading tracer). [`problem`] is the user's specification, [`mesh`] the display mesh.
 //!
 //! ```
-//! use capsim::membrane::Mooney;
+//! use capsim_core::membrane::Mooney;
 //! use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
 //! use capsim3d::flow::LinearFlow;
 //!

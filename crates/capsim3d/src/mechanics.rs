@@ -23,7 +23,7 @@
 use crate::sht::{Coefficients, SphericalTransform};
 use crate::surface::{Surface, SurfacePoint};
 use crate::vector::{scale, Vec3};
-use capsim::membrane::MembraneLaw;
+use capsim_core::membrane::MembraneLaw;
 
 /// The membrane of a capsule: its reference surface and law, on the dealiasing grid.
 pub struct Membrane {

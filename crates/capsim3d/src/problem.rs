@@ -3,10 +3,10 @@
 //! checks, the same messages).
 
 use crate::capsule::{Capsule, Clustering, ReferenceShape, Resolution};
-use crate::error::Error3d;
+use crate::error::CapsimError;
 use crate::flow::LinearFlow;
 use crate::vector::Vec3;
-use capsim::problem::LawSpec;
+use capsim_core::membrane::LawSpec;
 
 /// The imposed flow by name or gradient.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -23,12 +23,12 @@ pub enum FlowSpec {
 
 impl FlowSpec {
     /// The flow named `shear`, `planar` or `uniaxial`.
-    pub fn named(name: &str) -> Result<Self, Error3d> {
+    pub fn named(name: &str) -> Result<Self, CapsimError> {
         match name {
             "shear" | "simple-shear" => Ok(FlowSpec::SimpleShear),
             "planar" | "planar-extension" => Ok(FlowSpec::PlanarExtension),
             "uniaxial" | "uniaxial-extension" => Ok(FlowSpec::UniaxialExtension),
-            other => Err(Error3d::invalid(
+            other => Err(CapsimError::invalid(
                 "flow",
                 other,
                 "one of shear, planar, uniaxial (or a velocity_gradient)",
@@ -47,7 +47,7 @@ impl FlowSpec {
     }
 
     /// The flow.
-    pub fn flow(&self) -> Result<LinearFlow, Error3d> {
+    pub fn flow(&self) -> Result<LinearFlow, CapsimError> {
         Ok(match *self {
             FlowSpec::SimpleShear => LinearFlow::simple_shear(),
             FlowSpec::PlanarExtension => LinearFlow::planar_extension(),
@@ -74,15 +74,15 @@ pub struct Problem3d {
 
 impl Problem3d {
     /// The capsule, every field checked.
-    pub fn build(&self) -> Result<Capsule, Error3d> {
+    pub fn build(&self) -> Result<Capsule, CapsimError> {
         if self.law == LawSpec::Drop {
-            return Err(Error3d::invalid(
+            return Err(CapsimError::invalid(
                 "law",
                 "drop",
                 "a capsule law (neo-hookean, mooney, skalak): drops in 3D are a later stage",
             ));
         }
-        let law = self.law.law().map_err(|e| Error3d::Law(e.to_string()))?;
+        let law = self.law.law()?;
         Capsule::new(
             self.shape,
             law,
@@ -96,7 +96,7 @@ impl Problem3d {
 impl Problem3d {
     /// True when the flow has no vorticity (a symmetric gradient): the membrane can be at rest,
     /// so steady shapes and folds are defined (`steady`, `fold`).
-    pub fn is_extensional(&self) -> Result<bool, Error3d> {
+    pub fn is_extensional(&self) -> Result<bool, CapsimError> {
         let g = self.flow.flow()?.gradient;
         let vorticity = (0..3)
             .flat_map(|i| (0..3).map(move |j| (i, j)))
@@ -140,10 +140,10 @@ pub const DEFAULT_CA_G: f64 = 0.3;
 /// Default spherical-harmonic degree p.
 pub const DEFAULT_DEGREE: usize = 12;
 
-fn three(field: &'static str, v: &[f64]) -> Result<[f64; 3], Error3d> {
+fn three(field: &'static str, v: &[f64]) -> Result<[f64; 3], CapsimError> {
     match v {
         [a, b, c] => Ok([*a, *b, *c]),
-        _ => Err(Error3d::invalid(
+        _ => Err(CapsimError::invalid(
             field,
             format!("{v:?}"),
             "three numbers x,y,z",
@@ -157,13 +157,13 @@ fn clustering(
     (strength_field, strength): (&'static str, Option<f64>),
     (axis_field, axis): (&'static str, Option<&[f64]>),
     default: Vec3,
-) -> Result<Option<Clustering>, Error3d> {
+) -> Result<Option<Clustering>, CapsimError> {
     match (strength, axis) {
         (Some(alpha), axis) => {
             let axis = axis.map_or(Ok(default), |v| three(axis_field, v))?;
             Ok(Some(Clustering { axis, alpha }))
         }
-        (None, Some(axis)) => Err(Error3d::invalid(
+        (None, Some(axis)) => Err(CapsimError::invalid(
             axis_field,
             format!("{axis:?}"),
             format!("{strength_field} too (the axis is its)"),
@@ -173,9 +173,9 @@ fn clustering(
 }
 
 impl Keywords3d {
-    fn flow_spec(&self) -> Result<FlowSpec, Error3d> {
+    fn flow_spec(&self) -> Result<FlowSpec, CapsimError> {
         match (&self.velocity_gradient, &self.flow) {
-            (Some(_), Some(name)) => Err(Error3d::invalid(
+            (Some(_), Some(name)) => Err(CapsimError::invalid(
                 "velocity_gradient",
                 "(given)",
                 format!("either a flow or a velocity_gradient, not both (flow = {name})"),
@@ -185,7 +185,7 @@ impl Keywords3d {
                 [g[3], g[4], g[5]],
                 [g[6], g[7], g[8]],
             ])),
-            (Some(g), None) => Err(Error3d::invalid(
+            (Some(g), None) => Err(CapsimError::invalid(
                 "velocity_gradient",
                 format!("{g:?}"),
                 "nine numbers, row by row",
@@ -194,9 +194,9 @@ impl Keywords3d {
         }
     }
 
-    fn capillary_number(&self) -> Result<f64, Error3d> {
+    fn capillary_number(&self) -> Result<f64, CapsimError> {
         match (self.ca, self.ca_g) {
-            (Some(_), Some(g)) => Err(Error3d::invalid(
+            (Some(_), Some(g)) => Err(CapsimError::invalid(
                 "ca_g",
                 g,
                 "either ca (Ω = μGd/E_s) or ca_g (= 3Ω), not both",
@@ -207,18 +207,18 @@ impl Keywords3d {
         }
     }
 
-    fn reference_shape(&self) -> Result<ReferenceShape, Error3d> {
+    fn reference_shape(&self) -> Result<ReferenceShape, CapsimError> {
         match self.shape.as_deref().unwrap_or("sphere") {
             "sphere" => {
                 if let Some(a) = self.aspect {
-                    return Err(Error3d::invalid(
+                    return Err(CapsimError::invalid(
                         "aspect",
                         a,
                         "no aspect for shape sphere (give shape = spheroid)",
                     ));
                 }
                 if let Some(axis) = &self.axis {
-                    return Err(Error3d::invalid(
+                    return Err(CapsimError::invalid(
                         "axis",
                         format!("{axis:?}"),
                         "no axis for shape sphere (give shape = spheroid)",
@@ -229,15 +229,15 @@ impl Keywords3d {
             "spheroid" => {
                 let axis = three("axis", self.axis.as_deref().unwrap_or(&[1.0, 0.0, 0.0]))?;
                 let aspect = self.aspect.ok_or_else(|| {
-                    Error3d::invalid("aspect", "(missing)", "the spheroid's a/b in [0.1, 10]")
+                    CapsimError::invalid("aspect", "(missing)", "the spheroid's a/b in [0.1, 10]")
                 })?;
                 Ok(ReferenceShape::Spheroid { aspect, axis })
             }
-            other => Err(Error3d::invalid("shape", other, "sphere or spheroid")),
+            other => Err(CapsimError::invalid("shape", other, "sphere or spheroid")),
         }
     }
 
-    fn resolution(&self) -> Result<Resolution, Error3d> {
+    fn resolution(&self) -> Result<Resolution, CapsimError> {
         let mut resolution = Resolution::new(self.degree.unwrap_or(DEFAULT_DEGREE));
         if let Some(d) = self.dealiasing_degree {
             resolution.dealiasing_degree = d;
@@ -259,9 +259,8 @@ impl Keywords3d {
     }
 
     /// The problem (its capsule is checked by [`Problem3d::build`]).
-    pub fn resolve(&self) -> Result<Problem3d, Error3d> {
-        let law = capsim::keywords::law_spec(self.law.as_deref(), self.psi, self.skalak_c)
-            .map_err(|e| Error3d::Law(e.to_string()))?;
+    pub fn resolve(&self) -> Result<Problem3d, CapsimError> {
+        let law = capsim_core::membrane::law_spec(self.law.as_deref(), self.psi, self.skalak_c)?;
         Ok(Problem3d {
             law,
             shape: self.reference_shape()?,

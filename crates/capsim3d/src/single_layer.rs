@@ -21,7 +21,7 @@ use crate::sht::{
 };
 use crate::surface::Surface;
 use crate::vector::Vec3;
-use capsim::bim::quadrature::GaussRule;
+use capsim_core::quadrature::GaussRule;
 use rayon::prelude::*;
 use realfft::num_complex::Complex;
 use realfft::{ComplexToReal, RealFftPlanner};

@@ -15,7 +15,7 @@ use crate::krylov::gmres;
 use crate::sht::{triangle_index, Coefficients};
 use crate::surface::Surface;
 use crate::vector::{cross, dot, mat_vec, norm, sub, Vec3};
-use capsim::solve::budget::Deadline;
+use capsim_core::budget::Deadline;
 
 /// The largest normal speed |v·n| (units Gd) at which a transient from rest hands its shape
 /// to Newton (`run3d --steady`, `capsim.Problem3d.steady`): close enough for quadratic

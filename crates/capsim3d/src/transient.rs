@@ -8,11 +8,11 @@ use crate::capsule::{Capsule, Velocity};
 use crate::observables::EquivalentEllipsoid;
 use crate::surface::Surface;
 use crate::vector::{dot, norm, Vec3};
-use capsim::solve::budget::Deadline;
-use capsim::solve::rkc::{
+use capsim_core::budget::Deadline;
+pub use capsim_core::outcome::Status;
+use capsim_core::rkc::{
     local_error, rkc_step, spectral_radius, stages_for, step_factor, MAX_STAGES,
 };
-pub use capsim::solve::transient::Status;
 
 /// Options of a 3D run (defaults in [`RunOptions::default`]).
 #[derive(Debug, Clone, Copy)]

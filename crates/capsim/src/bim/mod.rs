@@ -12,6 +12,7 @@ pub mod kernels;
 pub mod linearisation;
 pub mod low_order;
 pub mod panel;
-pub mod quadrature;
 pub mod spectral;
 pub mod tables;
+
+pub use capsim_core::quadrature;

@@ -138,7 +138,7 @@ impl Shape {
             return Err(CapsimError::invalid(
                 "semi_axes",
                 format!("{a},{b}"),
-                &format!("two numbers in [{lo:e}, {hi:e}] (lengths in units of d)"),
+                format!("two numbers in [{lo:e}, {hi:e}] (lengths in units of d)"),
             ));
         }
         check_aspect("semi_axes (A/B)", a / b)?;

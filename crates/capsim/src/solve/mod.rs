@@ -3,14 +3,15 @@
 //! stability and fold with the mesh study, and the paper-style transient bounds.
 
 pub mod bounds;
-pub mod budget;
 pub mod continuation;
 pub mod fold;
 pub mod fold_system;
 pub mod jacobian;
 pub mod newton;
-pub mod rkc;
 pub mod stability;
 pub mod steady;
 pub mod transient;
 pub mod wrinkles;
+
+pub use capsim_core::budget;
+pub use capsim_core::rkc::step as rkc;

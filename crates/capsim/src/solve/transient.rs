@@ -24,33 +24,7 @@ use crate::solve::rkc::{
 };
 use crate::solve::wrinkles::{PositionFilter, Roughness};
 
-/// Why a run stopped.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Status {
-    /// The surface velocity fell below the tolerance.
-    Steady,
-    /// The capsule keeps deforming beyond any steady state: stretch past the threshold, or still
-    /// growing at t_max with no stable steady state found from the current shape.
-    Burst,
-    /// t_max reached while still approaching a steady state (one exists from the current shape,
-    /// or the run was still relaxing).
-    Unfinished,
-    /// A numerical failure (NaN, tangled or crossed meridian, step-size collapse, a steady state
-    /// limited by the resolution).
-    Failed,
-}
-
-impl Status {
-    /// Lower-case name used in the outputs.
-    pub fn name(self) -> &'static str {
-        match self {
-            Status::Steady => "steady",
-            Status::Burst => "burst",
-            Status::Unfinished => "unfinished",
-            Status::Failed => "failed",
-        }
-    }
-}
+pub use capsim_core::outcome::Status;
 
 /// Settings of a transient run.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,6 +1,6 @@
 //! The Gauss–Legendre (θ) × uniform (φ) grid of a degree-p expansion.
 
-use capsim::bim::quadrature::GaussRule;
+use capsim_core::quadrature::GaussRule;
 use std::f64::consts::PI;
 
 /// Grid of `p+1` Gauss–Legendre latitudes (in `x = cos θ`, θ increasing from the north pole)

@@ -9,15 +9,17 @@ mod error;
 mod laplace;
 mod mooney;
 mod skalak;
+mod spec;
 
 pub use error::LawError;
 pub use laplace::Laplace;
 pub use mooney::Mooney;
 pub use skalak::Skalak;
+pub use spec::{law_spec, LawSpec};
 
 /// A constitutive law of the interface: principal tensions from principal stretches. Nothing
 /// else (the solvers' treatment of a fluid interface is the problem's business, see
-/// `crate::problem::LawSpec`), so the 3D solver can use the same implementations.
+/// [`LawSpec`]), so the 3D solver can use the same implementations.
 pub trait MembraneLaw: Send + Sync + std::fmt::Debug {
     /// Principal tensions `(σ_ss, σ_φφ)` at stretches `(λ_s, λ_φ)`, eq. (3.9), in units of E_s
     /// (of γ for a drop), per unit deformed length.

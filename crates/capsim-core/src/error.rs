@@ -69,7 +69,7 @@ pub enum CapsimError {
         /// What was being computed.
         doing: String,
     },
-    /// The computation was interrupted ([`crate::solve::budget::interrupt_all`]; Ctrl-C).
+    /// The computation was interrupted ([`crate::budget::interrupt_all`]; Ctrl-C).
     #[error("interrupted ({doing})")]
     Interrupted {
         /// What was being computed.
@@ -86,7 +86,11 @@ pub enum CapsimError {
 impl CapsimError {
     /// Builds a [`CapsimError::InvalidParameter`].
     /// A number is shown in its shortest form (`1e308`, not 309 digits).
-    pub fn invalid(field: &str, value: impl std::fmt::Display, expected: &str) -> Self {
+    pub fn invalid(
+        field: &str,
+        value: impl std::fmt::Display,
+        expected: impl Into<String>,
+    ) -> Self {
         let text = value.to_string();
         let value = match text.parse::<f64>() {
             Ok(v) if text.len() > 16 => format!("{v:?}"),
@@ -95,7 +99,16 @@ impl CapsimError {
         CapsimError::InvalidParameter {
             field: field.to_string(),
             value,
-            expected: expected.to_string(),
+            expected: expected.into(),
+        }
+    }
+
+    /// Builds a [`CapsimError::Refused`].
+    pub fn refused(field: &str, value: impl std::fmt::Display, reason: &str) -> Self {
+        CapsimError::Refused {
+            field: field.into(),
+            value: value.to_string(),
+            reason: reason.into(),
         }
     }
 }

@@ -1,7 +1,7 @@
 //! Budgets that bound a computation: a wall-clock deadline shared by every solver of one
 //! computation (the transient's steps, Newton's iterations and Jacobian columns, the
 //! continuation's points), checked between units of work. The transient's deterministic budgets
-//! (steps, RKC stages) are in [`crate::solve::transient::TransientOptions`].
+//! (steps, RKC stages) are the integrator's options.
 
 use crate::error::CapsimError;
 use std::sync::atomic::{AtomicU64, Ordering};

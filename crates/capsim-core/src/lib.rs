@@ -1,0 +1,25 @@
+//! # capsim-core — the engine under capsim's discretisations
+//!
+//! What the axisymmetric solver (`capsim`) and the spherical-harmonic solver (`capsim3d`)
+//! share, with no discretisation in it: the membrane laws and their specification
+//! ([`membrane`]), Gauss–Legendre rules ([`quadrature`]), the wall-clock budget
+//! ([`budget`]), the one error type ([`error`]), the one outcome enum with its exit status
+//! ([`outcome`]), the RKC time step ([`rkc`]) and the resolution study's error-bar rule
+//! ([`continuation`]).
+//!
+//! Scales as in capsim: lengths by the radius d of the sphere of equal volume, tensions by the
+//! surface modulus E_s (by γ for a drop). Layers: this crate imports no other capsim crate;
+//! the discretisations import it, never the reverse.
+
+#![warn(missing_docs)]
+
+pub mod budget;
+pub mod continuation;
+pub mod error;
+pub mod membrane;
+pub mod outcome;
+pub mod quadrature;
+pub mod rkc;
+
+pub use error::CapsimError;
+pub use outcome::Status;
