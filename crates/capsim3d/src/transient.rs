@@ -10,9 +10,7 @@ use crate::surface::Surface;
 use crate::vector::{dot, norm, Vec3};
 use capsim_core::budget::Deadline;
 pub use capsim_core::outcome::Status;
-use capsim_core::rkc::{
-    local_error, rkc_step, spectral_radius, stages_for, step_factor, MAX_STAGES,
-};
+use capsim_core::rkc::{integrate, Evolution, IntegratorOptions, Stop};
 
 /// Options of a 3D run (defaults in [`RunOptions::default`]).
 #[derive(Debug, Clone, Copy)]
@@ -264,97 +262,128 @@ pub fn run(
     options: &RunOptions,
     progress: &mut dyn FnMut(&HistoryPoint),
 ) -> RunResult {
-    let p = capsule.transform().degree();
     let reference_geometry = capsule.reference().geometry(capsule.transform());
-    let reference = (reference_geometry.volume(), reference_geometry.area());
-    let rate = |y: &[f64]| -> (Vec<f64>, Velocity, f64) {
-        let surface = Surface::from_vector(p, y);
-        let (dx, v, c) = if options.volume_correction {
-            capsule.volume_preserving_rate(&surface)
-        } else {
-            let (dx, v) = capsule.rate(&surface);
-            (dx, v, 0.0)
-        };
-        (dx.to_vector(), v, c)
+    let start = capsule.start();
+    let y0 = start.to_vector();
+    let mut evolution = Run {
+        capsule,
+        options,
+        reference: (reference_geometry.volume(), reference_geometry.area()),
+        history: Vec::new(),
+        removed: 0.0,
+        last_flux: 0.0,
+        frames: vec![(0.0, start.clone())],
+        next_frame: options.frame_interval,
+        surface: start,
+        progress,
     };
-    let f = |y: &[f64]| rate(y).0;
-    let mut surface = capsule.start();
-    let mut y = surface.to_vector();
-    let (mut f0, mut v0, mut c0) = rate(&y);
-    let mut removed = 0.0;
-    let mut evaluations = 1;
-    let mut point = observe(capsule, &surface, &v0, 0.0, reference, 0.0);
-    let mut history = vec![point];
-    let pattern: Vec<f64> = (0..y.len())
-        .map(|i| if i % 2 == 0 { 1.0 } else { -1.0 })
-        .collect();
-    let (mut rho, mut direction, used) = spectral_radius(&f, &y, &f0, &pattern);
-    evaluations += used;
-    let mut h = 1e-3 * capsule.capillary_number().min(1.0);
-    let (mut t, mut steps, mut rejected, mut since_rho) = (0.0, 0, 0, 0);
-    let mut frames = vec![(0.0, surface.clone())];
-    let mut next_frame = options.frame_interval;
-    let (status, reason) = loop {
-        if let Some(stop) = stopping(&history, options, steps) {
-            break stop;
-        }
-        if since_rho >= 20 {
-            let (r, d, used) = spectral_radius(&f, &y, &f0, &direction);
-            (rho, direction) = (r, d);
-            evaluations += used;
-            since_rho = 0;
-        }
-        h = h
-            .min(options.t_max - t)
-            .min(0.653 * (MAX_STAGES * MAX_STAGES) as f64 / rho);
-        if h < 1e-12 {
-            break (
-                Status::Failed,
-                format!("the step size collapsed to {h:.1e} at t = {t:.4}"),
-            );
-        }
-        let s = stages_for(h, rho).clamp(2, MAX_STAGES);
-        let yn = rkc_step(&f, &y, &f0, h, s);
-        let (fn_, vn, cn) = rate(&yn);
-        evaluations += s;
-        let err = local_error(&y, &yn, &f0, &fn_, h, |_| options.atol);
-        if !err.is_finite() || err > 1.0 {
-            rejected += 1;
-            h *= step_factor(err);
-            since_rho = 20;
-            continue;
-        }
-        t += h;
-        steps += 1;
-        since_rho += 1;
-        let area = reference.1 * (1.0 + point.area_change);
-        removed += 0.5 * h * (c0 + cn) * area / reference.0;
-        (y, f0, v0, c0) = (yn, fn_, vn, cn);
-        surface = Surface::from_vector(p, &y);
-        point = observe(capsule, &surface, &v0, t, reference, point.tracer_angle);
-        point.removed_volume = removed;
-        history.push(point);
-        progress(&point);
-        if let Some(at) = next_frame.filter(|&at| t >= at) {
-            frames.push((t, surface.clone()));
-            next_frame = Some(at + options.frame_interval.unwrap_or(f64::INFINITY));
-        }
-        h *= step_factor(err);
+    let integrator = IntegratorOptions {
+        t_max: options.t_max,
+        atol: options.atol,
+        rtol: 0.0,
+        max_steps: options.max_steps,
+        initial_step: 1e-3 * capsule.capillary_number().min(1.0),
+        deadline: options.deadline,
     };
+    let end = integrate(&mut evolution, y0, &integrator);
+    let (t, surface) = (end.t, evolution.surface);
+    let mut frames = evolution.frames;
     if frames.last().is_none_or(|(ft, _)| *ft < t) && options.frame_interval.is_some() {
         frames.push((t, surface.clone()));
     }
+    let history = evolution.history;
     let shape_spread = shape_spread(&history, spread_window(&history, options).1);
     RunResult {
-        status,
-        reason,
+        status: end.stop.status,
+        reason: end.stop.reason,
         surface,
         history,
-        steps,
-        rejected,
-        evaluations,
+        steps: end.statistics.steps,
+        rejected: end.statistics.rejected,
+        evaluations: end.statistics.evaluations,
         frames,
         shape_spread,
+    }
+}
+
+/// A run as the engine's integrator sees it: the material points' rate (with the volume
+/// correction), the history with the volume the correction removed, the frames.
+struct Run<'a> {
+    capsule: &'a Capsule,
+    options: &'a RunOptions,
+    /// Volume and area of the reference shape.
+    reference: (f64, f64),
+    history: Vec<HistoryPoint>,
+    /// The volume removed by the correction so far, relative to the reference's.
+    removed: f64,
+    /// The flux per area removed at the last kept state.
+    last_flux: f64,
+    frames: Vec<(f64, Surface)>,
+    next_frame: Option<f64>,
+    /// The last kept surface.
+    surface: Surface,
+    progress: &'a mut dyn FnMut(&HistoryPoint),
+}
+
+/// What one evaluation yields besides the rate: the velocity with the membrane's state, and
+/// the flux per area that the volume correction removed.
+struct Sample {
+    velocity: Velocity,
+    flux: f64,
+}
+
+impl Evolution for Run<'_> {
+    type Sample = Sample;
+
+    fn rate(&self, y: &[f64]) -> (Vec<f64>, Sample) {
+        let surface = Surface::from_vector(self.capsule.transform().degree(), y);
+        let (dx, velocity, flux) = if self.options.volume_correction {
+            self.capsule.volume_preserving_rate(&surface)
+        } else {
+            let (dx, v) = self.capsule.rate(&surface);
+            (dx, v, 0.0)
+        };
+        (dx.to_vector(), Sample { velocity, flux })
+    }
+
+    fn stop(&self, _t: f64, _y: &[f64], _sample: &Sample) -> Option<Stop> {
+        stopping(&self.history, self.options)
+    }
+
+    fn start(&mut self, _y: &[f64], sample: &Sample) {
+        let point = observe(
+            self.capsule,
+            &self.surface,
+            &sample.velocity,
+            0.0,
+            self.reference,
+            0.0,
+        );
+        self.history.push(point);
+        self.last_flux = sample.flux;
+    }
+
+    fn record(&mut self, t: f64, h: f64, y: &[f64], sample: &Sample) {
+        let previous = *self.history.last().expect("the history has the start");
+        let area = self.reference.1 * (1.0 + previous.area_change);
+        self.removed += 0.5 * h * (self.last_flux + sample.flux) * area / self.reference.0;
+        self.last_flux = sample.flux;
+        self.surface = Surface::from_vector(self.capsule.transform().degree(), y);
+        let mut point = observe(
+            self.capsule,
+            &self.surface,
+            &sample.velocity,
+            t,
+            self.reference,
+            previous.tracer_angle,
+        );
+        point.removed_volume = self.removed;
+        self.history.push(point);
+        (self.progress)(&point);
+        if let Some(at) = self.next_frame.filter(|&at| t >= at) {
+            self.frames.push((t, self.surface.clone()));
+            self.next_frame = Some(at + self.options.frame_interval.unwrap_or(f64::INFINITY));
+        }
     }
 }
 
@@ -401,11 +430,10 @@ fn spread_window(history: &[HistoryPoint], options: &RunOptions) -> (bool, f64) 
     }
 }
 
-fn stopping(
-    history: &[HistoryPoint],
-    options: &RunOptions,
-    steps: usize,
-) -> Option<(Status, String)> {
+/// Why the run stops before the next step, if it does: a non-finite shape, the volume drift or
+/// the volume removed, steady, burst or t_max (the integrator adds its budgets: steps, the
+/// deadline, the stiffness).
+fn stopping(history: &[HistoryPoint], options: &RunOptions) -> Option<Stop> {
     let point = history
         .last()
         .expect("the history starts with the reference state");
@@ -413,13 +441,13 @@ fn stopping(
         .iter()
         .all(|v| v.is_finite())
     {
-        return Some((
+        return Some(Stop::new(
             Status::Failed,
             format!("non-finite shape at t = {:.4}", point.t),
         ));
     }
     if point.volume_drift.abs() > options.max_volume_drift {
-        return Some((
+        return Some(Stop::new(
             Status::Failed,
             format!(
                 "volume drift {:.2e} beyond {:.1e} at t = {:.4}",
@@ -428,7 +456,7 @@ fn stopping(
         ));
     }
     if point.removed_volume.abs() > options.max_volume_drift {
-        return Some((
+        return Some(Stop::new(
             Status::Failed,
             format!(
                 "the discretisation's flux removed {:.2e} of the volume, beyond {:.1e}, by t = {:.4}: the resolution is too coarse for this flow",
@@ -438,7 +466,7 @@ fn stopping(
     }
     let (may_stop, window) = spread_window(history, options);
     if may_stop && point.normal_speed < options.tol {
-        return Some((
+        return Some(Stop::new(
             Status::Steady,
             format!(
                 "max normal speed {:.2e} below tol {:.1e}",
@@ -449,13 +477,13 @@ fn stopping(
     if let Some(spread) =
         shape_spread(history, window).filter(|&s| may_stop && s < options.shape_tol)
     {
-        return Some((
+        return Some(Stop::new(
             Status::Steady,
             format!("the shape (D12, θ/π, semi-axes) varied by {spread:.1e} < shape_tol {:.1e} over the last {window:.3} time units", options.shape_tol),
         ));
     }
     if point.max_stretch > options.burst_stretch {
-        return Some((
+        return Some(Stop::new(
             Status::Burst,
             format!(
                 "max stretch {:.3} beyond {:.3} at t = {:.4}",
@@ -471,24 +499,12 @@ fn stopping(
             ),
             None => String::new(),
         };
-        return Some((
+        return Some(Stop::new(
             Status::Unfinished,
             format!(
                 "t_max = {} reached, max normal speed {:.2e}{still_moving}",
                 options.t_max, point.normal_speed
             ),
-        ));
-    }
-    if steps >= options.max_steps {
-        return Some((
-            Status::Failed,
-            format!("{steps} steps (max_steps) at t = {:.4}", point.t),
-        ));
-    }
-    if options.deadline.passed() {
-        return Some((
-            Status::Failed,
-            format!("the time limit passed at t = {:.4}", point.t),
         ));
     }
     None

@@ -19,10 +19,8 @@ use crate::geometry::redistribute::redistribute;
 use crate::observables::{deformation, equator_tension, max_stretch, volume_drift};
 use crate::problem::Problem;
 use crate::solve::budget::Deadline;
-use crate::solve::rkc::{
-    local_error, rkc_step, spectral_radius, stages_for, step_factor, MAX_STAGES,
-};
 use crate::solve::wrinkles::{PositionFilter, Roughness};
+use capsim_core::rkc::{integrate, Evolution, IntegratorOptions, Stop};
 
 pub use capsim_core::outcome::Status;
 
@@ -189,9 +187,7 @@ pub const MAX_ROUGHNESS: f64 = 1e-6;
 /// spectrum (1, a spike at one node; see [`MAX_ROUGHNESS`]).
 pub const WRINKLED_RATIO: f64 = 1.25;
 
-/// Smallest time step that the RKC stability bound may impose (units 1/G) before the run is
-/// refused as too stiff for explicit time stepping.
-pub const MIN_STABLE_STEP: f64 = 1e-12;
+pub use capsim_core::rkc::MIN_STABLE_STEP;
 
 impl Default for TransientOptions {
     fn default() -> Self {
@@ -374,102 +370,133 @@ pub fn run_transient_from(
     observe: &mut dyn FnMut(&HistoryPoint),
 ) -> TransientResult {
     let m = problem.nodes();
-    let f = |y: &[f64]| rate(problem, y).0;
-    let mut y: Vec<f64> = start.to_vector();
-    let roughness = Roughness::new(m);
-    let (mut f0, mut speed, mut point) = rate(problem, &y);
-    (point.roughness, point.roughness_ratio) = roughness.of(&y);
-    let mut evaluations = 1;
-    let mut history = vec![point];
-    let mut t = 0.0;
-    // Power-iteration start: an alternating pattern excites the stiffest (shortest) modes.
-    let pattern: Vec<f64> = (0..2 * m)
-        .map(|i| if i % 2 == 0 { 1.0 } else { -1.0 })
-        .collect();
-    let (mut rho, mut direction, used) = spectral_radius(&f, &y, &f0, &pattern);
-    evaluations += used;
-    let mut h = 1e-3 * problem.capillary_number().min(1.0);
-    let (mut steps, mut rejected) = (0, 0);
-    let mut since_rho = 0;
-    let mut frames = Frames::new(opts.frame_interval, start);
     let filter = opts
         .spectral_filter
         .cut_at(m)
         .filter(|_| !problem.is_fluid())
         .map(|cut| PositionFilter::new(problem.discretization().labels(), cut));
-    let (status, reason) = loop {
-        if let Some(stop) = stopping(problem, &y, opts, speed, &point, t, h, &history) {
-            break stop;
-        }
-        if since_rho >= 20 {
-            let (r, d, used) = spectral_radius(&f, &y, &f0, &direction);
-            (rho, direction) = (r, d);
-            evaluations += used;
-            since_rho = 0;
-        }
-        let h_max_stable = 0.653 * (MAX_STAGES * MAX_STAGES) as f64 / rho;
-        if let Some(stop) = budget_stop(opts, steps, t, rho, h_max_stable) {
-            break stop;
-        }
-        h = h.min(opts.t_max - t).min(h_max_stable).max(1e-14);
-        let s = stages_for(h, rho).clamp(2, MAX_STAGES);
-        let mut yn = rkc_step(&f, &y, &f0, h, s);
-        let (mut fn_, mut sn, mut pn) = rate(problem, &yn);
-        evaluations += s;
-        // Error estimate of RKC: (1/15)[12(y_n − y_{n+1}) + 6h(F_n + F_{n+1})].
-        let err = local_error(&y, &yn, &f0, &fn_, h, |i| {
-            opts.atol + opts.rtol * y[i].abs().max(yn[i].abs())
-        });
-        if !err.is_finite() || err > 1.0 {
-            rejected += 1;
-            h *= step_factor(err);
-            // A rejected step may mean the spectral radius grew: refresh it.
-            since_rho = 20;
-            continue;
-        }
-        if problem.is_fluid() {
-            yn = redistribute(problem, &Meridian::from_vector(&yn, m)).to_vector();
-            (fn_, sn, pn) = rate(problem, &yn);
-            evaluations += 1;
-        } else if let Some(filter) = &filter {
-            // On the accepted state, after the error estimate: the filter's change is not an
-            // error of the step (inside the estimate it collapses the step size).
-            filter.apply(&mut yn);
-            (fn_, sn, pn) = rate(problem, &yn);
-            evaluations += 1;
-        }
-        if let Some(defect) = meridian_defect(&yn[..m], &yn[m..]) {
-            break (Status::Failed, format!("{defect} at t = {:.4}", t + h));
-        }
-        t += h;
-        steps += 1;
-        since_rho += 1;
-        y = yn;
-        f0 = fn_;
-        speed = sn;
-        let (rough, ratio) = roughness.of(&y);
-        point = HistoryPoint {
-            t,
-            roughness: rough,
-            roughness_ratio: ratio,
-            ..pn
-        };
-        history.push(point);
-        frames.after_step(t, &y, m);
-        observe(&point);
-        h *= step_factor(err);
+    let mut transient = Transient {
+        problem,
+        opts,
+        roughness: Roughness::new(m),
+        filter,
+        history: Vec::new(),
+        frames: Frames::new(opts.frame_interval, start),
+        observe,
     };
-    let meridian = Meridian::from_vector(&y, m);
+    let integrator = IntegratorOptions {
+        t_max: opts.t_max,
+        atol: opts.atol,
+        rtol: opts.rtol,
+        max_steps: opts.max_steps,
+        initial_step: 1e-3 * problem.capillary_number().min(1.0),
+        deadline: opts.deadline,
+    };
+    let end = integrate(&mut transient, start.to_vector(), &integrator);
+    let meridian = Meridian::from_vector(&end.y, m);
     TransientResult {
-        status,
-        reason,
-        frames: frames.finish(t, &meridian),
+        status: end.stop.status,
+        reason: end.stop.reason,
+        frames: transient.frames.finish(end.t, &meridian),
         meridian,
-        history,
-        steps,
-        rejected,
-        evaluations,
-        time: t,
+        history: transient.history,
+        steps: end.statistics.steps,
+        rejected: end.statistics.rejected,
+        evaluations: end.statistics.evaluations,
+        time: end.t,
+    }
+}
+
+/// The transient as the engine's integrator sees it: material points (capsule) or normal
+/// motion with redistribution (drop), the positions' filter, the history and the frames.
+struct Transient<'a> {
+    problem: &'a Problem,
+    opts: &'a TransientOptions,
+    roughness: Roughness,
+    filter: Option<PositionFilter>,
+    history: Vec<HistoryPoint>,
+    frames: Frames,
+    observe: &'a mut dyn FnMut(&HistoryPoint),
+}
+
+/// What one evaluation yields besides the rate: the max surface speed (of v, or of v·n for a
+/// drop) and the observables.
+struct Sample {
+    speed: f64,
+    point: HistoryPoint,
+}
+
+impl Transient<'_> {
+    fn last(&self) -> &HistoryPoint {
+        self.history
+            .last()
+            .expect("the history starts with the initial state")
+    }
+}
+
+impl Evolution for Transient<'_> {
+    type Sample = Sample;
+
+    fn rate(&self, y: &[f64]) -> (Vec<f64>, Sample) {
+        let (dy, speed, point) = rate(self.problem, y);
+        (dy, Sample { speed, point })
+    }
+
+    fn stop(&self, t: f64, y: &[f64], sample: &Sample) -> Option<Stop> {
+        let point = self.last();
+        stopping(
+            self.problem,
+            y,
+            self.opts,
+            sample.speed,
+            point,
+            t,
+            &self.history,
+        )
+        .map(|(status, reason)| Stop::new(status, reason))
+    }
+
+    /// A drop's nodes are redistributed along the meridian, a capsule's positions filtered
+    /// ([`SpectralFilter`]) — on the accepted state, after the error estimate: the filter's
+    /// change is not an error of the step (inside the estimate it collapses the step size).
+    fn accept(&mut self, _t: f64, y: &mut Vec<f64>, f: &mut Vec<f64>, s: &mut Sample) -> usize {
+        if self.problem.is_fluid() {
+            let m = self.problem.nodes();
+            *y = redistribute(self.problem, &Meridian::from_vector(y, m)).to_vector();
+        } else if let Some(filter) = &self.filter {
+            filter.apply(y);
+        } else {
+            return 0;
+        }
+        (*f, *s) = self.rate(y);
+        1
+    }
+
+    fn defect(&self, t: f64, y: &[f64]) -> Option<Stop> {
+        let m = self.problem.nodes();
+        meridian_defect(&y[..m], &y[m..]).map(|d| Stop::failed(format!("{d} at t = {t:.4}")))
+    }
+
+    fn start(&mut self, y: &[f64], sample: &Sample) {
+        let (roughness, roughness_ratio) = self.roughness.of(y);
+        self.history.push(HistoryPoint {
+            roughness,
+            roughness_ratio,
+            ..sample.point
+        });
+    }
+
+    fn record(&mut self, t: f64, _h: f64, y: &[f64], sample: &Sample) {
+        let (roughness, roughness_ratio) = self.roughness.of(y);
+        let point = HistoryPoint {
+            t,
+            roughness,
+            roughness_ratio,
+            ..sample.point
+        };
+        self.history.push(point);
+        self.frames.after_step(t, y, self.problem.nodes());
+        (self.observe)(&point);
     }
 }
 
@@ -508,39 +535,8 @@ impl Frames {
     }
 }
 
-/// A budget that stops the run before the next step, if one does: the stability bound of RKC
-/// with [`MAX_STAGES`] stages below [`MIN_STABLE_STEP`] (too stiff for explicit stepping), the
-/// step budget, or the deadline.
-fn budget_stop(
-    opts: &TransientOptions,
-    steps: usize,
-    t: f64,
-    rho: f64,
-    h_max_stable: f64,
-) -> Option<(Status, String)> {
-    if h_max_stable.is_nan() || h_max_stable < MIN_STABLE_STEP {
-        let reason = format!(
-            "too stiff for explicit time stepping: the spectral radius {rho:.1e} allows steps of \
-             {h_max_stable:.1e} only with {MAX_STAGES} RKC stages (lower C or raise Ω; the steady \
-             solver does not have this limit)"
-        );
-        return Some((Status::Failed, reason));
-    }
-    if steps >= opts.max_steps {
-        let reason = format!(
-            "step budget of {} steps (max_steps) used up at t = {t:.4}",
-            opts.max_steps
-        );
-        return Some((Status::Failed, reason));
-    }
-    opts.deadline
-        .check(&format!("transient at t = {t:.4}"))
-        .err()
-        .map(|e| (Status::Failed, e.to_string()))
-}
-
-/// Why the run stops before the next step, if it does: steady, burst, t-max, or a collapsed
-/// step size.
+/// Why the run stops before the next step, if it does: a non-finite speed, the volume drift,
+/// wrinkles, steady, burst or t-max (the integrator adds a collapsed step size and its budgets).
 fn stopping(
     problem: &Problem,
     y: &[f64],
@@ -548,7 +544,6 @@ fn stopping(
     speed: f64,
     point: &HistoryPoint,
     t: f64,
-    h: f64,
     history: &[HistoryPoint],
 ) -> Option<(Status, String)> {
     if !speed.is_finite() {
@@ -596,12 +591,6 @@ fn stopping(
     }
     if t >= opts.t_max {
         return Some(verdict_at_t_max(problem, y, history, opts));
-    }
-    if h < 1e-12 {
-        return Some((
-            Status::Failed,
-            format!("step size collapsed to {h:.1e} at t = {t:.4}"),
-        ));
     }
     None
 }
