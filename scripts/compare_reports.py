@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Compare two `capsim reproduce` output directories number by number.
 
-Usage: scripts/compare_reports.py OLD_DIR NEW_DIR [--rtol 1e-9]
+Usage: scripts/compare_reports.py OLD_DIR NEW_DIR [--rtol 1e-9] [--atol 1e-14]
 
-Every CSV cell and every number in the SVG figures (the plotted data) is compared; numbers that
-differ by more than rtol (relative, with an absolute floor of rtol) are listed with their file,
-row and column. Text cells must be identical. Exit status 1 when anything differs.
+Every CSV cell, every number in the SVG figures (the plotted data) and every number of
+report.md outside its provenance and wall times is compared; two numbers agree when
+|a - b| <= rtol * max(|a|, |b|) + atol. Differences are listed with their file, row and column
+(or line). Text cells must be identical. Exit status 1 when anything differs.
 """
 import csv
 import math
@@ -23,10 +24,18 @@ def as_float(text):
         return None
 
 
+ATOL = 1e-14
+
+# report.md lines that carry the provenance or the wall times, not results (with the whole
+# section of the items' wall times).
+PROVENANCE = re.compile(r"commit|computed in|wall time", re.I)
+TIMES_SECTION = "## Cost of each item"
+
+
 def close(a, b, rtol):
     if math.isnan(a) and math.isnan(b):
         return True
-    return abs(a - b) <= rtol * max(1.0, abs(a), abs(b))
+    return abs(a - b) <= rtol * max(abs(a), abs(b)) + ATOL
 
 
 def compare_csv(old, new, rtol):
@@ -67,13 +76,41 @@ def compare_svg(old, new, rtol):
     return [f"{old.name}: {len(bad)} of {len(a)} numbers differ, e.g. {bad[:3]}"] if bad else []
 
 
+def compare_markdown(old, new, rtol):
+    """Numbers of report.md line by line, the provenance and wall-time lines left out."""
+    def lines(path):
+        kept, skipping = [], False
+        for l in path.read_text().splitlines():
+            if l.startswith("## "):
+                skipping = l.startswith(TIMES_SECTION)
+            if not skipping and not PROVENANCE.search(l):
+                kept.append(l)
+        return kept
+    a, b = lines(old), lines(new)
+    if len(a) != len(b):
+        return [f"{old.name}: {len(a)} lines vs {len(b)}"]
+    out = []
+    for i, (la, lb) in enumerate(zip(a, b), start=1):
+        na, nb = NUMBER.findall(la), NUMBER.findall(lb)
+        if len(na) != len(nb) or not all(close(float(x), float(y), rtol) for x, y in zip(na, nb)):
+            out.append(f"{old.name} line {i}: {la[:80]!r} -> {lb[:80]!r}")
+    return out
+
+
+def option(args, name, default):
+    if name not in args:
+        return default
+    k = args.index(name)
+    value = float(args[k + 1])
+    del args[k : k + 2]
+    return value
+
+
 def main():
+    global ATOL
     args = sys.argv[1:]
-    rtol = 1e-9
-    if "--rtol" in args:
-        k = args.index("--rtol")
-        rtol = float(args[k + 1])
-        del args[k : k + 2]
+    rtol = option(args, "--rtol", 1e-9)
+    ATOL = option(args, "--atol", ATOL)
     old_dir, new_dir = map(Path, args)
     problems = []
     for old in sorted(old_dir.iterdir()):
@@ -84,9 +121,11 @@ def main():
             problems += compare_csv(old, new, rtol)
         elif old.suffix == ".svg":
             problems += compare_svg(old, new, rtol)
+        elif old.suffix == ".md":
+            problems += compare_markdown(old, new, rtol)
     for p in problems:
         print(p)
-    print(f"{len(problems)} difference(s) at rtol {rtol}")
+    print(f"{len(problems)} difference(s) at rtol {rtol}, atol {ATOL}")
     sys.exit(1 if problems else 0)
 
 

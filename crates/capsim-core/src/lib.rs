@@ -4,7 +4,8 @@
 //! share, with no discretisation in it: the membrane laws and their specification
 //! ([`membrane`]), Gauss–Legendre rules ([`quadrature`]), the wall-clock budget
 //! ([`budget`]), the one error type ([`error`]), the one outcome enum with its exit status
-//! ([`outcome`]), the RKC time step ([`rkc`]) and the resolution study's error-bar rule
+//! ([`outcome`]), the RKC time step and the one adaptive integrator ([`rkc`]), the one damped Newton method
+//! over a dense or Krylov linear solve ([`newton`]) and the resolution study's error-bar rule
 //! ([`continuation`]).
 //!
 //! Scales as in capsim: lengths by the radius d of the sphere of equal volume, tensions by the
@@ -17,6 +18,7 @@ pub mod budget;
 pub mod continuation;
 pub mod error;
 pub mod membrane;
+pub mod newton;
 pub mod outcome;
 pub mod quadrature;
 pub mod rkc;

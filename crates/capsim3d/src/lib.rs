@@ -35,7 +35,7 @@ pub mod error;
 pub mod flow;
 pub mod fold;
 pub mod fold_study;
-pub mod krylov;
+
 pub mod mechanics;
 pub mod mesh;
 pub mod observables;

@@ -11,11 +11,12 @@
 //! step without a component along its null space.
 
 use crate::capsule::Capsule;
-use crate::krylov::gmres;
 use crate::sht::{triangle_index, Coefficients};
 use crate::surface::Surface;
 use crate::vector::{cross, dot, mat_vec, norm, sub, Vec3};
 use capsim_core::budget::Deadline;
+use capsim_core::error::CapsimError;
+use capsim_core::newton::{self, Gmres, LinearSolve, NewtonOptions, NewtonSystem, Residual};
 
 /// The largest normal speed |v·n| (units Gd) at which a transient from rest hands its shape
 /// to Newton (`run3d --steady`, `capsim.Problem3d.steady`): close enough for quadratic
@@ -350,6 +351,55 @@ impl System<'_> {
     }
 }
 
+/// The largest residual of the constraints (volume, gauges, the branch's control): the last
+/// `extra` entries of the residual.
+fn constraints_of(r: &[f64], extra: usize) -> f64 {
+    r[r.len() - extra..]
+        .iter()
+        .map(|c| c.abs())
+        .fold(0.0, f64::max)
+}
+
+/// The steady equations as the engine's Newton method sees them: the measure is the largest
+/// speed, the constraints are converged too, the Jacobian is GMRES over forward differences
+/// of the residual, and only a decrease of the residual is accepted.
+struct Krylov<'a> {
+    system: &'a System<'a>,
+    options: &'a SteadyOptions,
+}
+
+impl NewtonSystem for Krylov<'_> {
+    fn residual(&self, w: &[f64]) -> Residual {
+        let (values, measure) = self.system.residual(w);
+        Residual { values, measure }
+    }
+
+    fn linearise<'s>(&'s self, w: &[f64], f: &Residual) -> Box<dyn LinearSolve + 's> {
+        let (y, base) = (w.to_vec(), f.values.clone());
+        let y_norm = two_norm(&y);
+        let apply = move |v: &[f64]| -> Vec<f64> {
+            let h = 1e-7 * (1.0 + y_norm) / two_norm(v).max(1e-300);
+            let shifted: Vec<f64> = y.iter().zip(v).map(|(a, b)| a + h * b).collect();
+            let (rs, _) = self.system.residual(&shifted);
+            rs.iter().zip(&base).map(|(a, b)| (a - b) / h).collect()
+        };
+        let o = self.options;
+        Box::new(Gmres::new(apply, o.forcing, o.restart, o.max_products))
+    }
+
+    fn full_step_growth(&self) -> Option<f64> {
+        None
+    }
+
+    fn converged(&self, f: &Residual, tol: f64) -> bool {
+        f.measure < tol && constraints_of(&f.values, self.system.extra()) < tol
+    }
+}
+
+fn two_norm(v: &[f64]) -> f64 {
+    v.iter().map(|a| a * a).sum::<f64>().sqrt()
+}
+
 /// The steady shape of `capsule` from `start` (e.g. a transient's shape on its way), with the
 /// reference shape's volume, at the capsule's Ω.
 pub fn steady_state(capsule: &Capsule, start: &Surface, options: &SteadyOptions) -> SteadyResult {
@@ -374,82 +424,54 @@ pub fn steady_state_controlled(
         control,
     };
     let extra = system.extra();
-    let mut y = system.unknowns(start, start_capillary_number);
-    let (mut r, mut speed) = system.residual(&y);
-    let mut evaluations = 1;
-    let mut speeds = vec![speed];
-    let two_norm = |v: &[f64]| v.iter().map(|a| a * a).sum::<f64>().sqrt();
-    let constraints_of = |r: &[f64]| {
-        r[r.len() - extra..]
-            .iter()
-            .map(|c| c.abs())
-            .fold(0.0, f64::max)
+    let krylov = Krylov {
+        system: &system,
+        options,
     };
-    let reason = loop {
-        let constraints = constraints_of(&r);
-        if speed < options.tol && constraints < options.tol {
-            break format!("max speed {speed:.2e} and the constraints' residual {constraints:.1e} below tol {:.1e}", options.tol);
-        }
-        if options.deadline.passed() {
-            break format!("the time limit passed (or an interrupt) after {} Newton steps (max speed {speed:.2e})", speeds.len() - 1);
-        }
-        if speeds.len() > options.max_newton {
-            break format!(
-                "{} Newton steps without convergence (max speed {speed:.2e})",
-                options.max_newton
-            );
-        }
-        let y_norm = two_norm(&y);
-        let base = r.clone();
-        let mut apply = |w: &[f64]| -> Vec<f64> {
-            let w_norm = two_norm(w).max(1e-300);
-            let h = 1e-7 * (1.0 + y_norm) / w_norm;
-            let shifted: Vec<f64> = y.iter().zip(w).map(|(a, b)| a + h * b).collect();
-            let (rs, _) = system.residual(&shifted);
-            rs.iter().zip(&base).map(|(a, b)| (a - b) / h).collect()
-        };
-        let minus_r: Vec<f64> = r.iter().map(|a| -a).collect();
-        let solve = gmres(
-            &mut apply,
-            &minus_r,
-            options.forcing,
-            options.restart,
-            options.max_products,
-        );
-        evaluations += solve.products;
-        let mut damping = 1.0;
-        let accepted = loop {
-            let trial: Vec<f64> = y
-                .iter()
-                .zip(&solve.solution)
-                .map(|(a, d)| a + damping * d)
-                .collect();
-            let (rt, st) = system.residual(&trial);
-            evaluations += 1;
-            if rt.iter().all(|v| v.is_finite()) && two_norm(&rt) < two_norm(&r) {
-                break Some((trial, rt, st));
-            }
-            damping *= 0.5;
-            if damping < 1.0 / 64.0 {
-                break None;
-            }
-        };
-        let Some((trial, rt, st)) = accepted else {
-            break format!(
-                "Newton stagnated at the max speed {speed:.2e} (tol {:.1e}) after {} steps: \
-                 the step does not reduce the residual (GMRES reached {:.1e})",
-                options.tol,
-                speeds.len() - 1,
-                solve.relative_residual
-            );
-        };
-        (y, r, speed) = (trial, rt, st);
-        speeds.push(speed);
+    let newton = NewtonOptions {
+        tol: options.tol,
+        max_iterations: options.max_newton,
+        min_damping: 1.0 / 64.0,
+        deadline: options.deadline,
     };
-    let capillary_number = system.capillary_number(&y);
+    let (report, failure) = match newton::solve(
+        &krylov,
+        &system.unknowns(start, start_capillary_number),
+        None,
+        &newton,
+    ) {
+        Ok(report) => (report, None),
+        Err(failure) => (*failure.last, Some(failure.error)),
+    };
+    let (y, r) = (&report.solution, &report.residual);
+    let speed = *report.residuals.last().expect("the start's residual");
+    let reason = match failure {
+        None => format!(
+            "max speed {speed:.2e} and the constraints' residual {:.1e} below tol {:.1e}",
+            constraints_of(r, extra),
+            options.tol
+        ),
+        Some(CapsimError::NewtonNotConverged { .. }) => format!(
+            "{} Newton steps without convergence (max speed {speed:.2e})",
+            options.max_newton
+        ),
+        Some(CapsimError::LineSearchFailed { .. }) => format!(
+            "Newton stagnated at the max speed {speed:.2e} (tol {:.1e}) after {} steps: \
+             the step does not reduce the residual (GMRES reached {:.1e})",
+            options.tol,
+            report.iterations(),
+            report.linear_residual
+        ),
+        Some(e) => format!(
+            "{e} after {} Newton steps (max speed {speed:.2e})",
+            report.iterations()
+        ),
+    };
+    let evaluations = report.statistics.residual_evaluations + report.statistics.linear_products;
+    let capillary_number = system.capillary_number(y);
     let multipliers = y[y.len() - extra..y.len() - usize::from(system.free())].to_vec();
     let largest = multipliers.iter().map(|m| m.abs()).fold(0.0, f64::max);
-    let constraints = constraints_of(&r);
+    let constraints = constraints_of(r, extra);
     let converged =
         speed < options.tol && constraints < options.tol && largest <= options.max_multiplier;
     let reason = if speed < options.tol && constraints < options.tol && !converged {
@@ -462,7 +484,7 @@ pub fn steady_state_controlled(
         reason,
         surface: unpack(p, &y[..y.len() - extra]),
         capillary_number,
-        speeds,
+        speeds: report.residuals.clone(),
         volume_multiplier: multipliers[0],
         gauge_multipliers: multipliers[1..].to_vec(),
         evaluations,

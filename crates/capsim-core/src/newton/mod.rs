@@ -1,25 +1,33 @@
-//! Damped Newton's method over closures: the residual F(w), its Jacobian J(w) and the
-//! admissible set are the caller's; the solver knows nothing of capsules.
+//! The one damped Newton method of capsim, over a system that a discretisation implements
+//! ([`NewtonSystem`]: the residual F(w) with its measure of convergence, the admissible set, the
+//! linear solve of the Jacobian at w behind [`LinearSolve`]: a dense LU of an assembled
+//! Jacobian or GMRES over its products; cf. diffsol-nl's `newton.rs`). The solver knows
+//! nothing of capsules.
 //!
-//! Step: `J(w) δ = −F(w)` by LU with partial pivoting (faer), then `w ← w + α δ` with α halved
-//! from 1 until the residual's 2-norm decreases (or, for a full step while far from the
-//! solution, the max norm less than doubles); converged when `‖F‖_∞ < tol`.
+//! Step: `J(w) δ = −F(w)`, then `w ← w + α δ` with α halved from 1 until the residual's 2-norm
+//! decreases (or, for a full step while far from the solution, the measure grows less than
+//! [`NewtonSystem::full_step_growth`]), down to `min_damping`; converged when the measure of
+//! F (its max norm unless the system says otherwise) is below `tol`.
 //!
 //! [`broyden_newton`] starts instead from a Jacobian computed elsewhere (a neighbouring point
 //! of a branch) and updates it after every step by Broyden's rank-one formula
 //! `J ← J + (ΔF − J Δw) Δwᵀ / (Δwᵀ Δw)`; a fresh Jacobian replaces it whenever a step with the
-//! updated one fails to halve the residual. The solution satisfies the same `‖F‖_∞ < tol`.
+//! updated one fails to halve the residual. The solution satisfies the same test.
 
+pub mod gmres;
+pub mod linear;
+
+use crate::budget::Deadline;
 use crate::error::CapsimError;
-use crate::solve::budget::Deadline;
-use faer::prelude::*;
 use faer::Mat;
+pub use linear::{DenseLu, Gmres, LinearSolution, LinearSolve};
 
 /// Settings of Newton's method.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct NewtonOptions {
-    /// Converged when the max-norm residual is below this (default 1e-10).
+    /// Converged when the residual's measure (its max norm by default) is below this
+    /// (default 1e-10).
     pub tol: f64,
     /// Most iterations (default 40).
     pub max_iterations: usize,
@@ -41,24 +49,93 @@ impl Default for NewtonOptions {
     }
 }
 
-/// A converged Newton solve.
+/// The work of a Newton solve.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct NewtonStatistics {
+    /// Evaluations of the residual by Newton itself (the start and the line search's trials).
+    pub residual_evaluations: usize,
+    /// Jacobians linearised (assembled, or set up as products).
+    pub jacobians: usize,
+    /// Jacobian–vector products of the iterative linear solves.
+    pub linear_products: usize,
+}
+
+/// A Newton solve: the last iterate (the solution when converged) and its history.
 #[derive(Debug, Clone)]
 pub struct NewtonReport {
-    /// The solution w*.
+    /// The last iterate w (the solution w* when converged).
     pub solution: Vec<f64>,
-    /// Max-norm residual before the first and after every iteration.
+    /// The residual's measure before the first and after every iteration.
     pub residuals: Vec<f64>,
     /// Damped (α < 1) steps taken.
     pub damped_steps: usize,
     /// The last Jacobian used, Broyden-updated through the last step ([`broyden_newton`]
     /// only): an approximation of the Jacobian at the solution.
     pub updated_jacobian: Option<Mat<f64>>,
+    /// F at the last iterate.
+    pub residual: Vec<f64>,
+    /// The last linear solve's relative residual (0 for a direct solve).
+    pub linear_residual: f64,
+    /// The work done.
+    pub statistics: NewtonStatistics,
 }
 
 impl NewtonReport {
     /// Newton iterations made.
     pub fn iterations(&self) -> usize {
         self.residuals.len().saturating_sub(1)
+    }
+}
+
+/// A Newton solve that did not converge: why, and where it stopped.
+#[derive(Debug, Clone)]
+pub struct NewtonFailure {
+    /// Why: not converged in the iterations, the line search, or a budget.
+    pub error: CapsimError,
+    /// The iterate where it stopped, with its history.
+    pub last: Box<NewtonReport>,
+}
+
+/// F(w) with its measure of convergence.
+#[derive(Debug, Clone)]
+pub struct Residual {
+    /// F(w).
+    pub values: Vec<f64>,
+    /// The measure compared with the tolerance (the max norm of `values` by default).
+    pub measure: f64,
+}
+
+impl Residual {
+    /// F with its max norm as the measure.
+    pub fn max_norm(values: Vec<f64>) -> Self {
+        let measure = max_norm(&values);
+        Residual { values, measure }
+    }
+}
+
+/// A system `F(w) = 0` as a discretisation gives it to [`solve`].
+pub trait NewtonSystem {
+    /// F(w) with its measure.
+    fn residual(&self, w: &[f64]) -> Residual;
+
+    /// False for iterates the residual cannot take (the line search then halves the step).
+    fn admissible(&self, _w: &[f64]) -> bool {
+        true
+    }
+
+    /// The solver of `J(w) δ = b`, given w and F(w).
+    fn linearise<'s>(&'s self, w: &[f64], f: &Residual) -> Box<dyn LinearSolve + 's>;
+
+    /// A full step is accepted, though the 2-norm grows, while the measure grows by less than
+    /// this factor (far from the solution); `None`: only decrease is accepted (default 2).
+    fn full_step_growth(&self) -> Option<f64> {
+        Some(2.0)
+    }
+
+    /// Whether F(w) solves the system to `tol` (default: its measure is below `tol`).
+    fn converged(&self, f: &Residual, tol: f64) -> bool {
+        f.measure < tol
     }
 }
 
@@ -72,35 +149,66 @@ pub fn max_norm(v: &[f64]) -> f64 {
 }
 
 /// The residual F(w) of a Newton system.
-pub type Residual<'a> = &'a (dyn Fn(&[f64]) -> Vec<f64> + Sync);
+pub type ResidualFn<'a> = &'a (dyn Fn(&[f64]) -> Vec<f64> + Sync);
 /// The square Jacobian J(w), given w and F(w).
-pub type Jacobian<'a> = &'a (dyn Fn(&[f64], &[f64]) -> Mat<f64> + Sync);
+pub type JacobianFn<'a> = &'a (dyn Fn(&[f64], &[f64]) -> Mat<f64> + Sync);
+
+/// A dense system given by closures: its measure the max norm, its Jacobian assembled.
+struct Closures<'a> {
+    residual: ResidualFn<'a>,
+    jacobian: JacobianFn<'a>,
+    admissible: &'a dyn Fn(&[f64]) -> bool,
+}
+
+impl NewtonSystem for Closures<'_> {
+    fn residual(&self, w: &[f64]) -> Residual {
+        Residual::max_norm((self.residual)(w))
+    }
+
+    fn admissible(&self, w: &[f64]) -> bool {
+        (self.admissible)(w)
+    }
+
+    fn linearise<'s>(&'s self, w: &[f64], f: &Residual) -> Box<dyn LinearSolve + 's> {
+        Box::new(DenseLu::new((self.jacobian)(w, &f.values)))
+    }
+}
 
 /// Solves `F(w) = 0` from `w0` by damped Newton: `residual(w)` is F, `jacobian(w, F(w))` the
 /// square Jacobian, `admissible(w)` false for iterates the residual cannot take (the line
 /// search then halves the step).
 pub fn damped_newton(
-    residual: Residual,
-    jacobian: Jacobian,
+    residual: ResidualFn,
+    jacobian: JacobianFn,
     admissible: &dyn Fn(&[f64]) -> bool,
     w0: &[f64],
     opts: &NewtonOptions,
 ) -> Result<NewtonReport, CapsimError> {
-    solve(residual, jacobian, admissible, w0, None, opts)
+    let system = Closures {
+        residual,
+        jacobian,
+        admissible,
+    };
+    solve(&system, w0, None, opts).map_err(|f| f.error)
 }
 
 /// Solves `F(w) = 0` from `w0` starting from the approximate Jacobian `first` (of a nearby
 /// point) with Broyden updates (see the module docs); `jacobian` supplies a fresh one when the
 /// updated Jacobian stops halving the residual.
 pub fn broyden_newton(
-    residual: Residual,
-    jacobian: Jacobian,
+    residual: ResidualFn,
+    jacobian: JacobianFn,
     admissible: &dyn Fn(&[f64]) -> bool,
     w0: &[f64],
     first: Mat<f64>,
     opts: &NewtonOptions,
 ) -> Result<NewtonReport, CapsimError> {
-    solve(residual, jacobian, admissible, w0, Some(first), opts)
+    let system = Closures {
+        residual,
+        jacobian,
+        admissible,
+    };
+    solve(&system, w0, Some(first), opts).map_err(|f| f.error)
 }
 
 /// Broyden's rank-one update of `a` after the step `dw` changed the residual by `df`.
@@ -120,99 +228,163 @@ fn broyden_update(a: &mut Mat<f64>, dw: &[f64], df: &[f64]) {
     }
 }
 
-/// Newton (`approximate` = None) or Broyden from `approximate`.
-fn solve(
-    residual: Residual,
-    jacobian: Jacobian,
-    admissible: &dyn Fn(&[f64]) -> bool,
+/// The state of a solve between iterations.
+struct Iterate {
+    w: Vec<f64>,
+    res: Residual,
+    report: NewtonReport,
+}
+
+impl Iterate {
+    fn take(&mut self, w: Vec<f64>, res: Residual) {
+        self.report.residuals.push(res.measure);
+        (self.w, self.res) = (w, res);
+    }
+
+    fn finish(mut self) -> NewtonReport {
+        self.report.solution = self.w;
+        self.report.residual = self.res.values;
+        self.report
+    }
+
+    fn fail(self, error: CapsimError) -> NewtonFailure {
+        NewtonFailure {
+            error,
+            last: Box::new(self.finish()),
+        }
+    }
+}
+
+/// Newton on `system` from `w0` (`approximate` = None) or Broyden from the Jacobian
+/// `approximate` (the system's linear solve must then be dense).
+pub fn solve(
+    system: &dyn NewtonSystem,
     w0: &[f64],
     mut approximate: Option<Mat<f64>>,
     opts: &NewtonOptions,
-) -> Result<NewtonReport, CapsimError> {
+) -> Result<NewtonReport, NewtonFailure> {
     let broyden = approximate.is_some();
-    let mut w = w0.to_vec();
-    let mut res = residual(&w);
-    let mut history = vec![max_norm(&res)];
-    let mut damped_steps = 0;
+    let res = system.residual(w0);
+    let mut it = Iterate {
+        report: NewtonReport {
+            solution: Vec::new(),
+            residuals: vec![res.measure],
+            damped_steps: 0,
+            updated_jacobian: None,
+            residual: Vec::new(),
+            linear_residual: 0.0,
+            statistics: NewtonStatistics {
+                residual_evaluations: 1,
+                ..Default::default()
+            },
+        },
+        w: w0.to_vec(),
+        res,
+    };
     for _ in 0..opts.max_iterations {
-        let r0 = *history.last().expect("non-empty");
-        if !r0.is_finite() {
+        let r0 = it.res.measure;
+        if !r0.is_finite() || system.converged(&it.res, opts.tol) {
             break;
         }
-        if r0 < opts.tol {
-            break;
+        if let Err(e) = opts.deadline.check("Newton's method") {
+            return Err(it.fail(e));
         }
-        opts.deadline.check("Newton's method")?;
-        let size = w.len();
-        let b = Mat::<f64>::from_fn(size, 1, |i, _| -res[i]);
+        let minus: Vec<f64> = it.res.values.iter().map(|v| -v).collect();
         if let Some(a) = approximate.as_mut() {
-            // A full step with the updated Jacobian, kept when it halves the residual.
-            let delta = a.partial_piv_lu().solve(&b);
-            let dw: Vec<f64> = (0..size).map(|k| delta[(k, 0)]).collect();
-            let trial: Vec<f64> = (0..size).map(|k| w[k] + dw[k]).collect();
-            if admissible(&trial) {
-                let rt = residual(&trial);
-                let rn = max_norm(&rt);
-                if rn.is_finite() && rn < 0.5 * r0 {
-                    let df: Vec<f64> = rt.iter().zip(&res).map(|(a, b)| a - b).collect();
-                    broyden_update(a, &dw, &df);
-                    w = trial;
-                    res = rt;
-                    history.push(rn);
-                    continue;
-                }
+            if broyden_step(system, a, &minus, &mut it) {
+                continue;
             }
         }
-        let a = jacobian(&w, &res);
-        opts.deadline.check("Newton's method")?;
-        let delta = a.partial_piv_lu().solve(&b);
+        let mut linear = system.linearise(&it.w, &it.res);
+        it.report.statistics.jacobians += 1;
+        if let Err(e) = opts.deadline.check("Newton's method") {
+            return Err(it.fail(e));
+        }
+        let step = linear.solve(&minus);
+        it.report.statistics.linear_products += step.products;
+        it.report.linear_residual = step.relative_residual;
+        let delta = step.solution;
         let mut alpha = 1.0;
         loop {
-            let trial: Vec<f64> = (0..size).map(|k| w[k] + alpha * delta[(k, 0)]).collect();
-            if admissible(&trial) {
-                let rt = residual(&trial);
-                let rn = max_norm(&rt);
+            let trial: Vec<f64> = (0..delta.len())
+                .map(|k| it.w[k] + alpha * delta[k])
+                .collect();
+            if system.admissible(&trial) {
+                let rt = system.residual(&trial);
+                it.report.statistics.residual_evaluations += 1;
+                let rn = rt.measure;
                 // Sufficient decrease in the 2-norm (the max norm is too spiky at C¹ joints),
                 // or any finite full step while far from the solution.
-                let accept = rn.is_finite()
-                    && (two_norm(&rt) < two_norm(&res) || (alpha == 1.0 && rn < 2.0 * r0));
+                let far = alpha == 1.0 && system.full_step_growth().is_some_and(|g| rn < g * r0);
+                let accept =
+                    rn.is_finite() && (two_norm(&rt.values) < two_norm(&it.res.values) || far);
                 if accept {
                     if alpha < 1.0 {
-                        damped_steps += 1;
+                        it.report.damped_steps += 1;
                     }
                     if broyden {
-                        let mut fresh = a;
-                        let dw: Vec<f64> = (0..size).map(|k| alpha * delta[(k, 0)]).collect();
-                        let df: Vec<f64> = rt.iter().zip(&res).map(|(a, b)| a - b).collect();
-                        broyden_update(&mut fresh, &dw, &df);
-                        approximate = Some(fresh);
+                        approximate = linear.into_matrix().map(|mut fresh| {
+                            let dw: Vec<f64> = delta.iter().map(|d| alpha * d).collect();
+                            let df: Vec<f64> = rt
+                                .values
+                                .iter()
+                                .zip(&it.res.values)
+                                .map(|(a, b)| a - b)
+                                .collect();
+                            broyden_update(&mut fresh, &dw, &df);
+                            fresh
+                        });
                     }
-                    w = trial;
-                    res = rt;
-                    history.push(rn);
+                    it.take(trial, rt);
                     break;
                 }
             }
             alpha *= 0.5;
             if alpha < opts.min_damping {
-                return Err(CapsimError::LineSearchFailed { residual: r0 });
+                return Err(it.fail(CapsimError::LineSearchFailed { residual: r0 }));
             }
         }
     }
-    let last = *history.last().expect("non-empty");
-    if last < opts.tol {
-        return Ok(NewtonReport {
-            solution: w,
-            residuals: history,
-            damped_steps,
-            updated_jacobian: approximate,
-        });
+    it.report.updated_jacobian = approximate;
+    let last = it.res.measure;
+    if system.converged(&it.res, opts.tol) {
+        return Ok(it.finish());
     }
-    Err(CapsimError::NewtonNotConverged {
-        iterations: history.len() - 1,
+    let error = CapsimError::NewtonNotConverged {
+        iterations: it.report.iterations(),
         residual: last,
         tolerance: opts.tol,
-    })
+    };
+    Err(it.fail(error))
+}
+
+/// A full step with the Broyden-updated Jacobian `a`, kept (and `a` updated) when it halves
+/// the residual's measure.
+fn broyden_step(
+    system: &dyn NewtonSystem,
+    a: &mut Mat<f64>,
+    minus: &[f64],
+    it: &mut Iterate,
+) -> bool {
+    let dw = DenseLu::solve_with(a, minus);
+    let trial: Vec<f64> = it.w.iter().zip(&dw).map(|(w, d)| w + d).collect();
+    if !system.admissible(&trial) {
+        return false;
+    }
+    let rt = system.residual(&trial);
+    it.report.statistics.residual_evaluations += 1;
+    if !(rt.measure.is_finite() && rt.measure < 0.5 * it.res.measure) {
+        return false;
+    }
+    let df: Vec<f64> = rt
+        .values
+        .iter()
+        .zip(&it.res.values)
+        .map(|(a, b)| a - b)
+        .collect();
+    broyden_update(a, &dw, &df);
+    it.take(trial, rt);
+    true
 }
 
 #[cfg(test)]

@@ -7,11 +7,12 @@ pub mod continuation;
 pub mod fold;
 pub mod fold_system;
 pub mod jacobian;
-pub mod newton;
+
 pub mod stability;
 pub mod steady;
 pub mod transient;
 pub mod wrinkles;
 
 pub use capsim_core::budget;
+pub use capsim_core::newton;
 pub use capsim_core::rkc::step as rkc;
