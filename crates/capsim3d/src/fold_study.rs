@@ -1,6 +1,6 @@
 //! Ω_c's error bar from the fold at several degrees p: the fold of [`crate::fold`] carries
 //! only the error of its search at one resolution, so the discretisation's error comes from
-//! a study in p with capsim's mesh-study rule ([`MeshEstimate::from_sequence`]: the last
+//! a study in p with capsim's one resolution study ([`study_folds`], [`MeshEstimate::from_sequence`]: the last
 //! change or the distance to the extrapolation, whichever is larger; not converged unless
 //! every fold converged and the changes contract). With the order observed from the last
 //! three degrees, its extrapolation `w₃ + d₂/(d₁/d₂ − 1)` is the geometric one — that of
@@ -19,7 +19,7 @@ use crate::error::CapsimError;
 use crate::fold::{fold, FoldOptions, FoldResult};
 use crate::problem::Problem3d;
 use crate::surface::Surface;
-use capsim_core::continuation::MeshEstimate;
+use capsim_core::continuation::{study_folds, FoldAtResolution, MeshEstimate};
 
 /// The resolution of `resolution` at another degree: the dealiasing and quadrature degrees
 /// kept in proportion to p (rounded, at least p), the label maps the same.
@@ -222,9 +222,22 @@ impl DegreeStudy {
 /// non-increasing degrees, or when a fold did not converge (it has no Ω_c: there is nothing
 /// to estimate from).
 pub fn degree_estimate(degrees: &[usize], folds: &[&FoldResult]) -> Option<MeshEstimate> {
-    if degrees.len() != folds.len() || !folds.iter().all(|f| f.converged) {
+    if degrees.len() != folds.len() {
         return None;
     }
-    let values: Vec<f64> = folds.iter().map(|f| f.capillary_number).collect();
-    MeshEstimate::from_sequence(degrees, &values, true)
+    let folds: Vec<&dyn FoldAtResolution> =
+        folds.iter().map(|f| *f as &dyn FoldAtResolution).collect();
+    study_folds(degrees, &folds).capillary_number
+}
+
+/// A fold search's result as the resolution study reads it: Ω_c only when the search
+/// converged (D at the fold is not studied: the search pins Ω, not the fold's position).
+impl FoldAtResolution for FoldResult {
+    fn capillary_number(&self) -> Option<f64> {
+        self.converged.then_some(self.capillary_number)
+    }
+
+    fn refined(&self) -> bool {
+        self.converged
+    }
 }

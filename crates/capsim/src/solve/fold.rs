@@ -434,7 +434,32 @@ fn polished(
     }
 }
 
-pub use capsim_core::continuation::{MeshEstimate, ACCURACY_FLOOR};
+use capsim_core::continuation::study_folds;
+pub use capsim_core::continuation::{
+    FoldAtResolution, FoldStudy, MeshEstimate, ACCURACY_FLOOR, POINT_FLOOR, SAME_FOLD_TOLERANCE,
+};
+
+/// A branch's fold as the resolution study reads it: D at the fold only when the extended
+/// system pinned it, the null vector's shape `δb/δa`.
+impl FoldAtResolution for Branch {
+    fn capillary_number(&self) -> Option<f64> {
+        self.fold.as_ref().map(|f| f.ca)
+    }
+
+    fn refined(&self) -> bool {
+        self.fold.as_ref().is_some_and(|f| f.refined)
+    }
+
+    fn deformation(&self) -> Option<f64> {
+        self.fold
+            .as_ref()
+            .and_then(|f| f.residual.map(|_| f.deformation))
+    }
+
+    fn mode(&self) -> Option<f64> {
+        self.fold.as_ref().and_then(|f| f.mode)
+    }
+}
 
 /// The default resolutions of the fold's mesh study.
 pub const CRITICAL_NODES: [usize; 3] = [16, 20, 24];
@@ -511,22 +536,16 @@ pub fn critical_study(
         };
         branches.push(trace_branch(&problem, &opts, &mut |p| observe(n, p))?);
     }
-    let folds: Option<Vec<&Fold>> = branches.iter().map(|b| b.fold.as_ref()).collect();
-    let folds = folds.unwrap_or_default();
-    let proper = folds.len() == nodes.len() && folds.iter().all(|f| f.refined);
-    let sequence = |value: &dyn Fn(&Fold) -> Option<f64>, floor: f64| {
-        let values: Option<Vec<f64>> = folds.iter().map(|f| value(f)).collect();
-        values
-            .filter(|v| v.len() == nodes.len())
-            .and_then(|v| MeshEstimate::with_floor(nodes, &v, proper, floor))
-    };
-    let mut estimate = sequence(&|f| Some(f.ca), ACCURACY_FLOOR);
-    let deformation = sequence(&|f| f.residual.map(|_| f.deformation), POINT_FLOOR);
-    let mode = sequence(&|f| f.mode, POINT_FLOOR);
-    let disagreement = same_fold(estimate.as_ref(), deformation.as_ref(), mode.as_ref());
-    if let (Some(e), Some(_)) = (estimate.as_mut(), &disagreement) {
-        e.converged = false;
-    }
+    let folds: Vec<&dyn FoldAtResolution> = branches
+        .iter()
+        .map(|b| b as &dyn FoldAtResolution)
+        .collect();
+    let FoldStudy {
+        capillary_number: estimate,
+        deformation,
+        mode,
+        disagreement,
+    } = study_folds(nodes, &folds);
     Ok(CriticalStudy {
         nodes: nodes.to_vec(),
         branches,
@@ -535,64 +554,4 @@ pub fn critical_study(
         mode,
         disagreement,
     })
-}
-
-/// The accuracy floor of D and of the null vector's shape at the fold: the extended system
-/// pins the fold's position along the branch to its step tolerance
-/// ([`crate::solve::fold_system::STEP_TOLERANCE`], 1e-7), and both are first-order in it
-/// (measured: D to 2e-9 across N = 16…48 for the Mooney sphere, the null vector's δb/δa to
-/// 3.5e-8 for the drop at λ = 0.1).
-pub const POINT_FLOOR: f64 = 1e-6;
-
-/// Largest change of D or of the null vector's shape δb/δa at the fold between the two finest
-/// resolutions (relative to max(|value|, 1)) that can still be the same fold when the changes
-/// do not shrink. D and the null vector converge more slowly than Ω_c (first order in the
-/// fold's position, Ω second order): at N = 16, 20, 24 the oblate spheroid 0.75 and the C¹ slug
-/// 1.33 change D by 1.5e-4 and 2.4e-4 and δb/δa by 6e-5 without a clear order while Ω_c
-/// converges; the old refinement's wrong folds (issue 11) differed in the third digit of D.
-pub const SAME_FOLD_TOLERANCE: f64 = 1e-3;
-
-/// Why a converged Ω_c may still not be one fold: D at the fold or the null vector's shape
-/// changing by more than [`SAME_FOLD_TOLERANCE`] without converging (item 4 of issue 11: two
-/// resolutions can agree on Ω at different points of a flat maximum).
-fn same_fold(
-    ca: Option<&MeshEstimate>,
-    deformation: Option<&MeshEstimate>,
-    mode: Option<&MeshEstimate>,
-) -> Option<String> {
-    if !ca.is_some_and(|e| e.converged) {
-        return None;
-    }
-    let check = |name: &str, e: Option<&MeshEstimate>| {
-        let apart = |e: &MeshEstimate| e.error > SAME_FOLD_TOLERANCE * e.value.abs().max(1.0);
-        e.filter(|e| !e.converged && apart(e)).map(|e| {
-            format!(
-                "Ω_c converges but {name} at the fold does not (finest {:.6}, last change {:.1e}): \
-                 the resolutions may have found different points",
-                e.value, e.error
-            )
-        })
-    };
-    check("D", deformation).or_else(|| check("the null vector's shape δb/δa", mode))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_fold_whose_d_wanders_is_not_the_same_fold() {
-        let nodes = [16, 20, 24];
-        let ca = MeshEstimate::from_sequence(&nodes, &[0.0381, 0.038101, 0.0381011], true);
-        // D changing in the third digit without converging: different points.
-        let wandering = MeshEstimate::with_floor(&nodes, &[0.573, 0.575, 0.572], true, 1e-6);
-        let verdict = same_fold(ca.as_ref(), wandering.as_ref(), None);
-        assert!(verdict.is_some_and(|v| v.contains("D at the fold")));
-        // D still changing slowly, by 1.5e-4 (the oblate spheroid at N ≤ 24): the same fold.
-        let slow = MeshEstimate::with_floor(&nodes, &[0.8349, 0.83505, 0.8349], true, 1e-6);
-        assert_eq!(same_fold(ca.as_ref(), slow.as_ref(), None), None);
-        // Ω_c itself not converged: its own verdict says so.
-        let wild = MeshEstimate::from_sequence(&nodes, &[0.03, 0.04, 0.02], true);
-        assert_eq!(same_fold(wild.as_ref(), wandering.as_ref(), None), None);
-    }
 }
