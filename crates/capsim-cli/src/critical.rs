@@ -11,9 +11,8 @@ use anyhow::Result;
 use capsim::solve::bounds::TransientBounds;
 use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::ContinuationOptions;
-use capsim::solve::fold::{
-    critical_study, mesh_study_nodes, CriticalStudy, Fold, BRACKET_TOLERANCE, CRITICAL_NODES,
-};
+use capsim::solve::critical::{critical_study, mesh_study_nodes, CriticalStudy, CRITICAL_NODES};
+use capsim::solve::fold::{Fold, BRACKET_TOLERANCE};
 use capsim::solve::transient::TransientOptions;
 use serde::Serialize;
 use std::time::Instant;

@@ -73,7 +73,7 @@ pub fn study_summary(study: &DegreeStudy) -> serde_json::Value {
             "ca_critical": finite(c.capillary_number), "converged": c.converged,
             "reason": c.reason, "change": finite(c.change),
         })),
-        "rule": "capsim's mesh-study rule (capsim::solve::fold::MeshEstimate) over the degrees, the quadrature degree in proportion; then the second-finest degree's fold with the quadrature degree raised by a third. The error is the larger of the rule's (its last change or the distance to the extrapolation) and the check's change; converged when every fold converged, the changes contract (observed order > 1) and the check's fold converged",
+        "rule": "capsim's mesh-study rule (capsim_core::continuation::MeshEstimate) over the degrees, the quadrature degree in proportion; then the second-finest degree's fold with the quadrature degree raised by a third. The error is the larger of the rule's (its last change or the distance to the extrapolation) and the check's change; converged when every fold converged, the changes contract (observed order > 1) and the check's fold converged",
         "verdict": study.verdict(),
     })
 }

@@ -9,7 +9,7 @@ use anyhow::Result;
 use capsim::solve::budget::Deadline;
 use capsim::solve::newton::NewtonOptions;
 use capsim::solve::stability::unstable_modes;
-use capsim::solve::steady::solve_steady;
+use capsim::solve::workflow::solve_steady;
 use std::time::Instant;
 
 /// Default output directory of `capsim steady`.

@@ -17,7 +17,7 @@ use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::{trace_branch, Branch, BranchEnd, ContinuationOptions};
 use capsim::solve::newton::NewtonOptions;
 use capsim::solve::stability::unstable_modes;
-use capsim::solve::steady::solve_steady;
+use capsim::solve::workflow::solve_steady;
 use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
 use capsim_report::plot::{line_chart, Curve, Frame, PALETTE};
 use rayon::prelude::*;

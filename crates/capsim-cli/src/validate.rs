@@ -8,10 +8,10 @@ use capsim::geometry::shape::{Shape, ShapeKind};
 use capsim::observables::{deformation, volume_drift};
 use capsim::problem::{LawSpec, ProblemSpec};
 use capsim::solve::continuation::ContinuationOptions;
-use capsim::solve::fold::{critical_study, CRITICAL_NODES};
+use capsim::solve::critical::{critical_study, CRITICAL_NODES};
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::steady::solve_steady;
 use capsim::solve::transient::{run_transient, Status, TransientOptions};
+use capsim::solve::workflow::solve_steady;
 use capsim::validation::checks::{
     double_layer_identity_error, max_speed, rigid_spheroid_residual, rigid_spheroid_traction_error,
     ring_stokeslet_error, small_deformation_limit, small_deformation_limit_at,

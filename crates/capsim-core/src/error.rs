@@ -1,6 +1,5 @@
 //! Typed errors of the library: every variant carries the quantities that explain it.
 
-use crate::membrane::LawError;
 use thiserror::Error;
 
 /// Errors raised by the library.
@@ -121,11 +120,5 @@ impl CapsimError {
             self,
             CapsimError::BudgetExhausted { .. } | CapsimError::Interrupted { .. }
         )
-    }
-}
-
-impl From<LawError> for CapsimError {
-    fn from(e: LawError) -> Self {
-        CapsimError::invalid(e.parameter, e.value, e.expected)
     }
 }

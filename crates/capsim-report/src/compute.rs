@@ -8,10 +8,10 @@ use capsim::mechanics::MembraneState;
 use capsim::observables::deformation;
 use capsim::problem::{LawSpec, Problem, ProblemSpec};
 use capsim::solve::continuation::{trace_branch, Branch, BranchPoint, ContinuationOptions};
-use capsim::solve::fold::{critical_study, MeshEstimate, CRITICAL_NODES};
+use capsim::solve::critical::{critical_study, MeshEstimate, CRITICAL_NODES};
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::steady::solve_steady;
 use capsim::solve::transient::TransientOptions;
+use capsim::solve::workflow::solve_steady;
 
 pub use capsim::solve::bounds::{Judged, TransientBounds, PAPER_CRITERION};
 

@@ -2,12 +2,13 @@
 
 use crate::compute::{Resolution, Traced, TransientBounds};
 use anyhow::Result;
-use capsim::bim::low_order::{rigid_spheroid_velocity, EvenMeridian, SingularTreatment};
+use capsim::bim::low_order::{EvenMeridian, SingularTreatment};
 use capsim::bim::spectral::{interpolate, Parity};
 use capsim::geometry::shape::{clustering_map, Shape, ShapeKind, TABLE3_PRINTED};
 use capsim::validation::checks::{
     max_speed, rigid_spheroid_residual, rigid_spheroid_traction_error,
 };
+use capsim::validation::rigid_spheroid::rigid_spheroid_velocity;
 use serde::Serialize;
 
 /// Points of Table 1 (I = 0 equator … 30 pole).

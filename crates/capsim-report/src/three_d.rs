@@ -12,7 +12,7 @@ use capsim::geometry::shape::Shape;
 use capsim::membrane::{MembraneLaw, Mooney, Skalak};
 use capsim::problem::{LawSpec, ProblemSpec};
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::steady::solve_steady;
+use capsim::solve::workflow::solve_steady;
 use capsim3d::capsule::{Capsule, Clustering, ReferenceShape, Resolution};
 use capsim3d::flow::LinearFlow;
 use capsim3d::observables::axial_semi_axes;

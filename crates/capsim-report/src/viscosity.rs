@@ -9,11 +9,11 @@ use anyhow::Result;
 use capsim::geometry::shape::Shape;
 use capsim::problem::{LawSpec, ProblemSpec};
 use capsim::solve::continuation::ContinuationOptions;
-use capsim::solve::fold::critical_study;
+use capsim::solve::critical::critical_study;
 use capsim::solve::newton::NewtonOptions;
 use capsim::solve::stability::leading_eigenvalue;
-use capsim::solve::steady::solve_steady;
 use capsim::solve::transient::{run_transient, Status, TransientOptions};
+use capsim::solve::workflow::solve_steady;
 use serde::Serialize;
 
 /// The drop's λ values (quick: three).

@@ -9,10 +9,10 @@
 use capsim::geometry::shape::Shape;
 use capsim::problem::{LawSpec, Problem, ProblemSpec};
 use capsim::solve::continuation::{trace_branch, ContinuationOptions};
-use capsim::solve::fold::{critical_study, CRITICAL_NODES};
+use capsim::solve::critical::{critical_study, CRITICAL_NODES};
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::steady::solve_steady;
 use capsim::solve::transient::{run_transient, Status, TransientOptions};
+use capsim::solve::workflow::solve_steady;
 
 fn main() {
     divan::main();

@@ -6,7 +6,7 @@ use capsim::geometry::shape::Shape;
 use capsim::observables::deformation;
 use capsim::problem::{LawSpec, ProblemSpec};
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::steady::solve_steady;
+use capsim::solve::workflow::solve_steady;
 
 fn main() -> Result<(), capsim::CapsimError> {
     let taylor = 105.0 / 32.0;

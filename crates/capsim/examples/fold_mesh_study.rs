@@ -6,7 +6,7 @@
 use capsim::geometry::shape::Shape;
 use capsim::problem::{LawSpec, ProblemSpec};
 use capsim::solve::continuation::ContinuationOptions;
-use capsim::solve::fold::{critical_study, CRITICAL_NODES};
+use capsim::solve::critical::{critical_study, CRITICAL_NODES};
 
 fn main() -> Result<(), capsim::CapsimError> {
     let spec = ProblemSpec::new(Shape::unit_sphere(), LawSpec::NeoHookean, 0.002);

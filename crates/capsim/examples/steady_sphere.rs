@@ -8,7 +8,7 @@ use capsim::observables::Observables;
 use capsim::problem::{LawSpec, ProblemSpec};
 use capsim::solve::newton::NewtonOptions;
 use capsim::solve::stability::unstable_modes;
-use capsim::solve::steady::solve_steady;
+use capsim::solve::workflow::solve_steady;
 
 fn main() -> Result<(), capsim::CapsimError> {
     let spec = ProblemSpec::new(Shape::unit_sphere(), LawSpec::NeoHookean, 0.05);

@@ -34,7 +34,7 @@
 //! use capsim::observables::Observables;
 //! use capsim::problem::{LawSpec, ProblemSpec};
 //! use capsim::solve::newton::NewtonOptions;
-//! use capsim::solve::steady::solve_steady;
+//! use capsim::solve::workflow::solve_steady;
 //!
 //! let spec = ProblemSpec::new(Shape::unit_sphere(), LawSpec::NeoHookean, 0.05).with_nodes(16);
 //! let problem = spec.build()?;

@@ -371,7 +371,7 @@ impl Problem {
                 fx.iter().chain(&fr).copied().collect(),
                 sx.iter().chain(&sr).copied().collect(),
             ];
-            let u = viscosity_ratio_solve(&self.disc, &m.x, &m.r, &geometry, lambda, &rhs);
+            let u = viscosity_ratio_solve(&self.disc, &m.x, &m.r, geometry.frame(), lambda, &rhs);
             (fx, fr) = (u[0][..n].to_vec(), u[0][n..].to_vec());
             (sx, sr) = (u[1][..n].to_vec(), u[1][n..].to_vec());
         }

@@ -8,8 +8,8 @@ mod common;
 use capsim::problem::LawSpec;
 use capsim::solve::budget::Deadline;
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::steady::solve_steady;
 use capsim::solve::transient::{run_transient, Status, TransientOptions};
+use capsim::solve::workflow::solve_steady;
 use std::time::Instant;
 
 fn failed_quickly(law: LawSpec, opts: &TransientOptions, says: &str) {

@@ -11,7 +11,7 @@ use capsim::geometry::shape::Shape;
 use capsim::observables::deformation;
 use capsim::problem::{DiscretizationOptions, LawSpec, ProblemSpec};
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::steady::solve_steady;
+use capsim::solve::workflow::solve_steady;
 
 fn steady_deformation(nodes: usize, quadrature: QuadratureOptions) -> f64 {
     let spec = ProblemSpec {

@@ -5,7 +5,7 @@
 use capsim::geometry::shape::{Shape, ShapeKind};
 use capsim::observables::Observables;
 use capsim::problem::{LawSpec, ProblemSpec};
-use capsim::solve::{newton::NewtonOptions, steady::solve_steady};
+use capsim::solve::{newton::NewtonOptions, workflow::solve_steady};
 
 #[test]
 fn at_rest_the_paper_d_vanishes_and_taylor_d_is_that_of_the_shape() {

@@ -11,7 +11,7 @@ use capsim::fit::{fit_modulus, t_quantile_975, Experiment, Measurement};
 use capsim::problem::LawSpec;
 use capsim::solve::continuation::ContinuationOptions;
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::steady::solve_steady;
+use capsim::solve::workflow::solve_steady;
 
 const NODES: usize = 16;
 

@@ -9,7 +9,7 @@ mod common;
 
 use capsim::problem::{LawSpec, ProblemSpec};
 use capsim::solve::continuation::{trace_branch, ContinuationOptions};
-use capsim::solve::fold::{critical_study, MeshEstimate, CRITICAL_NODES};
+use capsim::solve::critical::{critical_study, MeshEstimate, CRITICAL_NODES};
 use capsim::solve::newton::NewtonOptions;
 use capsim::solve::steady::{newton, SteadyUnknowns};
 use capsim::solve::transient::{run_transient, Status, TransientOptions};

@@ -9,7 +9,7 @@ mod common;
 use capsim::geometry::shape::Shape;
 use capsim::problem::{LawSpec, ProblemSpec};
 use capsim::solve::continuation::{trace_branch, ContinuationOptions};
-use capsim::solve::fold::{critical_study, CRITICAL_NODES};
+use capsim::solve::critical::{critical_study, CRITICAL_NODES};
 
 const LAW: LawSpec = LawSpec::Mooney { psi: 1.0 };
 

@@ -8,8 +8,8 @@ use capsim::geometry::shape::{Shape, ShapeKind};
 use capsim::observables::{deformation, volume_drift};
 use capsim::problem::LawSpec;
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::steady::solve_steady;
 use capsim::solve::transient::{run_transient, Status, TransientOptions};
+use capsim::solve::workflow::solve_steady;
 
 fn steady_d(kind: ShapeKind, aspect: f64, n: usize) -> (f64, f64) {
     let shape = Shape::isovolumic(kind, aspect).unwrap();

@@ -5,8 +5,9 @@
 //! the points are refined and beat the Rallison–Acrivos treatment by an order of magnitude at
 //! the paper's 31 points (the paper's Table 1 shows 1e-4 against 1e-2).
 
-use capsim::bim::low_order::{rigid_spheroid_velocity, SingularTreatment};
+use capsim::bim::low_order::SingularTreatment;
 use capsim::geometry::shape::{Shape, ShapeKind};
+use capsim::validation::rigid_spheroid::rigid_spheroid_velocity;
 
 /// Max |v| over the interior points (I < n − 1: the paper interpolates at N − 1, and the pole
 /// has its own bounded kernel), normalised by max |v∞|.

@@ -10,8 +10,8 @@
 use capsim::geometry::shape::Shape;
 use capsim::problem::{LawSpec, ProblemSpec};
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::steady::solve_steady;
 use capsim::solve::transient::{run_transient, TransientOptions};
+use capsim::solve::workflow::solve_steady;
 
 fn one_thread<T: Send>(f: impl FnOnce() -> T + Send) -> T {
     rayon::ThreadPoolBuilder::new()

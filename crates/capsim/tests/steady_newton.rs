@@ -8,8 +8,8 @@ use capsim::geometry::shape::{Shape, ShapeKind};
 use capsim::observables::deformation;
 use capsim::problem::LawSpec;
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::steady::solve_steady;
 use capsim::solve::transient::{run_transient, Status, TransientOptions};
+use capsim::solve::workflow::solve_steady;
 
 #[test]
 fn newton_equals_converged_transient() {

@@ -11,10 +11,10 @@ use capsim::geometry::shape::Shape;
 use capsim::observables::Observables;
 use capsim::problem::{LawSpec, ProblemSpec};
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::steady::solve_steady;
 use capsim::solve::transient::{
     run_transient, SpectralFilter, Status, TransientOptions, TransientResult,
 };
+use capsim::solve::workflow::solve_steady;
 
 fn problem(nodes: usize) -> capsim::problem::Problem {
     ProblemSpec::new(Shape::unit_sphere(), LawSpec::NeoHookean, 0.05)

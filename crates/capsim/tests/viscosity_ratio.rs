@@ -17,8 +17,8 @@ use capsim::geometry::shape::{Shape, ShapeKind};
 use capsim::observables::Observables;
 use capsim::problem::{FlowSpec, LawSpec, ProblemSpec};
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::steady::solve_steady;
 use capsim::solve::transient::{run_transient, TransientOptions};
+use capsim::solve::workflow::solve_steady;
 use capsim::validation::checks::small_deformation_limit_at;
 
 #[test]
@@ -35,7 +35,7 @@ fn at_lambda_one_the_solve_returns_its_right_hand_side() {
         p.discretization(),
         &m.x,
         &m.r,
-        &g,
+        g.frame(),
         1.0,
         std::slice::from_ref(&b),
     );

@@ -1,4 +1,7 @@
-//! The one error of the membrane laws: a parameter outside its range.
+//! The one error of the membrane laws: a parameter outside its range, refused as capsim's
+//! [`CapsimError::InvalidParameter`].
+
+use crate::error::CapsimError;
 
 /// A law parameter outside its accepted range.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -10,4 +13,10 @@ pub struct LawError {
     pub value: f64,
     /// The accepted range, in words.
     pub expected: &'static str,
+}
+
+impl From<LawError> for CapsimError {
+    fn from(e: LawError) -> Self {
+        CapsimError::invalid(e.parameter, e.value, e.expected)
+    }
 }

@@ -26,7 +26,6 @@ use crate::bim::discretization::{Discretization, LoadSymmetry};
 use crate::bim::kernels::{Block, Stresslet};
 use crate::bim::panel::{visit, AllSamples, SampleSet, Sink};
 use crate::bim::tables::InterpolationTables;
-use crate::geometry::Geometry;
 use faer::prelude::*;
 use faer::Mat;
 use rayon::prelude::*;
@@ -107,10 +106,20 @@ pub fn double_layer_matrix(disc: &Discretization, x: &[f64], r: &[f64]) -> Mat<f
     })
 }
 
+/// The meridian's frame at the nodes that the deflation needs (the geometry layer computes it:
+/// `Geometry::frame`).
+#[derive(Debug, Clone, Copy)]
+pub struct NodalFrame<'a> {
+    /// The outward unit normal `(n_x, n_r)` at each node.
+    pub normal: &'a [(f64, f64)],
+    /// The metric `|x_t|` at each node.
+    pub metric: &'a [f64],
+}
+
 /// The flux weights `c_j` with `∫ u·n dS = Σ_j c_j · u` over the whole surface (2M values on
 /// `[u_x; u_r]`: `4π w_j σ_j |x_t|_j n_j`, w_j the quarter-meridian weights of the radial class)
 /// and the area `Σ_j c_j · n_j`.
-fn flux_weights(disc: &Discretization, r: &[f64], geometry: &Geometry) -> (Vec<f64>, f64) {
+fn flux_weights(disc: &Discretization, r: &[f64], geometry: NodalFrame) -> (Vec<f64>, f64) {
     let m = disc.nodes();
     let w = disc.radial_class_weights();
     let mut flux = vec![0.0; 2 * m];
@@ -125,7 +134,7 @@ fn flux_weights(disc: &Discretization, r: &[f64], geometry: &Geometry) -> (Vec<f
     (flux, area)
 }
 
-fn normal_component(geometry: &Geometry, row: usize) -> f64 {
+fn normal_component(geometry: NodalFrame, row: usize) -> f64 {
     let m = geometry.normal.len();
     if row < m {
         geometry.normal[row].0
@@ -136,7 +145,7 @@ fn normal_component(geometry: &Geometry, row: usize) -> f64 {
 
 /// Wielandt's deflation term `½ n ∫ u·n dS / S` at the nodes for the nodal velocity u (see the
 /// module docs).
-pub fn deflation(disc: &Discretization, r: &[f64], geometry: &Geometry, u: &[f64]) -> Vec<f64> {
+pub fn deflation(disc: &Discretization, r: &[f64], geometry: NodalFrame, u: &[f64]) -> Vec<f64> {
     let (flux, area) = flux_weights(disc, r, geometry);
     let outflow: f64 = flux.iter().zip(u).map(|(c, v)| c * v).sum();
     (0..u.len())
@@ -150,7 +159,7 @@ pub fn viscosity_ratio_operator(
     disc: &Discretization,
     x: &[f64],
     r: &[f64],
-    geometry: &Geometry,
+    geometry: NodalFrame,
     lambda: f64,
 ) -> Mat<f64> {
     let m = disc.nodes();
@@ -174,7 +183,7 @@ pub fn viscosity_ratio_solve(
     disc: &Discretization,
     x: &[f64],
     r: &[f64],
-    geometry: &Geometry,
+    geometry: NodalFrame,
     lambda: f64,
     rhs: &[Vec<f64>],
 ) -> Vec<Vec<f64>> {

@@ -6,6 +6,7 @@
 //! convex shape) and azimuthal curvature `K_φ = n_r / r` (3.7).
 
 use crate::bim::discretization::Discretization;
+use crate::bim::double_layer::NodalFrame;
 
 /// Node positions of the quarter meridian, the unknowns of every solver: the M material points
 /// (x_j, r_j), j = 0..M−1, at the labels t_j from the pole to the equator (units d).
@@ -69,6 +70,14 @@ pub struct Geometry {
 }
 
 impl Geometry {
+    /// The normal and metric at the nodes, as the double layer's deflation takes them.
+    pub fn frame(&self) -> NodalFrame<'_> {
+        NodalFrame {
+            normal: &self.normal,
+            metric: &self.metric,
+        }
+    }
+
     /// Geometry of the meridian through the nodes (x_j, r_j).
     pub fn new(disc: &Discretization, x: &[f64], r: &[f64]) -> Self {
         let (xt, xtt) = disc.axial_derivatives(x);

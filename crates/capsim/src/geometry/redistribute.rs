@@ -6,11 +6,11 @@
 //! spectral interpolant of the current meridian. The shape itself is unchanged to spectral
 //! accuracy.
 
+use crate::bim::discretization::Discretization;
 use crate::bim::quadrature::GaussRule;
 use crate::bim::spectral::Parity;
 use crate::geometry::meridian::Meridian;
 use crate::geometry::shape::clustering_map;
-use crate::problem::Problem;
 use std::f64::consts::PI;
 
 /// Spectral series of the current meridian.
@@ -52,8 +52,7 @@ impl Series {
 
 impl Series {
     /// The series of the meridian through the nodes.
-    fn of(problem: &Problem, meridian: &Meridian) -> Self {
-        let disc = problem.discretization();
+    fn of(disc: &Discretization, meridian: &Meridian) -> Self {
         Series {
             a: disc.coefficients(Parity::CosOdd, &meridian.x),
             b: disc.coefficients(Parity::SinOdd, &meridian.r),
@@ -63,8 +62,7 @@ impl Series {
 
 /// Breakpoints 0, t_0, …, t_{M−1}, π/2 and the cumulative arclength from the pole at each
 /// ([`crate::bim::discretization::Discretization::cumulative_arclength`]).
-fn cumulative(problem: &Problem, meridian: &Meridian) -> (Vec<f64>, Vec<f64>) {
-    let disc = problem.discretization();
+fn cumulative(disc: &Discretization, meridian: &Meridian) -> (Vec<f64>, Vec<f64>) {
     let mut breaks = vec![0.0];
     breaks.extend(disc.labels().iter().copied());
     breaks.push(PI / 2.0);
@@ -73,12 +71,17 @@ fn cumulative(problem: &Problem, meridian: &Meridian) -> (Vec<f64>, Vec<f64>) {
 
 /// Arclength fractions `s(t_j)/L` of the nodes (s from the pole, L the quarter length) and the
 /// reference fractions `(2/π) g(t_j)` that [`redistribute`] restores: the tangential gauge of a
-/// steady drop.
-pub fn arclength_fractions(problem: &Problem, meridian: &Meridian) -> (Vec<f64>, Vec<f64>) {
-    let labels = problem.discretization().labels();
-    let (_, cumulative) = cumulative(problem, meridian);
+/// steady drop. `clustering` is the reference shape's node clustering α
+/// ([`crate::geometry::shape::clustering_map`]).
+pub fn arclength_fractions(
+    disc: &Discretization,
+    clustering: f64,
+    meridian: &Meridian,
+) -> (Vec<f64>, Vec<f64>) {
+    let labels = disc.labels();
+    let (_, cumulative) = cumulative(disc, meridian);
     let total = *cumulative.last().expect("non-empty");
-    let alpha = problem.shape().clustering;
+    let alpha = clustering;
     let target = labels
         .iter()
         .map(|&t| 2.0 / PI * clustering_map(alpha, t).0)
@@ -87,14 +90,15 @@ pub fn arclength_fractions(problem: &Problem, meridian: &Meridian) -> (Vec<f64>,
     (s.iter().map(|v| v / total).collect(), target)
 }
 
-/// Nodes of the meridian moved along it to the reference arclength fractions.
-pub fn redistribute(problem: &Problem, meridian: &Meridian) -> Meridian {
-    let labels = problem.discretization().labels();
-    let series = Series::of(problem, meridian);
+/// Nodes of the meridian moved along it to the reference arclength fractions (of the
+/// reference shape's node clustering α, `clustering`).
+pub fn redistribute(disc: &Discretization, clustering: f64, meridian: &Meridian) -> Meridian {
+    let labels = disc.labels();
+    let series = Series::of(disc, meridian);
     let rule = GaussRule::new(12);
-    let (breaks, cumulative) = cumulative(problem, meridian);
+    let (breaks, cumulative) = cumulative(disc, meridian);
     let total = *cumulative.last().expect("non-empty");
-    let alpha = problem.shape().clustering;
+    let alpha = clustering;
     let mut xn = Vec::with_capacity(labels.len());
     let mut rn = Vec::with_capacity(labels.len());
     for &tj in labels {

@@ -8,13 +8,14 @@
 //! the tangent changes sign.
 
 use crate::error::CapsimError;
-use crate::geometry::meridian::Meridian;
 use crate::observables::Observables;
 use crate::problem::Problem;
-use crate::solve::fold::{refine_fold, Fold};
+pub use crate::solve::branch::{Branch, BranchEnd, BranchPoint};
+use crate::solve::fold::refine_fold;
 use crate::solve::newton::NewtonOptions;
 use crate::solve::stability::unstable_modes;
-use crate::solve::steady::{newton_near, solve_steady, FinalJacobian, SteadyState, SteadyUnknowns};
+use crate::solve::steady::{newton_near, FinalJacobian, SteadyState, SteadyUnknowns};
+use crate::solve::workflow::solve_steady;
 
 /// Settings of the continuation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -68,91 +69,6 @@ impl Default for ContinuationOptions {
             newton: NewtonOptions::default(),
         }
     }
-}
-
-/// One point of the branch.
-#[derive(Debug, Clone)]
-pub struct BranchPoint {
-    /// Capillary number.
-    pub ca: f64,
-    /// Deformation D.
-    pub deformation: f64,
-    /// [`crate::observables::max_stretch`].
-    pub max_stretch: f64,
-    /// σ_ss at the equator.
-    pub equator_tension: f64,
-    /// Number of eigenvalues of the linearised dynamics with positive real part (`None` when
-    /// the eigenvalue solver failed or [`ContinuationOptions::stability`] is off).
-    pub unstable_modes: Option<usize>,
-    /// Volume multiplier (error indicator).
-    pub multiplier: f64,
-    /// dΩ/ds of the tangent at this point.
-    pub ca_slope: f64,
-    /// Node positions.
-    pub meridian: Meridian,
-}
-
-impl BranchPoint {
-    /// The steady unknowns of the point.
-    pub fn unknowns(&self) -> SteadyUnknowns {
-        SteadyUnknowns {
-            meridian: self.meridian.clone(),
-            multiplier: self.multiplier,
-            capillary_number: self.ca,
-        }
-    }
-}
-
-/// Why the tracing stopped.
-#[derive(Debug, Clone, PartialEq)]
-pub enum BranchEnd {
-    /// Followed the unstable branch for this many points past the fold.
-    PastFold(usize),
-    /// The max stretch passed the limit.
-    StretchLimit {
-        /// The stretch reached.
-        stretch: f64,
-        /// The limit.
-        limit: f64,
-    },
-    /// Ω passed `ca_max` without a fold.
-    CaMax(f64),
-    /// The corrector failed even at a tiny step.
-    StepCollapsed,
-    /// `max_points` points without a fold.
-    TooManyPoints(usize),
-}
-
-impl std::fmt::Display for BranchEnd {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            BranchEnd::PastFold(n) => {
-                write!(
-                    f,
-                    "followed the unstable branch for {n} points past the fold"
-                )
-            }
-            BranchEnd::StretchLimit { stretch, limit } => {
-                write!(f, "stretch {stretch:.3} passed the limit {limit}")
-            }
-            BranchEnd::CaMax(c) => {
-                write!(f, "Ω passed the largest Ω searched, {c}, without a fold")
-            }
-            BranchEnd::StepCollapsed => write!(f, "continuation step collapsed"),
-            BranchEnd::TooManyPoints(n) => write!(f, "{n} points without a fold"),
-        }
-    }
-}
-
-/// A traced branch.
-#[derive(Debug, Clone)]
-pub struct Branch {
-    /// Points in order along the branch.
-    pub points: Vec<BranchPoint>,
-    /// The fold, if one was found below `ca_max`.
-    pub fold: Option<Fold>,
-    /// Why the tracing stopped.
-    pub end: BranchEnd,
 }
 
 const THETA: f64 = 10.0;

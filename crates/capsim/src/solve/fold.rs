@@ -24,8 +24,9 @@
 
 use crate::error::CapsimError;
 use crate::observables::Observables;
-use crate::problem::{Problem, ProblemSpec};
-use crate::solve::continuation::{trace_branch, Branch, BranchPoint, ContinuationOptions};
+use crate::problem::Problem;
+use crate::solve::branch::BranchPoint;
+pub use crate::solve::branch::Fold;
 use crate::solve::fold_system::solve_fold_system;
 use crate::solve::jacobian::velocity_jacobian;
 use crate::solve::newton::NewtonOptions;
@@ -48,44 +49,6 @@ const MAX_FOLD_STEPS: usize = 60;
 
 /// The golden-section ratio of Brent's method, (3 − √5)/2.
 const GOLDEN: f64 = 0.381_966_011_250_105_1;
-
-/// The refined fold.
-#[derive(Debug, Clone)]
-pub struct Fold {
-    /// Ω_c.
-    pub ca: f64,
-    /// The largest Ω(a) the maximisation found (Ω_c by Brent's method alone; `ca` comes from
-    /// the extended system when it converged).
-    pub maximum: f64,
-    /// D at Ω_c.
-    pub deformation: f64,
-    /// [`crate::observables::max_stretch`] at Ω_c.
-    pub max_stretch: f64,
-    /// σ_ss at the equator at Ω_c.
-    pub equator_tension: f64,
-    /// Pole half-length at Ω_c.
-    pub pole: f64,
-    /// Width of the final bracket in a.
-    pub bracket: f64,
-    /// Estimated Ω_max − Ω_c from the parabola through the last three points (≥ 0).
-    pub ca_gap: f64,
-    /// True when the maximisation converged (bracket below [`BRACKET_TOLERANCE`] × a) and, where
-    /// the linearised-velocity Jacobian exists, the extended system converged to the same fold;
-    /// false when a solve failed, the branch points did not bracket a maximum, the steps ran
-    /// out, or the extended system failed or disagreed: the fold is then only the best point
-    /// found and no mesh study built on it converges.
-    pub refined: bool,
-    /// The extended system's final residual (max |F| and the last Newton step, see
-    /// [`crate::solve::fold_system`]) when it gave the fold; None when it was not solved
-    /// (N above [`crate::solve::jacobian::MAX_LINEARISED_NODES`], or the maximisation failed).
-    pub residual: Option<f64>,
-    /// The shape of the fold's null vector φ (the direction in which the steady state leaves
-    /// the fold): `δb/δa`, the change of the equatorial radius over that of the pole
-    /// half-length along φ (resolution-independent; None without the extended system).
-    pub mode: Option<f64>,
-    /// Why the fold is not refined, in words (empty when it is).
-    pub failure: String,
-}
 
 /// A steady state at a fixed pole half-length, with the branch tangent there.
 #[derive(Debug, Clone)]
@@ -434,124 +397,6 @@ fn polished(
     }
 }
 
-use capsim_core::continuation::study_folds;
 pub use capsim_core::continuation::{
-    FoldAtResolution, FoldStudy, MeshEstimate, ACCURACY_FLOOR, POINT_FLOOR, SAME_FOLD_TOLERANCE,
+    MeshEstimate, ACCURACY_FLOOR, POINT_FLOOR, SAME_FOLD_TOLERANCE,
 };
-
-/// A branch's fold as the resolution study reads it: D at the fold only when the extended
-/// system pinned it, the null vector's shape `δb/δa`.
-impl FoldAtResolution for Branch {
-    fn capillary_number(&self) -> Option<f64> {
-        self.fold.as_ref().map(|f| f.ca)
-    }
-
-    fn refined(&self) -> bool {
-        self.fold.as_ref().is_some_and(|f| f.refined)
-    }
-
-    fn deformation(&self) -> Option<f64> {
-        self.fold
-            .as_ref()
-            .and_then(|f| f.residual.map(|_| f.deformation))
-    }
-
-    fn mode(&self) -> Option<f64> {
-        self.fold.as_ref().and_then(|f| f.mode)
-    }
-}
-
-/// The default resolutions of the fold's mesh study.
-pub const CRITICAL_NODES: [usize; 3] = [16, 20, 24];
-
-/// The resolutions of a mesh study ending at N: N/2, 3N/4, N (N ≥ 8, so that they are
-/// distinct and at least [`crate::problem::MIN_NODES`]).
-pub fn mesh_study_nodes(finest: usize) -> Result<Vec<usize>, CapsimError> {
-    if finest < 8 {
-        return Err(CapsimError::invalid(
-            "nodes",
-            finest,
-            "an integer ≥ 8 for a mesh study (resolutions N/2, 3N/4, N)",
-        ));
-    }
-    Ok(vec![finest / 2, (3 * finest) / 4, finest])
-}
-
-/// The critical capillary number by a mesh study.
-#[derive(Debug, Clone)]
-pub struct CriticalStudy {
-    /// Resolutions, increasing.
-    pub nodes: Vec<usize>,
-    /// The branch at each resolution.
-    pub branches: Vec<Branch>,
-    /// Ω_c with its error bar, when every branch has a fold; not converged when the
-    /// resolutions did not find the same fold (see [`CriticalStudy::disagreement`]).
-    pub estimate: Option<MeshEstimate>,
-    /// D at the fold by the same rule, when every fold came from the extended system.
-    pub deformation: Option<MeshEstimate>,
-    /// The null vector's shape [`Fold::mode`] by the same rule, when every fold has one.
-    pub mode: Option<MeshEstimate>,
-    /// Why the resolutions are not the same fold, if they are not: Ω_c converges but D at the
-    /// fold or the null vector's shape does not.
-    pub disagreement: Option<String>,
-}
-
-impl CriticalStudy {
-    /// The fold at the finest resolution.
-    pub fn finest_fold(&self) -> Option<&Fold> {
-        self.branches.last().and_then(|b| b.fold.as_ref())
-    }
-
-    /// Ω_c at each resolution.
-    pub fn folds(&self) -> Vec<Option<f64>> {
-        self.branches
-            .iter()
-            .map(|b| b.fold.as_ref().map(|f| f.ca))
-            .collect()
-    }
-}
-
-/// Traces the branch of `spec` at each resolution of `nodes` and estimates Ω_c with
-/// [`MeshEstimate::from_sequence`]; `observe` sees (N, point) as the branches are traced.
-/// The stability of the points is computed only at the finest resolution, and only when
-/// `opts.stability` asks for it (the coarser branches serve the error bar).
-pub fn critical_study(
-    spec: &ProblemSpec,
-    nodes: &[usize],
-    opts: &ContinuationOptions,
-    observe: &mut dyn FnMut(usize, &BranchPoint),
-) -> Result<CriticalStudy, CapsimError> {
-    let mut branches = Vec::new();
-    for &n in nodes {
-        let problem = ProblemSpec {
-            capillary_number: opts.ca_start,
-            ..spec.clone()
-        }
-        .with_nodes(n)
-        .build()?;
-        let finest = Some(&n) == nodes.last();
-        let opts = ContinuationOptions {
-            stability: opts.stability && finest,
-            ..*opts
-        };
-        branches.push(trace_branch(&problem, &opts, &mut |p| observe(n, p))?);
-    }
-    let folds: Vec<&dyn FoldAtResolution> = branches
-        .iter()
-        .map(|b| b as &dyn FoldAtResolution)
-        .collect();
-    let FoldStudy {
-        capillary_number: estimate,
-        deformation,
-        mode,
-        disagreement,
-    } = study_folds(nodes, &folds);
-    Ok(CriticalStudy {
-        nodes: nodes.to_vec(),
-        branches,
-        estimate,
-        deformation,
-        mode,
-        disagreement,
-    })
-}

@@ -23,8 +23,9 @@
 use crate::error::CapsimError;
 use crate::problem::Problem;
 use crate::solve::budget::Deadline;
+use crate::solve::equations::{residual, SteadyUnknowns};
+use crate::solve::jacobian::jacobian;
 use crate::solve::jacobian::velocity_jacobian;
-use crate::solve::steady::{jacobian, residual, SteadyUnknowns};
 use faer::prelude::*;
 use faer::Mat;
 

@@ -31,8 +31,10 @@ use crate::geometry::meridian::Meridian;
 use crate::geometry::Geometry;
 use crate::load_jacobian::normal_jacobian;
 use crate::problem::{Evaluation, Problem};
-use crate::solve::steady::{
-    equations, equations_velocity_part, multiplier_and_ca_columns, SteadyUnknowns,
+use crate::solve::budget::Deadline;
+use crate::solve::equations::{
+    difference_jacobian, equations, equations_velocity_part, multiplier_and_ca_columns,
+    SteadyUnknowns,
 };
 use faer::prelude::*;
 use faer::Mat;
@@ -103,9 +105,9 @@ fn linearised_velocity(problem: &Problem, y: &Meridian, ca: f64, ev: &Evaluation
     let (double_layer, _) =
         double_layer_linearisation(disc, &y.x, &y.r, &ev.velocity_x, &ev.velocity_r);
     let deflated = position_differences(y, 2 * m, |z| {
-        deflation(disc, &z.r, &Geometry::new(disc, &z.x, &z.r), &v)
+        deflation(disc, &z.r, Geometry::new(disc, &z.x, &z.r).frame(), &v)
     });
-    let a = viscosity_ratio_operator(disc, &y.x, &y.r, &ev.geometry, lambda);
+    let a = viscosity_ratio_operator(disc, &y.x, &y.r, ev.geometry.frame(), lambda);
     let rhs = right_hand_side + (double_layer - deflated) * faer::Scale(1.0 - lambda);
     a.partial_piv_lu().solve(&rhs)
 }
@@ -186,13 +188,30 @@ pub(crate) fn steady_jacobian(problem: &Problem, w: &[f64], dca: &[f64]) -> Opti
     Some(j)
 }
 
+/// Jacobian of the steady equations w.r.t. (y, μ, Ω): (2M+1) × (2M+2), from the linearised
+/// velocity where the problem has one ([`crate::solve::jacobian`]), by forward differences of
+/// the whole residual otherwise. Once `deadline` has passed the remaining columns of the
+/// differences are NaN (Newton then stops on the deadline).
+pub fn jacobian(
+    problem: &Problem,
+    w: &[f64],
+    res: &[f64],
+    dca: &[f64],
+    deadline: &Deadline,
+) -> Mat<f64> {
+    match steady_jacobian(problem, w, dca) {
+        Some(j) => j,
+        None => difference_jacobian(problem, w, res, dca, deadline),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::geometry::shape::Shape;
     use crate::problem::{LawSpec, ProblemSpec};
     use crate::solve::budget::Deadline;
-    use crate::solve::steady::{difference_jacobian, residual};
+    use crate::solve::equations::residual;
 
     #[test]
     fn steady_jacobian_matches_the_difference_jacobian() {

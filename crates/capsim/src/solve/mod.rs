@@ -3,7 +3,10 @@
 //! stability and fold with the mesh study, and the paper-style transient bounds.
 
 pub mod bounds;
+pub mod branch;
 pub mod continuation;
+pub mod critical;
+pub mod equations;
 pub mod fold;
 pub mod fold_system;
 pub mod jacobian;
@@ -11,6 +14,7 @@ pub mod jacobian;
 pub mod stability;
 pub mod steady;
 pub mod transient;
+pub mod workflow;
 pub mod wrinkles;
 
 pub use capsim_core::budget;

@@ -7,7 +7,7 @@
 
 use crate::error::CapsimError;
 use crate::problem::Problem;
-use crate::solve::steady::SteadyState;
+use crate::solve::equations::SteadyState;
 use faer::prelude::*;
 use faer::Mat;
 

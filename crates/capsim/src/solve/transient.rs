@@ -462,7 +462,11 @@ impl Evolution for Transient<'_> {
     fn accept(&mut self, _t: f64, y: &mut Vec<f64>, f: &mut Vec<f64>, s: &mut Sample) -> usize {
         if self.problem.is_fluid() {
             let m = self.problem.nodes();
-            *y = redistribute(self.problem, &Meridian::from_vector(y, m)).to_vector();
+            let (disc, clustering) = (
+                self.problem.discretization(),
+                self.problem.shape().clustering,
+            );
+            *y = redistribute(disc, clustering, &Meridian::from_vector(y, m)).to_vector();
         } else if let Some(filter) = &self.filter {
             filter.apply(y);
         } else {

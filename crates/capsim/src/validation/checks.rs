@@ -187,7 +187,7 @@ pub fn small_deformation_limit_at(
     use crate::observables::deformation;
     use crate::problem::ProblemSpec;
     use crate::solve::newton::NewtonOptions;
-    use crate::solve::steady::solve_steady;
+    use crate::solve::workflow::solve_steady;
     // Tighter than the default 1e-10; the finite-difference Jacobian stalls near 1e-11.
     let opts = NewtonOptions {
         tol: 5e-11,
