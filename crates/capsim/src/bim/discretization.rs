@@ -23,7 +23,6 @@
 
 use crate::bim::quadrature::GaussRule;
 use crate::bim::spectral::{coefficient_matrix, evaluation_matrix, node_labels, Matrix, Parity};
-use crate::bim::tables::{InterpolationTables, SampleBasis};
 use std::f64::consts::PI;
 
 /// The quadrature parameters of the boundary integral, with their defaults (a
@@ -177,6 +176,44 @@ impl Samples {
     }
 }
 
+/// The sample sets of one evaluation: level-0 panels, the halved panels at the targets, far
+/// groups.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum SampleSet {
+    Regular,
+    Singular,
+    Groups,
+}
+
+/// The tables derived from a discretisation and kept with it: each is built on first use by the
+/// file that owns its type (`panel.rs`: the quadrature plan; `tables.rs`: the interpolation
+/// tables and the sample bases), so that the discretisation does not depend on its users.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Derived {
+    QuadraturePlan,
+    ValueTables,
+    RateTables,
+    SampleBasis,
+}
+
+/// The slots of [`Derived`], each holding one type.
+#[derive(Default)]
+struct DerivedTables([std::sync::OnceLock<Box<dyn std::any::Any + Send + Sync>>; 4]);
+
+impl std::fmt::Debug for DerivedTables {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let built = self.0.iter().filter(|s| s.get().is_some()).count();
+        write!(f, "DerivedTables({built} of 4 built)")
+    }
+}
+
+impl Clone for DerivedTables {
+    /// A copy starts without tables: they are rebuilt on first use, to the same values.
+    fn clone(&self) -> Self {
+        DerivedTables::default()
+    }
+}
+
 /// Spectral operators and the quadrature layout for M material points.
 #[derive(Debug, Clone)]
 pub struct Discretization {
@@ -212,17 +249,27 @@ pub struct Discretization {
     ends_cos_even: Matrix,
     ends_cos_odd: Matrix,
     ends_sin_odd: Matrix,
-    /// Interpolation rows to every sample (values, label derivatives), built on first use.
-    interpolation: [std::sync::OnceLock<InterpolationTables>; 2],
-    /// The quadrature points seen from every node, listed on first use.
-    plan: std::sync::OnceLock<crate::bim::panel::QuadraturePlan>,
-    /// The odd bases at every sample, built on first use.
-    sample_basis: std::sync::OnceLock<SampleBasis>,
+    /// The tables derived from it (quadrature plan, interpolation tables, sample bases),
+    /// built on first use by the files that own their types.
+    derived: DerivedTables,
     /// The arclength quadrature of the quarter meridian, built on first use.
     arclength: std::sync::OnceLock<ArclengthTable>,
 }
 
 impl Discretization {
+    /// The derived table of `slot`, built by `build` on first use. One type per slot: the
+    /// file that owns the type is the only caller for its slot.
+    pub(crate) fn derived<T: std::any::Any + Send + Sync>(
+        &self,
+        slot: Derived,
+        build: impl FnOnce() -> T,
+    ) -> &T {
+        self.derived.0[slot as usize]
+            .get_or_init(|| Box::new(build()))
+            .downcast_ref()
+            .expect("each derived slot holds the one type of its owner")
+    }
+
     /// Discretisation with M material points and the quadrature `options` (assumed valid:
     /// [`QuadratureOptions::validate`]; M ≥ 1).
     pub fn new(m: usize, options: &QuadratureOptions) -> Self {
@@ -281,17 +328,14 @@ impl Discretization {
             group_labels,
             group_weights,
             coefficients,
-            interpolation: Default::default(),
-            sample_basis: Default::default(),
-            plan: Default::default(),
+            derived: DerivedTables::default(),
             arclength: Default::default(),
         }
     }
 
     /// The labels of the samples of a set, in the order of [`Samples`] (the regular set mirrored
     /// onto panels M+1…2M as [`Discretization::regular_samples`] does).
-    pub(crate) fn sample_labels(&self, set: crate::bim::panel::SampleSet) -> Vec<f64> {
-        use crate::bim::panel::SampleSet;
+    pub(crate) fn sample_labels(&self, set: SampleSet) -> Vec<f64> {
         match set {
             SampleSet::Singular => self.singular_labels.clone(),
             SampleSet::Groups => self.group_labels.clone(),
@@ -325,23 +369,6 @@ impl Discretization {
         (0..m)
             .map(|j| (0..m).map(|k| c.get(k, j) / (2 * k + 1) as f64).sum())
             .collect()
-    }
-
-    /// The interpolation tables to every sample of the values (d = 0) or of the label
-    /// derivatives (d = 1), computed once.
-    pub(crate) fn interpolation_tables(&self, d: usize) -> &InterpolationTables {
-        self.interpolation[d].get_or_init(|| InterpolationTables::new(self, d))
-    }
-
-    /// The quadrature points seen from every node, listed once.
-    pub(crate) fn quadrature_plan(&self) -> &crate::bim::panel::QuadraturePlan {
-        self.plan
-            .get_or_init(|| crate::bim::panel::QuadraturePlan::new(self))
-    }
-
-    /// The odd-frequency bases at every sample, computed once.
-    pub(crate) fn sample_basis(&self) -> &SampleBasis {
-        self.sample_basis.get_or_init(|| SampleBasis::new(self))
     }
 
     /// The arclength from the pole at the pole, at each node (pole → equator) and at the

@@ -11,7 +11,8 @@
 //! rule with product integration of the logarithmic singularity (`M = S + L ln|t − t_i|`, [`crate::bim::kernels::stokeslet::ring_stokeslet_log_part`]);
 //! every other panel uses plain Gauss–Legendre.
 
-use crate::bim::discretization::{Discretization, LoadSymmetry, Samples};
+pub(crate) use crate::bim::discretization::SampleSet;
+use crate::bim::discretization::{Derived, Discretization, LoadSymmetry, Samples};
 use crate::bim::kernels::stokeslet_batch::BATCH;
 use crate::bim::kernels::{Block, RingKernel, Stokeslet};
 use crate::bim::spectral::Parity;
@@ -21,15 +22,6 @@ use std::f64::consts::PI;
 fn accumulate(acc: &mut [f64; 2], m: &Block, w: f64, fx: f64, fr: f64) {
     acc[0] += w * (m[0][0] * fx + m[0][1] * fr);
     acc[1] += w * (m[1][0] * fx + m[1][1] * fr);
-}
-
-/// The sample sets of one evaluation: level-0 panels, the halved panels at the targets, far
-/// groups.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum SampleSet {
-    Regular,
-    Singular,
-    Groups,
 }
 
 /// Samples of one evaluation: level-0 panels, the halved panels at the targets, far groups.
@@ -143,6 +135,13 @@ impl QuadraturePlan {
             })
             .unzip();
         QuadraturePlan { plain, corrected }
+    }
+}
+
+impl Discretization {
+    /// The quadrature points seen from every node, listed once.
+    pub(crate) fn quadrature_plan(&self) -> &QuadraturePlan {
+        self.derived(Derived::QuadraturePlan, || QuadraturePlan::new(self))
     }
 }
 

@@ -2,8 +2,7 @@
 //! computed once per discretisation (the double layer's matrix and the linearisation of the
 //! single layer apply them).
 
-use crate::bim::discretization::{Discretization, Samples};
-use crate::bim::panel::SampleSet;
+use crate::bim::discretization::{Derived, Discretization, SampleSet, Samples};
 use crate::bim::spectral::Parity;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, Par};
@@ -41,6 +40,24 @@ impl InterpolationTables {
     /// The row of sample q of a set, axial class (0) or radial class (1).
     pub(crate) fn row(&self, set: SampleSet, class: usize, q: usize) -> &[f64] {
         &self.sets[set_index(set)][class][q * self.nodes..(q + 1) * self.nodes]
+    }
+}
+
+impl Discretization {
+    /// The interpolation tables to every sample of the values (d = 0) or of the label
+    /// derivatives (d = 1), computed once.
+    pub(crate) fn interpolation_tables(&self, d: usize) -> &InterpolationTables {
+        let slot = if d == 0 {
+            Derived::ValueTables
+        } else {
+            Derived::RateTables
+        };
+        self.derived(slot, || InterpolationTables::new(self, d))
+    }
+
+    /// The odd-frequency bases at every sample, computed once.
+    pub(crate) fn sample_basis(&self) -> &SampleBasis {
+        self.derived(Derived::SampleBasis, || SampleBasis::new(self))
     }
 }
 
