@@ -13,7 +13,7 @@ use capsim::fit::law_parameter::{fit_measurements, FreeParameter, ParameterFit};
 use capsim::fit::{Experiment, Measurement, ModulusFit};
 use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::ContinuationOptions;
-use capsim_report::plot::{line_chart, Curve, Frame, PALETTE};
+use capsim_io::plot::{line_chart, Curve, Frame, PALETTE};
 use serde::Serialize;
 use std::path::Path;
 

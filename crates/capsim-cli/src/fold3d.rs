@@ -7,7 +7,7 @@ use capsim3d::fold::{BranchPoint, FoldOptions, FoldResult};
 use capsim3d::fold_study::{degree_study, DegreeStudy};
 use capsim3d::problem::Problem3d;
 use capsim3d::surface::Surface;
-use capsim_report::plot::{line_chart, Curve, Frame};
+use capsim_io::plot::{line_chart, Curve, Frame};
 use indicatif::ProgressBar;
 use serde_json::json;
 

@@ -126,6 +126,24 @@ fn exit_code(status: &str) -> ExitCode {
     ExitCode::from(status.map_or(0, |s| s.exit_code()))
 }
 
+/// The message of a refused input (exit status 2): an [`InputError`], or a library error that
+/// refuses a parameter (`CapsimError::InvalidParameter`, `CapsimError::Refused`, e.g. an
+/// unusable output folder).
+fn refused_input(e: &anyhow::Error) -> Option<String> {
+    use capsim::CapsimError;
+    if let Some(input) = e.downcast_ref::<InputError>() {
+        return Some(input.to_string());
+    }
+    e.downcast_ref::<CapsimError>()
+        .filter(|c| {
+            matches!(
+                c,
+                CapsimError::InvalidParameter { .. } | CapsimError::Refused { .. }
+            )
+        })
+        .map(|c| c.to_string())
+}
+
 /// Parses the command line and runs the command.
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -170,8 +188,8 @@ fn main() -> ExitCode {
     match result {
         Ok(code) => code,
         Err(e) => {
-            if let Some(input) = e.downcast_ref::<InputError>() {
-                eprintln!("error: {}", clean_message(&input.to_string()));
+            if let Some(input) = refused_input(&e) {
+                eprintln!("error: {}", clean_message(&input));
                 ExitCode::from(2)
             } else {
                 eprintln!("error: {}", clean_message(&format!("{e:#}")));

@@ -10,7 +10,7 @@ use capsim::problem::{Problem, ProblemSpec};
 use capsim::solve::budget::Deadline;
 use capsim::solve::transient::{run_transient, HistoryPoint, TransientResult};
 use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
-use capsim_report::plot::{closed_profile, line_chart, to_scale, Curve, Frame, PALETTE};
+use capsim_io::plot::{closed_profile, line_chart, to_scale, Curve, Frame, PALETTE};
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::style::RGBColor;
 use serde::Serialize;
@@ -360,7 +360,7 @@ pub fn surface_file(
         let surface = revolved_surface(problem, meridian, DEFAULT_AZIMUTHS);
         (
             "surface.vtp",
-            capsim_report::vtk::polydata(&surface).into_bytes(),
+            capsim_io::vtk::polydata(&surface).into_bytes(),
         )
     })
 }
@@ -377,10 +377,10 @@ fn surface_series(
     for (k, (t, meridian)) in frames.iter().enumerate() {
         let name = format!("frame_{k:04}.vtp");
         let surface = revolved_surface(problem, meridian, DEFAULT_AZIMUTHS);
-        folder.write(&name, capsim_report::vtk::polydata(&surface).as_bytes())?;
+        folder.write(&name, capsim_io::vtk::polydata(&surface).as_bytes())?;
         listed.push((*t, format!("{FRAMES}/{name}")));
     }
-    Ok(capsim_report::vtk::collection(&listed).into_bytes())
+    Ok(capsim_io::vtk::collection(&listed).into_bytes())
 }
 
 /// residuals.csv of a steady solve: Newton iteration, max-norm residual.

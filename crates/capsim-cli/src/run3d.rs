@@ -19,7 +19,7 @@ use capsim3d::steady::{steady_state, SteadyOptions, TRANSIENT_HANDOVER};
 use capsim3d::surface::Surface;
 use capsim3d::transient::{observe_state, run, RunOptions, RunResult, Status};
 use capsim3d::vector::dot;
-use capsim_report::plot::{line_chart, to_scale, Curve, Frame};
+use capsim_io::plot::{line_chart, to_scale, Curve, Frame};
 use clap::Args;
 use serde::Deserialize;
 use serde_json::json;
@@ -596,7 +596,7 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
         }
         out.write(
             "surface.pvd",
-            capsim_report::vtk::collection(&listed).as_bytes(),
+            capsim_io::vtk::collection(&listed).as_bytes(),
         )?;
     }
     out.write("summary.json", &json_text(&summary)?)?;
@@ -780,7 +780,7 @@ fn vtk_text(capsule: &Capsule, surface: &Surface) -> String {
             pick(&|k| dot(state.load[k], geometry.points[k].normal)),
         ),
     ];
-    capsim_report::vtk::polydata(&surface_mesh(surface, capsule.transform(), fields))
+    capsim_io::vtk::polydata(&surface_mesh(surface, capsule.transform(), fields))
 }
 
 fn print_summary(s: &serde_json::Value, out: &OutputDir) {

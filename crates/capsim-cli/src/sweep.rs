@@ -19,7 +19,7 @@ use capsim::solve::newton::NewtonOptions;
 use capsim::solve::stability::unstable_modes;
 use capsim::solve::workflow::solve_steady;
 use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
-use capsim_report::plot::{line_chart, Curve, Frame, PALETTE};
+use capsim_io::plot::{line_chart, Curve, Frame, PALETTE};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -177,10 +177,10 @@ fn surface_name(ca: f64) -> String {
     format!("ca_{ca}.vtp")
 }
 
-/// The `.vtp` text of a steady shape ([`capsim_report::vtk`]).
+/// The `.vtp` text of a steady shape ([`capsim_io::vtk`]).
 fn surface_text(problem: &Problem, meridian: &capsim::geometry::meridian::Meridian) -> String {
     let surface = revolved_surface(problem, meridian, DEFAULT_AZIMUTHS);
-    capsim_report::vtk::polydata(&surface)
+    capsim_io::vtk::polydata(&surface)
 }
 
 /// The rows of the earlier points of the same problem in `points` (for `--resume`); refuses a
@@ -361,10 +361,7 @@ fn branch_surfaces(out: &OutputDir, problem: &Problem, branch: &Branch) -> Resul
         folder.write(&name, surface_text(&at, &p.meridian).as_bytes())?;
         listed.push((k as f64, format!("{BRANCH_FRAMES}/{name}")));
     }
-    out.write(
-        "branch.pvd",
-        capsim_report::vtk::collection(&listed).as_bytes(),
-    )?;
+    out.write("branch.pvd", capsim_io::vtk::collection(&listed).as_bytes())?;
     Ok(())
 }
 

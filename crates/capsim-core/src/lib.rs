@@ -2,7 +2,7 @@
 //!
 //! What the axisymmetric solver (`capsim`) and the spherical-harmonic solver (`capsim3d`)
 //! share, with no discretisation in it: the membrane laws and their specification
-//! ([`membrane`]), Gauss–Legendre rules ([`quadrature`]), the wall-clock budget
+//! ([`membrane`]), the polygon mesh of the pictures ([`mesh`]), Gauss–Legendre rules ([`quadrature`]), the wall-clock budget
 //! ([`budget`]), the one error type ([`error`]), the one outcome enum with its exit status
 //! ([`outcome`]), the RKC time step and the one adaptive integrator ([`rkc`]), the one damped Newton method
 //! over a dense or Krylov linear solve ([`newton`]) and the resolution study's error-bar rule
@@ -18,6 +18,7 @@ pub mod budget;
 pub mod continuation;
 pub mod error;
 pub mod membrane;
+pub mod mesh;
 pub mod newton;
 pub mod outcome;
 pub mod quadrature;

@@ -219,7 +219,7 @@ impl State {
             )));
         }
         let surface = revolved_surface(&self.problem, &self.meridian, azimuths);
-        let text = capsim_report::vtk::polydata(&surface);
+        let text = capsim_io::vtk::polydata(&surface);
         let mut aside = path.clone().into_os_string();
         aside.push(".partial");
         std::fs::write(&aside, text)

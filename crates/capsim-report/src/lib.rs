@@ -10,12 +10,11 @@ pub mod claims;
 pub mod compute;
 mod doc;
 pub mod figures;
-pub mod plot;
+pub use capsim_io::plot;
 mod report;
 pub mod tables;
 pub mod three_d;
 pub mod viscosity;
-pub mod vtk;
 
 use anyhow::{anyhow, Result};
 use capsim::geometry::shape::ShapeKind;

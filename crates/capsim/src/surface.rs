@@ -12,16 +12,7 @@
 use crate::geometry::meridian::Meridian;
 use crate::problem::Problem;
 
-/// A polygon mesh with named point fields.
-#[derive(Debug, Clone)]
-pub struct Surface {
-    /// Point coordinates (x along the axis of symmetry).
-    pub points: Vec<[f64; 3]>,
-    /// Faces as lists of point indices, counter-clockwise seen from outside.
-    pub faces: Vec<Vec<usize>>,
-    /// Point fields: name (with its symbol and convention) and one value per point.
-    pub fields: Vec<(&'static str, Vec<f64>)>,
-}
+pub use capsim_core::mesh::PolygonMesh;
 
 /// Azimuthal points per ring of [`revolved_surface`] by default.
 pub const DEFAULT_AZIMUTHS: usize = 64;
@@ -32,7 +23,7 @@ pub const DEFAULT_AZIMUTHS: usize = 64;
 /// `lambda_phi` λ_φ, `tension_s` σ_ss, `tension_phi` σ_φφ, `q_n` (outward), `area_dilatation`
 /// λ_sλ_φ (area ratio); a drop only `q_n` (the normal load of the interface tension, in units
 /// of γ/d).
-pub fn revolved_surface(problem: &Problem, m: &Meridian, azimuths: usize) -> Surface {
+pub fn revolved_surface(problem: &Problem, m: &Meridian, azimuths: usize) -> PolygonMesh {
     let azimuths = azimuths.max(3);
     let disc = problem.discretization();
     let (_, state) = problem.mechanics(m);
@@ -70,7 +61,7 @@ pub fn revolved_surface(problem: &Problem, m: &Meridian, azimuths: usize) -> Sur
         ]
     };
     let (points, faces) = revolve(&meridian, azimuths);
-    Surface {
+    PolygonMesh {
         points,
         faces,
         fields,
@@ -128,7 +119,7 @@ mod tests {
     use crate::problem::{LawSpec, ProblemSpec};
 
     /// The signed volume `Σ a·(b × c)/6` of the fan triangles of every face.
-    fn face_volumes(s: &Surface) -> Vec<f64> {
+    fn face_volumes(s: &PolygonMesh) -> Vec<f64> {
         s.faces
             .iter()
             .map(|f| {

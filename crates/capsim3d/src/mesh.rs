@@ -12,7 +12,7 @@ pub fn surface_mesh(
     surface: &Surface,
     transform: &SphericalTransform,
     fields: Vec<(&'static str, Vec<f64>)>,
-) -> capsim::surface::Surface {
+) -> capsim_core::mesh::PolygonMesh {
     let grid = transform.grid();
     let (n_theta, n_phi) = (grid.n_theta(), grid.n_phi());
     let mut points = transform.synthesise_many(&surface.position);
@@ -39,7 +39,7 @@ pub fn surface_mesh(
             (name, values)
         })
         .collect();
-    capsim::surface::Surface {
+    capsim_core::mesh::PolygonMesh {
         points,
         faces,
         fields,
@@ -49,7 +49,7 @@ pub fn surface_mesh(
 /// The section of a mesh by the plane `x_axis = 0` (axis 0, 1 or 2): the crossings of its
 /// edges, ordered by angle about their centroid (a star-shaped section), closed, as 2D points
 /// in the two remaining coordinates (in order).
-pub fn section(mesh: &capsim::surface::Surface, axis: usize) -> Vec<(f64, f64)> {
+pub fn section(mesh: &capsim_core::mesh::PolygonMesh, axis: usize) -> Vec<(f64, f64)> {
     let (u, v) = match axis {
         0 => (1, 2),
         1 => (0, 2),

@@ -1,9 +1,9 @@
-//! ParaView output (used by the CLI and the Python module): the revolved surface
-//! ([`capsim::surface`]) as VTK XML PolyData (`.vtp`,
+//! ParaView output (used by the CLI and the Python module): a polygon mesh (the revolved
+//! meridian, the 3D surface) as VTK XML PolyData (`.vtp`,
 //! ASCII, 64-bit floats and offsets), the format of VTK's `vtkXMLPolyDataReader`
 //! (<https://docs.vtk.org/en/latest/design_documents/VTKFileFormats.html>).
 
-use capsim::surface::Surface;
+use capsim_core::mesh::PolygonMesh;
 use std::fmt::Write;
 
 /// The `.pvd` text of a time series: a VTK collection listing each `(time, file)` (files
@@ -24,7 +24,7 @@ pub fn collection(frames: &[(f64, String)]) -> String {
 }
 
 /// The `.vtp` text of a surface: points, polygons and the named point fields.
-pub fn polydata(surface: &Surface) -> String {
+pub fn polydata(surface: &PolygonMesh) -> String {
     let mut s = String::new();
     let (np, nf) = (surface.points.len(), surface.faces.len());
     s.push_str("<?xml version=\"1.0\"?>\n");
@@ -87,7 +87,7 @@ mod tests {
 
     #[test]
     fn a_triangle_has_its_points_polygon_and_field() {
-        let surface = Surface {
+        let surface = PolygonMesh {
             points: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
             faces: vec![vec![0, 1, 2]],
             fields: vec![("q_n", vec![0.5, -1.0, 1e-300])],
