@@ -146,7 +146,7 @@ fn shear_row(name: &str, ca_g: f64, s: &Settings3d) -> Result<ShearRow> {
     })
 }
 
-/// Label clustering of the uniaxial runs toward the flow's axis (session 9's study: α = 0.3
+/// Label clustering of the uniaxial runs toward the flow's axis (the study of the label map: α = 0.3
 /// resolves the tips ~5× better at p = 12–16).
 const UNIAXIAL_CLUSTERING: f64 = 0.3;
 

@@ -2,7 +2,7 @@
 //! θ/π of the steady tank-treading shape at Ca_G = μγ̇a/G_s = 0.15, 0.3, 0.6 in the degree p
 //! and in the time step (the RKC step's absolute tolerance), a truth by self-convergence:
 //! the finer values must agree with each other better than the coarser, and the coarsest
-//! within the stated bounds. About 21 minutes on two cores (1278 s in session 14; p = 20 takes 3–6 minutes a run):
+//! within the stated bounds. About 21 minutes on two cores (p = 20 takes 3–6 minutes a run):
 //! `cargo test --release -p capsim3d --test shear_convergence -- --ignored --nocapture`.
 
 use capsim::membrane::Mooney;

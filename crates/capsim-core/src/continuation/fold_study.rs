@@ -78,11 +78,12 @@ pub const POINT_FLOOR: f64 = 1e-6;
 /// do not shrink. D and the null vector converge more slowly than Ω_c (first order in the
 /// fold's position, Ω second order): at N = 16, 20, 24 the oblate spheroid 0.75 and the C¹ slug
 /// 1.33 change D by 1.5e-4 and 2.4e-4 and δb/δa by 6e-5 without a clear order while Ω_c
-/// converges; the old refinement's wrong folds (issue 11) differed in the third digit of D.
+/// converges; a maximisation that had converged to the wrong point differed in the third digit
+/// of D.
 pub const SAME_FOLD_TOLERANCE: f64 = 1e-3;
 
 /// Why a converged Ω_c may still not be one fold: D at the fold or the null vector's shape
-/// changing by more than [`SAME_FOLD_TOLERANCE`] without converging (item 4 of issue 11: two
+/// changing by more than [`SAME_FOLD_TOLERANCE`] without converging (two
 /// resolutions can agree on Ω at different points of a flat maximum).
 fn same_fold(
     ca: Option<&MeshEstimate>,

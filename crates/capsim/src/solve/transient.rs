@@ -82,8 +82,7 @@ fn default_max_roughness() -> f64 {
 /// N = 32 / 64 / 128 (steady: 0.4650835 at N = 128, the transient stopping at the speed 1e-6),
 /// in 884 / 869 / 914 steps. Without the filter N = 64 wrinkles (the roughness reaches 1e-6 by
 /// t = 0.19 and 4e-6 by t = 0.5), and so does N = 96 (O(1) waves). How soon depends on the
-/// round-off that seeds the wrinkles: with the kernel evaluated pair by pair (before the
-/// batched kernels) N = 64 passed 1e-6 at t = 0.16 and reached 7e-5, with D 8e-6 off, at 0.5.
+/// round-off that seeds the wrinkles (the order of the kernel's sums).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
@@ -96,7 +95,7 @@ pub enum SpectralFilter {
     /// the wrinkles in at N = 128: their growth rate ∝ k, and the kept waves' k doubles; the
     /// roughness reached 1e-5 by t = 0.2, the steps shrank, and the run to steady took 30,846
     /// steps and 17 minutes with a volume drift of 3.1e-5 and D 2.2e-6 off; with the fixed
-    /// wavenumber it takes 914 steps, 23 s on two threads.)
+    /// wavenumber it takes 914 steps.)
     #[default]
     Auto,
     /// No filter.
