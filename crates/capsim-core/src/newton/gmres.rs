@@ -87,17 +87,7 @@ pub fn gmres(
                 break;
             }
         }
-        // Back substitution for the coefficients y of the Krylov basis.
-        let k = hessenberg.len();
-        let mut y = vec![0.0; k];
-        for i in (0..k).rev() {
-            let s: f64 = (i + 1..k).map(|l| hessenberg[l][i] * y[l]).sum();
-            y[i] = if hessenberg[i][i] != 0.0 {
-                (g[i] - s) / hessenberg[i][i]
-            } else {
-                0.0
-            };
-        }
+        let y = back_substitute(&hessenberg, &g);
         for (yi, v) in y.iter().zip(&basis) {
             x.iter_mut().zip(v).for_each(|(a, b)| *a += yi * b);
         }
@@ -105,6 +95,22 @@ pub fn gmres(
         products += 1;
         residual = b.iter().zip(&ax).map(|(a, b)| a - b).collect();
     }
+}
+
+/// The coefficients y of the Krylov basis: `R y = g` by back substitution, R the rotated
+/// Hessenberg matrix stored by columns (a zero pivot gives a zero coefficient).
+fn back_substitute(hessenberg: &[Vec<f64>], g: &[f64]) -> Vec<f64> {
+    let k = hessenberg.len();
+    let mut y = vec![0.0; k];
+    for i in (0..k).rev() {
+        let s: f64 = (i + 1..k).map(|l| hessenberg[l][i] * y[l]).sum();
+        y[i] = if hessenberg[i][i] != 0.0 {
+            (g[i] - s) / hessenberg[i][i]
+        } else {
+            0.0
+        };
+    }
+    y
 }
 
 #[cfg(test)]

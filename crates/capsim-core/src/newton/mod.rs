@@ -236,6 +236,26 @@ struct Iterate {
 }
 
 impl Iterate {
+    /// The start w0 with its residual (one evaluation).
+    fn start(w0: &[f64], res: Residual) -> Self {
+        Iterate {
+            report: NewtonReport {
+                solution: Vec::new(),
+                residuals: vec![res.measure],
+                damped_steps: 0,
+                updated_jacobian: None,
+                residual: Vec::new(),
+                linear_residual: 0.0,
+                statistics: NewtonStatistics {
+                    residual_evaluations: 1,
+                    ..Default::default()
+                },
+            },
+            w: w0.to_vec(),
+            res,
+        }
+    }
+
     fn take(&mut self, w: Vec<f64>, res: Residual) {
         self.report.residuals.push(res.measure);
         (self.w, self.res) = (w, res);
@@ -264,23 +284,7 @@ pub fn solve(
     opts: &NewtonOptions,
 ) -> Result<NewtonReport, NewtonFailure> {
     let broyden = approximate.is_some();
-    let res = system.residual(w0);
-    let mut it = Iterate {
-        report: NewtonReport {
-            solution: Vec::new(),
-            residuals: vec![res.measure],
-            damped_steps: 0,
-            updated_jacobian: None,
-            residual: Vec::new(),
-            linear_residual: 0.0,
-            statistics: NewtonStatistics {
-                residual_evaluations: 1,
-                ..Default::default()
-            },
-        },
-        w: w0.to_vec(),
-        res,
-    };
+    let mut it = Iterate::start(w0, system.residual(w0));
     for _ in 0..opts.max_iterations {
         let r0 = it.res.measure;
         if !r0.is_finite() || system.converged(&it.res, opts.tol) {
@@ -304,46 +308,27 @@ pub fn solve(
         it.report.statistics.linear_products += step.products;
         it.report.linear_residual = step.relative_residual;
         let delta = step.solution;
-        let mut alpha = 1.0;
-        loop {
-            let trial: Vec<f64> = (0..delta.len())
-                .map(|k| it.w[k] + alpha * delta[k])
-                .collect();
-            if system.admissible(&trial) {
-                let rt = system.residual(&trial);
-                it.report.statistics.residual_evaluations += 1;
-                let rn = rt.measure;
-                // Sufficient decrease in the 2-norm (the max norm is too spiky at C¹ joints),
-                // or any finite full step while far from the solution.
-                let far = alpha == 1.0 && system.full_step_growth().is_some_and(|g| rn < g * r0);
-                let accept =
-                    rn.is_finite() && (two_norm(&rt.values) < two_norm(&it.res.values) || far);
-                if accept {
-                    if alpha < 1.0 {
-                        it.report.damped_steps += 1;
-                    }
-                    if broyden {
-                        approximate = linear.into_matrix().map(|mut fresh| {
-                            let dw: Vec<f64> = delta.iter().map(|d| alpha * d).collect();
-                            let df: Vec<f64> = rt
-                                .values
-                                .iter()
-                                .zip(&it.res.values)
-                                .map(|(a, b)| a - b)
-                                .collect();
-                            broyden_update(&mut fresh, &dw, &df);
-                            fresh
-                        });
-                    }
-                    it.take(trial, rt);
-                    break;
-                }
-            }
-            alpha *= 0.5;
-            if alpha < opts.min_damping {
-                return Err(it.fail(CapsimError::LineSearchFailed { residual: r0 }));
-            }
+        let Some((alpha, trial, rt)) = line_search(system, &mut it, &delta, opts.min_damping)
+        else {
+            return Err(it.fail(CapsimError::LineSearchFailed { residual: r0 }));
+        };
+        if alpha < 1.0 {
+            it.report.damped_steps += 1;
         }
+        if broyden {
+            approximate = linear.into_matrix().map(|mut fresh| {
+                let dw: Vec<f64> = delta.iter().map(|d| alpha * d).collect();
+                let df: Vec<f64> = rt
+                    .values
+                    .iter()
+                    .zip(&it.res.values)
+                    .map(|(a, b)| a - b)
+                    .collect();
+                broyden_update(&mut fresh, &dw, &df);
+                fresh
+            });
+        }
+        it.take(trial, rt);
     }
     it.report.updated_jacobian = approximate;
     let last = it.res.measure;
@@ -356,6 +341,38 @@ pub fn solve(
         tolerance: opts.tol,
     };
     Err(it.fail(error))
+}
+
+/// The damped step along δ from the iterate: α halved from 1 until the residual's 2-norm
+/// decreases (the max norm is too spiky at C¹ joints), or, for the full step while far from the
+/// solution, its measure grows by less than [`NewtonSystem::full_step_growth`]; the accepted
+/// (α, w + αδ, F), or None once α falls below `min_damping`.
+fn line_search(
+    system: &dyn NewtonSystem,
+    it: &mut Iterate,
+    delta: &[f64],
+    min_damping: f64,
+) -> Option<(f64, Vec<f64>, Residual)> {
+    let r0 = it.res.measure;
+    let mut alpha = 1.0;
+    loop {
+        let trial: Vec<f64> = (0..delta.len())
+            .map(|k| it.w[k] + alpha * delta[k])
+            .collect();
+        if system.admissible(&trial) {
+            let rt = system.residual(&trial);
+            it.report.statistics.residual_evaluations += 1;
+            let rn = rt.measure;
+            let far = alpha == 1.0 && system.full_step_growth().is_some_and(|g| rn < g * r0);
+            if rn.is_finite() && (two_norm(&rt.values) < two_norm(&it.res.values) || far) {
+                return Some((alpha, trial, rt));
+            }
+        }
+        alpha *= 0.5;
+        if alpha < min_damping {
+            return None;
+        }
+    }
 }
 
 /// A full step with the Broyden-updated Jacobian `a`, kept (and `a` updated) when it halves
