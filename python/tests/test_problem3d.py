@@ -38,6 +38,26 @@ def test_bad_keywords_raise_the_clis_message(keywords, field, tmp_path):
         capsim.Problem3d(**keywords)
 
 
+def test_keywords_are_the_clis_keys():
+    # Unknown keywords and values of the wrong type: TypeError naming the key.
+    with pytest.raises(TypeError, match="unknown field `bogus`"):
+        capsim.Problem3d(bogus=1)
+    with pytest.raises(TypeError, match="unknown field `t_max`"):
+        capsim.Problem3d(t_max=1.0)
+    with pytest.raises(TypeError, match="invalid degree"):
+        capsim.Problem3d(degree="twelve")
+    # A range refused alike from a flag, a file and a keyword.
+    with pytest.raises(ValueError, match="invalid label_clustering = 0.95: expected a strength in"):
+        capsim.Problem3d(label_clustering=0.95)
+    with pytest.raises(ValueError, match="invalid ca = NaN: expected a finite number"):
+        capsim.Problem3d(ca=float("nan"))
+    p = capsim.Problem3d(degree=4, velocity_gradient=np.array([0, 1, 0, 0, 0, 0, 0, 0, 0.0]))
+    assert p.flow == "gradient"
+    with pytest.warns(DeprecationWarning, match="volume_correction is now no_volume_correction"):
+        r = p.run(t_max=0.01, volume_correction=False)
+    assert r.to_dict()["solver"]["volume_correction"] is False
+
+
 def test_options_are_checked():
     p = capsim.Problem3d(degree=4)
     with pytest.raises(ValueError, match="invalid atol ="):
@@ -103,7 +123,7 @@ def test_the_fold_is_the_clis(tmp_path):
     # With a study in p whose coarse folds fail (p = 5, 6 cannot hold the volume): the study
     # is not converged and has no estimate, in Python as in the CLI (which exits 4).
     args = dict(flow="planar", law="mooney", psi=1.0, ca=0.05, degree=10, label_clustering=0.3)
-    f = capsim.Problem3d(**args).fold(degrees=[5, 6])
+    f = capsim.Problem3d(**args).fold(fold_degrees=[5, 6])
     assert f.converged, f.reason
     code, summary, err = run3d("--flow", "planar", "--law", "mooney", "--psi", "1", "--ca",
                                "0.05", "--degree", "10", "--label-clustering", "0.3", "--fold",
@@ -117,7 +137,11 @@ def test_the_fold_is_the_clis(tmp_path):
     assert f.study.converged is False and f.study.ca_critical_estimate is None
     assert f.study.verdict == study["verdict"]
     with pytest.raises(ValueError, match="invalid fold_degrees ="):
-        capsim.Problem3d(**args).fold(degrees=[8])
+        capsim.Problem3d(**args).fold(fold_degrees=[8])
+    # The name of 0.1 is accepted with a warning.
+    with pytest.warns(DeprecationWarning, match="degrees is now fold_degrees"):
+        with pytest.raises(ValueError, match="invalid fold_degrees ="):
+            capsim.Problem3d(**args).fold(degrees=[8])
     assert f.ca_g_critical == pytest.approx(3 * f.ca_critical, rel=1e-15)
     assert np.all(f.ca <= f.ca_critical) and f.ca[f.best] == summary["ca"]
     with pytest.raises(ValueError, match="invalid fold_tol ="):

@@ -144,6 +144,30 @@ fn refused_input(e: &anyhow::Error) -> Option<String> {
         .map(|c| c.to_string())
 }
 
+/// A flag's refused value in the words of a refused key: `error: invalid field = value:
+/// expected …` (the field the flag's name with '_' for '-', as the TOML file spells it).
+fn value_error_line(e: &clap::Error) -> Option<String> {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    if e.kind() != ErrorKind::ValueValidation {
+        return None;
+    }
+    let text = |kind| match e.get(kind)? {
+        ContextValue::String(s) => Some(s.clone()),
+        _ => None,
+    };
+    let (arg, value) = (
+        text(ContextKind::InvalidArg)?,
+        text(ContextKind::InvalidValue)?,
+    );
+    let field = arg
+        .trim_start_matches('-')
+        .split([' ', '='])
+        .next()?
+        .replace('-', "_");
+    let why = std::error::Error::source(e).map_or(String::new(), |s| s.to_string());
+    Some(format!("error: invalid {field} = {value}: {why}"))
+}
+
 /// Parses the command line and runs the command.
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -157,6 +181,10 @@ fn main() -> ExitCode {
             if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
                 // No command: the usage on stderr, a usage error.
                 eprint!("{}", e.render());
+                return ExitCode::from(2);
+            }
+            if let Some(line) = value_error_line(&e) {
+                eprintln!("{}", clean_message(&line));
                 return ExitCode::from(2);
             }
             let text = e.render().to_string();

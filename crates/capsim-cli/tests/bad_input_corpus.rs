@@ -556,7 +556,10 @@ fn corpus() -> Vec<Case> {
 /// unknown command or argument quoted.
 fn names_field(stderr: &str, field: &str) -> bool {
     let flag = field.replace('_', "-");
+    // A flag's key: its name with '_' for '-', as the TOML file spells it.
+    let key = field.replace('-', "_");
     stderr.contains(&format!("invalid {field} = "))
+        || stderr.contains(&format!("invalid {key} = "))
         || stderr.contains(&format!("invalid {field}:"))
         || stderr.contains(&format!("invalid {field} ("))
         || stderr.contains(&format!("'--{flag} <"))

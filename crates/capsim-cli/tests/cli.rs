@@ -57,7 +57,10 @@ fn refused_as_is(args: &[&str], field: &str) {
 /// in backticks, `` `FIELD = …` `` / `` `FIELD` ``.
 fn names_field(stderr: &str, field: &str) -> bool {
     let flag = field.replace('_', "-");
+    // A flag's key: its name with '_' for '-', as the TOML file spells it.
+    let key = field.replace('-', "_");
     stderr.contains(&format!("invalid {field} = "))
+        || stderr.contains(&format!("invalid {key} = "))
         || stderr.contains(&format!("for '--{flag} <"))
         || stderr.contains(&format!("unexpected argument '--{flag}'"))
         || stderr.contains(&format!("`{field} = "))

@@ -103,7 +103,7 @@ impl CapsimError {
     }
 
     /// Builds a [`CapsimError::Refused`].
-    pub fn refused(field: &str, value: impl std::fmt::Display, reason: &str) -> Self {
+    pub fn refused(field: &str, value: impl std::fmt::Display, reason: impl Into<String>) -> Self {
         CapsimError::Refused {
             field: field.into(),
             value: value.to_string(),

@@ -35,7 +35,7 @@ impl OutputDir {
             return Err(CapsimError::invalid("out", "\"\"", "a directory path"));
         }
         let refuse = |what: &str, e: std::io::Error| {
-            CapsimError::refused("out", &shown, &format!("{what} ({})", io_words(&e)))
+            CapsimError::refused("out", &shown, format!("{what} ({})", io_words(&e)))
         };
         if path.exists() && !path.is_dir() {
             return Err(CapsimError::refused(

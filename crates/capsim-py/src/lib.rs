@@ -9,6 +9,7 @@
 
 mod compute;
 mod fit;
+mod keys;
 mod problem;
 mod problem3d;
 mod results;

@@ -1,29 +1,26 @@
 //! `capsim.Problem3d`: the 3D capsule (crate `capsim3d`) from keywords, its transient, steady
-//! shape and fold, as `capsim run3d` computes them.
+//! shape and fold: the front door's keys (`capsim_front::keys`: the names, ranges and
+//! messages of `capsim run3d`'s flags) and workflow (`capsim_front::workflow::run3d`), the
+//! results wrapping the run's record (`to_dict()`, summary.json's keys).
 
-use crate::compute::without_gil;
+use crate::compute::{value_error, without_gil};
+use crate::keys::{keys, negated, same, Renamed};
 use crate::results::json_to_python;
-use capsim::solve::budget::Deadline;
 use capsim3d::capsule::Capsule;
-use capsim3d::capsule::ReferenceShape;
-use capsim3d::error::{positive, CapsimError};
-use capsim3d::fold::{fold, FoldOptions};
-use capsim3d::fold_study::{degree_study, study_degrees, DegreeStudy};
-use capsim3d::observables::axial_semi_axes;
-use capsim3d::problem::{FlowSpec, Keywords3d, Problem3d as Spec};
-use capsim3d::steady::{steady_state, SteadyOptions, TRANSIENT_HANDOVER};
+use capsim3d::problem::Problem3d as Spec;
 use capsim3d::surface::Surface;
-use capsim3d::transient::{run, RunOptions, RunResult, Status};
+use capsim_front::keys::model3d::Model3dKeys;
+use capsim_front::keys::run3d::Run3dKeys;
+use capsim_front::records::run3d::Run3dRecord;
+use capsim_front::workflow::run3d::{run3d, Run3dOutcome};
 use numpy::{PyArray1, PyArrayMethods};
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
-use serde_json::json;
+use pyo3::types::PyDict;
+use serde_json::Value;
 
-fn value_error(e: CapsimError) -> PyErr {
-    PyValueError::new_err(e.to_string())
-}
-
-/// A capsule in any linear Stokes flow, in 3D, from keywords (those of `capsim run3d`):
+/// A capsule in any linear Stokes flow, in 3D, from keywords (those of `capsim run3d`, '_'
+/// for '-'; see capsim.pyi or `capsim run3d --help`):
 ///
 /// ``Problem3d(flow="shear", velocity_gradient=None, ca=None, ca_g=None, law="neo-hookean",
 /// psi=None, skalak_c=None, shape="sphere", aspect=None, axis=None, degree=12,
@@ -39,17 +36,12 @@ fn value_error(e: CapsimError) -> PyErr {
 ///   ends of label_axis (default x); label_plane_clustering β in [0, 0.9] toward the plane
 ///   normal to label_plane_normal (default y: planar extension's flattened fold shape).
 ///
-/// A bad value raises ValueError with the command line's message (the field and the range).
+/// A bad value raises ValueError with the command line's message (the field and the range),
+/// an unknown keyword TypeError.
 #[pyclass(module = "capsim", frozen)]
 pub struct Problem3d {
     spec: Spec,
     capsule: Capsule,
-}
-
-fn deadline(max_seconds: Option<f64>) -> PyResult<Deadline> {
-    let seconds = capsim::keywords::max_seconds(max_seconds)
-        .map_err(|e| PyValueError::new_err(e.to_string()))?;
-    Ok(Deadline::after_seconds(seconds).interruptible())
 }
 
 /// The surface's material points (n × 3) as a numpy array.
@@ -68,85 +60,63 @@ fn points(py: Python<'_>, capsule: &Capsule, surface: &Surface) -> Py<PyAny> {
         .unwrap_or_else(|_| py.None())
 }
 
-impl Problem3d {
-    fn extensional(&self, method: &'static str) -> PyResult<()> {
-        if self.spec.is_extensional().map_err(value_error)? {
-            return Ok(());
-        }
-        Err(value_error(CapsimError::invalid(
-            method,
-            "true",
-            format!(
-                "an extensional flow (a symmetric velocity gradient): flow {} has vorticity, its capsule tank-treads (use run())",
-                self.spec.flow.name()
-            ),
-        )))
-    }
+/// The keywords renamed since 0.1 (accepted with a DeprecationWarning).
+const RENAMED: [Renamed; 2] = [
+    Renamed {
+        old: "volume_correction",
+        new: "no_volume_correction",
+        value: negated,
+    },
+    Renamed {
+        old: "degrees",
+        new: "fold_degrees",
+        value: same,
+    },
+];
 
-    /// The transient to the hand-over speed, for Newton; its failure (or the time limit) as the
-    /// reason.
-    fn start(&self, deadline: Deadline) -> Result<Surface, String> {
-        let options = RunOptions {
-            tol: TRANSIENT_HANDOVER,
-            deadline,
-            ..RunOptions::default()
-        };
-        let result = run(&self.capsule, &options, &mut |_| {});
-        match result.status {
-            Status::Failed => Err(format!("the transient before Newton: {}", result.reason)),
-            _ => Ok(result.surface),
-        }
+/// A finished run: its outcome and record (as data).
+struct Solved {
+    outcome: Run3dOutcome,
+    record: Run3dRecord,
+    dict: Value,
+}
+
+impl Problem3d {
+    /// The workflow with the run's keywords (and `set` over them).
+    fn solve(
+        &self,
+        py: Python<'_>,
+        kwargs: Option<&Bound<'_, PyDict>>,
+        set: &[(&str, Value)],
+    ) -> PyResult<Solved> {
+        let run: Run3dKeys = keys(py, kwargs, set, &RENAMED)?;
+        let plan = run.plan(self.spec.clone(), None).map_err(value_error)?;
+        let start = std::time::Instant::now();
+        let outcome =
+            without_gil(py, || run3d(&plan, &self.capsule, &mut |_| {}))?.map_err(value_error)?;
+        let record = Run3dRecord::of(
+            &plan,
+            &self.capsule,
+            &outcome,
+            start.elapsed().as_secs_f64(),
+        );
+        let dict =
+            serde_json::to_value(&record).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+        Ok(Solved {
+            outcome,
+            record,
+            dict,
+        })
     }
 }
 
 #[pymethods]
 impl Problem3d {
     #[new]
-    #[pyo3(signature = (*, flow=None, velocity_gradient=None, ca=None, ca_g=None, law=None,
-        psi=None, skalak_c=None, shape=None, aspect=None, axis=None, degree=None,
-        dealiasing_degree=None, quadrature_degree=None, label_clustering=None, label_axis=None,
-        label_plane_clustering=None, label_plane_normal=None))]
-    #[allow(clippy::too_many_arguments)]
-    fn new(
-        flow: Option<String>,
-        velocity_gradient: Option<Vec<f64>>,
-        ca: Option<f64>,
-        ca_g: Option<f64>,
-        law: Option<String>,
-        psi: Option<f64>,
-        skalak_c: Option<f64>,
-        shape: Option<String>,
-        aspect: Option<f64>,
-        axis: Option<Vec<f64>>,
-        degree: Option<usize>,
-        dealiasing_degree: Option<usize>,
-        quadrature_degree: Option<usize>,
-        label_clustering: Option<f64>,
-        label_axis: Option<Vec<f64>>,
-        label_plane_clustering: Option<f64>,
-        label_plane_normal: Option<Vec<f64>>,
-    ) -> PyResult<Self> {
-        let spec = Keywords3d {
-            flow,
-            velocity_gradient,
-            ca,
-            ca_g,
-            law,
-            psi,
-            skalak_c,
-            shape,
-            aspect,
-            axis,
-            degree,
-            dealiasing_degree,
-            quadrature_degree,
-            label_clustering,
-            label_axis,
-            label_plane_clustering,
-            label_plane_normal,
-        }
-        .resolve()
-        .map_err(value_error)?;
+    #[pyo3(signature = (**kwargs))]
+    fn new(py: Python<'_>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let model: Model3dKeys = keys(py, kwargs, &[], &[])?;
+        let spec = model.resolve().map_err(value_error)?;
         let capsule = spec.build().map_err(value_error)?;
         Ok(Problem3d { spec, capsule })
     }
@@ -185,165 +155,39 @@ impl Problem3d {
         )
     }
 
-    /// The transient from the reference shape (as `capsim run3d`): to a steady shape (max
-    /// |v·n| < tol, or D12, θ/π and the semi-axes within shape_tol over window), a burst, t_max
-    /// or a failure. volume_correction removes the rate's discretisation flux (default True);
-    /// full_turn waits until the shape has held still over a whole turn of the tracer, so that
-    /// the tank-treading period is measured (default False; flows with vorticity only).
-    #[pyo3(signature = (*, t_max=None, tol=None, shape_tol=None, window=None,
-        burst_stretch=None, atol=None, volume_correction=true, full_turn=false, max_seconds=None))]
-    #[allow(clippy::too_many_arguments)]
-    fn run(
-        &self,
-        py: Python<'_>,
-        t_max: Option<f64>,
-        tol: Option<f64>,
-        shape_tol: Option<f64>,
-        window: Option<f64>,
-        burst_stretch: Option<f64>,
-        atol: Option<f64>,
-        volume_correction: bool,
-        full_turn: bool,
-        max_seconds: Option<f64>,
-    ) -> PyResult<Run3d> {
-        let d = RunOptions::default();
-        let options = RunOptions {
-            t_max: positive("t_max", t_max, d.t_max).map_err(value_error)?,
-            tol: positive("tol", tol, d.tol).map_err(value_error)?,
-            shape_tol: positive("shape_tol", shape_tol, d.shape_tol).map_err(value_error)?,
-            window: positive("window", window, d.window).map_err(value_error)?,
-            burst_stretch: positive("burst_stretch", burst_stretch, d.burst_stretch)
-                .map_err(value_error)?,
-            atol: positive("atol", atol, d.atol).map_err(value_error)?,
-            volume_correction,
-            full_turn,
-            deadline: deadline(max_seconds)?,
-            ..d
-        };
-        if full_turn && self.spec.is_extensional().map_err(value_error)? {
-            return Err(value_error(CapsimError::invalid(
-                "full_turn",
-                "True",
-                "a flow with vorticity (the tracer turns with it)",
-            )));
-        }
-        if options.burst_stretch <= 1.0 {
-            return Err(value_error(CapsimError::invalid(
-                "burst_stretch",
-                options.burst_stretch,
-                "a stretch > 1",
-            )));
-        }
-        let result = without_gil(py, || run(&self.capsule, &options, &mut |_| {}))?;
-        Ok(Run3d::new(py, &self.capsule, &result))
+    /// The transient from the reference shape (as `capsim run3d`, the same keywords: t_max,
+    /// tol, shape_tol, window, burst_stretch, atol, no_volume_correction, full_turn,
+    /// max_seconds): to a steady shape (max |v·n| < tol, or D12, θ/π and the semi-axes within
+    /// shape_tol over window), a burst, t_max or a failure. no_volume_correction lets the
+    /// volume drift with the velocity's truncation; full_turn waits until the shape has held
+    /// still over a whole turn of the tracer, so that the tank-treading period is measured
+    /// (flows with vorticity only).
+    #[pyo3(signature = (**kwargs))]
+    fn run(&self, py: Python<'_>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Run3d> {
+        let solved = self.solve(py, kwargs, &[])?;
+        Run3d::new(py, &self.capsule, &solved)
     }
 
     /// The steady shape in an extensional flow (as `capsim run3d --steady`): the transient to
     /// max |v·n| < 1e-2, then Newton–Krylov to tol (the shape's speed, default 1e-8). Raises
     /// RuntimeError when the transient fails first.
-    #[pyo3(signature = (*, tol=None, max_seconds=None))]
-    fn steady(
-        &self,
-        py: Python<'_>,
-        tol: Option<f64>,
-        max_seconds: Option<f64>,
-    ) -> PyResult<Steady3d> {
-        self.extensional("steady")?;
-        let d = SteadyOptions::default();
-        let deadline = deadline(max_seconds)?;
-        let options = SteadyOptions {
-            tol: positive("tol", tol, d.tol).map_err(value_error)?,
-            deadline,
-            ..d
-        };
-        let solved = without_gil(py, || {
-            self.start(deadline)
-                .map(|start| steady_state(&self.capsule, &start, &options))
-        })?
-        .map_err(PyRuntimeError::new_err)?;
-        let geometry = solved.surface.geometry(self.capsule.transform());
-        let ellipsoid = capsim3d::observables::EquivalentEllipsoid::of(&geometry);
-        let axial = (self.spec.flow == FlowSpec::UniaxialExtension
-            && self.spec.shape == ReferenceShape::Sphere)
-            .then(|| axial_semi_axes(&solved.surface, [1.0, 0.0, 0.0]));
-        Ok(Steady3d {
-            converged: solved.converged,
-            axisymmetric_semi_axes: axial,
-            reason: solved.reason.clone(),
-            ca: solved.capillary_number,
-            semi_axes: ellipsoid.semi_axes().to_vec(),
-            deformation_d12: ellipsoid.shear_plane().deformation,
-            speeds: solved.speeds.clone(),
-            volume_multiplier: solved.volume_multiplier,
-            points: points(py, &self.capsule, &solved.surface),
-        })
+    #[pyo3(signature = (**kwargs))]
+    fn steady(&self, py: Python<'_>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Steady3d> {
+        let solved = self.solve(py, kwargs, &[("steady", Value::Bool(true))])?;
+        Steady3d::new(py, &self.capsule, &solved)
     }
 
     /// The fold Ω_c of the steady branch in an extensional flow (as `capsim run3d --fold`):
     /// continuation from this problem's Ω in the half-length along the stretching axis, in
     /// steps of fold_step (0.1), converged when Ω_c is within fold_tol (1e-9) of a solved
-    /// point, each point solved by Newton to tol (1e-8). With degrees (lower degrees,
-    /// increasing, at least two, as run3d's --fold-degrees) also the fold at each of them and
-    /// Ω_c's study in p (`study`: a FoldStudy3d); otherwise `study` is None. Raises
-    /// RuntimeError when the transient before the first solve fails.
-    #[pyo3(signature = (*, fold_step=None, fold_tol=None, tol=None, max_seconds=None, degrees=None))]
-    fn fold(
-        &self,
-        py: Python<'_>,
-        fold_step: Option<f64>,
-        fold_tol: Option<f64>,
-        tol: Option<f64>,
-        max_seconds: Option<f64>,
-        degrees: Option<Vec<usize>>,
-    ) -> PyResult<Fold3d> {
-        self.extensional("fold")?;
-        let degrees = degrees
-            .map(|lower| study_degrees(&lower, self.spec.resolution.degree))
-            .transpose()
-            .map_err(value_error)?;
-        let d = FoldOptions::default();
-        let deadline = deadline(max_seconds)?;
-        let options = FoldOptions {
-            step: positive("fold_step", fold_step, d.step).map_err(value_error)?,
-            tol: positive("fold_tol", fold_tol, d.tol).map_err(value_error)?,
-            steady: SteadyOptions {
-                tol: positive("tol", tol, d.steady.tol).map_err(value_error)?,
-                deadline,
-                ..d.steady
-            },
-            ..d
-        };
-        let (found, study) = without_gil(py, || {
-            let start = self.start(deadline)?;
-            let found = fold(&self.capsule, &start, &options);
-            let study = match &degrees {
-                Some(degrees) => Some(
-                    degree_study(&self.spec, &start, &options, degrees, &found, &mut |_| {})
-                        .map_err(|e| e.to_string())?,
-                ),
-                None => None,
-            };
-            Ok::<_, String>((found, study))
-        })?
-        .map_err(PyRuntimeError::new_err)?;
-        let column = |f: fn(&capsim3d::fold::BranchPoint) -> f64| {
-            PyArray1::from_vec(py, found.branch.iter().map(f).collect()).unbind()
-        };
-        let finite = |v: f64| v.is_finite().then_some(v);
-        Ok(Fold3d {
-            converged: found.converged,
-            reason: found.reason.clone(),
-            ca_critical: finite(found.capillary_number),
-            ca_g_critical: finite(3.0 * found.capillary_number),
-            ca_critical_error: finite(found.error),
-            ca: column(|b| b.capillary_number),
-            half_length: column(|b| b.half_length),
-            deformation: column(|b| b.deformation),
-            best: found.best,
-            study: study
-                .map(|s| Py::new(py, FoldStudy3d::from(&s)))
-                .transpose()?,
-        })
+    /// point, each point solved by Newton to tol (1e-8). With fold_degrees (lower degrees,
+    /// increasing, at least two) also the fold at each of them and Ω_c's study in p (`study`:
+    /// a FoldStudy3d); otherwise `study` is None. Raises RuntimeError when the transient
+    /// before the first solve fails.
+    #[pyo3(signature = (**kwargs))]
+    fn fold(&self, py: Python<'_>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Fold3d> {
+        let solved = self.solve(py, kwargs, &[("fold", Value::Bool(true))])?;
+        Fold3d::new(py, &solved)
     }
 }
 
@@ -352,7 +196,7 @@ impl Problem3d {
 /// what the drift would have been —, max_tension, max_stretch), the last shape's semi_axes,
 /// the tank-treading period (None before a full turn), the shape_spread (the error bar of the
 /// final shape, None for a run shorter than the stopping rule's window), steps, and the
-/// material points of the last shape (n × 3).
+/// material points of the last shape (n × 3); to_dict() is the run's record (summary.json).
 #[pyclass(module = "capsim", frozen, get_all)]
 pub struct Run3d {
     status: String,
@@ -369,17 +213,18 @@ pub struct Run3d {
     shape_spread: Option<f64>,
     steps: usize,
     points: Py<PyAny>,
+    record: Py<PyAny>,
 }
 
 impl Run3d {
-    fn new(py: Python<'_>, capsule: &Capsule, result: &RunResult) -> Self {
-        let h = &result.history;
+    fn new(py: Python<'_>, capsule: &Capsule, solved: &Solved) -> PyResult<Self> {
+        let (h, r) = (&solved.outcome.run.history, &solved.record);
         let column = |f: fn(&capsim3d::transient::HistoryPoint) -> f64| {
             PyArray1::from_vec(py, h.iter().map(f).collect()).unbind()
         };
-        Run3d {
-            status: result.status.name().into(),
-            reason: result.reason.clone(),
+        Ok(Run3d {
+            status: r.status.into(),
+            reason: r.reason.clone(),
             t: column(|p| p.t),
             deformation_d12: column(|p| p.deformation),
             inclination_over_pi: column(|p| p.inclination / std::f64::consts::PI),
@@ -387,39 +232,37 @@ impl Run3d {
             removed_volume: column(|p| p.removed_volume),
             max_tension: column(|p| p.max_tension),
             max_stretch: column(|p| p.max_stretch),
-            semi_axes: h.last().map_or(vec![], |p| p.semi_axes.to_vec()),
-            tank_treading_period: result.tank_treading_period(),
-            shape_spread: result.shape_spread,
-            steps: result.steps,
-            points: points(py, capsule, &result.surface),
-        }
+            semi_axes: r.semi_axes.to_vec(),
+            tank_treading_period: r.tank_treading_period,
+            shape_spread: r.shape_spread,
+            steps: r.steps,
+            points: points(py, capsule, &solved.outcome.run.surface),
+            record: json_to_python(py, &solved.dict)?,
+        })
     }
+}
+
+/// A copy of a record's dictionary.
+fn copied(py: Python<'_>, record: &Py<PyAny>) -> PyResult<Py<PyAny>> {
+    Ok(py
+        .import("copy")?
+        .call_method1("deepcopy", (record,))?
+        .unbind())
 }
 
 #[pymethods]
 impl Run3d {
-    /// The last row's observables as a dict.
+    /// The run's record: summary.json's keys (the last shape's observables, the problem, the
+    /// solver's settings and cost).
     fn to_dict(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
-        let last = |a: &Py<PyArray1<f64>>| -> f64 {
-            let v = a.bind(py).to_vec().unwrap_or_default();
-            v.last().copied().unwrap_or(f64::NAN)
-        };
-        json_to_python(
-            py,
-            &json!({
-                "status": self.status, "reason": self.reason, "time": last(&self.t),
-                "deformation_d12": last(&self.deformation_d12),
-                "inclination_over_pi": last(&self.inclination_over_pi),
-                "volume_drift": last(&self.volume_drift), "semi_axes": self.semi_axes,
-                "tank_treading_period": self.tank_treading_period,
-                "shape_spread": self.shape_spread, "steps": self.steps,
-            }),
-        )
+        copied(py, &self.record)
     }
 }
 
 /// A 3D steady shape: converged, reason, ca, the equivalent ellipsoid's semi_axes and D12 in
-/// the x–y plane, axisymmetric_semi_axes (uniaxial extension of a sphere), Newton's speeds per step, the volume multiplier, the material points (n × 3).
+/// the x–y plane, axisymmetric_semi_axes (uniaxial extension of a sphere), Newton's speeds per
+/// step, the volume multiplier, the material points (n × 3); to_dict() is the run's record
+/// (Newton's block under "newton").
 #[pyclass(module = "capsim", frozen, get_all)]
 pub struct Steady3d {
     converged: bool,
@@ -433,14 +276,50 @@ pub struct Steady3d {
     speeds: Vec<f64>,
     volume_multiplier: f64,
     points: Py<PyAny>,
+    record: Py<PyAny>,
+}
+
+impl Steady3d {
+    fn new(py: Python<'_>, capsule: &Capsule, solved: &Solved) -> PyResult<Self> {
+        let (Some(newton), Some(block)) = (&solved.outcome.newton, &solved.record.newton) else {
+            return Err(PyRuntimeError::new_err(format!(
+                "the transient before Newton: {}",
+                solved.record.reason
+            )));
+        };
+        let r = &solved.record;
+        Ok(Steady3d {
+            converged: block.converged,
+            reason: newton.reason.clone(),
+            ca: newton.capillary_number,
+            semi_axes: r.semi_axes.to_vec(),
+            deformation_d12: r.deformation_d12,
+            axisymmetric_semi_axes: r
+                .axisymmetric_semi_axes
+                .map(|a| (a.half_length, a.equatorial_radius)),
+            speeds: block.speeds.clone(),
+            volume_multiplier: block.volume_multiplier,
+            points: points(py, capsule, &newton.surface),
+            record: json_to_python(py, &solved.dict)?,
+        })
+    }
+}
+
+#[pymethods]
+impl Steady3d {
+    /// The run's record (summary.json of `capsim run3d --steady`).
+    fn to_dict(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        copied(py, &self.record)
+    }
 }
 
 /// The fold of a 3D steady branch: converged, reason, ca_critical (and ca_g_critical = 3Ω_c)
 /// with ca_critical_error (None when not found), the solved points' ca, half_length and
 /// deformation (numpy arrays, in order of the half-length), the index best of the largest Ω
 /// (None when no point was solved) and study, Ω_c's study in p (a FoldStudy3d, with
-/// `fold(degrees=...)`; else None). The Ω_c error of one fold is its search's at that degree,
-/// not the discretisation's: the study gives that.
+/// `fold(fold_degrees=...)`; else None). The Ω_c error of one fold is its search's at that
+/// degree, not the discretisation's: the study gives that. to_dict() is the run's record (the
+/// fold's block under "fold", the study's under "fold_study").
 #[pyclass(module = "capsim", frozen, get_all)]
 pub struct Fold3d {
     converged: bool,
@@ -453,52 +332,93 @@ pub struct Fold3d {
     deformation: Py<PyArray1<f64>>,
     best: Option<usize>,
     study: Option<Py<FoldStudy3d>>,
+    record: Py<PyAny>,
 }
 
-/// Ω_c's study in p (`Problem3d.fold(degrees=...)`, run3d's `fold_study` block): the degrees,
-/// each fold's ca_critical (None where it did not converge) and fold_converged, the estimate
-/// ca_critical_estimate ± ca_critical_error (the larger of capsim's mesh-study rule's,
-/// rule_error, and the change of the quadrature check: the second-finest degree's fold with
-/// the quadrature degree raised by a third, quadrature_check_ca_critical; None when a fold
-/// failed), ca_critical_extrapolated, observed_order, converged and the verdict.
-#[pyclass(module = "capsim", frozen, get_all)]
+impl Fold3d {
+    fn new(py: Python<'_>, solved: &Solved) -> PyResult<Self> {
+        let (Some(found), Some(block)) = (&solved.outcome.fold, &solved.record.fold) else {
+            return Err(PyRuntimeError::new_err(format!(
+                "the transient before Newton: {}",
+                solved.record.reason
+            )));
+        };
+        let column = |f: fn(&capsim3d::fold::BranchPoint) -> f64| {
+            PyArray1::from_vec(py, found.branch.iter().map(f).collect()).unbind()
+        };
+        let study = match solved.dict.get("fold_study") {
+            Some(study) => Some(Py::new(
+                py,
+                FoldStudy3d {
+                    record: json_to_python(py, study)?,
+                },
+            )?),
+            None => None,
+        };
+        Ok(Fold3d {
+            converged: block.converged,
+            reason: block.reason.clone(),
+            ca_critical: block.ca_critical,
+            ca_g_critical: block.ca_g_critical,
+            ca_critical_error: block.ca_critical_error,
+            ca: column(|b| b.capillary_number),
+            half_length: column(|b| b.half_length),
+            deformation: column(|b| b.deformation),
+            best: found.best,
+            study,
+            record: json_to_python(py, &solved.dict)?,
+        })
+    }
+}
+
+#[pymethods]
+impl Fold3d {
+    /// The run's record (summary.json of `capsim run3d --fold`).
+    fn to_dict(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        copied(py, &self.record)
+    }
+}
+
+/// Ω_c's study in p (`Problem3d.fold(fold_degrees=...)`, run3d's `fold_study` block), its
+/// keys as attributes: the degrees, each fold's ca_critical (None where it did not converge)
+/// and fold_converged, the estimate ca_critical_estimate ± ca_critical_error (the larger of
+/// capsim's mesh-study rule's, rule_error, and the change of the quadrature check: the
+/// second-finest degree's fold with the quadrature degree raised by a third,
+/// quadrature_check; None when a fold failed), ca_critical_extrapolated, observed_order,
+/// converged and the verdict; to_dict() the block.
+#[pyclass(module = "capsim", frozen)]
 pub struct FoldStudy3d {
-    degrees: Vec<usize>,
-    ca_critical: Vec<Option<f64>>,
-    fold_converged: Vec<bool>,
-    converged: bool,
-    ca_critical_estimate: Option<f64>,
-    ca_critical_error: Option<f64>,
-    rule_error: Option<f64>,
-    quadrature_check_ca_critical: Option<f64>,
-    ca_critical_extrapolated: Option<f64>,
-    observed_order: Option<f64>,
-    verdict: String,
+    record: Py<PyAny>,
 }
 
-impl From<&DegreeStudy> for FoldStudy3d {
-    fn from(s: &DegreeStudy) -> Self {
-        let e = s.estimate.as_ref();
-        FoldStudy3d {
-            degrees: s.degrees.clone(),
-            ca_critical: s
-                .capillary_numbers
-                .iter()
-                .map(|&v| v.is_finite().then_some(v))
-                .collect(),
-            fold_converged: s.folds_converged.clone(),
-            converged: s.converged(),
-            ca_critical_estimate: e.map(|e| e.value),
-            ca_critical_error: Some(s.error()).filter(|v| v.is_finite()),
-            rule_error: e.map(|e| e.error),
-            quadrature_check_ca_critical: s
-                .check
-                .as_ref()
-                .map(|c| c.capillary_number)
-                .filter(|v| v.is_finite()),
-            ca_critical_extrapolated: e.map(|e| e.richardson),
-            observed_order: e.and_then(|e| e.order),
-            verdict: s.verdict(),
+#[pymethods]
+impl FoldStudy3d {
+    fn __getattr__(&self, py: Python<'_>, name: &str) -> PyResult<Py<PyAny>> {
+        let record = self.record.bind(py);
+        if name == "quadrature_check_ca_critical" {
+            // The name of 0.1: now quadrature_check["ca_critical"].
+            PyErr::warn(
+                py,
+                &py.get_type::<pyo3::exceptions::PyDeprecationWarning>(),
+                c"capsim: FoldStudy3d.quadrature_check_ca_critical is now quadrature_check[\"ca_critical\"]",
+                1,
+            )?;
+            let check = record.get_item("quadrature_check")?;
+            return match check.is_none() {
+                true => Ok(py.None()),
+                false => Ok(check.get_item("ca_critical")?.unbind()),
+            };
         }
+        match record.get_item(name) {
+            Ok(value) => Ok(value.unbind()),
+            Err(_) => Err(pyo3::exceptions::PyAttributeError::new_err(format!(
+                "FoldStudy3d has no attribute {name}"
+            ))),
+        }
+    }
+
+    /// The study's block (summary.json's `fold_study`).
+    fn to_dict(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        copied(py, &self.record)
     }
 }

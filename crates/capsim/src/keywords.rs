@@ -151,7 +151,7 @@ impl ProblemKeywords {
             (None, None) => Err(CapsimError::refused(
                 "aspect",
                 "(missing)",
-                &format!("shape {name} needs aspect A/B (slug ≥ 1, disk ≤ 1) or semi_axes A,B"),
+                format!("shape {name} needs aspect A/B (slug ≥ 1, disk ≤ 1) or semi_axes A,B"),
             )),
         }
     }

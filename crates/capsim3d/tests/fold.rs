@@ -132,21 +132,28 @@ fn the_uniaxial_fold_at_p_12() {
 #[test]
 #[ignore = "about 10 minutes: cargo test --release -p capsim3d --test fold -- --ignored"]
 fn the_planar_fold_converges_in_the_degree() {
+    use capsim3d::capsule::{Clustering, ReferenceShape, Resolution};
     use capsim3d::fold_study::{degree_study, fold_at_degree, study_degrees};
-    use capsim3d::problem::Keywords3d;
-    let problem = Keywords3d {
-        flow: Some("planar".into()),
-        law: Some("mooney".into()),
-        psi: Some(1.0),
-        ca: Some(0.05),
-        degree: Some(20),
-        quadrature_degree: Some(30),
-        label_clustering: Some(0.3),
-        label_plane_clustering: Some(0.5),
-        ..Keywords3d::default()
-    }
-    .resolve()
-    .unwrap();
+    use capsim3d::problem::{FlowSpec, Problem3d};
+    use capsim_core::membrane::LawSpec;
+    let problem = Problem3d {
+        law: LawSpec::Mooney { psi: 1.0 },
+        shape: ReferenceShape::Sphere,
+        flow: FlowSpec::PlanarExtension,
+        capillary_number: 0.05,
+        resolution: Resolution {
+            quadrature_degree: 30,
+            clustering: Some(Clustering {
+                axis: [1.0, 0.0, 0.0],
+                alpha: 0.3,
+            }),
+            plane_clustering: Some(Clustering {
+                axis: [0.0, 1.0, 0.0],
+                alpha: 0.5,
+            }),
+            ..Resolution::new(20)
+        },
+    };
     let degrees = study_degrees(&[12, 16], 20).unwrap();
     let transient = RunOptions {
         tol: 1e-2,

@@ -104,7 +104,7 @@ pub fn law_spec(
         return Err(CapsimError::refused(
             "psi",
             p,
-            &format!(
+            format!(
                 "ψ' belongs to the Mooney law (law = mooney), not {}",
                 law.name()
             ),
@@ -114,7 +114,7 @@ pub fn law_spec(
         return Err(CapsimError::refused(
             "skalak_c",
             c,
-            &format!(
+            format!(
                 "C belongs to the Skalak law (law = skalak), not {}",
                 law.name()
             ),

@@ -1,0 +1,194 @@
+//! Every user-facing key declared once: a struct of keys derives clap's `Args` (the flags, their
+//! help) and serde's `Deserialize` (the TOML file's keys, Python's keyword arguments), the
+//! field's name being the key (`t_max`, flag `--t-max`). The range of a number is its type's
+//! ([`range`]); what depends on several keys is checked where they are resolved.
+//!
+//! Precedence: a flag over the `--config` file over the default ([`layer`]).
+
+pub mod model3d;
+pub mod range;
+pub mod run3d;
+
+use crate::CapsimError;
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+use serde_json::{Map, Value};
+
+/// A struct of keys: flags (`clap::Args`) and data (`serde`) from one declaration.
+pub trait Keys: clap::Args + Serialize + DeserializeOwned + Default + Clone {}
+
+impl<T: clap::Args + Serialize + DeserializeOwned + Default + Clone> Keys for T {}
+
+/// The names of a struct's keys (its fields, as the TOML file and Python spell them).
+pub fn names<K: clap::Args>() -> Vec<String> {
+    K::augment_args(clap::Command::new("keys"))
+        .get_arguments()
+        .map(|a| a.get_id().to_string())
+        .collect()
+}
+
+/// The refusal of a key read from data: `path` the key (`ca`, `axis[1]`), `message` the
+/// deserialiser's (a range type's carries the value before [`range::VALUE_MARK`]).
+pub fn field_error(path: &str, message: &str) -> CapsimError {
+    let field = if path.is_empty() || path == "." {
+        "config"
+    } else {
+        path
+    };
+    let message = message.replace('\n', " ");
+    match message.split_once(range::VALUE_MARK) {
+        Some((value, expected)) => CapsimError::invalid(
+            field,
+            value,
+            expected.trim_start_matches("expected ").to_string(),
+        ),
+        None => CapsimError::refused(field, "(given)", message),
+    }
+}
+
+/// The keys from data (a TOML table or Python's keyword arguments, as JSON), every refusal
+/// naming its key; an unknown key is refused with the list of known ones.
+pub fn from_value<K: Keys>(value: Value) -> Result<K, CapsimError> {
+    if let Value::Object(map) = &value {
+        refuse_unknown(map, &[names::<K>()])?;
+    }
+    serde_path_to_error::deserialize(value)
+        .map_err(|e| field_error(&e.path().to_string(), &e.inner().to_string()))
+}
+
+/// The keys of `K` taken out of a table holding the keys of several structs (a command's TOML
+/// file): the others are left for their own structs.
+pub fn take<K: Keys>(table: &Map<String, Value>) -> Result<K, CapsimError> {
+    let known = names::<K>();
+    let mine: Map<String, Value> = table
+        .iter()
+        .filter(|(k, _)| known.contains(k))
+        .map(|(k, v)| (k.clone(), v.clone()))
+        .collect();
+    from_value(Value::Object(mine))
+}
+
+/// Refuses the keys of `table` that belong to none of `structs` (each a list of [`names`]).
+pub fn refuse_unknown(
+    table: &Map<String, Value>,
+    structs: &[Vec<String>],
+) -> Result<(), CapsimError> {
+    let known: Vec<&str> = structs.iter().flatten().map(|s| s.as_str()).collect();
+    match table.iter().find(|(k, _)| !known.contains(&k.as_str())) {
+        Some((unknown, value)) => Err(CapsimError::refused(
+            unknown,
+            value,
+            format!(
+                "unknown field `{unknown}`, expected one of {}",
+                known.join(", ")
+            ),
+        )),
+        None => Ok(()),
+    }
+}
+
+/// Flags over a file: each key given as a flag (not absent, not a `false` switch) replaces the
+/// file's.
+pub fn layer<K: Keys>(flags: &K, file: &K) -> Result<K, CapsimError> {
+    let internal = |e: serde_json::Error| CapsimError::refused("keys", "(given)", e.to_string());
+    let Value::Object(mut merged) = serde_json::to_value(file).map_err(internal)? else {
+        return Ok(flags.clone());
+    };
+    if let Value::Object(given) = serde_json::to_value(flags).map_err(internal)? {
+        for (key, value) in given {
+            if !(value.is_null() || value == Value::Bool(false)) {
+                merged.insert(key, value);
+            }
+        }
+    }
+    from_value(Value::Object(merged))
+}
+
+/// A TOML file as a table of JSON values (its keys then taken by [`take`]); an unreadable
+/// or malformed file is refused naming `config`.
+pub fn read_toml(path: &std::path::Path) -> Result<Map<String, Value>, CapsimError> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        CapsimError::invalid(
+            "config",
+            path.display(),
+            format!(
+                "a readable UTF-8 TOML file ({})",
+                capsim_io::output::io_words(&e)
+            ),
+        )
+    })?;
+    let table: toml::Table = toml::from_str(&text).map_err(|e| {
+        CapsimError::refused("config", path.display(), e.message().replace('\n', " "))
+    })?;
+    match serde_json::to_value(table) {
+        Ok(Value::Object(map)) => Ok(map),
+        _ => Err(CapsimError::refused(
+            "config",
+            path.display(),
+            "a TOML table of keys",
+        )),
+    }
+}
+
+/// The help's words on the precedence of flags, files and defaults.
+pub const PRECEDENCE: &str = "Every flag is also a key of the --config TOML file, '_' for '-' \
+(e.g. t_max = 5 for --t-max 5); a flag overrides the file, the file the default.";
+
+#[cfg(test)]
+mod tests {
+    use super::model3d::Model3dKeys;
+    use super::run3d::Run3dKeys;
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Flags {
+        #[command(flatten)]
+        run: Run3dKeys,
+    }
+
+    fn table(text: &str) -> Map<String, Value> {
+        let t: toml::Table = toml::from_str(text).unwrap();
+        match serde_json::to_value(t).unwrap() {
+            Value::Object(m) => m,
+            _ => unreachable!(),
+        }
+    }
+
+    #[test]
+    fn a_flag_overrides_the_file_which_overrides_the_default() {
+        let flags = Flags::parse_from(["x", "--t-max", "5", "--steady"]).run;
+        let file: Run3dKeys = take(&table("t_max = 2\natol = 1e-9\nfull_turn = true")).unwrap();
+        let keys = layer(&flags, &file).unwrap();
+        assert_eq!(keys.t_max.map(|t| t.get()), Some(5.0));
+        assert_eq!(keys.atol.map(|t| t.get()), Some(1e-9));
+        assert!(keys.steady && keys.full_turn);
+        assert_eq!(keys.tol, None);
+    }
+
+    #[test]
+    fn a_file_and_a_flag_are_refused_with_the_same_words() {
+        let from_file = take::<Run3dKeys>(&table("t_max = -1"))
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            from_file,
+            "invalid t_max = -1: expected a finite number > 0"
+        );
+        let flag = Flags::try_parse_from(["x", "--t-max=-1"]).err().unwrap();
+        let why = std::error::Error::source(&flag).unwrap().to_string();
+        assert_eq!(why, "expected a finite number > 0");
+        let unknown = refuse_unknown(
+            &table("bogus = 1"),
+            &[names::<Model3dKeys>(), names::<Run3dKeys>()],
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            unknown.starts_with("invalid bogus = 1: unknown field `bogus`"),
+            "{unknown}"
+        );
+        let typed = take::<Model3dKeys>(&table("axis = [1, \"x\", 0]")).unwrap_err();
+        assert!(typed.to_string().starts_with("invalid axis[1]"), "{typed}");
+    }
+}

@@ -1,0 +1,207 @@
+//! The keys of a 3D run (`capsim run3d`'s solver flags and TOML keys, the arguments of
+//! `capsim.Problem3d.run`, `.steady` and `.fold`), resolved with the problem into a
+//! [`Plan3d`]: the transient's options, Newton's and the fold search's when asked for, the
+//! degrees of the fold's study in p, the time limit.
+
+use super::range::{Positive, Stretch};
+use crate::CapsimError;
+use capsim3d::fold::FoldOptions;
+use capsim3d::fold_study::study_degrees;
+use capsim3d::problem::Problem3d;
+use capsim3d::steady::{SteadyOptions, TRANSIENT_HANDOVER};
+use capsim3d::transient::RunOptions;
+use capsim_core::budget::Deadline;
+use clap::Args;
+use serde::{Deserialize, Serialize};
+
+/// The run's keys, each optional (the defaults those of `capsim3d`'s options).
+#[derive(Debug, Clone, Default, PartialEq, Args, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Run3dKeys {
+    /// Final time, units 1/G (default 30)
+    #[arg(long)]
+    pub t_max: Option<Positive>,
+    /// Steady when the largest normal speed |v·n| falls below this (units Gd, default 1e-5);
+    /// with --steady or --fold, Newton's tolerance on the shape's speed (default 1e-8)
+    #[arg(long)]
+    pub tol: Option<Positive>,
+    /// Also steady when D12, θ/π and the semi-axes vary less than this over --window (default 1e-5)
+    #[arg(long)]
+    pub shape_tol: Option<Positive>,
+    /// The time window of --shape-tol, units 1/G (default 2)
+    #[arg(long)]
+    pub window: Option<Positive>,
+    /// Burst when the largest principal stretch exceeds this (default 4)
+    #[arg(long)]
+    pub burst_stretch: Option<Stretch>,
+    /// Absolute local error tolerance of a time step, units d (default 1e-8)
+    #[arg(long)]
+    pub atol: Option<Positive>,
+    /// Let the volume drift with the velocity's truncation to degree p (by default the rate's
+    /// discretisation flux is removed: the volume is conserved to the time step's accuracy)
+    #[arg(long)]
+    pub no_volume_correction: bool,
+    /// Declare the shape steady only once it has held still over a whole turn of the tracer,
+    /// so that the tank-treading period is measured (shear flows: a velocity gradient with
+    /// vorticity; not with --steady)
+    #[arg(long)]
+    pub full_turn: bool,
+    /// Time limit in seconds (default 900)
+    #[arg(long)]
+    pub max_seconds: Option<Positive>,
+    /// Extensional flows: the steady shape by Newton–Krylov, from the transient's shape once
+    /// its normal speed is below 1e-2; --tol is then Newton's (the shape's speed, default 1e-8)
+    #[arg(long)]
+    pub steady: bool,
+    /// Extensional flows: follow the steady branch from --ca, in the half-length along the
+    /// stretching axis, to its fold Ω_c (implies --steady); also writes branch.csv, branch.svg
+    #[arg(long)]
+    pub fold: bool,
+    /// With --fold: the first step in the half-length, units d (default 0.1)
+    #[arg(long)]
+    pub fold_step: Option<Positive>,
+    /// With --fold: converged when Ω_c is within this of a solved steady point (default 1e-9)
+    #[arg(long)]
+    pub fold_tol: Option<Positive>,
+    /// With --fold: the fold also at these lower degrees, increasing, at least two (e.g.
+    /// 12,16 with --degree 20), the dealiasing and quadrature degrees in proportion: Ω_c's error
+    /// bar from the study in p (capsim's mesh-study rule and a quadrature check; a study that
+    /// does not converge fails; the whole study shares --max-seconds)
+    #[arg(long, value_delimiter = ',')]
+    pub fold_degrees: Option<Vec<usize>>,
+}
+
+/// A resolved 3D run: what the workflow ([`crate::workflow::run3d`]) does.
+#[derive(Debug, Clone)]
+pub struct Plan3d {
+    /// The problem.
+    pub problem: Problem3d,
+    /// The transient's options (to the hand-over speed when Newton follows).
+    pub transient: RunOptions,
+    /// Newton's, with `steady` or `fold`.
+    pub newton: Option<SteadyOptions>,
+    /// The fold search's, with `fold` (its `steady` field is `newton`).
+    pub fold: Option<FoldOptions>,
+    /// The degrees of the fold's study in p, the finest last (with `fold_degrees`).
+    pub fold_degrees: Option<Vec<usize>>,
+    /// The time limit, seconds.
+    pub max_seconds: f64,
+}
+
+fn or(value: Option<Positive>, default: f64) -> f64 {
+    value.map_or(default, |v| v.get())
+}
+
+fn needs(field: &str, value: impl std::fmt::Display, what: &str) -> CapsimError {
+    CapsimError::invalid(field, value, what.to_string())
+}
+
+impl Run3dKeys {
+    /// The transient's options; `frame_interval` the spacing of the surface frames (none when
+    /// `None`).
+    fn transient(&self, steady: bool, frame_interval: Option<f64>) -> RunOptions {
+        let d = RunOptions::default();
+        RunOptions {
+            t_max: or(self.t_max, d.t_max),
+            tol: if steady {
+                TRANSIENT_HANDOVER
+            } else {
+                or(self.tol, d.tol)
+            },
+            shape_tol: or(self.shape_tol, d.shape_tol),
+            window: or(self.window, d.window),
+            burst_stretch: self.burst_stretch.map_or(d.burst_stretch, |b| b.get()),
+            atol: or(self.atol, d.atol),
+            volume_correction: !self.no_volume_correction,
+            full_turn: self.full_turn,
+            frame_interval,
+            ..d
+        }
+    }
+
+    /// `full_turn` needs a transient in a flow with vorticity; `steady` and `fold` an
+    /// extensional flow.
+    fn check_flow(&self, problem: &Problem3d, steady: bool) -> Result<(), CapsimError> {
+        let extensional = problem.is_extensional()?;
+        let flow = problem.flow.name();
+        if self.full_turn && (extensional || steady) {
+            let why = if steady {
+                "is solved by Newton here (--steady / --fold)"
+            } else {
+                "has none"
+            };
+            return Err(needs("full_turn", "true", &format!("a transient in a flow with vorticity (the tracer turns with it): flow {flow} {why}")));
+        }
+        if steady && !extensional {
+            let field = if self.fold { "fold" } else { "steady" };
+            return Err(needs(field, "true", &format!("an extensional flow (a symmetric velocity gradient): flow {flow} has vorticity, its capsule tank-treads (run the transient)")));
+        }
+        Ok(())
+    }
+
+    /// The fold search's options, with `fold`; its keys refused without it.
+    fn fold_options(
+        &self,
+        newton: Option<SteadyOptions>,
+    ) -> Result<Option<FoldOptions>, CapsimError> {
+        match (self.fold, newton) {
+            (true, Some(steady)) => {
+                let d = FoldOptions::default();
+                Ok(Some(FoldOptions {
+                    step: or(self.fold_step, d.step),
+                    tol: or(self.fold_tol, d.tol),
+                    steady,
+                    ..d
+                }))
+            }
+            _ => match [("fold_step", self.fold_step), ("fold_tol", self.fold_tol)]
+                .into_iter()
+                .find_map(|(f, v)| v.map(|v| (f, v)))
+            {
+                Some((field, value)) => {
+                    Err(needs(field, value, "--fold too (it sets the fold search)"))
+                }
+                None => Ok(None),
+            },
+        }
+    }
+
+    /// The run of `problem` with these keys; `frame_interval` as in [`RunOptions`].
+    pub fn plan(
+        &self,
+        problem: Problem3d,
+        frame_interval: Option<f64>,
+    ) -> Result<Plan3d, CapsimError> {
+        let steady = self.fold || self.steady;
+        let max_seconds = capsim::keywords::max_seconds(self.max_seconds.map(|s| s.get()))?;
+        self.check_flow(&problem, steady)?;
+        let deadline = Deadline::after_seconds(max_seconds).interruptible();
+        let mut transient = self.transient(steady, frame_interval);
+        transient.deadline = deadline;
+        let newton = steady.then(|| SteadyOptions {
+            tol: or(self.tol, SteadyOptions::default().tol),
+            deadline,
+            ..SteadyOptions::default()
+        });
+        let fold = self.fold_options(newton)?;
+        let fold_degrees = match (&self.fold_degrees, fold.is_some()) {
+            (None, _) => None,
+            (Some(lower), false) => {
+                return Err(needs(
+                    "fold_degrees",
+                    format!("{lower:?}"),
+                    "--fold too (it adds the fold's study in p)",
+                ))
+            }
+            (Some(lower), true) => Some(study_degrees(lower, problem.resolution.degree)?),
+        };
+        Ok(Plan3d {
+            problem,
+            transient,
+            newton,
+            fold,
+            fold_degrees,
+            max_seconds,
+        })
+    }
+}

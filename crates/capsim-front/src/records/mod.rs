@@ -1,0 +1,4 @@
+//! The results as data (`Serialize`): one record per workflow, written by the command line as
+//! JSON and handed to Python as dictionaries.
+
+pub mod run3d;

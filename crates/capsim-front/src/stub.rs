@@ -1,0 +1,117 @@
+//! The Python signatures of the keys (`capsim/_capsim.pyi`), generated from the same
+//! declarations as the flags, so that an IDE shows the keywords the module accepts. The
+//! stub's test (`tests/python_stub.rs`) fails when the file in the package differs;
+//! `CAPSIM_WRITE_STUB=1 cargo test -p capsim-front --test python_stub` rewrites it.
+
+use crate::keys::model3d::Model3dKeys;
+use crate::keys::range::{
+    ClusteringStrength, Degree, FineDegree, Finite, NonNegative, Positive, Stretch, UnitInterval,
+};
+use crate::keys::run3d::Run3dKeys;
+use clap::builder::ArgAction;
+use std::any::TypeId;
+
+/// A keyword's Python type from its key's type.
+fn python_type(arg: &clap::Arg) -> &'static str {
+    if matches!(arg.get_action(), ArgAction::SetTrue) {
+        return "bool";
+    }
+    let id = arg.get_value_parser().type_id();
+    let floats = [
+        TypeId::of::<f64>(),
+        TypeId::of::<Finite>(),
+        TypeId::of::<Positive>(),
+        TypeId::of::<NonNegative>(),
+        TypeId::of::<UnitInterval>(),
+        TypeId::of::<Stretch>(),
+        TypeId::of::<ClusteringStrength>(),
+    ];
+    let ints = [
+        TypeId::of::<usize>(),
+        TypeId::of::<Degree>(),
+        TypeId::of::<FineDegree>(),
+    ];
+    let list = arg.get_value_delimiter().is_some();
+    match (
+        floats.iter().any(|t| id == *t),
+        ints.iter().any(|t| id == *t),
+        list,
+    ) {
+        (true, _, false) => "float | None",
+        (true, _, true) => "Sequence[float] | None",
+        (_, true, false) => "int | None",
+        (_, true, true) => "Sequence[int] | None",
+        _ => "str | None",
+    }
+}
+
+/// The keyword parameters of a struct of keys, one per line with its help as a comment.
+fn parameters<K: clap::Args>(indent: &str) -> String {
+    let command = K::augment_args(clap::Command::new("keys"));
+    let mut text = String::new();
+    for arg in command.get_arguments() {
+        let ty = python_type(arg);
+        let default = if ty == "bool" { "False" } else { "None" };
+        let help = arg.get_help().map(|h| h.to_string()).unwrap_or_default();
+        text.push_str(&format!(
+            "{indent}{}: {ty} = {default},  # {}\n",
+            arg.get_id(),
+            help.split_whitespace().collect::<Vec<_>>().join(" ")
+        ));
+    }
+    text
+}
+
+/// A method taking the run's keys.
+fn method(name: &str, returns: &str, doc: &str) -> String {
+    format!(
+        "    def {name}(\n        self,\n        *,\n{}    ) -> {returns}:\n        \"\"\"{doc}\"\"\"\n",
+        parameters::<Run3dKeys>("        ")
+    )
+}
+
+/// The stub of the module's 3D classes.
+pub fn python_stub() -> String {
+    let mut s = String::from(
+        "# Generated from capsim-front's key declarations (capsim_front::stub): do not edit.\n\
+         # CAPSIM_WRITE_STUB=1 cargo test -p capsim-front --test python_stub rewrites it.\n\
+         from typing import Any, Sequence\n\n\
+         def __getattr__(name: str) -> Any: ...  # the 2D classes are not in this stub yet\n\n",
+    );
+    s.push_str("class Problem3d:\n");
+    s.push_str(
+        "    \"\"\"A capsule in any linear Stokes flow, in 3D (capsim run3d's keys).\"\"\"\n",
+    );
+    s.push_str(&format!(
+        "    def __init__(\n        self,\n        *,\n{}    ) -> None: ...\n",
+        parameters::<Model3dKeys>("        ")
+    ));
+    for (name, ty, doc) in [
+        ("ca", "float", "Ω = μGd/E_s."),
+        ("ca_g", "float", "Ca_G = 3Ω."),
+        ("degree", "int", "The spherical-harmonic degree p."),
+        ("flow", "str", "The flow's name."),
+    ] {
+        s.push_str(&format!(
+            "    @property\n    def {name}(self) -> {ty}:\n        \"\"\"{doc}\"\"\"\n"
+        ));
+    }
+    s.push_str(&method("run", "Run3d", "The transient (capsim run3d)."));
+    s.push_str(&method(
+        "steady",
+        "Steady3d",
+        "The steady shape by Newton–Krylov (capsim run3d --steady).",
+    ));
+    s.push_str(&method(
+        "fold",
+        "Fold3d",
+        "The fold of the steady branch (capsim run3d --fold).",
+    ));
+    for class in ["Run3d", "Steady3d", "Fold3d", "FoldStudy3d"] {
+        s.push_str(&format!(
+            "\nclass {class}:\n    def __getattr__(self, name: str) -> Any: ...\n    \
+             def to_dict(self) -> dict[str, Any]: ...\n"
+        ));
+    }
+    s
+}

@@ -1,0 +1,4 @@
+//! The workflows: the chains of solvers a command runs, written once for the command line and
+//! Python.
+
+pub mod run3d;

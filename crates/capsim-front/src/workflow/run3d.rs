@@ -1,0 +1,140 @@
+//! The 3D run (`capsim run3d`, `capsim.Problem3d.run`, `.steady`, `.fold`): the transient from
+//! the reference shape; then, in an extensional flow when asked, Newton–Krylov from the
+//! transient's shape or the steady branch followed to its fold, and the fold's study in p.
+//! The transient ends with the final shape: Newton's solution, or the fold's best solved point
+//! observed at its own Ω.
+
+use crate::keys::run3d::Plan3d;
+use crate::CapsimError;
+use capsim3d::capsule::Capsule;
+use capsim3d::fold::{fold, FoldResult};
+use capsim3d::fold_study::{degree_study, DegreeStudy};
+use capsim3d::problem::Problem3d;
+use capsim3d::steady::{steady_state, SteadyResult};
+use capsim3d::transient::{observe_state, run, HistoryPoint, RunResult, Status};
+
+/// What a 3D run reports while it works.
+pub enum Progress3d<'a> {
+    /// An accepted step of the transient.
+    Step(&'a HistoryPoint),
+    /// A stage begins (its description).
+    Stage(&'static str),
+    /// A line of the fold's study in p.
+    Study(String),
+}
+
+/// A 3D run's results.
+pub struct Run3dOutcome {
+    /// The transient, its status, reason and final shape replaced by Newton's or the fold's
+    /// when they ran (the final shape's observation appended to the history).
+    pub run: RunResult,
+    /// Newton's solve (with `steady`, after a transient that did not fail).
+    pub newton: Option<SteadyResult>,
+    /// The fold search (with `fold`, after a transient that did not fail).
+    pub fold: Option<FoldResult>,
+    /// The fold's study in p (with `fold_degrees`).
+    pub study: Option<DegreeStudy>,
+}
+
+impl Run3dOutcome {
+    /// The fold's best solved point's Ω (with `fold`, when a point was solved).
+    pub fn best_capillary_number(&self) -> Option<f64> {
+        let found = self.fold.as_ref()?;
+        found
+            .best
+            .and_then(|b| found.branch.get(b))
+            .map(|b| b.capillary_number)
+    }
+}
+
+/// Runs the plan on its `capsule` (`plan.problem.build()`, made by the caller before it
+/// prepares its outputs); `progress` sees the transient's steps and the stages.
+pub fn run3d(
+    plan: &Plan3d,
+    capsule: &Capsule,
+    progress: &mut dyn FnMut(Progress3d),
+) -> Result<Run3dOutcome, CapsimError> {
+    let mut result = run(capsule, &plan.transient, &mut |h| {
+        progress(Progress3d::Step(h))
+    });
+    let transient_ok = result.status != Status::Failed;
+    let found = plan.fold.as_ref().filter(|_| transient_ok).map(|f| {
+        progress(Progress3d::Stage(
+            "the steady branch to its fold (Newton–Krylov at each point)",
+        ));
+        fold(capsule, &result.surface, f)
+    });
+    let newton = match (&plan.newton, &plan.fold) {
+        (Some(options), None) if transient_ok => {
+            progress(Progress3d::Stage("Newton–Krylov on the shape"));
+            Some(steady_state(capsule, &result.surface, options))
+        }
+        _ => None,
+    };
+    let study = match (&found, &plan.fold, &plan.fold_degrees) {
+        (Some(finest), Some(f), Some(degrees)) => Some(degree_study(
+            &plan.problem,
+            &result.surface,
+            f,
+            degrees,
+            finest,
+            &mut |line| progress(Progress3d::Study(line)),
+        )?),
+        _ => None,
+    };
+    if let Some(found) = &found {
+        end_at_fold(&plan.problem, &mut result, found, study.as_ref())?;
+    }
+    if let Some(solved) = &newton {
+        end_at(capsule, &mut result, &solved.surface);
+        (result.status, result.reason) = (
+            status(solved.converged),
+            format!("Newton–Krylov: {}", solved.reason),
+        );
+    }
+    Ok(Run3dOutcome {
+        run: result,
+        newton,
+        fold: found,
+        study,
+    })
+}
+
+fn status(converged: bool) -> Status {
+    if converged {
+        Status::Steady
+    } else {
+        Status::Failed
+    }
+}
+
+/// The run's last shape `surface`, observed at the end of the transient.
+fn end_at(capsule: &Capsule, result: &mut RunResult, surface: &capsim3d::surface::Surface) {
+    let t = result.history.last().map_or(0.0, |h| h.t);
+    result.history.push(observe_state(capsule, surface, t));
+    result.surface = surface.clone();
+}
+
+/// The run's end at the fold's best solved point (observed at its own Ω: the velocity, hence
+/// the normal speed, depends on it), the status the fold's and its study's.
+fn end_at_fold(
+    problem: &Problem3d,
+    result: &mut RunResult,
+    found: &FoldResult,
+    study: Option<&DegreeStudy>,
+) -> Result<(), CapsimError> {
+    if let Some(best) = found.best.and_then(|b| found.branch.get(b)) {
+        let at_best = Problem3d {
+            capillary_number: best.capillary_number,
+            ..problem.clone()
+        }
+        .build()?;
+        end_at(&at_best, result, &best.surface);
+    }
+    (result.status, result.reason) = (status(found.converged), format!("fold: {}", found.reason));
+    if let Some(study) = study.filter(|s| !s.converged()) {
+        result.status = Status::Failed;
+        result.reason = format!("fold: {}; {}", found.reason, study.verdict());
+    }
+    Ok(())
+}

@@ -1,0 +1,114 @@
+# Generated from capsim-front's key declarations (capsim_front::stub): do not edit.
+# CAPSIM_WRITE_STUB=1 cargo test -p capsim-front --test python_stub rewrites it.
+from typing import Any, Sequence
+
+def __getattr__(name: str) -> Any: ...  # the 2D classes are not in this stub yet
+
+class Problem3d:
+    """A capsule in any linear Stokes flow, in 3D (capsim run3d's keys)."""
+    def __init__(
+        self,
+        *,
+        flow: str | None = None,  # Imposed flow: shear (u = (y, 0, 0)), planar (x, −y, 0) or uniaxial (2x, −y, −z)
+        velocity_gradient: Sequence[float] | None = None,  # Any traceless velocity gradient L (u = L·x) as nine numbers, row by row, instead of --flow
+        ca: float | None = None,  # Capillary number Ω = μGd/E_s (the axisymmetric commands' --ca), in (0, 100]
+        ca_g: float | None = None,  # Capillary number of 3D papers Ca_G = μγ̇a/G_s = 3Ω (E_s = 3G_s), instead of --ca (default 0.3)
+        law: str | None = None,  # Membrane law: neo-hookean, mooney or skalak
+        psi: float | None = None,  # Mooney nonlinearity ψ' in [0, 1]
+        skalak_c: float | None = None,  # Skalak area-dilatation parameter C ≥ 0
+        shape: str | None = None,  # Reference shape: sphere or spheroid (isovolumic with the unit sphere)
+        aspect: float | None = None,  # Spheroid aspect ratio a/b in [0.1, 10]
+        axis: Sequence[float] | None = None,  # Direction of the spheroid's axis of revolution, x,y,z (default 1,0,0)
+        degree: int | None = None,  # Degree p of the spherical harmonics, 2–64 (default 12)
+        dealiasing_degree: int | None = None,  # Degree of the dealiasing grid, ≥ degree (default 2·degree)
+        quadrature_degree: int | None = None,  # Degree of the singular quadrature's turned rule, ≥ degree (default degree)
+        label_clustering: float | None = None,  # Labels clustered toward the ends of --label-axis by α in [0, 0.9] (a sphere only; 0.3 resolves uniaxial extension's tips ~5× better at p = 12–16)
+        label_axis: Sequence[float] | None = None,  # The axis of --label-clustering, x,y,z (default 1,0,0: uniaxial extension's axis)
+        label_plane_clustering: float | None = None,  # Labels also clustered toward the plane normal to --label-plane-normal by β in [0, 0.9] (a sphere only; for flattened shapes: planar extension's fold, β = 0.5 with --label-clustering 0.3 and --quadrature-degree 1.5p)
+        label_plane_normal: Sequence[float] | None = None,  # The normal of --label-plane-clustering's plane, x,y,z (default 0,1,0: planar extension's compressed axis)
+    ) -> None: ...
+    @property
+    def ca(self) -> float:
+        """Ω = μGd/E_s."""
+    @property
+    def ca_g(self) -> float:
+        """Ca_G = 3Ω."""
+    @property
+    def degree(self) -> int:
+        """The spherical-harmonic degree p."""
+    @property
+    def flow(self) -> str:
+        """The flow's name."""
+    def run(
+        self,
+        *,
+        t_max: float | None = None,  # Final time, units 1/G (default 30)
+        tol: float | None = None,  # Steady when the largest normal speed |v·n| falls below this (units Gd, default 1e-5); with --steady or --fold, Newton's tolerance on the shape's speed (default 1e-8)
+        shape_tol: float | None = None,  # Also steady when D12, θ/π and the semi-axes vary less than this over --window (default 1e-5)
+        window: float | None = None,  # The time window of --shape-tol, units 1/G (default 2)
+        burst_stretch: float | None = None,  # Burst when the largest principal stretch exceeds this (default 4)
+        atol: float | None = None,  # Absolute local error tolerance of a time step, units d (default 1e-8)
+        no_volume_correction: bool = False,  # Let the volume drift with the velocity's truncation to degree p (by default the rate's discretisation flux is removed: the volume is conserved to the time step's accuracy)
+        full_turn: bool = False,  # Declare the shape steady only once it has held still over a whole turn of the tracer, so that the tank-treading period is measured (shear flows: a velocity gradient with vorticity; not with --steady)
+        max_seconds: float | None = None,  # Time limit in seconds (default 900)
+        steady: bool = False,  # Extensional flows: the steady shape by Newton–Krylov, from the transient's shape once its normal speed is below 1e-2; --tol is then Newton's (the shape's speed, default 1e-8)
+        fold: bool = False,  # Extensional flows: follow the steady branch from --ca, in the half-length along the stretching axis, to its fold Ω_c (implies --steady); also writes branch.csv, branch.svg
+        fold_step: float | None = None,  # With --fold: the first step in the half-length, units d (default 0.1)
+        fold_tol: float | None = None,  # With --fold: converged when Ω_c is within this of a solved steady point (default 1e-9)
+        fold_degrees: Sequence[int] | None = None,  # With --fold: the fold also at these lower degrees, increasing, at least two (e.g. 12,16 with --degree 20), the dealiasing and quadrature degrees in proportion: Ω_c's error bar from the study in p (capsim's mesh-study rule and a quadrature check; a study that does not converge fails; the whole study shares --max-seconds)
+    ) -> Run3d:
+        """The transient (capsim run3d)."""
+    def steady(
+        self,
+        *,
+        t_max: float | None = None,  # Final time, units 1/G (default 30)
+        tol: float | None = None,  # Steady when the largest normal speed |v·n| falls below this (units Gd, default 1e-5); with --steady or --fold, Newton's tolerance on the shape's speed (default 1e-8)
+        shape_tol: float | None = None,  # Also steady when D12, θ/π and the semi-axes vary less than this over --window (default 1e-5)
+        window: float | None = None,  # The time window of --shape-tol, units 1/G (default 2)
+        burst_stretch: float | None = None,  # Burst when the largest principal stretch exceeds this (default 4)
+        atol: float | None = None,  # Absolute local error tolerance of a time step, units d (default 1e-8)
+        no_volume_correction: bool = False,  # Let the volume drift with the velocity's truncation to degree p (by default the rate's discretisation flux is removed: the volume is conserved to the time step's accuracy)
+        full_turn: bool = False,  # Declare the shape steady only once it has held still over a whole turn of the tracer, so that the tank-treading period is measured (shear flows: a velocity gradient with vorticity; not with --steady)
+        max_seconds: float | None = None,  # Time limit in seconds (default 900)
+        steady: bool = False,  # Extensional flows: the steady shape by Newton–Krylov, from the transient's shape once its normal speed is below 1e-2; --tol is then Newton's (the shape's speed, default 1e-8)
+        fold: bool = False,  # Extensional flows: follow the steady branch from --ca, in the half-length along the stretching axis, to its fold Ω_c (implies --steady); also writes branch.csv, branch.svg
+        fold_step: float | None = None,  # With --fold: the first step in the half-length, units d (default 0.1)
+        fold_tol: float | None = None,  # With --fold: converged when Ω_c is within this of a solved steady point (default 1e-9)
+        fold_degrees: Sequence[int] | None = None,  # With --fold: the fold also at these lower degrees, increasing, at least two (e.g. 12,16 with --degree 20), the dealiasing and quadrature degrees in proportion: Ω_c's error bar from the study in p (capsim's mesh-study rule and a quadrature check; a study that does not converge fails; the whole study shares --max-seconds)
+    ) -> Steady3d:
+        """The steady shape by Newton–Krylov (capsim run3d --steady)."""
+    def fold(
+        self,
+        *,
+        t_max: float | None = None,  # Final time, units 1/G (default 30)
+        tol: float | None = None,  # Steady when the largest normal speed |v·n| falls below this (units Gd, default 1e-5); with --steady or --fold, Newton's tolerance on the shape's speed (default 1e-8)
+        shape_tol: float | None = None,  # Also steady when D12, θ/π and the semi-axes vary less than this over --window (default 1e-5)
+        window: float | None = None,  # The time window of --shape-tol, units 1/G (default 2)
+        burst_stretch: float | None = None,  # Burst when the largest principal stretch exceeds this (default 4)
+        atol: float | None = None,  # Absolute local error tolerance of a time step, units d (default 1e-8)
+        no_volume_correction: bool = False,  # Let the volume drift with the velocity's truncation to degree p (by default the rate's discretisation flux is removed: the volume is conserved to the time step's accuracy)
+        full_turn: bool = False,  # Declare the shape steady only once it has held still over a whole turn of the tracer, so that the tank-treading period is measured (shear flows: a velocity gradient with vorticity; not with --steady)
+        max_seconds: float | None = None,  # Time limit in seconds (default 900)
+        steady: bool = False,  # Extensional flows: the steady shape by Newton–Krylov, from the transient's shape once its normal speed is below 1e-2; --tol is then Newton's (the shape's speed, default 1e-8)
+        fold: bool = False,  # Extensional flows: follow the steady branch from --ca, in the half-length along the stretching axis, to its fold Ω_c (implies --steady); also writes branch.csv, branch.svg
+        fold_step: float | None = None,  # With --fold: the first step in the half-length, units d (default 0.1)
+        fold_tol: float | None = None,  # With --fold: converged when Ω_c is within this of a solved steady point (default 1e-9)
+        fold_degrees: Sequence[int] | None = None,  # With --fold: the fold also at these lower degrees, increasing, at least two (e.g. 12,16 with --degree 20), the dealiasing and quadrature degrees in proportion: Ω_c's error bar from the study in p (capsim's mesh-study rule and a quadrature check; a study that does not converge fails; the whole study shares --max-seconds)
+    ) -> Fold3d:
+        """The fold of the steady branch (capsim run3d --fold)."""
+
+class Run3d:
+    def __getattr__(self, name: str) -> Any: ...
+    def to_dict(self) -> dict[str, Any]: ...
+
+class Steady3d:
+    def __getattr__(self, name: str) -> Any: ...
+    def to_dict(self) -> dict[str, Any]: ...
+
+class Fold3d:
+    def __getattr__(self, name: str) -> Any: ...
+    def to_dict(self) -> dict[str, Any]: ...
+
+class FoldStudy3d:
+    def __getattr__(self, name: str) -> Any: ...
+    def to_dict(self) -> dict[str, Any]: ...
