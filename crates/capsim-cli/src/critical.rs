@@ -8,12 +8,14 @@ use super::run::{progress_bar, solver_settings};
 use super::sweep::{problem_at, problem_record};
 use super::InputError;
 use anyhow::Result;
+use capsim::problem::ProblemSpec;
 use capsim::solve::bounds::TransientBounds;
 use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::ContinuationOptions;
 use capsim::solve::critical::{critical_study, mesh_study_nodes, CriticalStudy, CRITICAL_NODES};
 use capsim::solve::fold::{Fold, BRACKET_TOLERANCE};
 use capsim::solve::transient::TransientOptions;
+use capsim::CapsimError;
 use serde::Serialize;
 use std::time::Instant;
 
@@ -81,8 +83,16 @@ fn fold_records<T>(study: &CriticalStudy, property: impl Fn(&Fold) -> T) -> Vec<
         .collect()
 }
 
-/// `capsim critical`.
-pub fn critical(args: &CriticalArgs) -> Result<u8> {
+/// What the flags over the file resolve to.
+struct CriticalPlan {
+    spec: ProblemSpec,
+    nodes: Vec<usize>,
+    opts: ContinuationOptions,
+    bounds: Option<f64>,
+    max_seconds: f64,
+}
+
+fn plan(args: &CriticalArgs) -> Result<CriticalPlan> {
     let file = read_config(&args.model.config)?;
     args.model.refuse_ca(
         &file,
@@ -104,24 +114,163 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
         Some(n) => mesh_study_nodes(n).map_err(InputError::from)?,
         None => CRITICAL_NODES.to_vec(),
     };
-    if let Some(step) = bounds {
-        if !BOUNDS_RANGE.contains(&step) {
-            return Err(InputError(format!(
-                "invalid bounds = {step}: expected a spacing in Ω in [1e-4, 0.1]"
-            ))
-            .into());
-        }
+    if let Some(step) = bounds.filter(|s| !BOUNDS_RANGE.contains(s)) {
+        return Err(InputError(format!(
+            "invalid bounds = {step}: expected a spacing in Ω in [1e-4, 0.1]"
+        ))
+        .into());
     }
     let max_seconds = args.model.max_seconds(&file)?;
-    let deadline = Deadline::after_seconds(max_seconds);
-    let start = Instant::now();
     // The study reports folds, not the stability of the branch points.
     let opts = ContinuationOptions {
         stability: false,
-        ..ContinuationOptions::bounded(ca_max.unwrap_or(0.5), deadline)
+        ..ContinuationOptions::bounded(ca_max.unwrap_or(0.5), Deadline::after_seconds(max_seconds))
     };
+    Ok(CriticalPlan {
+        spec,
+        nodes,
+        opts,
+        bounds,
+        max_seconds,
+    })
+}
+
+/// A failed study (a budget, or no branch at all) is a result too: status 4.
+fn failed(args: &CriticalArgs, plan: &CriticalPlan, e: &CapsimError) -> Result<u8> {
+    if args.json {
+        let failed = serde_json::json!({
+            "status": "failed",
+            "reason": e.to_string(),
+            "nodes": plan.nodes,
+            "problem": problem_record(&plan.spec),
+            "solver": solver_settings(&plan.opts, plan.max_seconds),
+            "provenance": Provenance::current(),
+        });
+        out!("{}", String::from_utf8(json_text(&failed)?)?);
+    } else {
+        outln!("capsim critical: failed ({e})");
+    }
+    Ok(4)
+}
+
+impl CriticalReport {
+    /// The report of a study made by `plan` (its note, bounds and wall time still to come).
+    fn of(study: &CriticalStudy, plan: &CriticalPlan) -> Self {
+        let (spec, nodes) = (&plan.spec, &plan.nodes);
+        let fold = study.finest_fold();
+        let estimate = study.estimate.as_ref();
+        CriticalReport {
+            ca_critical: estimate.map(|e| e.value),
+            ca_critical_error: estimate.map(|e| e.error),
+            ca_critical_richardson: estimate.map(|e| e.richardson),
+            converged: estimate.is_some_and(|e| e.converged),
+            converged_at_floor: estimate.is_some_and(|e| e.converged && e.at_floor),
+            deformation_at_critical: fold.map(|f| f.deformation),
+            max_stretch_at_critical: fold.map(|f| f.max_stretch),
+            equator_tension_at_critical: fold
+                .filter(|_| !spec.law.is_fluid())
+                .map(|f| f.equator_tension),
+            nodes: nodes.clone(),
+            ca_critical_by_nodes: study.folds(),
+            fold_gap_by_nodes: fold_records(study, |f| f.ca_gap),
+            fold_converged_by_nodes: fold_records(study, |f| f.refined),
+            fold_residual_by_nodes: fold_records(study, |f| f.residual)
+                .into_iter()
+                .map(Option::flatten)
+                .collect(),
+            fold_failure_by_nodes: fold_records(study, |f| f.failure.clone()),
+            deformation_at_critical_by_nodes: fold_records(study, |f| f.deformation),
+            deformation_at_critical_error: study.deformation.as_ref().map(|e| e.error),
+            fold_mode_by_nodes: fold_records(study, |f| f.mode)
+                .into_iter()
+                .map(Option::flatten)
+                .collect(),
+            same_fold_disagreement: study.disagreement.clone(),
+            orders_observed: estimate.and_then(|e| e.order).into_iter().collect(),
+            ca_max_reached: None,
+            transient_bounds: None,
+            note: String::new(),
+            wall_seconds: 0.0,
+            problem: problem_record(&spec.clone().with_nodes(*nodes.last().unwrap_or(&0))),
+            solver: solver_settings(&plan.opts, plan.max_seconds),
+            provenance: Provenance::current(),
+        }
+    }
+
+    /// The note: how Ω_c and its error bar were found, or why they are not reliable.
+    fn annotate(&mut self, study: &CriticalStudy, plan: &CriticalPlan) {
+        let unreliable = "Ω_c is the finest value, its error bar is not reliable";
+        self.note = match study.estimate.as_ref() {
+            Some(e) if e.converged => format!(
+                "fold of the steady branch (pseudo-arclength continuation, the maximum of Ω over \
+                 the pole position a by Brent's method to a bracket of {BRACKET_TOLERANCE:e}·a, \
+                 then Newton on the extended system of the fold from there, residual in \
+                 fold_residual_by_nodes); {}",
+                if e.at_floor {
+                    "the resolutions agree within the accuracy floor: error bar = the larger of \
+                     the changes and the floor (1e-8 relative)"
+                } else {
+                    "error bar = the larger of the last change and the distance to the \
+                     Richardson estimate"
+                }
+            ),
+            Some(_) if study.disagreement.is_some() => format!(
+                "NOT CONVERGED: {}; {unreliable}",
+                study.disagreement.as_deref().unwrap_or_default()
+            ),
+            Some(_) if self.fold_converged_by_nodes.contains(&Some(false)) => {
+                let failures: Vec<String> = self
+                    .fold_failure_by_nodes
+                    .iter()
+                    .zip(&plan.nodes)
+                    .filter_map(|(f, n)| {
+                        f.as_ref()
+                            .filter(|f| !f.is_empty())
+                            .map(|f| format!("N = {n}: {f}"))
+                    })
+                    .collect();
+                format!(
+                    "NOT CONVERGED: the fold did not converge at some resolution ({}); \
+                     {unreliable}",
+                    failures.join("; ")
+                )
+            }
+            Some(_) => format!(
+                "NOT CONVERGED: the changes between resolutions do not shrink; {unreliable}"
+            ),
+            None => {
+                let finest = study.branches.last().expect("three branches");
+                self.ca_max_reached = finest.points.iter().map(|p| p.ca).reduce(f64::max);
+                format!(
+                    "no fold found up to ca_max = {} at every resolution ({})",
+                    plan.opts.ca_max, finest.end
+                )
+            }
+        };
+    }
+
+    /// The paper-style transient bounds at the finest resolution, spaced `step` in Ω.
+    fn bound(&mut self, plan: &CriticalPlan, step: f64) -> Result<()> {
+        let guess = self.ca_critical.unwrap_or(plan.opts.ca_max);
+        let finest_n = plan.nodes[plan.nodes.len() - 1];
+        let problem = problem_at(&plan.spec.clone().with_nodes(finest_n), guess)?;
+        let transient = TransientOptions {
+            deadline: plan.opts.newton.deadline,
+            ..Default::default()
+        };
+        let bounds = TransientBounds::new(&problem, 0.0, step, guess, &transient)?;
+        let strict = bounds.strict();
+        self.transient_bounds = strict.lower.zip(strict.upper).map(|(lo, hi)| [lo, hi]);
+        Ok(())
+    }
+}
+
+/// `capsim critical`.
+pub fn critical(args: &CriticalArgs) -> Result<u8> {
+    let plan = plan(args)?;
+    let start = Instant::now();
     let pb = progress_bar(args.json);
-    let study = critical_study(&spec, &nodes, &opts, &mut |n, p| {
+    let study = critical_study(&plan.spec, &plan.nodes, &plan.opts, &mut |n, p| {
         pb.set_message(format!(
             "N = {n}: Ω = {:.5}, D = {:.4}",
             p.ca, p.deformation
@@ -130,190 +279,94 @@ pub fn critical(args: &CriticalArgs) -> Result<u8> {
     let study = match study {
         Ok(study) => study,
         Err(e) => {
-            // A failed study (a budget, or no branch at all) is a result too: status 4.
             pb.finish_and_clear();
-            if args.json {
-                let failed = serde_json::json!({
-                    "status": "failed",
-                    "reason": e.to_string(),
-                    "nodes": nodes,
-                    "problem": problem_record(&spec),
-                    "solver": solver_settings(&opts, max_seconds),
-                    "provenance": Provenance::current(),
-                });
-                out!("{}", String::from_utf8(json_text(&failed)?)?);
-            } else {
-                outln!("capsim critical: failed ({e})");
-            }
-            return Ok(4);
+            return failed(args, &plan, &e);
         }
     };
-    let folds = study.folds();
-    let finest = study.branches.last().expect("three branches");
-    let fold = study.finest_fold();
-    let estimate = study.estimate.as_ref();
-    let mut report = CriticalReport {
-        ca_critical: estimate.map(|e| e.value),
-        ca_critical_error: estimate.map(|e| e.error),
-        ca_critical_richardson: estimate.map(|e| e.richardson),
-        converged: estimate.is_some_and(|e| e.converged),
-        converged_at_floor: estimate.is_some_and(|e| e.converged && e.at_floor),
-        deformation_at_critical: fold.map(|f| f.deformation),
-        max_stretch_at_critical: fold.map(|f| f.max_stretch),
-        equator_tension_at_critical: fold
-            .filter(|_| !spec.law.is_fluid())
-            .map(|f| f.equator_tension),
-        nodes: nodes.clone(),
-        ca_critical_by_nodes: folds.clone(),
-        fold_gap_by_nodes: fold_records(&study, |f| f.ca_gap),
-        fold_converged_by_nodes: fold_records(&study, |f| f.refined),
-        fold_residual_by_nodes: fold_records(&study, |f| f.residual)
-            .into_iter()
-            .map(Option::flatten)
-            .collect(),
-        fold_failure_by_nodes: fold_records(&study, |f| f.failure.clone()),
-        deformation_at_critical_by_nodes: fold_records(&study, |f| f.deformation),
-        deformation_at_critical_error: study.deformation.as_ref().map(|e| e.error),
-        fold_mode_by_nodes: fold_records(&study, |f| f.mode)
-            .into_iter()
-            .map(Option::flatten)
-            .collect(),
-        same_fold_disagreement: study.disagreement.clone(),
-        orders_observed: estimate.and_then(|e| e.order).into_iter().collect(),
-        ca_max_reached: None,
-        transient_bounds: None,
-        note: String::new(),
-        wall_seconds: 0.0,
-        problem: problem_record(&spec.clone().with_nodes(*nodes.last().unwrap_or(&0))),
-        solver: solver_settings(&opts, max_seconds),
-        provenance: Provenance::current(),
-    };
-    report.note = match estimate {
-        Some(e) if e.converged => format!(
-            "fold of the steady branch (pseudo-arclength continuation, the maximum of Ω over the \
-             pole position a by Brent's method to a bracket of {BRACKET_TOLERANCE:e}·a, then \
-             Newton on the extended system of the fold from there, residual in \
-             fold_residual_by_nodes); {}",
-            if e.at_floor {
-                "the resolutions agree within the accuracy floor: error bar = the larger of the \
-                 changes and the floor (1e-8 relative)"
-            } else {
-                "error bar = the larger of the last change and the distance to the Richardson \
-                 estimate"
-            }
-        ),
-        Some(_) if study.disagreement.is_some() => format!(
-            "NOT CONVERGED: {}; Ω_c is the finest value, its error bar is not reliable",
-            study.disagreement.as_deref().unwrap_or_default()
-        ),
-        Some(_) if report.fold_converged_by_nodes.contains(&Some(false)) => {
-            format!(
-                "NOT CONVERGED: the fold did not converge at some resolution ({}); Ω_c is the \
-                 finest value, its error bar is not reliable",
-                report
-                    .fold_failure_by_nodes
-                    .iter()
-                    .zip(&nodes)
-                    .filter_map(|(f, n)| f
-                        .as_ref()
-                        .filter(|f| !f.is_empty())
-                        .map(|f| format!("N = {n}: {f}")))
-                    .collect::<Vec<_>>()
-                    .join("; ")
-            )
-        }
-        Some(_) => "NOT CONVERGED: the changes between resolutions do not shrink; Ω_c is the \
-                    finest value, its error bar is not reliable"
-            .into(),
-        None => {
-            report.ca_max_reached = finest.points.iter().map(|p| p.ca).reduce(f64::max);
-            format!(
-                "no fold found up to ca_max = {} at every resolution ({})",
-                opts.ca_max, finest.end
-            )
-        }
-    };
-    if let Some(step) = bounds {
+    let mut report = CriticalReport::of(&study, &plan);
+    report.annotate(&study, &plan);
+    if let Some(step) = plan.bounds {
         pb.set_message("transient bounds");
-        let guess = report.ca_critical.unwrap_or(opts.ca_max);
-        let finest_n = nodes[nodes.len() - 1];
-        let problem = problem_at(&spec.clone().with_nodes(finest_n), guess)?;
-        let transient = TransientOptions {
-            deadline,
-            ..Default::default()
-        };
-        let bounds = TransientBounds::new(&problem, 0.0, step, guess, &transient)?;
-        let strict = bounds.strict();
-        report.transient_bounds = strict.lower.zip(strict.upper).map(|(lo, hi)| [lo, hi]);
+        report.bound(&plan, step)?;
     }
     pb.finish_and_clear();
     report.wall_seconds = start.elapsed().as_secs_f64();
     if args.json {
         out!("{}", String::from_utf8(json_text(&report)?)?);
     } else {
-        outln!(
-            "capsim critical: {} {} (A/B = {:.3}), N = {:?}",
-            spec.law.name(),
-            spec.shape.kind.name(),
-            spec.shape.aspect(),
-            nodes
-        );
-        match report.ca_critical {
-            Some(c) => {
-                let by_n: Vec<String> = nodes
-                    .iter()
-                    .zip(&folds)
-                    .map(|(n, f)| match f {
-                        Some(v) => format!("N = {n}: {v:.9}"),
-                        None => format!("N = {n}: no fold"),
-                    })
-                    .collect();
-                let verdict = if report.converged {
-                    ""
-                } else {
-                    " NOT CONVERGED"
-                };
-                outln!(
-                    "  Ω_c              {c:.7} ± {:.1e}{verdict}  ({})",
-                    report.ca_critical_error.unwrap_or(f64::NAN),
-                    by_n.join(", ")
-                );
-                match report.orders_observed.first() {
-                    _ if report.converged_at_floor => outln!(
-                        "  Richardson       — (the resolutions agree within the accuracy floor)"
-                    ),
-                    Some(p) => outln!(
-                        "  Richardson       {:.7} (observed order {p:.2})",
-                        report.ca_critical_richardson.unwrap_or(f64::NAN)
-                    ),
-                    None => outln!("  Richardson       — (no order observed: equal values)"),
-                }
-                outln!(
-                    "  D at Ω_c         {:.6}",
-                    report.deformation_at_critical.unwrap_or(f64::NAN)
-                );
-                let stretch = if spec.law.is_fluid() {
-                    "a/A at Ω_c     "
-                } else {
-                    "max λ_s at Ω_c "
-                };
-                outln!(
-                    "  {stretch}  {:.6}",
-                    report.max_stretch_at_critical.unwrap_or(f64::NAN)
-                );
-                if let Some(t) = report.equator_tension_at_critical {
-                    outln!("  σ_ss(eq) at Ω_c  {t:.6}");
-                }
-                if !report.converged {
-                    outln!("  {}", report.note);
-                }
-            }
-            None => outln!("  {}", report.note),
-        }
-        if let Some([lo, hi]) = report.transient_bounds {
-            outln!("  transient bounds {lo:.4} < Ω_c < {hi:.4}");
-        }
-        outln!("  wall time        {:.2} s", report.wall_seconds);
+        print_report(&report, &plan);
     }
     Ok(exit_status(report.converged, report.ca_critical.is_some()))
+}
+
+/// The report on the terminal.
+fn print_report(report: &CriticalReport, plan: &CriticalPlan) {
+    let spec = &plan.spec;
+    outln!(
+        "capsim critical: {} {} (A/B = {:.3}), N = {:?}",
+        spec.law.name(),
+        spec.shape.kind.name(),
+        spec.shape.aspect(),
+        plan.nodes
+    );
+    match report.ca_critical {
+        Some(c) => print_fold(report, plan, c),
+        None => outln!("  {}", report.note),
+    }
+    if let Some([lo, hi]) = report.transient_bounds {
+        outln!("  transient bounds {lo:.4} < Ω_c < {hi:.4}");
+    }
+    outln!("  wall time        {:.2} s", report.wall_seconds);
+}
+
+/// The fold's lines of the report: Ω_c by resolution, Richardson, the fold's shape.
+fn print_fold(report: &CriticalReport, plan: &CriticalPlan, c: f64) {
+    let by_n: Vec<String> = plan
+        .nodes
+        .iter()
+        .zip(&report.ca_critical_by_nodes)
+        .map(|(n, f)| match f {
+            Some(v) => format!("N = {n}: {v:.9}"),
+            None => format!("N = {n}: no fold"),
+        })
+        .collect();
+    let verdict = if report.converged {
+        ""
+    } else {
+        " NOT CONVERGED"
+    };
+    outln!(
+        "  Ω_c              {c:.7} ± {:.1e}{verdict}  ({})",
+        report.ca_critical_error.unwrap_or(f64::NAN),
+        by_n.join(", ")
+    );
+    match report.orders_observed.first() {
+        _ if report.converged_at_floor => {
+            outln!("  Richardson       — (the resolutions agree within the accuracy floor)")
+        }
+        Some(p) => outln!(
+            "  Richardson       {:.7} (observed order {p:.2})",
+            report.ca_critical_richardson.unwrap_or(f64::NAN)
+        ),
+        None => outln!("  Richardson       — (no order observed: equal values)"),
+    }
+    outln!(
+        "  D at Ω_c         {:.6}",
+        report.deformation_at_critical.unwrap_or(f64::NAN)
+    );
+    let stretch = if plan.spec.law.is_fluid() {
+        "a/A at Ω_c     "
+    } else {
+        "max λ_s at Ω_c "
+    };
+    outln!(
+        "  {stretch}  {:.6}",
+        report.max_stretch_at_critical.unwrap_or(f64::NAN)
+    );
+    if let Some(t) = report.equator_tension_at_critical {
+        outln!("  σ_ss(eq) at Ω_c  {t:.6}");
+    }
+    if !report.converged {
+        outln!("  {}", report.note);
+    }
 }
