@@ -1,12 +1,16 @@
 //! Flags and the TOML configuration file (same keys; flags override the file).
 
 use super::InputError;
-use capsim::keywords::ProblemKeywords;
-use capsim::problem::ProblemSpec;
-use capsim::solve::transient::TransientOptions;
+use capsim_front::keys::range::{Folder, Positive};
+use capsim_front::keys::transient2d::Transient2dKeys;
+use capsim_front::keys::{self, model2d::Model2dKeys};
 use clap::{Args, Parser, Subcommand};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
+use serde_json::{Map, Value};
 use std::path::PathBuf;
+
+/// A configuration file's keys.
+pub type Table = Map<String, Value>;
 
 /// Axisymmetric boundary-integral solver for capsules and drops in elongational Stokes flow.
 #[derive(Debug, Parser)]
@@ -67,94 +71,80 @@ fn non_negative(s: &str) -> Result<f64, String> {
     }
 }
 
-fn unit_interval(s: &str) -> Result<f64, String> {
-    match s.parse::<f64>() {
-        Ok(v) if (0.0..=1.0).contains(&v) => Ok(v),
-        _ => Err("expected a number in [0, 1]".into()),
-    }
-}
-
-fn node_count(s: &str) -> Result<usize, String> {
-    use capsim::problem::{MAX_NODES, MIN_NODES};
-    match s.trim().parse::<usize>() {
-        Ok(n) if (MIN_NODES..=MAX_NODES).contains(&n) => Ok(n),
-        _ => Err(format!("expected an integer in [{MIN_NODES}, {MAX_NODES}]")),
-    }
-}
-
-fn semi_axes(s: &str) -> Result<[f64; 2], String> {
-    let v: Vec<&str> = s.split(',').collect();
-    let msg = || "expected A,B with two finite numbers > 0".to_string();
-    if v.len() != 2 {
-        return Err(msg());
-    }
-    let a = positive(v[0].trim()).map_err(|_| msg())?;
-    let b = positive(v[1].trim()).map_err(|_| msg())?;
-    Ok([a, b])
-}
-
-/// Model and numerics shared by the commands that solve.
+/// Model and numerics shared by the commands that solve: the problem's keys
+/// (`capsim_front::keys::model2d`) and the configuration file.
 #[derive(Debug, Args, Clone, Default)]
 pub struct ModelArgs {
-    /// Reference shape: sphere, spheroid, slug or disk.
-    #[arg(long)]
-    pub shape: Option<String>,
-    /// Aspect ratio A/B of the isovolumic reference shape (V = 4π/3).
-    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
-    pub aspect: Option<f64>,
-    /// Explicit reference semi-axes A,B (instead of --aspect).
-    #[arg(long, value_parser = semi_axes, allow_hyphen_values = true)]
-    pub semi_axes: Option<[f64; 2]>,
-    /// Membrane law: mooney, neo-hookean, skalak or drop.
-    #[arg(long)]
-    pub law: Option<String>,
-    /// Mooney nonlinearity ψ' in [0, 1] (0 = neo-Hookean).
-    #[arg(long, value_parser = unit_interval, allow_hyphen_values = true)]
-    pub psi: Option<f64>,
-    /// Skalak area-dilatation parameter C ≥ 0.
-    #[arg(long, value_parser = non_negative, allow_hyphen_values = true)]
-    pub skalak_c: Option<f64>,
-    /// Capillary number Ω = μGd/E_s (for a drop μGd/γ), > 0; for `sweep` a list
-    /// `0.01,0.02` or a range `start:stop:step`.
-    #[arg(long, allow_hyphen_values = true)]
-    pub ca: Option<String>,
-    /// Viscosity ratio λ (inner over outer) in [0, 1e4]; a capsule's steady shapes do not depend
-    /// on it, its transient and stability do, and a drop's everything.
-    #[arg(long, value_parser = non_negative, allow_hyphen_values = true)]
-    pub lambda: Option<f64>,
-    /// Material points on the quarter meridian, equator to pole (4–1024).
-    #[arg(long, value_parser = node_count, allow_hyphen_values = true)]
-    pub nodes: Option<usize>,
-    /// Time limit of the computation in seconds (default 900): past it the run or solve stops
-    /// with status failed and says so.
-    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
-    pub max_seconds: Option<f64>,
-    /// Use the tangential load as printed in the paper's (3.10a), q_s/λ_s² (a misprint; only
-    /// to show its effect).
-    #[arg(long)]
-    pub paper_qs_factor: bool,
+    #[command(flatten)]
+    pub keys: Model2dKeys,
     /// Configuration file (TOML, same keys as the flags with '_' for '-').
     #[arg(long)]
     pub config: Option<PathBuf>,
 }
 
+/// The output folder (a flag and a key of the file).
+#[derive(Debug, Args, Clone, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct OutKey {
+    /// Output directory.
+    #[arg(long)]
+    pub out: Option<Folder>,
+}
+
+impl OutKey {
+    /// The output directory, `default` when not given.
+    pub fn dir(&self, default: &str) -> Result<PathBuf, InputError> {
+        Ok(self
+            .out
+            .as_ref()
+            .map_or_else(|| default.into(), |o| o.path().to_path_buf()))
+    }
+}
+
+/// The largest Ω of a continuation (sweep --continuation, critical).
+#[derive(Debug, Args, Clone, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CaMaxKey {
+    /// Largest Ω searched by continuation or for a fold, in (0.002, 1e3].
+    #[arg(long, allow_hyphen_values = true)]
+    pub ca_max: Option<Positive>,
+}
+
+impl CaMaxKey {
+    /// The value, checked ([`capsim::keywords::ca_max`]).
+    pub fn get(&self) -> Result<Option<f64>, InputError> {
+        Ok(capsim::keywords::ca_max(self.ca_max.map(|c| c.get()))?)
+    }
+}
+
+/// `sweep --continuation`.
+#[derive(Debug, Args, Clone, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ContinuationKey {
+    /// Trace the whole branch by pseudo-arclength continuation instead of a list.
+    #[arg(long)]
+    pub continuation: bool,
+}
+
+/// `critical --bounds`.
+#[derive(Debug, Args, Clone, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BoundsKey {
+    /// Also bracket Ω_c by transient runs at this spacing in Ω (the paper's procedure).
+    #[arg(long, allow_hyphen_values = true)]
+    pub bounds: Option<Positive>,
+}
+
 /// `capsim run` flags.
 #[derive(Debug, Args)]
+#[command(after_help = capsim_front::keys::PRECEDENCE)]
 pub struct RunArgs {
     #[command(flatten)]
     pub model: ModelArgs,
-    /// Final time, in units of 1/G.
-    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
-    pub t_max: Option<f64>,
-    /// Steady when the max surface speed (units Gd) falls below this.
-    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
-    pub tol: Option<f64>,
-    /// Burst when max λ_s (capsule) or a/A (drop) exceeds this.
-    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
-    pub burst_stretch: Option<f64>,
-    /// Output directory.
-    #[arg(long)]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub transient: Transient2dKeys,
+    #[command(flatten)]
+    pub out: OutKey,
     /// Print the summary as JSON on stdout (and no progress bar).
     #[arg(long)]
     pub json: bool,
@@ -166,23 +156,18 @@ pub struct RunArgs {
     /// (surface.pvd and surface/frame_NNNN.vtp), units 1/G (default 0.1).
     #[arg(long, value_parser = positive, allow_hyphen_values = true)]
     pub vtk_every: Option<f64>,
-    /// run: the spectral filter of the positions, auto (from N = 64 on), off, or a cut in
-    /// (0, 1) (the fraction of the modes kept whole).
-    #[arg(long)]
-    pub spectral_filter: Option<String>,
 }
 
 /// `capsim sweep` flags.
 #[derive(Debug, Args)]
+#[command(after_help = capsim_front::keys::PRECEDENCE)]
 pub struct SweepArgs {
     #[command(flatten)]
     pub model: ModelArgs,
-    /// Trace the whole branch by pseudo-arclength continuation instead of a list.
-    #[arg(long)]
-    pub continuation: bool,
-    /// Largest Ω searched by continuation.
-    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
-    pub ca_max: Option<f64>,
+    #[command(flatten)]
+    pub continuation: ContinuationKey,
+    #[command(flatten)]
+    pub ca_max: CaMaxKey,
     /// Keep the points already in the output's sweep.csv and compute only the missing ones.
     #[arg(long)]
     pub resume: bool,
@@ -190,9 +175,8 @@ pub struct SweepArgs {
     /// array: the shards write into the same --out, then `capsim merge` writes the sweep.
     #[arg(long, value_name = "K/N")]
     pub shard: Option<String>,
-    /// Output directory (default out/sweep).
-    #[arg(long)]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub out: OutKey,
     /// Also write each steady surface for ParaView: points/ca_Ω.vtp (a list), or
     /// branch/point_NNNN.vtp listed by branch.pvd (--continuation).
     #[arg(long)]
@@ -204,6 +188,7 @@ pub struct SweepArgs {
 
 /// `capsim fit` flags.
 #[derive(Debug, Args)]
+#[command(after_help = capsim_front::keys::PRECEDENCE)]
 pub struct FitArgs {
     #[command(flatten)]
     pub model: ModelArgs,
@@ -223,9 +208,8 @@ pub struct FitArgs {
     /// Also fit the Skalak parameter C in [0, 10] (law skalak; skalak_c not given).
     #[arg(long)]
     pub fit_c: bool,
-    /// Output directory (default out/fit).
-    #[arg(long)]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub out: OutKey,
     /// Print the result as JSON on stdout.
     #[arg(long)]
     pub json: bool,
@@ -244,15 +228,14 @@ pub struct MergeArgs {
 
 /// `capsim critical` flags.
 #[derive(Debug, Args)]
+#[command(after_help = capsim_front::keys::PRECEDENCE)]
 pub struct CriticalArgs {
     #[command(flatten)]
     pub model: ModelArgs,
-    /// Largest Ω searched for a fold.
-    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
-    pub ca_max: Option<f64>,
-    /// Also bracket Ω_c by transient runs at this spacing in Ω (the paper's procedure).
-    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
-    pub bounds: Option<f64>,
+    #[command(flatten)]
+    pub ca_max: CaMaxKey,
+    #[command(flatten)]
+    pub bounds: BoundsKey,
     /// Print the result as JSON on stdout.
     #[arg(long)]
     pub json: bool,
@@ -293,242 +276,26 @@ pub struct ValidateArgs {
     pub json: bool,
 }
 
-/// The configuration file: every key optional, unknown keys rejected.
-#[derive(Debug, Deserialize, Default, Clone)]
-#[serde(deny_unknown_fields)]
-pub struct FileConfig {
-    pub shape: Option<String>,
-    pub aspect: Option<f64>,
-    pub semi_axes: Option<[f64; 2]>,
-    pub law: Option<String>,
-    pub psi: Option<f64>,
-    pub skalak_c: Option<f64>,
-    pub ca: Option<CaValue>,
-    pub lambda: Option<f64>,
-    pub nodes: Option<usize>,
-    pub max_seconds: Option<f64>,
-    pub t_max: Option<f64>,
-    pub tol: Option<f64>,
-    pub burst_stretch: Option<f64>,
-    pub out: Option<PathBuf>,
-    pub paper_qs_factor: Option<bool>,
-    /// Largest Ω of a continuation (sweep --continuation, critical).
-    pub ca_max: Option<f64>,
-    /// Spacing of the transient bounds (critical).
-    pub bounds: Option<f64>,
-    /// Trace the branch by continuation (sweep).
-    pub continuation: Option<bool>,
-    /// The transient's spectral filter (run): auto, off or a cut.
-    pub spectral_filter: Option<String>,
-}
+pub use capsim::keywords::DEFAULT_NODES;
 
-/// The `ca` key of the configuration file: a number (run, steady), or for sweep also a list
-/// of numbers or a range text `"start:stop:step"`.
-#[derive(Debug, Deserialize, Clone, PartialEq)]
-#[serde(untagged)]
-pub enum CaValue {
-    /// One capillary number.
-    Number(f64),
-    /// A list of capillary numbers (sweep).
-    List(Vec<f64>),
-    /// A list or range as text, as the flag takes it (sweep).
-    Text(String),
-}
-
-impl CaValue {
-    /// The value as the flag would have spelled it.
-    pub fn as_flag_text(&self) -> String {
-        match self {
-            CaValue::Number(v) => format!("{v}"),
-            CaValue::List(v) => v
-                .iter()
-                .map(|x| format!("{x}"))
-                .collect::<Vec<_>>()
-                .join(","),
-            CaValue::Text(t) => t.clone(),
-        }
-    }
-}
-
-pub use capsim::keywords::{DEFAULT_CA, DEFAULT_NODES};
-
-/// Refuses the transient's settings (`tol`, `t_max`, `burst_stretch`) in a command that does
-/// not use them, whether given as flags (`flags`, in that order) or in the file: a setting is
-/// used or refused, never recorded unused.
-pub fn refuse_run_settings(
-    command: &str,
-    flags: [Option<f64>; 3],
-    file: &FileConfig,
-) -> Result<(), InputError> {
-    let given = [
-        ("tol", flags[0].or(file.tol)),
-        ("t_max", flags[1].or(file.t_max)),
-        ("burst_stretch", flags[2].or(file.burst_stretch)),
-    ];
-    match given.iter().find_map(|(f, v)| v.map(|v| (f, v))) {
-        Some((field, v)) => Err(InputError(format!(
-            "invalid {field} = {v:e}: {command} takes no {field} (a setting of run's transient)"
-        ))),
-        None => Ok(()),
-    }
-}
-
-/// Refuses the file's keys of other commands (`ca_max`, `bounds`, `continuation`) that
-/// `command` does not take; `takes` lists those it does.
-pub fn refuse_other_keys(
-    command: &str,
-    file: &FileConfig,
-    takes: &[&str],
-) -> Result<(), InputError> {
-    let given = [
-        ("ca_max", file.ca_max.map(|v| format!("{v:?}"))),
-        ("bounds", file.bounds.map(|v| format!("{v:?}"))),
-        ("continuation", file.continuation.map(|v| v.to_string())),
-        ("spectral_filter", file.spectral_filter.clone()),
-    ];
-    for (key, value) in given {
-        if let (Some(v), false) = (value, takes.contains(&key)) {
-            return Err(InputError(format!(
-                "invalid {key} = {v} in the config file: {command} takes no {key}"
-            )));
-        }
-    }
-    Ok(())
-}
-
-/// The largest Ω of a continuation (flag over file), checked
-/// ([`capsim::keywords::ca_max`]).
-pub fn ca_max(flag: Option<f64>, file: &FileConfig) -> Result<Option<f64>, InputError> {
-    Ok(capsim::keywords::ca_max(flag.or(file.ca_max))?)
-}
-
-/// Reads and parses a configuration file.
-pub fn read_config(path: &Option<PathBuf>) -> Result<FileConfig, InputError> {
+/// A command's configuration file as a table of keys (empty without `--config`), its keys
+/// then layered under the flags of each struct of keys ([`layered`]); a key that none of
+/// `takes` (each struct's [`keys::names`]) declares is refused.
+pub fn read_config(path: &Option<PathBuf>, takes: &[Vec<String>]) -> Result<Table, InputError> {
     let Some(path) = path else {
-        return Ok(FileConfig::default());
+        return Ok(Table::new());
     };
-    let shown = path.display();
-    let bytes = std::fs::read(path).map_err(|e| {
-        InputError(format!(
-            "invalid config = {shown}: cannot read it ({})",
-            super::output::io_words(&e)
-        ))
-    })?;
-    let text = String::from_utf8(bytes)
-        .map_err(|_| InputError(format!("invalid config = {shown}: not a UTF-8 text file")))?;
-    let config: FileConfig = toml::from_str(&text).map_err(|e| {
-        let msg = e.message().replace('\n', " ");
-        let place = e.span().map(|span| {
-            let line_no = text.get(..span.start).unwrap_or("").matches('\n').count() + 1;
-            let line = text.lines().nth(line_no - 1).unwrap_or("").trim();
-            let line: String = line.chars().take(60).collect();
-            format!(" line {line_no} `{line}`")
-        });
-        InputError(format!(
-            "invalid config = {shown}:{}: {msg}",
-            place.unwrap_or_default()
-        ))
-    })?;
-    if config
-        .out
-        .as_ref()
-        .is_some_and(|o| o.as_os_str().is_empty())
-    {
-        return Err(InputError(format!(
-            "invalid out = \"\" in {shown}: expected a directory path"
-        )));
-    }
-    Ok(config)
+    let table = keys::read_toml(path)?;
+    keys::refuse_unknown(&table, takes)?;
+    Ok(table)
 }
 
-impl ModelArgs {
-    /// The time limit (flag over file over [`capsim::keywords::DEFAULT_MAX_SECONDS`]).
-    pub fn max_seconds(&self, file: &FileConfig) -> Result<f64, InputError> {
-        Ok(capsim::keywords::max_seconds(
-            self.max_seconds.or(file.max_seconds),
-        )?)
-    }
-
-    /// Merges flags over the file and checks every field.
-    pub fn resolve(&self, file: &FileConfig) -> Result<ProblemSpec, InputError> {
-        self.resolve_with_nodes(file, DEFAULT_NODES)
-    }
-
-    /// [`ModelArgs::resolve`] with a command-specific default resolution.
-    pub fn resolve_with_nodes(
-        &self,
-        file: &FileConfig,
-        default_nodes: usize,
-    ) -> Result<ProblemSpec, InputError> {
-        Ok(self.keywords(file)?.resolve(default_nodes)?)
-    }
-
-    /// The problem's keywords, flags over the file (Ω parsed, the rest checked by
-    /// [`ProblemKeywords::resolve`]).
-    pub fn keywords(&self, file: &FileConfig) -> Result<ProblemKeywords, InputError> {
-        let ca = match &self.ca {
-            Some(text) => text.trim().parse::<f64>().map_err(|_| {
-                InputError(format!(
-                    "invalid ca = {text}: expected a number in [1e-6, 1e3]"
-                ))
-            })?,
-            None => match &file.ca {
-                None => DEFAULT_CA,
-                Some(CaValue::Number(v)) => *v,
-                Some(other) => {
-                    return Err(InputError(format!(
-                        "invalid ca = {} in the config file: expected one number in [1e-6, 1e3] (a list is for sweep)",
-                        other.as_flag_text()
-                    )))
-                }
-            },
-        };
-        let keywords = ProblemKeywords {
-            shape: self.shape.clone().or(file.shape.clone()),
-            aspect: self.aspect.or(file.aspect),
-            semi_axes: self.semi_axes.or(file.semi_axes),
-            law: self.law.clone().or(file.law.clone()),
-            psi: self.psi.or(file.psi),
-            skalak_c: self.skalak_c.or(file.skalak_c),
-            ca: Some(ca),
-            lambda: self.lambda.or(file.lambda),
-            nodes: self.nodes.or(file.nodes),
-            paper_qs_factor: self.paper_qs_factor || file.paper_qs_factor.unwrap_or(false),
-        };
-        Ok(keywords)
-    }
-
-    /// Refuses Ω (flag or file) in a command that does not take one, saying `why`.
-    pub fn refuse_ca(&self, file: &FileConfig, why: &str) -> Result<(), InputError> {
-        match self
-            .ca
-            .clone()
-            .or(file.ca.as_ref().map(|c| c.as_flag_text()))
-        {
-            Some(ca) => Err(InputError(format!("invalid ca = {ca}: {why}"))),
-            None => Ok(()),
-        }
-    }
+/// The flags of one struct of keys over the file's.
+pub fn layered<K: keys::Keys>(flags: &K, table: &Table) -> Result<K, InputError> {
+    Ok(keys::layered(flags, table)?)
 }
 
-impl RunArgs {
-    /// The output directory: flag over file over `default`.
-    pub fn out_dir(&self, file: &FileConfig, default: &str) -> PathBuf {
-        self.out
-            .clone()
-            .or(file.out.clone())
-            .unwrap_or_else(|| default.into())
-    }
-
-    /// Transient options: flags over the file over the defaults.
-    pub fn transient_options(&self, file: &FileConfig) -> Result<TransientOptions, InputError> {
-        Ok(capsim::keywords::transient_options(
-            self.t_max.or(file.t_max),
-            self.tol.or(file.tol),
-            self.burst_stretch.or(file.burst_stretch),
-            self.spectral_filter
-                .as_deref()
-                .or(file.spectral_filter.as_deref()),
-        )?)
-    }
+/// The names of a struct's keys.
+pub fn names<K: clap::Args>() -> Vec<String> {
+    keys::names::<K>()
 }

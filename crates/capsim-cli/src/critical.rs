@@ -1,7 +1,7 @@
 //! `capsim critical`: the critical capillary number Ω_c (the fold of the steady branch) by a
 //! mesh study, with the paper-style transient bounds on request. Writes no files.
 
-use super::args::{ca_max, read_config, refuse_other_keys, refuse_run_settings, CriticalArgs};
+use super::args::{layered, names, read_config, BoundsKey, CaMaxKey, CriticalArgs, OutKey};
 use super::output::json_text;
 use super::provenance::Provenance;
 use super::run::{progress_bar, solver_settings};
@@ -16,6 +16,7 @@ use capsim::solve::critical::{critical_study, mesh_study_nodes, CriticalStudy, C
 use capsim::solve::fold::{Fold, BRACKET_TOLERANCE};
 use capsim::solve::transient::TransientOptions;
 use capsim::CapsimError;
+use capsim_front::keys::model2d::Model2dKeys;
 use serde::Serialize;
 use std::time::Instant;
 
@@ -93,25 +94,31 @@ struct CriticalPlan {
 }
 
 fn plan(args: &CriticalArgs) -> Result<CriticalPlan> {
-    let file = read_config(&args.model.config)?;
-    args.model.refuse_ca(
-        &file,
-        "critical traces the steady branch from Ω = 0.002 and takes no ca",
+    let table = read_config(
+        &args.model.config,
+        &[
+            names::<Model2dKeys>(),
+            names::<CaMaxKey>(),
+            names::<BoundsKey>(),
+            names::<OutKey>(),
+        ],
     )?;
-    refuse_run_settings("critical", [None; 3], &file)?;
-    refuse_other_keys("critical", &file, &["ca_max", "bounds"])?;
-    let ca_max = ca_max(args.ca_max, &file)?;
-    let bounds = args.bounds.or(file.bounds);
-    if let Some(out) = &file.out {
+    let model = layered(&args.model.keys, &table)?;
+    model
+        .refuse_ca("critical traces the steady branch from Ω = 0.002 and takes no ca")
+        .map_err(InputError::from)?;
+    let ca_max = layered(&args.ca_max, &table)?.get()?;
+    let bounds = layered(&args.bounds, &table)?.bounds.map(|b| b.get());
+    if let Some(out) = &layered(&OutKey::default(), &table)?.out {
         return Err(InputError(format!(
             "invalid out = {}: critical writes no files (use --json for its result)",
-            out.display()
+            out.path().display()
         ))
         .into());
     }
-    let spec = args.model.resolve_with_nodes(&file, 24)?;
-    let nodes: Vec<usize> = match args.model.nodes.or(file.nodes) {
-        Some(n) => mesh_study_nodes(n).map_err(InputError::from)?,
+    let spec = model.resolve(24).map_err(InputError::from)?;
+    let nodes: Vec<usize> = match model.nodes {
+        Some(n) => mesh_study_nodes(n.get()).map_err(InputError::from)?,
         None => CRITICAL_NODES.to_vec(),
     };
     if let Some(step) = bounds.filter(|s| !BOUNDS_RANGE.contains(s)) {
@@ -120,7 +127,7 @@ fn plan(args: &CriticalArgs) -> Result<CriticalPlan> {
         ))
         .into());
     }
-    let max_seconds = args.model.max_seconds(&file)?;
+    let max_seconds = model.max_seconds().map_err(InputError::from)?;
     // The study reports folds, not the stability of the branch points.
     let opts = ContinuationOptions {
         stability: false,

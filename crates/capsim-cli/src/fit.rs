@@ -3,7 +3,7 @@
 //! the capsule radius d (m); writes fit.json, fit.csv, fit.svg (data and fitted curve) and
 //! residuals.svg.
 
-use super::args::{read_config, refuse_other_keys, refuse_run_settings, FitArgs};
+use super::args::{layered, names, read_config, FitArgs, OutKey};
 use super::output::{csv_text, json_text, OutputDir};
 use super::provenance::Provenance;
 use super::InputError;
@@ -13,6 +13,7 @@ use capsim::fit::law_parameter::{fit_measurements, FreeParameter, ParameterFit};
 use capsim::fit::{Experiment, Measurement, ModulusFit};
 use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::ContinuationOptions;
+use capsim_front::keys::model2d::Model2dKeys;
 use capsim_io::plot::{line_chart, Curve, Frame, PALETTE};
 use serde::Serialize;
 use std::path::Path;
@@ -139,13 +140,14 @@ struct FitRow {
 
 /// `capsim fit`.
 pub fn fit(args: &FitArgs) -> Result<()> {
-    let file = read_config(&args.model.config)?;
-    refuse_run_settings("fit", [None; 3], &file)?;
-    refuse_other_keys("fit", &file, &[])?;
-    args.model.refuse_ca(
-        &file,
-        "fit finds the modulus, so Ω follows from each point's shear rate",
+    let table = read_config(
+        &args.model.config,
+        &[names::<Model2dKeys>(), names::<OutKey>()],
     )?;
+    let model = layered(&args.model.keys, &table)?;
+    model
+        .refuse_ca("fit finds the modulus, so Ω follows from each point's shear rate")
+        .map_err(InputError::from)?;
     let data = read_measurements(&args.data)?;
     let experiment = Experiment {
         viscosity: args.viscosity,
@@ -153,16 +155,13 @@ pub fn fit(args: &FitArgs) -> Result<()> {
     };
     capsim::fit::check(&data, &experiment).map_err(InputError::from)?;
     let free = FreeParameter::from_switches(args.fit_psi, args.fit_c).map_err(InputError::from)?;
-    let mut keywords = args.model.keywords(&file)?;
+    let mut keywords = model.keywords().map_err(InputError::from)?;
     if let Some(free) = free {
         free.prepare(&mut keywords).map_err(InputError::from)?;
     }
     let spec = keywords.resolve(FIT_NODES).map_err(InputError::from)?;
-    let max_seconds = args.model.max_seconds(&file)?;
-    let out = OutputDir::prepare(
-        &args.out.clone().unwrap_or_else(|| DEFAULT_OUT.into()),
-        &FIT_FILES,
-    )?;
+    let max_seconds = model.max_seconds().map_err(InputError::from)?;
+    let out = OutputDir::prepare(&layered(&args.out, &table)?.dir(DEFAULT_OUT)?, &FIT_FILES)?;
     let opts = ContinuationOptions::bounded(0.5, Deadline::after_seconds(max_seconds));
     let result = fit_measurements(&spec, free, &data, &experiment, &opts).map_err(|e| match e {
         capsim::CapsimError::Refused { .. } => anyhow::Error::from(InputError::from(e)),

@@ -1,15 +1,18 @@
 //! `capsim steady`: the steady shape by Newton's method, with its stability.
 
-use super::args::{read_config, refuse_other_keys, refuse_run_settings, RunArgs};
+use super::args::{layered, names, read_config, OutKey, RunArgs, DEFAULT_NODES};
 use super::run::{
     prepare_results, report_summary, residuals_table, solver_settings, summarize, surface_file,
     write_results, Outcome,
 };
+use super::InputError;
 use anyhow::Result;
 use capsim::solve::budget::Deadline;
 use capsim::solve::newton::NewtonOptions;
 use capsim::solve::stability::unstable_modes;
 use capsim::solve::workflow::solve_steady;
+use capsim_front::keys::model2d::Model2dKeys;
+use capsim_front::keys::transient2d::Transient2dKeys;
 use std::time::Instant;
 
 /// Default output directory of `capsim steady`.
@@ -17,28 +20,27 @@ pub const DEFAULT_OUT: &str = "out/steady";
 
 /// `capsim steady`; returns the status (`steady` or `failed`).
 pub fn steady(args: &RunArgs) -> Result<String> {
-    let file = read_config(&args.model.config)?;
-    refuse_other_keys("steady", &file, &[])?;
-    let spec = args.model.resolve(&file)?;
-    refuse_run_settings(
-        "steady (Newton's method)",
-        [args.tol, args.t_max, args.burst_stretch],
-        &file,
+    let table = read_config(
+        &args.model.config,
+        &[
+            names::<Model2dKeys>(),
+            names::<Transient2dKeys>(),
+            names::<OutKey>(),
+        ],
     )?;
-    let max_seconds = args.model.max_seconds(&file)?;
-    if let Some(filter) = &args.spectral_filter {
-        return Err(crate::InputError(format!(
-            "invalid spectral_filter = {filter}: steady has no transient to filter"
-        ))
-        .into());
-    }
+    let model = layered(&args.model.keys, &table)?;
+    let spec = model.resolve(DEFAULT_NODES).map_err(InputError::from)?;
+    layered(&args.transient, &table)?
+        .refuse("steady (Newton's method)")
+        .map_err(InputError::from)?;
+    let max_seconds = model.max_seconds().map_err(InputError::from)?;
     if let Some(every) = args.vtk_every {
         return Err(crate::InputError(format!(
             "invalid vtk_every = {every}: steady has no transient to take frames of"
         ))
         .into());
     }
-    let out = prepare_results(&args.out_dir(&file, DEFAULT_OUT))?;
+    let out = prepare_results(&layered(&args.out, &table)?.dir(DEFAULT_OUT)?)?;
     let problem = spec.build()?;
     let start = Instant::now();
     let opts = NewtonOptions {

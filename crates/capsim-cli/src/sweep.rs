@@ -2,9 +2,7 @@
 //! in its own file as it completes so that `--resume` computes only the missing ones), or the
 //! whole branch by pseudo-arclength continuation.
 
-use super::args::{
-    ca_max, read_config, refuse_other_keys, refuse_run_settings, CaValue, SweepArgs,
-};
+use super::args::{layered, names, read_config, CaMaxKey, ContinuationKey, OutKey, SweepArgs};
 use super::output::{csv_text, json_text, OutputDir};
 use super::provenance::Provenance;
 use super::run::{progress_bar, solver_settings};
@@ -19,6 +17,7 @@ use capsim::solve::newton::NewtonOptions;
 use capsim::solve::stability::unstable_modes;
 use capsim::solve::workflow::solve_steady;
 use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
+use capsim_front::keys::model2d::{CaKey, Model2dKeys};
 use capsim_io::plot::{line_chart, Curve, Frame, PALETTE};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -386,42 +385,38 @@ fn branch_rows(problem: &Problem, branch: &Branch) -> Vec<SweepRow> {
         .collect()
 }
 
-/// The Ω list of the command: the flag, else the file's `ca` (number, list or range text).
-fn ca_list(args: &SweepArgs, file_ca: &Option<CaValue>) -> Result<Option<Vec<f64>>, InputError> {
-    let text = match (&args.model.ca, file_ca) {
-        (Some(flag), _) => flag.clone(),
-        (None, Some(CaValue::List(v))) if v.is_empty() => {
-            return Err(InputError(
-                "invalid ca = [] in the config file: expected at least one value".into(),
-            ))
-        }
-        (None, Some(value)) => value.as_flag_text(),
-        (None, None) => return Ok(None),
-    };
-    parse_ca_list(&text).map(Some)
+/// The Ω list of the command (`ca`: a number, list or range text; flag over file).
+fn ca_list(ca: &Option<CaKey>) -> Result<Option<Vec<f64>>, InputError> {
+    match ca {
+        Some(CaKey::List(v)) if v.is_empty() => Err(InputError(
+            "invalid ca = []: expected at least one value".into(),
+        )),
+        Some(value) => parse_ca_list(&value.as_flag_text()).map(Some),
+        None => Ok(None),
+    }
 }
 
 /// `capsim sweep`; returns true when every point has a steady state (exit status 0).
 pub fn sweep(args: &SweepArgs) -> Result<bool> {
-    let file = read_config(&args.model.config)?;
-    refuse_run_settings("sweep", [None; 3], &file)?;
-    refuse_other_keys("sweep", &file, &["ca_max", "continuation"])?;
-    let continuation = args.continuation || file.continuation.unwrap_or(false);
-    let ca_max = ca_max(args.ca_max, &file)?;
-    let list = ca_list(args, &file.ca)?;
+    let table = read_config(
+        &args.model.config,
+        &[
+            names::<Model2dKeys>(),
+            names::<ContinuationKey>(),
+            names::<CaMaxKey>(),
+            names::<OutKey>(),
+        ],
+    )?;
+    let mut model = layered(&args.model.keys, &table)?;
+    let continuation = layered(&args.continuation, &table)?.continuation;
+    let ca_max = layered(&args.ca_max, &table)?.get()?;
+    let list = ca_list(&model.ca)?;
     // The list is the sweep's: resolve the model at a placeholder Ω.
-    let mut model_args = args.model.clone();
-    model_args.ca = None;
-    let mut model_file = file.clone();
-    model_file.ca = None;
-    let spec = model_args.resolve_with_nodes(&model_file, SWEEP_NODES)?;
-    let max_seconds = args.model.max_seconds(&file)?;
+    model.ca = None;
+    let spec = model.resolve(SWEEP_NODES).map_err(InputError::from)?;
+    let max_seconds = model.max_seconds().map_err(InputError::from)?;
     let deadline = Deadline::after_seconds(max_seconds);
-    let out_path = args
-        .out
-        .clone()
-        .or(file.out.clone())
-        .unwrap_or_else(|| DEFAULT_OUT.into());
+    let out_path = layered(&args.out, &table)?.dir(DEFAULT_OUT)?;
     if continuation {
         if list.is_some() {
             return Err(InputError(

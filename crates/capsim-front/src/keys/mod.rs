@@ -5,9 +5,11 @@
 //!
 //! Precedence: a flag over the `--config` file over the default ([`layer`]).
 
+pub mod model2d;
 pub mod model3d;
 pub mod range;
 pub mod run3d;
+pub mod transient2d;
 
 use crate::CapsimError;
 use serde::de::DeserializeOwned;
@@ -105,29 +107,67 @@ pub fn layer<K: Keys>(flags: &K, file: &K) -> Result<K, CapsimError> {
 }
 
 /// A TOML file as a table of JSON values (its keys then taken by [`take`]); an unreadable
-/// or malformed file is refused naming `config`.
+/// or malformed file is refused naming `config` (and the line of a syntax error).
 pub fn read_toml(path: &std::path::Path) -> Result<Map<String, Value>, CapsimError> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        CapsimError::invalid(
+    let shown = path.display();
+    let bytes = std::fs::read(path).map_err(|e| {
+        CapsimError::refused(
             "config",
-            path.display(),
-            format!(
-                "a readable UTF-8 TOML file ({})",
-                capsim_io::output::io_words(&e)
-            ),
+            &shown,
+            format!("cannot read it ({})", capsim_io::output::io_words(&e)),
         )
     })?;
+    let text = String::from_utf8(bytes)
+        .map_err(|_| CapsimError::refused("config", &shown, "not a UTF-8 text file"))?;
     let table: toml::Table = toml::from_str(&text).map_err(|e| {
-        CapsimError::refused("config", path.display(), e.message().replace('\n', " "))
-    })?;
-    match serde_json::to_value(table) {
-        Ok(Value::Object(map)) => Ok(map),
-        _ => Err(CapsimError::refused(
+        let place = e.span().map(|span| {
+            let line_no = text.get(..span.start).unwrap_or("").matches('\n').count() + 1;
+            let line = text.lines().nth(line_no - 1).unwrap_or("").trim();
+            let line: String = line.chars().take(60).collect();
+            format!("line {line_no} `{line}`: ")
+        });
+        let message = e.message().replace('\n', " ");
+        CapsimError::refused(
             "config",
-            path.display(),
-            "a TOML table of keys",
-        )),
-    }
+            &shown,
+            format!("{}{message}", place.unwrap_or_default()),
+        )
+    })?;
+    table
+        .into_iter()
+        .map(|(key, value)| Ok((key.clone(), json_value(&key, value)?)))
+        .collect()
+}
+
+/// A TOML value as data; a float that is not finite (`nan`, `inf`) is refused naming its key
+/// (JSON has no such number: it would read as absent).
+fn json_value(key: &str, value: toml::Value) -> Result<Value, CapsimError> {
+    Ok(match value {
+        toml::Value::Float(x) => match serde_json::Number::from_f64(x) {
+            Some(n) => Value::Number(n),
+            None => return Err(CapsimError::invalid(key, x, "a finite number")),
+        },
+        toml::Value::Integer(i) => Value::from(i),
+        toml::Value::String(t) => Value::String(t),
+        toml::Value::Boolean(b) => Value::Bool(b),
+        toml::Value::Datetime(d) => Value::String(d.to_string()),
+        toml::Value::Array(items) => Value::Array(
+            items
+                .into_iter()
+                .map(|v| json_value(key, v))
+                .collect::<Result<_, _>>()?,
+        ),
+        toml::Value::Table(t) => Value::Object(
+            t.into_iter()
+                .map(|(k, v)| Ok((k.clone(), json_value(&format!("{key}.{k}"), v)?)))
+                .collect::<Result<_, CapsimError>>()?,
+        ),
+    })
+}
+
+/// The flags of one struct of keys over a file's table (its keys taken by [`take`]).
+pub fn layered<K: Keys>(flags: &K, table: &Map<String, Value>) -> Result<K, CapsimError> {
+    layer(flags, &take(table)?)
 }
 
 /// The help's words on the precedence of flags, files and defaults.
@@ -190,5 +230,41 @@ mod tests {
         );
         let typed = take::<Model3dKeys>(&table("axis = [1, \"x\", 0]")).unwrap_err();
         assert!(typed.to_string().starts_with("invalid axis[1]"), "{typed}");
+    }
+
+    #[test]
+    fn a_file_number_that_is_not_finite_is_refused_not_read_as_absent() {
+        let path = std::env::temp_dir().join(format!("capsim-front-{}.toml", std::process::id()));
+        std::fs::write(&path, "t_max = nan\n").unwrap();
+        let e = read_toml(&path).unwrap_err().to_string();
+        std::fs::remove_file(&path).unwrap();
+        assert_eq!(e, "invalid t_max = NaN: expected a finite number");
+    }
+
+    #[test]
+    fn one_capillary_number_or_a_list_for_sweep() {
+        use super::model2d::{CaKey, Model2dKeys};
+        #[derive(Parser)]
+        struct Model {
+            #[command(flatten)]
+            keys: Model2dKeys,
+        }
+        let flag = |ca: &str| Model::parse_from(["x", "--ca", ca]).keys;
+        assert_eq!(flag("0.04").keywords().unwrap().ca, Some(0.04));
+        assert_eq!(
+            flag("0.01:0.04:0.01").ca,
+            Some(CaKey::Text("0.01:0.04:0.01".into()))
+        );
+        let refused = flag("0.01,0.02").keywords().unwrap_err().to_string();
+        assert!(
+            refused.starts_with("invalid ca = 0.01,0.02: expected a number"),
+            "{refused}"
+        );
+        let nodes = take::<Model2dKeys>(&table("nodes = 3"))
+            .unwrap_err()
+            .to_string();
+        assert_eq!(nodes, "invalid nodes = 3: expected an integer in [4, 1024]");
+        let list: Model2dKeys = take(&table("ca = [0.01, 0.02]")).unwrap();
+        assert_eq!(list.ca, Some(CaKey::List(vec![0.01, 0.02])));
     }
 }

@@ -134,6 +134,43 @@ range_key!(
     |v| (2..=128).contains(&v)
 );
 
+range_key!(
+    /// Material points on the quarter meridian, 4–1024 (`capsim::problem::MIN_NODES`,
+    /// `MAX_NODES`).
+    Nodes(usize),
+    "an integer in [4, 1024]",
+    |v| (4..=1024).contains(&v)
+);
+
+/// A folder's path, not empty (`--out`, `out = "…"`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Folder(std::path::PathBuf);
+
+impl Folder {
+    /// The path.
+    pub fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+}
+
+impl FromStr for Folder {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        if s.is_empty() {
+            return Err(expected("a directory path"));
+        }
+        Ok(Folder(s.into()))
+    }
+}
+
+impl<'de> Deserialize<'de> for Folder {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let text = String::deserialize(d)?;
+        text.parse()
+            .map_err(|e| serde::de::Error::custom(format!("\"{text}\"{VALUE_MARK}{e}")))
+    }
+}
+
 /// The plain values of a list of finite numbers.
 pub fn values(v: &[Finite]) -> Vec<f64> {
     v.iter().map(|x| x.get()).collect()

@@ -1,0 +1,187 @@
+//! The keys of the axisymmetric problem (the flags and TOML keys of `capsim run`, `steady`,
+//! `sweep`, `critical` and `fit`), resolved into `capsim::problem::ProblemSpec` through
+//! `capsim::keywords::ProblemKeywords`. Defaults: the neo-Hookean sphere at Ω = 0.05, λ = 1.
+
+use super::range::{Nodes, NonNegative, Positive, UnitInterval, VALUE_MARK};
+use crate::CapsimError;
+use capsim::keywords::{ProblemKeywords, DEFAULT_CA};
+use capsim::problem::ProblemSpec;
+use clap::Args;
+use serde::{Deserialize, Deserializer, Serialize};
+use std::str::FromStr;
+
+/// Explicit reference semi-axes A,B (two finite numbers > 0): `--semi-axes 1.2,0.9`, or
+/// `semi_axes = [1.2, 0.9]` in a file.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SemiAxes(pub [f64; 2]);
+
+/// What a refused `semi_axes` says.
+const SEMI_AXES: &str = "A,B with two finite numbers > 0";
+
+impl SemiAxes {
+    fn new(a: f64, b: f64) -> Option<Self> {
+        let ok = |v: f64| v.is_finite() && v > 0.0;
+        (ok(a) && ok(b)).then_some(SemiAxes([a, b]))
+    }
+}
+
+impl FromStr for SemiAxes {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        let fail = || format!("expected {SEMI_AXES}");
+        let v: Vec<f64> = s
+            .split(',')
+            .map(|x| x.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
+            .map_err(|_| fail())?;
+        match v[..] {
+            [a, b] => SemiAxes::new(a, b).ok_or_else(fail),
+            _ => Err(fail()),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for SemiAxes {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let [a, b] = <[f64; 2]>::deserialize(d)?;
+        SemiAxes::new(a, b).ok_or_else(|| {
+            serde::de::Error::custom(format!("{a},{b}{VALUE_MARK}expected {SEMI_AXES}"))
+        })
+    }
+}
+
+/// The `ca` key: one capillary number (run, steady), or for sweep also a list of numbers or a
+/// list or range as text (`0.01,0.02`, `start:stop:step`). A flag's text that is not one
+/// finite number is kept as text, for sweep to parse or for the others to refuse.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum CaKey {
+    /// One capillary number.
+    Number(f64),
+    /// A list of capillary numbers (sweep).
+    List(Vec<f64>),
+    /// A list or range as text, as the flag takes it (sweep).
+    Text(String),
+}
+
+impl FromStr for CaKey {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Ok(match s.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() => CaKey::Number(v),
+            _ => CaKey::Text(s.to_string()),
+        })
+    }
+}
+
+impl CaKey {
+    /// The value as the flag would have spelled it.
+    pub fn as_flag_text(&self) -> String {
+        match self {
+            CaKey::Number(v) => format!("{v}"),
+            CaKey::List(v) => v
+                .iter()
+                .map(|x| format!("{x}"))
+                .collect::<Vec<_>>()
+                .join(","),
+            CaKey::Text(t) => t.clone(),
+        }
+    }
+
+    /// One capillary number (run, steady, the Python problem).
+    pub fn number(&self) -> Result<f64, CapsimError> {
+        match self {
+            CaKey::Number(v) => Ok(*v),
+            CaKey::Text(t) => Err(CapsimError::invalid(
+                "ca",
+                t,
+                "a number in [1e-6, 1e3] (a text list or range is for sweep)",
+            )),
+            CaKey::List(_) => Err(CapsimError::invalid(
+                "ca",
+                self.as_flag_text(),
+                "one number in [1e-6, 1e3] (a list is for sweep)",
+            )),
+        }
+    }
+}
+
+/// The axisymmetric problem's keys, each optional.
+#[derive(Debug, Clone, Default, PartialEq, Args, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Model2dKeys {
+    /// Reference shape: sphere, spheroid, slug or disk.
+    #[arg(long)]
+    pub shape: Option<String>,
+    /// Aspect ratio A/B of the isovolumic reference shape (V = 4π/3).
+    #[arg(long, allow_hyphen_values = true)]
+    pub aspect: Option<Positive>,
+    /// Explicit reference semi-axes A,B (instead of --aspect).
+    #[arg(long, allow_hyphen_values = true)]
+    pub semi_axes: Option<SemiAxes>,
+    /// Membrane law: mooney, neo-hookean, skalak or drop.
+    #[arg(long)]
+    pub law: Option<String>,
+    /// Mooney nonlinearity ψ' in [0, 1] (0 = neo-Hookean).
+    #[arg(long, allow_hyphen_values = true)]
+    pub psi: Option<UnitInterval>,
+    /// Skalak area-dilatation parameter C ≥ 0.
+    #[arg(long, allow_hyphen_values = true)]
+    pub skalak_c: Option<NonNegative>,
+    /// Capillary number Ω = μGd/E_s (for a drop μGd/γ), > 0; for `sweep` a list
+    /// `0.01,0.02` or a range `start:stop:step`.
+    #[arg(long, allow_hyphen_values = true)]
+    pub ca: Option<CaKey>,
+    /// Viscosity ratio λ (inner over outer) in [0, 1e4]; a capsule's steady shapes do not depend
+    /// on it, its transient and stability do, and a drop's everything.
+    #[arg(long, allow_hyphen_values = true)]
+    pub lambda: Option<NonNegative>,
+    /// Material points on the quarter meridian, equator to pole (4–1024).
+    #[arg(long, allow_hyphen_values = true)]
+    pub nodes: Option<Nodes>,
+    /// Time limit of the computation in seconds (default 900): past it the run or solve stops
+    /// with status failed and says so.
+    #[arg(long, allow_hyphen_values = true)]
+    pub max_seconds: Option<Positive>,
+    /// Use the tangential load as printed in the paper's (3.10a), q_s/λ_s² (a misprint; only
+    /// to show its effect).
+    #[arg(long)]
+    pub paper_qs_factor: bool,
+}
+
+impl Model2dKeys {
+    /// The library's keywords (Ω one number, [`DEFAULT_CA`] when absent).
+    pub fn keywords(&self) -> Result<ProblemKeywords, CapsimError> {
+        let ca = self.ca.as_ref().map_or(Ok(DEFAULT_CA), CaKey::number)?;
+        Ok(ProblemKeywords {
+            shape: self.shape.clone(),
+            aspect: self.aspect.map(|a| a.get()),
+            semi_axes: self.semi_axes.map(|s| s.0),
+            law: self.law.clone(),
+            psi: self.psi.map(|p| p.get()),
+            skalak_c: self.skalak_c.map(|c| c.get()),
+            ca: Some(ca),
+            lambda: self.lambda.map(|l| l.get()),
+            nodes: self.nodes.map(|n| n.get()),
+            paper_qs_factor: self.paper_qs_factor,
+        })
+    }
+
+    /// The specification, `default_nodes` where `nodes` is absent.
+    pub fn resolve(&self, default_nodes: usize) -> Result<ProblemSpec, CapsimError> {
+        self.keywords()?.resolve(default_nodes)
+    }
+
+    /// The time limit, seconds (default 900).
+    pub fn max_seconds(&self) -> Result<f64, CapsimError> {
+        capsim::keywords::max_seconds(self.max_seconds.map(|s| s.get()))
+    }
+
+    /// Refuses Ω in a command that does not take one, saying `why`.
+    pub fn refuse_ca(&self, why: &str) -> Result<(), CapsimError> {
+        match &self.ca {
+            Some(ca) => Err(CapsimError::refused("ca", ca.as_flag_text(), why)),
+            None => Ok(()),
+        }
+    }
+}
