@@ -11,6 +11,7 @@ import subprocess
 import signal
 import threading
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -162,3 +163,21 @@ def test_ctrl_c_interrupts_a_long_computation():
         signal.signal(signal.SIGINT, previous)
     # The next computation is not interrupted.
     assert capsim.Problem(nodes=8).steady().status == "steady"
+
+
+def test_keywords_are_the_clis_keys():
+    # capsim.Problem's keywords are the command line's keys (Python spells lambda
+    # viscosity_ratio): an unknown one or a method's is a TypeError naming it, and the stub
+    # generated from the same declaration lists them.
+    with pytest.raises(TypeError, match="unknown field `bogus`"):
+        capsim.Problem(bogus=1)
+    with pytest.raises(TypeError, match="invalid max_seconds: not a keyword here"):
+        capsim.Problem(max_seconds=5.0)
+    with pytest.raises(TypeError, match="unknown field `ca_max`"):
+        capsim.Problem(nodes=8).run(ca_max=0.1)
+    with pytest.raises(ValueError, match="^invalid spectral_filter = "):
+        capsim.Problem(nodes=8).run(spectral_filter="sometimes")
+    assert capsim.Problem(nodes=8, viscosity_ratio=2.0).viscosity_ratio == 2.0
+    stub = (Path(capsim.__file__).parent / "_capsim.pyi").read_text()
+    assert "viscosity_ratio: float | None = None" in stub
+    assert "spectral_filter: str | None = None" in stub

@@ -3,11 +3,15 @@
 //! stub's test (`tests/python_stub.rs`) fails when the file in the package differs;
 //! `CAPSIM_WRITE_STUB=1 cargo test -p capsim-front --test python_stub` rewrites it.
 
+use crate::keys::model2d::Model2dKeys;
 use crate::keys::model3d::Model3dKeys;
 use crate::keys::range::{
-    ClusteringStrength, Degree, FineDegree, Finite, NonNegative, Positive, Stretch, UnitInterval,
+    ClusteringStrength, Degree, FineDegree, Finite, Nodes, NonNegative, Positive, Stretch,
+    UnitInterval,
 };
 use crate::keys::run3d::Run3dKeys;
+use crate::keys::transient2d::Transient2dKeys;
+use crate::keys::PYTHON_SPELLING;
 use clap::builder::ArgAction;
 use std::any::TypeId;
 
@@ -30,6 +34,7 @@ fn python_type(arg: &clap::Arg) -> &'static str {
         TypeId::of::<usize>(),
         TypeId::of::<Degree>(),
         TypeId::of::<FineDegree>(),
+        TypeId::of::<Nodes>(),
     ];
     let list = arg.get_value_delimiter().is_some();
     match (
@@ -45,17 +50,29 @@ fn python_type(arg: &clap::Arg) -> &'static str {
     }
 }
 
-/// The keyword parameters of a struct of keys, one per line with its help as a comment.
-fn parameters<K: clap::Args>(indent: &str) -> String {
+/// The keyword parameters of a struct of keys, one per line with its help as a comment, in
+/// Python's spelling ([`PYTHON_SPELLING`]), without the keys `skip`.
+fn parameters<K: clap::Args>(indent: &str, skip: &[&str]) -> String {
     let command = K::augment_args(clap::Command::new("keys"));
     let mut text = String::new();
     for arg in command.get_arguments() {
-        let ty = python_type(arg);
+        let id = arg.get_id().as_str();
+        if skip.contains(&id) {
+            continue;
+        }
+        let name = PYTHON_SPELLING
+            .iter()
+            .find(|(key, _)| *key == id)
+            .map_or(id, |(_, python)| python);
+        let ty = match (id, python_type(arg)) {
+            ("ca", _) => "float | None",
+            ("semi_axes", _) => "tuple[float, float] | None",
+            (_, ty) => ty,
+        };
         let default = if ty == "bool" { "False" } else { "None" };
         let help = arg.get_help().map(|h| h.to_string()).unwrap_or_default();
         text.push_str(&format!(
-            "{indent}{}: {ty} = {default},  # {}\n",
-            arg.get_id(),
+            "{indent}{name}: {ty} = {default},  # {}\n",
             help.split_whitespace().collect::<Vec<_>>().join(" ")
         ));
     }
@@ -66,25 +83,40 @@ fn parameters<K: clap::Args>(indent: &str) -> String {
 fn method(name: &str, returns: &str, doc: &str) -> String {
     format!(
         "    def {name}(\n        self,\n        *,\n{}    ) -> {returns}:\n        \"\"\"{doc}\"\"\"\n",
-        parameters::<Run3dKeys>("        ")
+        parameters::<Run3dKeys>("        ", &[])
     )
 }
 
-/// The stub of the module's 3D classes.
+/// The axisymmetric `Problem`: its keys, and `run`'s (the other methods' few arguments are
+/// in their docstrings).
+fn problem_2d() -> String {
+    format!(
+        "class Problem:\n    \"\"\"A capsule or drop in elongational flow (capsim run's keys).\"\"\"\n    \
+         def __init__(\n        self,\n        *,\n{}    ) -> None: ...\n    \
+         def run(\n        self,\n        *,\n        max_seconds: float | None = None,\n{}    ) -> Any:\n        \
+         \"\"\"A transient from the reference shape (capsim run).\"\"\"\n    \
+         def __getattr__(self, name: str) -> Any: ...\n\n",
+        parameters::<Model2dKeys>("        ", &["max_seconds"]),
+        parameters::<Transient2dKeys>("        ", &[]),
+    )
+}
+
+/// The stub of the module's problem classes.
 pub fn python_stub() -> String {
     let mut s = String::from(
         "# Generated from capsim-front's key declarations (capsim_front::stub): do not edit.\n\
          # CAPSIM_WRITE_STUB=1 cargo test -p capsim-front --test python_stub rewrites it.\n\
          from typing import Any, Sequence\n\n\
-         def __getattr__(name: str) -> Any: ...  # the 2D classes are not in this stub yet\n\n",
+         def __getattr__(name: str) -> Any: ...  # the results and fit are not in this stub yet\n\n",
     );
+    s.push_str(&problem_2d());
     s.push_str("class Problem3d:\n");
     s.push_str(
         "    \"\"\"A capsule in any linear Stokes flow, in 3D (capsim run3d's keys).\"\"\"\n",
     );
     s.push_str(&format!(
         "    def __init__(\n        self,\n        *,\n{}    ) -> None: ...\n",
-        parameters::<Model3dKeys>("        ")
+        parameters::<Model3dKeys>("        ", &[])
     ));
     for (name, ty, doc) in [
         ("ca", "float", "Ω = μGd/E_s."),

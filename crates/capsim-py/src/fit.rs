@@ -177,7 +177,7 @@ pub fn fit(
         skalak_c,
         ca: None,
         lambda: viscosity_ratio,
-        nodes: crate::problem::nodes_keyword(nodes)?,
+        nodes: nodes_keyword(nodes)?,
         paper_qs_factor: false,
     };
     if let Some(free) = free {
@@ -201,4 +201,24 @@ pub fn fit(
         experiment,
         parameter,
     })
+}
+
+/// The `nodes` keyword as a count: a negative integer is refused as out of range (ValueError),
+/// not as an overflow.
+pub fn nodes_keyword(nodes: Option<i64>) -> PyResult<Option<usize>> {
+    nodes
+        .map(|n| {
+            usize::try_from(n).map_err(|_| {
+                crate::compute::value_error(capsim::CapsimError::invalid(
+                    "nodes",
+                    n,
+                    format!(
+                        "an integer in [{}, {}]",
+                        capsim::problem::MIN_NODES,
+                        capsim::problem::MAX_NODES
+                    ),
+                ))
+            })
+        })
+        .transpose()
 }

@@ -3,18 +3,20 @@
 //! raises `ValueError`, an unknown keyword or a value of the wrong type `TypeError`; a
 //! keyword renamed since an earlier version is accepted with a `DeprecationWarning`.
 
-use capsim_front::keys::{from_value, Keys};
+use capsim_front::keys::{from_value, names, Keys, PYTHON_SPELLING};
 use capsim_front::CapsimError;
 use pyo3::exceptions::{PyDeprecationWarning, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyString};
 use serde_json::{Map, Value};
 
-/// A renamed keyword: its old name, its new one, and the new value from the old.
+/// A renamed keyword: its old name, its new one, the new value from the old, and whether the
+/// old name is deprecated (a `DeprecationWarning`) or Python's own spelling of the key.
 pub struct Renamed {
     pub old: &'static str,
     pub new: &'static str,
     pub value: fn(Value) -> Value,
+    pub deprecated: bool,
 }
 
 /// The same value under the new name.
@@ -28,6 +30,14 @@ pub fn negated(v: Value) -> Value {
         Value::Bool(b) => Value::Bool(!b),
         other => other,
     }
+}
+
+/// A key's Python spelling ([`PYTHON_SPELLING`]).
+fn python_name(key: &str) -> &str {
+    PYTHON_SPELLING
+        .iter()
+        .find(|(k, _)| *k == key)
+        .map_or(key, |(_, python)| python)
 }
 
 /// A Python value as data: None, a bool, an int, a finite float, a str, or a sequence of
@@ -85,18 +95,53 @@ pub fn error(e: CapsimError) -> PyErr {
 }
 
 /// The keys `K` from keyword arguments, with `set` (a method's fixed keys, e.g. `steady`)
-/// over them and the `renamed` keywords translated (each with a `DeprecationWarning`).
+/// over them and the `renamed` keywords translated (a deprecated one with a
+/// `DeprecationWarning`).
 pub fn keys<K: Keys>(
     py: Python<'_>,
     kwargs: Option<&Bound<'_, PyDict>>,
     set: &[(&str, Value)],
     renamed: &[Renamed],
 ) -> PyResult<K> {
+    keys_except(py, kwargs, set, renamed, &[], "")
+}
+
+/// [`keys`] with the keys `refused` (of `K`, but not of this call) refused as `TypeError`,
+/// saying `refused_why`.
+pub fn keys_except<K: Keys>(
+    py: Python<'_>,
+    kwargs: Option<&Bound<'_, PyDict>>,
+    set: &[(&str, Value)],
+    renamed: &[Renamed],
+    refused: &[&str],
+    refused_why: &str,
+) -> PyResult<K> {
+    let known: Vec<String> = names::<K>()
+        .into_iter()
+        .filter(|k| !refused.contains(&k.as_str()))
+        .map(|k| python_name(&k).to_string())
+        .collect();
     let mut map = Map::new();
     for (key, value) in kwargs.into_iter().flat_map(|d| d.iter()) {
         let key: String = key.extract()?;
+        let old = renamed.iter().any(|r| r.old == key && r.deprecated);
+        if !old && !known.contains(&key) && !refused.contains(&key.as_str()) {
+            return Err(PyTypeError::new_err(format!(
+                "invalid {key}: unknown field `{key}`, expected one of {}",
+                known.join(", ")
+            )));
+        }
+        if refused.contains(&key.as_str()) {
+            return Err(PyTypeError::new_err(format!(
+                "invalid {key}: not a keyword here ({})",
+                refused_why
+            )));
+        }
         let value = to_value(&key, &value)?;
         match renamed.iter().find(|r| r.old == key) {
+            Some(r) if !r.deprecated => {
+                map.insert(r.new.to_string(), (r.value)(value));
+            }
             Some(r) => {
                 let message = format!("capsim: the keyword {} is now {}", r.old, r.new);
                 PyErr::warn(

@@ -1,10 +1,11 @@
 //! `capsim.Problem`: the problem from keywords, and its computations.
 
 use crate::compute::{value_error, without_gil};
+use crate::keys::{keys, keys_except, same, Renamed};
 use crate::results::{
     json_to_python, solver_record, Branch, Critical, State, SteadyState, Transient,
 };
-use capsim::keywords::{self, ProblemKeywords, DEFAULT_NODES};
+use capsim::keywords::{self, DEFAULT_NODES};
 use capsim::problem::ProblemSpec;
 use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::{trace_branch, ContinuationOptions};
@@ -13,8 +14,12 @@ use capsim::solve::newton::NewtonOptions;
 use capsim::solve::stability::unstable_modes;
 use capsim::solve::transient::run_transient;
 use capsim::solve::workflow::solve_steady;
+use capsim_front::keys::model2d::Model2dKeys;
+use capsim_front::keys::transient2d::Transient2dKeys;
+use capsim_front::keys::PYTHON_SPELLING;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -42,50 +47,33 @@ const DEFAULT_CA_MAX: f64 = 0.5;
 /// field and the accepted range. E_s = 3G_s (G_s the surface shear modulus).
 #[pyclass(module = "capsim", frozen)]
 pub struct Problem {
-    keywords: ProblemKeywords,
+    keys: Model2dKeys,
     spec: ProblemSpec,
 }
+
+/// Python's spelling of the viscosity ratio: the key `lambda` of the command line.
+const RENAMED: [Renamed; 1] = [Renamed {
+    old: PYTHON_SPELLING[0].1,
+    new: PYTHON_SPELLING[0].0,
+    value: same,
+    deprecated: false,
+}];
 
 impl Problem {
     /// Refuses a capillary number given to the Problem in a method that traces the branch from
     /// Ω = 0.002 (as `capsim critical` and `sweep --continuation` refuse `--ca`).
     fn refuse_ca(&self, method: &str) -> PyResult<()> {
-        match self.keywords.ca {
-            Some(ca) => Err(value_error(capsim::CapsimError::Refused {
-                field: "ca".into(),
-                value: ca.to_string(),
-                reason: format!(
-                    "{method}() traces the steady branch from Ω = 0.002 and takes no ca (make the Problem without it)"
-                ),
-            })),
-            None => Ok(()),
-        }
+        self.keys
+            .refuse_ca(&format!(
+                "{method}() traces the steady branch from Ω = 0.002 and takes no ca (make the Problem without it)"
+            ))
+            .map_err(value_error)
     }
 
     /// The specification with a command's default resolution when `nodes` was not given.
     fn spec_with_default_nodes(&self, nodes: usize) -> PyResult<ProblemSpec> {
-        self.keywords.resolve(nodes).map_err(value_error)
+        self.keys.resolve(nodes).map_err(value_error)
     }
-}
-
-/// The `nodes` keyword as a count: a negative integer is refused as out of range (ValueError),
-/// not as an overflow.
-pub fn nodes_keyword(nodes: Option<i64>) -> PyResult<Option<usize>> {
-    nodes
-        .map(|n| {
-            usize::try_from(n).map_err(|_| {
-                value_error(capsim::CapsimError::invalid(
-                    "nodes",
-                    n,
-                    format!(
-                        "an integer in [{}, {}]",
-                        capsim::problem::MIN_NODES,
-                        capsim::problem::MAX_NODES
-                    ),
-                ))
-            })
-        })
-        .transpose()
 }
 
 fn deadline(max_seconds: Option<f64>) -> PyResult<(Deadline, f64)> {
@@ -96,36 +84,18 @@ fn deadline(max_seconds: Option<f64>) -> PyResult<(Deadline, f64)> {
 #[pymethods]
 impl Problem {
     #[new]
-    #[pyo3(signature = (*, shape=None, aspect=None, semi_axes=None, law=None, psi=None,
-        skalak_c=None, ca=None, viscosity_ratio=None, nodes=None, paper_qs_factor=false))]
-    #[allow(clippy::too_many_arguments)]
-    fn new(
-        shape: Option<String>,
-        aspect: Option<f64>,
-        semi_axes: Option<(f64, f64)>,
-        law: Option<String>,
-        psi: Option<f64>,
-        skalak_c: Option<f64>,
-        ca: Option<f64>,
-        viscosity_ratio: Option<f64>,
-        nodes: Option<i64>,
-        paper_qs_factor: bool,
-    ) -> PyResult<Self> {
-        let nodes = nodes_keyword(nodes)?;
-        let keywords = ProblemKeywords {
-            shape,
-            aspect,
-            semi_axes: semi_axes.map(|(a, b)| [a, b]),
-            law,
-            psi,
-            skalak_c,
-            ca,
-            lambda: viscosity_ratio,
-            nodes,
-            paper_qs_factor,
-        };
-        let spec = keywords.resolve(DEFAULT_NODES).map_err(value_error)?;
-        Ok(Problem { keywords, spec })
+    #[pyo3(signature = (**kwargs))]
+    fn new(py: Python<'_>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let keys: Model2dKeys = keys_except(
+            py,
+            kwargs,
+            &[],
+            &RENAMED,
+            &["max_seconds"],
+            "the time limit is each method's max_seconds",
+        )?;
+        let spec = keys.resolve(DEFAULT_NODES).map_err(value_error)?;
+        Ok(Problem { keys, spec })
     }
 
     /// Capillary number Ω.
@@ -208,20 +178,15 @@ impl Problem {
     /// t_max (units 1/G), or a failure with its reason; the status says which, the history has
     /// one row per accepted step. spectral_filter: "auto" (default: from 64 nodes on), "off" or
     /// a cut in (0, 1) as a text (see the README). KeyboardInterrupt on Ctrl-C.
-    #[pyo3(signature = (*, t_max=None, tol=None, burst_stretch=None, max_seconds=None,
-        spectral_filter=None))]
+    #[pyo3(signature = (*, max_seconds=None, **kwargs))]
     fn run(
         &self,
         py: Python<'_>,
-        t_max: Option<f64>,
-        tol: Option<f64>,
-        burst_stretch: Option<f64>,
         max_seconds: Option<f64>,
-        spectral_filter: Option<String>,
+        kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Py<Transient>> {
-        let mut opts =
-            keywords::transient_options(t_max, tol, burst_stretch, spectral_filter.as_deref())
-                .map_err(value_error)?;
+        let transient: Transient2dKeys = keys(py, kwargs, &[], &[])?;
+        let mut opts = transient.options().map_err(value_error)?;
         let (deadline, seconds) = deadline(max_seconds)?;
         opts.deadline = deadline;
         let problem = Arc::new(self.spec.build().map_err(value_error)?);
@@ -284,8 +249,8 @@ impl Problem {
         self.refuse_ca("critical")?;
         let (deadline, seconds) = deadline(max_seconds)?;
         let spec = self.spec_with_default_nodes(CRITICAL_DEFAULT_NODES)?;
-        let nodes = match self.keywords.nodes {
-            Some(n) => mesh_study_nodes(n).map_err(value_error)?,
+        let nodes = match self.keys.nodes {
+            Some(n) => mesh_study_nodes(n.get()).map_err(value_error)?,
             None => CRITICAL_NODES.to_vec(),
         };
         let opts = ContinuationOptions {

@@ -66,11 +66,13 @@ const RENAMED: [Renamed; 2] = [
         old: "volume_correction",
         new: "no_volume_correction",
         value: negated,
+        deprecated: true,
     },
     Renamed {
         old: "degrees",
         new: "fold_degrees",
         value: same,
+        deprecated: true,
     },
 ];
 

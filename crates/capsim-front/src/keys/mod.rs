@@ -170,6 +170,9 @@ pub fn layered<K: Keys>(flags: &K, table: &Map<String, Value>) -> Result<K, Caps
     layer(flags, &take(table)?)
 }
 
+/// Keys that Python spells otherwise (`lambda` is a reserved word there): (key, keyword).
+pub const PYTHON_SPELLING: [(&str, &str); 1] = [("lambda", "viscosity_ratio")];
+
 /// The help's words on the precedence of flags, files and defaults.
 pub const PRECEDENCE: &str = "Every flag is also a key of the --config TOML file, '_' for '-' \
 (e.g. t_max = 5 for --t-max 5); a flag overrides the file, the file the default.";

@@ -16,6 +16,29 @@ pub fn expected(range: &str) -> String {
 /// ([`super::field_error`] turns it into "invalid field = value: expected …").
 pub const VALUE_MARK: &str = "\u{1f}";
 
+/// How a key's value is read from data: a number as f64, a count as any integer (so that a
+/// negative count is refused as out of range, with its value, not as a type error).
+pub trait Wire: Sized {
+    /// The form read.
+    type Form: for<'de> Deserialize<'de> + fmt::Display + Copy;
+    /// The value, if the form holds one.
+    fn value(form: Self::Form) -> Option<Self>;
+}
+
+impl Wire for f64 {
+    type Form = f64;
+    fn value(form: f64) -> Option<f64> {
+        Some(form)
+    }
+}
+
+impl Wire for usize {
+    type Form = i64;
+    fn value(form: i64) -> Option<usize> {
+        usize::try_from(form).ok()
+    }
+}
+
 macro_rules! range_key {
     ($(#[$doc:meta])* $name:ident($inner:ty), $range:expr, |$v:ident| $ok:expr) => {
         $(#[$doc])*
@@ -63,10 +86,10 @@ macro_rules! range_key {
 
         impl<'de> Deserialize<'de> for $name {
             fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-                let value = <$inner>::deserialize(d)?;
-                $name::new(value).map_err(|e| {
-                    serde::de::Error::custom(format!("{value}{VALUE_MARK}{e}"))
-                })
+                let wire = <<$inner as Wire>::Form>::deserialize(d)?;
+                let refuse = |e: String| serde::de::Error::custom(format!("{wire}{VALUE_MARK}{e}"));
+                let value = <$inner as Wire>::value(wire).ok_or_else(|| refuse(expected(Self::RANGE)))?;
+                $name::new(value).map_err(refuse)
             }
         }
 

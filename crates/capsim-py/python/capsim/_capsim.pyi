@@ -2,7 +2,35 @@
 # CAPSIM_WRITE_STUB=1 cargo test -p capsim-front --test python_stub rewrites it.
 from typing import Any, Sequence
 
-def __getattr__(name: str) -> Any: ...  # the 2D classes are not in this stub yet
+def __getattr__(name: str) -> Any: ...  # the results and fit are not in this stub yet
+
+class Problem:
+    """A capsule or drop in elongational flow (capsim run's keys)."""
+    def __init__(
+        self,
+        *,
+        shape: str | None = None,  # Reference shape: sphere, spheroid, slug or disk
+        aspect: float | None = None,  # Aspect ratio A/B of the isovolumic reference shape (V = 4π/3)
+        semi_axes: tuple[float, float] | None = None,  # Explicit reference semi-axes A,B (instead of --aspect)
+        law: str | None = None,  # Membrane law: mooney, neo-hookean, skalak or drop
+        psi: float | None = None,  # Mooney nonlinearity ψ' in [0, 1] (0 = neo-Hookean)
+        skalak_c: float | None = None,  # Skalak area-dilatation parameter C ≥ 0
+        ca: float | None = None,  # Capillary number Ω = μGd/E_s (for a drop μGd/γ), > 0; for `sweep` a list `0.01,0.02` or a range `start:stop:step`
+        viscosity_ratio: float | None = None,  # Viscosity ratio λ (inner over outer) in [0, 1e4]; a capsule's steady shapes do not depend on it, its transient and stability do, and a drop's everything
+        nodes: int | None = None,  # Material points on the quarter meridian, equator to pole (4–1024)
+        paper_qs_factor: bool = False,  # Use the tangential load as printed in the paper's (3.10a), q_s/λ_s² (a misprint; only to show its effect)
+    ) -> None: ...
+    def run(
+        self,
+        *,
+        max_seconds: float | None = None,
+        t_max: float | None = None,  # Final time, in units of 1/G
+        tol: float | None = None,  # Steady when the max surface speed (units Gd) falls below this
+        burst_stretch: float | None = None,  # Burst when max λ_s (capsule) or a/A (drop) exceeds this
+        spectral_filter: str | None = None,  # run: the spectral filter of the positions, auto (from N = 64 on), off, or a cut in (0, 1) (the fraction of the modes kept whole)
+    ) -> Any:
+        """A transient from the reference shape (capsim run)."""
+    def __getattr__(self, name: str) -> Any: ...
 
 class Problem3d:
     """A capsule in any linear Stokes flow, in 3D (capsim run3d's keys)."""
