@@ -175,18 +175,7 @@ pub fn fit(args: &FitArgs) -> Result<()> {
         },
         _ => spec,
     };
-    let rows: Vec<FitRow> = data
-        .iter()
-        .enumerate()
-        .map(|(i, m)| FitRow {
-            shear_rate: m.shear_rate,
-            deformation: m.deformation,
-            uncertainty: m.uncertainty,
-            capillary_number: fitted.capillary_numbers[i],
-            model: fitted.model[i],
-            residual: fitted.residuals[i],
-        })
-        .collect();
+    let rows = fit_rows(&data, &fitted);
     let critical_rate =
         curve.ca_max() * fitted.modulus / (experiment.viscosity * experiment.radius);
     let record = FitRecord {
@@ -214,26 +203,7 @@ pub fn fit(args: &FitArgs) -> Result<()> {
         solver: super::run::solver_settings(&opts, max_seconds),
         provenance: Provenance::current(),
     };
-    let comments = [
-        Provenance::current().one_line(),
-        format!(
-            "E_s = {} N/m ± {} (95 %: {} … {}), μ = {} Pa·s, d = {} m",
-            fitted.modulus,
-            fitted.standard_error,
-            fitted.interval.0,
-            fitted.interval.1,
-            experiment.viscosity,
-            experiment.radius
-        ),
-        format!(
-            "problem: {}",
-            serde_json::to_string(&super::sweep::problem_record(&spec))?
-        ),
-        format!(
-            "solver: {}",
-            serde_json::to_string(&super::run::solver_settings(&opts, max_seconds))?
-        ),
-    ];
+    let comments = comments(&fitted, &experiment, &record)?;
     out.write("fit.csv", &csv_text(&comments, &rows)?)?;
     let (fit_svg, residual_svg) = plots(&curve, &fitted, &data, &experiment, critical_rate)?;
     out.write("fit.svg", fit_svg.as_bytes())?;
@@ -242,47 +212,90 @@ pub fn fit(args: &FitArgs) -> Result<()> {
     if args.json {
         out!("{}", String::from_utf8(json_text(&record)?)?);
     } else {
-        outln!(
-            "E_s = {:.6e} N/m ± {:.2e} (95 % interval {:.6e} … {:.6e}; G_s = E_s/3 = {:.6e} N/m)",
+        print_fit(&fitted, free.zip(parameter.as_ref()), &record, out.path());
+    }
+    Ok(())
+}
+
+/// One row of fit.csv per measurement.
+fn fit_rows(data: &[Measurement], fitted: &ModulusFit) -> Vec<FitRow> {
+    data.iter()
+        .enumerate()
+        .map(|(i, m)| FitRow {
+            shear_rate: m.shear_rate,
+            deformation: m.deformation,
+            uncertainty: m.uncertainty,
+            capillary_number: fitted.capillary_numbers[i],
+            model: fitted.model[i],
+            residual: fitted.residuals[i],
+        })
+        .collect()
+}
+
+/// fit.csv's `#` header: the provenance, the modulus, the problem and the solver.
+fn comments(fitted: &ModulusFit, e: &Experiment, record: &FitRecord) -> Result<[String; 4]> {
+    Ok([
+        Provenance::current().one_line(),
+        format!(
+            "E_s = {} N/m ± {} (95 %: {} … {}), μ = {} Pa·s, d = {} m",
             fitted.modulus,
             fitted.standard_error,
             fitted.interval.0,
             fitted.interval.1,
-            fitted.modulus / 3.0
-        );
-        if let (Some(free), Some(p)) = (free, &parameter) {
-            outln!(
-                "{} = {:.6} ± {:.2e} (95 % interval {:.6} … {:.6}){}",
-                free.name(),
-                p.value,
-                p.standard_error,
-                p.interval.0,
-                p.interval.1,
-                if p.at_bound {
-                    " — at a bound of its range: the data ask for a value outside the law"
-                } else {
-                    ""
-                }
-            );
-        }
+            e.viscosity,
+            e.radius
+        ),
+        format!("problem: {}", serde_json::to_string(&record.problem)?),
+        format!("solver: {}", serde_json::to_string(&record.solver)?),
+    ])
+}
+
+/// The result on the terminal.
+fn print_fit(
+    fitted: &ModulusFit,
+    free: Option<(FreeParameter, &ParameterFit)>,
+    record: &FitRecord,
+    out: &Path,
+) {
+    outln!(
+        "E_s = {:.6e} N/m ± {:.2e} (95 % interval {:.6e} … {:.6e}; G_s = E_s/3 = {:.6e} N/m)",
+        fitted.modulus,
+        fitted.standard_error,
+        fitted.interval.0,
+        fitted.interval.1,
+        fitted.modulus / 3.0
+    );
+    if let Some((free, p)) = free {
         outln!(
-            "χ² = {:.4e} with {} degrees of freedom{}; burst above G = {:.4e} 1/s (Ω_c = {:.5})",
-            fitted.chi_square,
-            fitted.degrees_of_freedom,
-            if fitted.weighted {
-                " (weighted by the uncertainties)"
+            "{} = {:.6} ± {:.2e} (95 % interval {:.6} … {:.6}){}",
+            free.name(),
+            p.value,
+            p.standard_error,
+            p.interval.0,
+            p.interval.1,
+            if p.at_bound {
+                " — at a bound of its range: the data ask for a value outside the law"
             } else {
                 ""
-            },
-            critical_rate,
-            curve.ca_max()
-        );
-        outln!(
-            "files: {}/fit.{{json,csv,svg}}, residuals.svg",
-            out.path().display()
+            }
         );
     }
-    Ok(())
+    outln!(
+        "χ² = {:.4e} with {} degrees of freedom{}; burst above G = {:.4e} 1/s (Ω_c = {:.5})",
+        fitted.chi_square,
+        fitted.degrees_of_freedom,
+        if fitted.weighted {
+            " (weighted by the uncertainties)"
+        } else {
+            ""
+        },
+        record.critical_shear_rate,
+        record.ca_critical
+    );
+    outln!(
+        "files: {}/fit.{{json,csv,svg}}, residuals.svg",
+        out.display()
+    );
 }
 
 /// fit.svg (the data and the fitted curve D(G) up to the burst) and residuals.svg.

@@ -418,26 +418,7 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
     let deadline = Deadline::after_seconds(max_seconds);
     let out_path = layered(&args.out, &table)?.dir(DEFAULT_OUT)?;
     if continuation {
-        if list.is_some() {
-            return Err(InputError(
-                "invalid ca: sweep --continuation traces the branch from Ω = 0.002 and takes no ca list"
-                    .into(),
-            )
-            .into());
-        }
-        if let Some(shard) = &args.shard {
-            return Err(InputError(format!(
-                "invalid shard = {shard}: sweep --continuation traces one branch, which does not split into shards"
-            ))
-            .into());
-        }
-        if args.resume {
-            return Err(InputError(
-                "invalid resume: sweep --continuation traces one branch and has nothing to resume"
-                    .into(),
-            )
-            .into());
-        }
+        refuse_list_settings(args, list.is_some())?;
         let out = OutputDir::prepare(&out_path, &SWEEP_FILES)?;
         return trace(args, ca_max, &spec, &out, deadline, max_seconds);
     }
@@ -456,8 +437,47 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
             ).into(),
         );
     };
+    let opts = NewtonOptions {
+        deadline,
+        ..Default::default()
+    };
+    list_sweep(args, &spec, &values, &out_path, &opts, max_seconds)
+}
+
+/// The settings of a list sweep (a list, shards, resume) refused with `--continuation`.
+fn refuse_list_settings(args: &SweepArgs, has_list: bool) -> Result<(), InputError> {
+    if has_list {
+        return Err(InputError(
+            "invalid ca: sweep --continuation traces the branch from Ω = 0.002 and takes no ca list"
+                .into(),
+        ));
+    }
+    if let Some(shard) = &args.shard {
+        return Err(InputError(format!(
+            "invalid shard = {shard}: sweep --continuation traces one branch, which does not split into shards"
+        )));
+    }
+    if args.resume {
+        return Err(InputError(
+            "invalid resume: sweep --continuation traces one branch and has nothing to resume"
+                .into(),
+        ));
+    }
+    Ok(())
+}
+
+/// A sweep over the list `values` (or this shard's part of it), each point kept in the points
+/// folder as it completes; true when every point has a steady state.
+fn list_sweep(
+    args: &SweepArgs,
+    spec: &ProblemSpec,
+    values: &[f64],
+    out_path: &Path,
+    opts: &NewtonOptions,
+    max_seconds: f64,
+) -> Result<bool> {
     let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
-    let problem = problem_record(&spec);
+    let problem = problem_record(spec);
     let points_path = out_path.join(POINTS);
     // The shards of a job array share the points folder: each keeps the others' points (and
     // its own from an earlier attempt), as a resume does.
@@ -468,33 +488,66 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
     } else {
         vec![]
     };
-    let out = OutputDir::prepare(&out_path, &SWEEP_FILES)?;
+    let out = OutputDir::prepare(out_path, &SWEEP_FILES)?;
     if !keep_points {
         let _ = std::fs::remove_dir_all(&points_path);
     }
     let points = OutputDir::prepare(&points_path, &[])?;
-    let opts = NewtonOptions {
-        deadline,
-        ..Default::default()
-    };
-    let solver = solver_settings(&opts, max_seconds);
-    let is_done = |ca: f64| earlier.iter().any(|r| r.ca == ca && r.status != "failed");
+    let solver = solver_settings(opts, max_seconds);
     let mine: Vec<f64> = match &shard {
-        Some(shard) => shard.values(&values),
-        None => values.clone(),
+        Some(shard) => shard.values(values),
+        None => values.to_vec(),
     };
+    let is_done = |ca: f64| earlier.iter().any(|r| r.ca == ca && r.status != "failed");
     let todo: Vec<f64> = mine.iter().copied().filter(|&v| !is_done(v)).collect();
+    let record = (&problem, &solver);
+    let computed = solve_points(args, spec, &todo, values.len(), opts, &points, record)?;
+    // The rows of the requested list, in its order (earlier points outside it are not results).
+    let rows: Vec<SweepRow> = mine
+        .iter()
+        .filter_map(|&ca| {
+            computed
+                .iter()
+                .chain(earlier.iter())
+                .find(|r| r.ca == ca)
+                .cloned()
+        })
+        .collect();
+    if let Some(shard) = shard {
+        shard.write(&out, values, &problem, &solver, &rows)?;
+        if !args.json {
+            outln!(
+                "shard {shard}: {} of {} points; when every shard is done: capsim merge --out {}",
+                rows.len(),
+                values.len(),
+                out.path().display()
+            );
+        }
+        return Ok(rows.iter().all(SweepRow::solved));
+    }
+    write_sweep(&out, spec, &solver, &rows)?;
+    report_rows(args.json, &rows, out.path())?;
+    Ok(rows.iter().all(SweepRow::solved))
+}
+
+/// The points `todo` (of a list of `total`) solved in parallel, each written to `points` as
+/// it completes with the problem's and the solver's `record`.
+fn solve_points(
+    args: &SweepArgs,
+    spec: &ProblemSpec,
+    todo: &[f64],
+    total: usize,
+    opts: &NewtonOptions,
+    points: &OutputDir,
+    (problem, solver): (&Value, &Value),
+) -> Result<Vec<SweepRow>> {
     let pb = progress_bar(args.json);
-    pb.set_message(format!(
-        "{} of {} points to compute",
-        todo.len(),
-        values.len()
-    ));
+    pb.set_message(format!("{} of {total} points to compute", todo.len()));
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let computed: Vec<SweepRow> = todo
+    let computed = todo
         .par_iter()
         .map(|&ca| {
-            let (row, surface) = solve_point(&spec, ca, &opts, args.vtk)?;
+            let (row, surface) = solve_point(spec, ca, opts, args.vtk)?;
             if let Some(text) = surface {
                 points.write(&surface_name(ca), text.as_bytes())?;
             }
@@ -512,34 +565,9 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
             pb.set_message(format!("{n} of {} points done", todo.len()));
             Ok(row)
         })
-        .collect::<Result<_>>()?;
+        .collect::<Result<_>>();
     pb.finish_and_clear();
-    // The rows of the requested list, in its order (earlier points outside it are not results).
-    let rows: Vec<SweepRow> = mine
-        .iter()
-        .filter_map(|&ca| {
-            computed
-                .iter()
-                .chain(earlier.iter())
-                .find(|r| r.ca == ca)
-                .cloned()
-        })
-        .collect();
-    if let Some(shard) = shard {
-        shard.write(&out, &values, &problem, &solver, &rows)?;
-        if !args.json {
-            outln!(
-                "shard {shard}: {} of {} points; when every shard is done: capsim merge --out {}",
-                rows.len(),
-                values.len(),
-                out.path().display()
-            );
-        }
-        return Ok(rows.iter().all(SweepRow::solved));
-    }
-    write_sweep(&out, &spec, &solver, &rows)?;
-    report_rows(args.json, &rows, out.path())?;
-    Ok(rows.iter().all(SweepRow::solved))
+    computed
 }
 
 /// `sweep --continuation`; true when the branch ended by one of its stopping rules (not a
