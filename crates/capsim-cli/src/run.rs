@@ -6,8 +6,7 @@ use super::provenance::Provenance;
 use super::InputError;
 use anyhow::Result;
 use capsim::geometry::meridian::Meridian;
-use capsim::observables::Observables;
-use capsim::problem::{Problem, ProblemSpec};
+use capsim::problem::Problem;
 use capsim::solve::budget::Deadline;
 use capsim::solve::transient::{run_transient, HistoryPoint, TransientResult};
 use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
@@ -51,36 +50,8 @@ pub fn prepare_results(path: &Path) -> Result<OutputDir> {
     Ok(out)
 }
 
-/// summary.json: the result's observables, the full problem and solver settings, and where it
-/// comes from.
-#[derive(Debug, Serialize)]
-pub struct Summary {
-    pub status: String,
-    pub reason: String,
-    pub ca: f64,
-    pub lambda: f64,
-    pub law: String,
-    pub psi: Option<f64>,
-    pub skalak_c: Option<f64>,
-    pub shape: String,
-    pub aspect: f64,
-    pub nodes: usize,
-    pub deformation: f64,
-    pub taylor_deformation: f64,
-    pub max_stretch: f64,
-    /// σ_ss at the equator; absent for a drop (its tension is γ everywhere).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub equator_tension: Option<f64>,
-    pub semi_axes: [f64; 2],
-    pub reference_semi_axes: [f64; 2],
-    pub volume_drift: f64,
-    pub steps: usize,
-    pub time: f64,
-    pub wall_seconds: f64,
-    pub problem: ProblemSpec,
-    pub solver: serde_json::Value,
-    pub provenance: Provenance,
-}
+/// summary.json of run and steady: the front door's record.
+pub use capsim_front::records::run2d::{Outcome, Run2dRecord as Summary};
 
 /// A spinner on stderr, hidden when stderr is not a terminal or `hidden`.
 pub fn progress_bar(hidden: bool) -> ProgressBar {
@@ -230,46 +201,9 @@ fn history_plot(result: &TransientResult, ca: f64) -> Result<String> {
     line_chart(&frame, &d_curve)
 }
 
-/// What a solver returns for the summary.
-pub struct Outcome<'a> {
-    pub meridian: &'a Meridian,
-    pub status: &'a str,
-    pub reason: String,
-    pub steps: usize,
-    pub time: f64,
-    pub solver: serde_json::Value,
-}
-
 /// The summary of a finished computation.
 pub fn summarize(problem: &Problem, o: &Outcome, wall: f64) -> Summary {
-    let obs = Observables::of(problem, o.meridian);
-    let spec = problem.spec();
-    let (a, b) = obs.semi_axes;
-    Summary {
-        status: o.status.into(),
-        reason: o.reason.clone(),
-        ca: spec.capillary_number,
-        lambda: spec.viscosity_ratio,
-        law: spec.law.name().into(),
-        psi: spec.law.psi(),
-        skalak_c: spec.law.skalak_c(),
-        shape: spec.shape.kind.name().into(),
-        aspect: spec.shape.aspect(),
-        nodes: problem.nodes(),
-        deformation: obs.deformation,
-        taylor_deformation: obs.taylor_deformation,
-        max_stretch: obs.max_stretch,
-        equator_tension: (!problem.is_fluid()).then_some(obs.equator_tension),
-        semi_axes: [a, b],
-        reference_semi_axes: [spec.shape.a, spec.shape.b],
-        volume_drift: obs.volume_drift,
-        steps: o.steps,
-        time: o.time,
-        wall_seconds: wall,
-        problem: spec.clone(),
-        solver: o.solver.clone(),
-        provenance: Provenance::current(),
-    }
+    Summary::of(problem, o, wall, Provenance::current())
 }
 
 /// The comment lines of a result table: provenance, the problem and the solver settings.

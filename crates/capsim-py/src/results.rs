@@ -10,6 +10,8 @@ use capsim::solve::fold::Fold;
 use capsim::solve::steady::SteadyState as SteadySolution;
 use capsim::solve::transient::TransientResult;
 use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
+use capsim_front::records::provenance::Provenance;
+use capsim_front::records::run2d::{Outcome, Run2dRecord};
 use numpy::PyArray1;
 use pyo3::exceptions::{PyAttributeError, PyOSError};
 use pyo3::prelude::*;
@@ -30,18 +32,6 @@ pub fn solver_record<T: serde::Serialize>(options: &T, max_seconds: f64) -> Valu
         map.insert("max_seconds".into(), max_seconds.into());
     }
     v
-}
-
-/// Where a result comes from (the command line's provenance record, for a Python process).
-fn provenance() -> Value {
-    json!({
-        "capsim_version": env!("CARGO_PKG_VERSION"),
-        "commit": env!("CAPSIM_COMMIT"),
-        "command_line": std::env::args().collect::<Vec<_>>(),
-        "platform": format!("{} {}", std::env::consts::OS, std::env::consts::ARCH),
-        "threads": rayon::current_num_threads(),
-        "interface": "python",
-    })
 }
 
 fn array<'py>(py: Python<'py>, v: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
@@ -107,38 +97,23 @@ impl State {
         }
     }
 
-    /// The record of summary.json (same keys and values).
+    /// The record of summary.json (the command line's record, `capsim_front::records::run2d`).
     fn summary(&self) -> Value {
-        let spec = self.problem.spec();
-        let o = &self.observables;
-        let mut v = json!({
-            "status": self.status,
-            "reason": self.reason,
-            "ca": spec.capillary_number,
-            "lambda": spec.viscosity_ratio,
-            "law": spec.law.name(),
-            "psi": spec.law.psi(),
-            "skalak_c": spec.law.skalak_c(),
-            "shape": spec.shape.kind.name(),
-            "aspect": spec.shape.aspect(),
-            "nodes": self.problem.nodes(),
-            "deformation": o.deformation,
-            "taylor_deformation": o.taylor_deformation,
-            "max_stretch": o.max_stretch,
-            "semi_axes": [o.semi_axes.0, o.semi_axes.1],
-            "reference_semi_axes": [spec.shape.a, spec.shape.b],
-            "volume_drift": o.volume_drift,
-            "steps": self.steps,
-            "time": self.time,
-            "wall_seconds": self.wall_seconds,
-            "problem": spec,
-            "solver": self.solver,
-            "provenance": provenance(),
-        });
-        if !self.problem.is_fluid() {
-            v["equator_tension"] = o.equator_tension.into();
-        }
-        v
+        let outcome = Outcome {
+            meridian: &self.meridian,
+            status: &self.status,
+            reason: self.reason.clone(),
+            steps: self.steps,
+            time: self.time,
+            solver: self.solver.clone(),
+        };
+        let record = Run2dRecord::of(
+            &self.problem,
+            &outcome,
+            self.wall_seconds,
+            Provenance::through("python"),
+        );
+        serde_json::to_value(record).unwrap_or_default()
     }
 }
 
@@ -528,7 +503,7 @@ impl Critical {
             "reason": reason,
             "problem": finest,
             "solver": solver,
-            "provenance": provenance(),
+            "provenance": Provenance::through("python"),
         });
         Critical { record }
     }
