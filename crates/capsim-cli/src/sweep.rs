@@ -131,14 +131,7 @@ pub fn problem_at(spec: &ProblemSpec, ca: f64) -> Result<Problem> {
     .build()?)
 }
 
-/// The specification as recorded by a sweep: without Ω, which varies along it.
-pub fn problem_record(spec: &ProblemSpec) -> Value {
-    let mut v = serde_json::to_value(spec).unwrap_or_default();
-    if let Some(map) = v.as_object_mut() {
-        map.remove("capillary_number");
-    }
-    v
-}
+pub use capsim_front::records::critical::problem_record;
 
 /// The fields where two recorded problems differ, as `path: old → new`.
 pub(crate) fn differences(old: &Value, new: &Value, path: &str, found: &mut Vec<String>) {

@@ -259,6 +259,11 @@ impl Problem {
         };
         let study = without_gil(py, || critical_study(&spec, &nodes, &opts, &mut |_, _| {}))?;
         let study = study.map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
-        Ok(Critical::new(&spec, study, solver_record(&opts, seconds)))
+        Ok(Critical::new(
+            &spec,
+            study,
+            opts.ca_max,
+            solver_record(&opts, seconds),
+        ))
     }
 }

@@ -10,6 +10,7 @@ use capsim::solve::fold::Fold;
 use capsim::solve::steady::SteadyState as SteadySolution;
 use capsim::solve::transient::TransientResult;
 use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
+use capsim_front::records::critical::CriticalRecord;
 use capsim_front::records::provenance::Provenance;
 use capsim_front::records::run2d::{Outcome, Run2dRecord};
 use numpy::PyArray1;
@@ -463,49 +464,13 @@ pub struct Critical {
 }
 
 impl Critical {
-    pub fn new(spec: &ProblemSpec, study: CriticalStudy, solver: Value) -> Self {
-        let e = study.estimate.as_ref();
-        let fold = study.finest_fold();
-        let fluid = spec.law.is_fluid();
-        let failures: Vec<Option<String>> = study
-            .branches
-            .iter()
-            .map(|b| b.fold.as_ref().map(|f| f.failure.clone()))
-            .collect();
-        let reason = match (e, &study.disagreement) {
-            (_, Some(d)) => Some(d.clone()),
-            (Some(e), None) if e.converged => None,
-            (Some(_), None) => Some("the mesh study did not converge".to_string()),
-            (None, None) => Some("no fold at every resolution".to_string()),
-        };
-        // The problem as `capsim critical` records it: the finest resolution, without Ω
-        // (the study traces the branch from Ω = 0.002).
-        let mut finest =
-            serde_json::to_value(spec.clone().with_nodes(*study.nodes.last().unwrap_or(&0)))
-                .unwrap_or_default();
-        if let Some(map) = finest.as_object_mut() {
-            map.remove("capillary_number");
+    /// The record of `capsim critical --json` (`capsim_front::records::critical`).
+    pub fn new(spec: &ProblemSpec, study: CriticalStudy, ca_max: f64, solver: Value) -> Self {
+        let record =
+            CriticalRecord::of(&study, spec, ca_max, solver, Provenance::through("python"));
+        Critical {
+            record: serde_json::to_value(record).unwrap_or_default(),
         }
-        let record = json!({
-            "ca_critical": e.map(|e| e.value),
-            "ca_critical_error": e.map(|e| e.error),
-            "ca_critical_richardson": e.map(|e| e.richardson),
-            "converged": e.is_some_and(|e| e.converged) && study.disagreement.is_none(),
-            "converged_at_floor": e.is_some_and(|e| e.converged && e.at_floor),
-            "orders_observed": e.and_then(|e| e.order).into_iter().collect::<Vec<_>>(),
-            "deformation_at_critical": fold.map(|f| f.deformation),
-            "max_stretch_at_critical": fold.map(|f| f.max_stretch),
-            "equator_tension_at_critical": fold.filter(|_| !fluid).map(|f| f.equator_tension),
-            "nodes": study.nodes,
-            "ca_critical_by_nodes": study.folds(),
-            "fold_failure_by_nodes": failures,
-            "same_fold_disagreement": study.disagreement,
-            "reason": reason,
-            "problem": finest,
-            "solver": solver,
-            "provenance": Provenance::through("python"),
-        });
-        Critical { record }
     }
 
     fn number(&self, key: &str) -> Option<f64> {
