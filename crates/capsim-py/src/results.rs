@@ -6,18 +6,17 @@ use capsim::observables::{profile_columns, taylor_deformation, Observables};
 use capsim::problem::{Problem, ProblemSpec};
 use capsim::solve::continuation::Branch as BranchResult;
 use capsim::solve::critical::CriticalStudy;
-use capsim::solve::fold::Fold;
 use capsim::solve::steady::SteadyState as SteadySolution;
 use capsim::solve::transient::TransientResult;
 use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
-use capsim_front::records::critical::CriticalRecord;
+use capsim_front::records::critical::{CriticalRecord, FoldRecord};
 use capsim_front::records::provenance::Provenance;
 use capsim_front::records::run2d::{Outcome, Run2dRecord};
 use numpy::PyArray1;
 use pyo3::exceptions::{PyAttributeError, PyOSError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use serde_json::{json, Value};
+use serde_json::Value;
 use std::sync::Arc;
 
 /// A JSON value as the Python object `json.loads` makes of it.
@@ -364,17 +363,6 @@ impl Branch {
     }
 }
 
-fn fold_record(f: &Fold, fluid: bool) -> Value {
-    json!({
-        "ca": f.ca,
-        "deformation": f.deformation,
-        "max_stretch": f.max_stretch,
-        "equator_tension": (!fluid).then_some(f.equator_tension),
-        "refined": f.refined,
-        "failure": f.failure,
-    })
-}
-
 #[pymethods]
 impl Branch {
     fn __len__(&self) -> usize {
@@ -420,7 +408,10 @@ impl Branch {
         self.branch
             .fold
             .as_ref()
-            .map(|f| json_to_python(py, &fold_record(f, self.problem.is_fluid())))
+            .map(|f| {
+                let record = FoldRecord::of(f, self.problem.is_fluid());
+                json_to_python(py, &serde_json::to_value(record).unwrap_or_default())
+            })
             .transpose()
     }
     /// The State of point i (negative i counts from the end).

@@ -195,3 +195,29 @@ impl CriticalRecord {
         };
     }
 }
+
+/// A fold of the steady branch (`capsim.Branch.fold`): Ω_c, D, the largest stretch and σ_ss
+/// at the equator there (none for a drop), whether its refinement converged and why not.
+#[derive(Debug, Clone, Serialize)]
+pub struct FoldRecord {
+    pub ca: f64,
+    pub deformation: f64,
+    pub max_stretch: f64,
+    pub equator_tension: Option<f64>,
+    pub refined: bool,
+    pub failure: String,
+}
+
+impl FoldRecord {
+    /// The record of `fold` (of a drop when `fluid`).
+    pub fn of(f: &Fold, fluid: bool) -> Self {
+        FoldRecord {
+            ca: f.ca,
+            deformation: f.deformation,
+            max_stretch: f.max_stretch,
+            equator_tension: (!fluid).then_some(f.equator_tension),
+            refined: f.refined,
+            failure: f.failure.clone(),
+        }
+    }
+}
