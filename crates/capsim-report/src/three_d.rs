@@ -189,7 +189,7 @@ fn uniaxial_row(ca: f64, s: &Settings3d) -> Result<UniaxialRow> {
         ca,
         degree: s.degree,
         label_clustering: UNIAXIAL_CLUSTERING,
-        converged: steady.converged,
+        converged: steady.converged(),
         d_3d,
         d_axisymmetric,
         difference: d_3d - d_axisymmetric,

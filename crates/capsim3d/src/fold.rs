@@ -17,6 +17,7 @@ use crate::steady::{
 };
 use crate::surface::Surface;
 use crate::vector::Vec3;
+use capsim_core::outcome::Status;
 
 /// Options of the fold search.
 #[derive(Debug, Clone, Copy)]
@@ -64,8 +65,9 @@ pub struct BranchPoint {
 /// The outcome of the fold search.
 #[derive(Debug, Clone)]
 pub struct FoldResult {
-    /// True when the vertex is within `tol` of a solved point.
-    pub converged: bool,
+    /// `Steady` when the vertex is within `tol` of a solved point (the fold found), else
+    /// `Failed` (the reason says why).
+    pub status: Status,
     /// What happened.
     pub reason: String,
     /// Ω_c, the vertex of Ω(ℓ) (NaN unless converged).
@@ -79,6 +81,13 @@ pub struct FoldResult {
     pub best: Option<usize>,
     /// Velocity evaluations used.
     pub evaluations: usize,
+}
+
+impl FoldResult {
+    /// True when the fold was found.
+    pub fn converged(&self) -> bool {
+        self.status == Status::Steady
+    }
 }
 
 /// The axis of the strain rate's largest eigenvalue (the direction the capsule stretches), or
@@ -175,7 +184,7 @@ impl Search<'_> {
         let result =
             steady_state_controlled(self.capsule, guess, omega, control, &self.options.steady);
         self.evaluations += result.evaluations;
-        if !result.converged {
+        if !result.converged() {
             return Err(format!(
                 "the solve at ℓ = {value:.6} failed: {}",
                 result.reason
@@ -293,7 +302,7 @@ impl Search<'_> {
 pub fn fold(capsule: &Capsule, start: &Surface, options: &FoldOptions) -> FoldResult {
     let Some(axis) = stretching_axis(capsule) else {
         return FoldResult {
-            converged: false,
+            status: Status::Failed,
             reason: "the flow has no single stretching axis (its largest strain rate is repeated or not positive)".into(),
             capillary_number: f64::NAN,
             error: f64::NAN,
@@ -311,19 +320,18 @@ pub fn fold(capsule: &Capsule, start: &Surface, options: &FoldOptions) -> FoldRe
     };
     let first = steady_state(capsule, start, &options.steady);
     search.evaluations += first.evaluations;
-    let outcome = if first.converged {
+    let outcome = if first.converged() {
         search.branch.push(point(capsule, axis, first));
         search.bracket()
     } else {
         Err(format!("the first steady solve failed: {}", first.reason))
     };
-    let (converged, reason, capillary_number, error) = match outcome.and_then(|()| search.refine())
-    {
-        Ok((omega, gap, reason)) => (true, reason, omega, gap),
-        Err(reason) => (false, reason, f64::NAN, f64::NAN),
+    let (status, reason, capillary_number, error) = match outcome.and_then(|()| search.refine()) {
+        Ok((omega, gap, reason)) => (Status::Steady, reason, omega, gap),
+        Err(reason) => (Status::Failed, reason, f64::NAN, f64::NAN),
     };
     FoldResult {
-        converged,
+        status,
         reason,
         capillary_number,
         error,

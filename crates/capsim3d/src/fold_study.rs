@@ -145,7 +145,7 @@ pub fn degree_study(
             Some(QuadratureCheck {
                 resolution,
                 capillary_number: found.capillary_number,
-                converged: found.converged,
+                converged: found.converged(),
                 reason: found.reason.clone(),
                 change: found.capillary_number - base,
             })
@@ -159,7 +159,7 @@ pub fn degree_study(
             .map(|&d| at_degree(&problem.resolution, d))
             .collect(),
         capillary_numbers: all.iter().map(|f| f.capillary_number).collect(),
-        folds_converged: all.iter().map(|f| f.converged).collect(),
+        folds_converged: all.iter().map(|f| f.converged()).collect(),
         reasons: all.iter().map(|f| f.reason.clone()).collect(),
         estimate,
         check,
@@ -234,10 +234,10 @@ pub fn degree_estimate(degrees: &[usize], folds: &[&FoldResult]) -> Option<MeshE
 /// converged (D at the fold is not studied: the search pins Ω, not the fold's position).
 impl FoldAtResolution for FoldResult {
     fn capillary_number(&self) -> Option<f64> {
-        self.converged.then_some(self.capillary_number)
+        self.converged().then_some(self.capillary_number)
     }
 
     fn refined(&self) -> bool {
-        self.converged
+        self.converged()
     }
 }

@@ -17,6 +17,7 @@ use crate::vector::{cross, dot, mat_vec, norm, sub, Vec3};
 use capsim_core::budget::Deadline;
 use capsim_core::error::CapsimError;
 use capsim_core::newton::{self, Gmres, LinearSolve, NewtonOptions, NewtonSystem, Residual};
+use capsim_core::outcome::Status;
 
 /// The largest normal speed |v·n| (units Gd) at which a transient from rest hands its shape
 /// to Newton (`run3d --steady`, `capsim.Problem3d.steady`): close enough for quadratic
@@ -69,8 +70,9 @@ impl Default for SteadyOptions {
 /// The outcome of a steady solve.
 #[derive(Debug, Clone)]
 pub struct SteadyResult {
-    /// True when the largest speed fell below `tol` with a vanishing volume multiplier.
-    pub converged: bool,
+    /// `Steady` when the largest speed fell below `tol` with vanishing multipliers, else
+    /// `Failed` (the reason says why).
+    pub status: Status,
     /// What happened.
     pub reason: String,
     /// The last shape.
@@ -85,6 +87,13 @@ pub struct SteadyResult {
     pub gauge_multipliers: Vec<f64>,
     /// Velocity evaluations used.
     pub evaluations: usize,
+}
+
+impl SteadyResult {
+    /// True when Newton–Krylov found the steady shape.
+    pub fn converged(&self) -> bool {
+        self.status == Status::Steady
+    }
 }
 
 /// The independent coefficients (the sin of order 0 is always zero) as one vector.
@@ -480,7 +489,11 @@ pub fn steady_state_controlled(
         reason
     };
     SteadyResult {
-        converged,
+        status: if converged {
+            Status::Steady
+        } else {
+            Status::Failed
+        },
         reason,
         surface: unpack(p, &y[..y.len() - extra]),
         capillary_number,

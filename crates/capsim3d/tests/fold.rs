@@ -52,7 +52,7 @@ fn the_half_length_of_an_ellipsoid_is_its_semi_axis() {
     let b = capsule(biaxial.unwrap(), 0.05, 8, 0.0);
     assert_eq!(stretching_axis(&b), None);
     let refused = fold(&b, b.reference(), &FoldOptions::default());
-    assert!(!refused.converged && refused.capillary_number.is_nan() && refused.best.is_none());
+    assert!(!refused.converged() && refused.capillary_number.is_nan() && refused.best.is_none());
 }
 
 /// Planar extension, Mooney ψ' = 1, p = 10, labels clustered toward x by α = 0.3.
@@ -60,7 +60,7 @@ fn the_half_length_of_an_ellipsoid_is_its_semi_axis() {
 fn no_steady_shape_beyond_the_planar_fold() {
     let c = capsule(LinearFlow::planar_extension(), 0.05, 10, 0.3);
     let found = fold_of(&c, &FoldOptions::default());
-    assert!(found.converged, "{}", found.reason);
+    assert!(found.converged(), "{}", found.reason);
     let omega_c = found.capillary_number;
     // Measured 0.0715617 at p = 10 (p = 16: 0.0716771), the vertex 3e-12 above the best point.
     assert!((omega_c - 0.07156).abs() < 1e-4, "{omega_c}");
@@ -78,14 +78,14 @@ fn no_steady_shape_beyond_the_planar_fold() {
         &best.surface,
         &newton,
     );
-    assert!(below.converged, "{}", below.reason);
+    assert!(below.converged(), "{}", below.reason);
     let above = steady_state(
         &capsule(LinearFlow::planar_extension(), omega_c + 1e-4, 10, 0.3),
         &best.surface,
         &newton,
     );
     assert!(
-        !above.converged,
+        !above.converged(),
         "a steady shape above the fold: {:?}",
         above.speeds
     );
@@ -100,7 +100,7 @@ fn no_steady_shape_beyond_the_planar_fold() {
 fn uniaxial_fold_error(p: usize) -> f64 {
     let c = capsule(LinearFlow::uniaxial_extension(), 0.02, p, 0.3);
     let found = fold_of(&c, &FoldOptions::default());
-    assert!(found.converged, "p = {p}: {}", found.reason);
+    assert!(found.converged(), "p = {p}: {}", found.reason);
     found.capillary_number - 0.0381411058
 }
 

@@ -85,7 +85,7 @@ fn newton_krylov_in_uniaxial_extension_from_a_transient() {
         let start = run(&capsule, &options, &mut |_| {});
         let steady = steady_state(&capsule, &start.surface, &SteadyOptions::default());
         NewtonCost {
-            converged: steady.converged,
+            converged: steady.converged(),
             steps: steady.speeds.len() - 1,
             evaluations: steady.evaluations,
         }

@@ -45,7 +45,11 @@ fn solve_with(
         &mut |_| {},
     );
     let steady = steady_state(&capsule, &start.surface, &SteadyOptions::default());
-    assert!(steady.converged, "Ω = {omega}, p = {p}: {}", steady.reason);
+    assert!(
+        steady.converged(),
+        "Ω = {omega}, p = {p}: {}",
+        steady.reason
+    );
     (capsule, steady)
 }
 

@@ -140,7 +140,7 @@ pub struct Newton3dRecord {
 impl Newton3dRecord {
     fn of(solved: &SteadyResult, options: &SteadyOptions) -> Self {
         Newton3dRecord {
-            converged: solved.converged,
+            converged: solved.converged(),
             speeds: solved.speeds.clone(),
             volume_multiplier: solved.volume_multiplier,
             gauge_multipliers: solved.gauge_multipliers.clone(),
@@ -188,7 +188,7 @@ impl Fold3dRecord {
     pub fn of(found: &FoldResult, options: &FoldOptions) -> Self {
         let best = found.best.and_then(|b| found.branch.get(b));
         Fold3dRecord {
-            converged: found.converged,
+            converged: found.converged(),
             reason: found.reason.clone(),
             ca_critical: finite(found.capillary_number),
             ca_g_critical: finite(3.0 * found.capillary_number),

@@ -87,10 +87,8 @@ pub fn run3d(
     }
     if let Some(solved) = &newton {
         end_at(capsule, &mut result, &solved.surface);
-        (result.status, result.reason) = (
-            status(solved.converged),
-            format!("Newton–Krylov: {}", solved.reason),
-        );
+        (result.status, result.reason) =
+            (solved.status, format!("Newton–Krylov: {}", solved.reason));
     }
     Ok(Run3dOutcome {
         run: result,
@@ -98,14 +96,6 @@ pub fn run3d(
         fold: found,
         study,
     })
-}
-
-fn status(converged: bool) -> Status {
-    if converged {
-        Status::Steady
-    } else {
-        Status::Failed
-    }
 }
 
 /// The run's last shape `surface`, observed at the end of the transient.
@@ -131,7 +121,7 @@ fn end_at_fold(
         .build()?;
         end_at(&at_best, result, &best.surface);
     }
-    (result.status, result.reason) = (status(found.converged), format!("fold: {}", found.reason));
+    (result.status, result.reason) = (found.status, format!("fold: {}", found.reason));
     if let Some(study) = study.filter(|s| !s.converged()) {
         result.status = Status::Failed;
         result.reason = format!("fold: {}; {}", found.reason, study.verdict());
