@@ -35,12 +35,9 @@ pub struct SteadyOptions {
     pub max_newton: usize,
     /// GMRES's relative residual per Newton step.
     pub forcing: f64,
-    /// GMRES restart length and most products per Newton step. Restarting loses the Krylov
-    /// space that resolves the near-neutral modes of a hoop-compressed shape: with restarts
-    /// every 80 products (at most 400) the Mooney ψ' = 1 sphere in uniaxial extension at
-    /// Ω = 0.02, p = 12 stagnated at the speed 2e-7 for 28 Newton steps (11,674 products);
-    /// without them (the default, 1000 ≥ the unknowns up to p = 17) it converges in three
-    /// steps (582 products, speeds 1e-2, 1.5e-5, 4.6e-8, 4e-11).
+    /// GMRES restart length and most products per Newton step (default 1000, ≥ the unknowns
+    /// up to p = 17: no restart, which would lose the Krylov space that resolves the
+    /// near-neutral modes of a hoop-compressed shape; docs/defaults.md).
     pub restart: usize,
     /// Most Jacobian–vector products per Newton step.
     pub max_products: usize,

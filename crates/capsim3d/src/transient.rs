@@ -28,9 +28,8 @@ pub struct RunOptions {
     pub window: f64,
     /// Burst when the largest principal stretch exceeds this (default 4).
     pub burst_stretch: f64,
-    /// Absolute local error tolerance of a step, units d (default 1e-8: with the volume
-    /// correction the volume then drifts by 3.4e-7 to the steady tank-treading shape at
-    /// Ca_G = 0.3, p = 12, by 1.4e-6 at 1e-7).
+    /// Absolute local error tolerance of a step, units d (default 1e-8; the volume drift it
+    /// gives: docs/defaults.md).
     pub atol: f64,
     /// The run fails when |V − V₀|/V₀ exceeds this, or the volume removed by the correction
     /// does ([`HistoryPoint::removed_volume`]; default 1e-3).

@@ -64,8 +64,7 @@ impl AllSamples {
 /// Largest resolution whose samples come from the odd bases tabulated at every sample (the
 /// crate's `SampleBasis`: 2 · samples · M values, applied to the spectral coefficients by two
 /// matrix products) rather than from summing the series with its trigonometric recurrence at
-/// every sample. Measured (one thread, one evaluation): 0.95 / 3.5 ms at N = 64 / 128 against
-/// 1.5 / 4.1 ms by the series (aa28cdc).
+/// every sample (the faster of the two up to here: docs/defaults.md).
 pub const TABULATED_NODES: usize = 128;
 
 /// The samples of a set through the tabulated bases (a fore-aft symmetric density).

@@ -70,19 +70,12 @@ fn default_max_roughness() -> f64 {
 }
 
 /// The regularisation of a transient at fine resolution. A membrane without bending stiffness
-/// wrinkles under compression at a rate growing with the wavenumber (see [`MAX_VOLUME_DRIFT`]);
-/// the sphere in elongational flow is compressed at its poles early on, and from round-off the
-/// finest grid waves grow to O(1) at N ≥ 96 (the run then fails on its volume drift). The filter
-/// damps the modes η = k/M of the positions' trigonometric series above a cut η_c by
+/// wrinkles under compression at a rate growing with the wavenumber (see [`MAX_VOLUME_DRIFT`]).
+/// The filter damps the modes η = k/M of the positions' trigonometric series above a cut η_c by
 /// exp(−36 ((η − η_c)/(1 − η_c))²) (to round-off at the last mode) after every accepted step,
 /// so that the unresolved modes stay at round-off. It is not physics: it removes what a
 /// bending modulus would (the well-posed problem), at wavenumbers the resolution does not
-/// claim to resolve. Measured on the default problem (Ω = 0.05, to steady, [`SpectralFilter::Auto`]):
-/// D = 0.465083309 / 0.465083304 / 0.465083287 with volume drift 8.4e-7 / 7.9e-7 / 7.6e-7 at
-/// N = 32 / 64 / 128 (steady: 0.4650835 at N = 128, the transient stopping at the speed 1e-6),
-/// in 884 / 869 / 914 steps. Without the filter N = 64 wrinkles (the roughness reaches 1e-6 by
-/// t = 0.19 and 4e-6 by t = 0.5), and so does N = 96 (O(1) waves). How soon depends on the
-/// round-off that seeds the wrinkles (the order of the kernel's sums).
+/// claim to resolve. Its measurements: docs/defaults.md.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
@@ -91,11 +84,8 @@ pub enum SpectralFilter {
     /// [`FILTER_FROM_NODES`] nodes on (none below, where the wrinkles stay below the
     /// resolution's accuracy): the cut η_c = 32/M is a fixed wavenumber, as a bending modulus
     /// would damp the waves below a fixed length whatever the resolution, so that the runs
-    /// converge in N to one regularised problem. (A cut at a fixed fraction of the modes lets
-    /// the wrinkles in at N = 128: their growth rate ∝ k, and the kept waves' k doubles; the
-    /// roughness reached 1e-5 by t = 0.2, the steps shrank, and the run to steady took 30,846
-    /// steps and 17 minutes with a volume drift of 3.1e-5 and D 2.2e-6 off; with the fixed
-    /// wavenumber it takes 914 steps.)
+    /// converge in N to one regularised problem (docs/defaults.md: a fixed fraction of the
+    /// modes lets the wrinkles in at N = 128).
     #[default]
     Auto,
     /// No filter.
@@ -142,48 +132,25 @@ impl SpectralFilter {
 /// needs more is too stiff for explicit stepping at this resolution and Ω.
 pub const MAX_STEPS: usize = 100_000;
 
-/// Default limit of the relative volume drift of a transient. The boundary velocity has zero
-/// flux, so volume changes only through the discretisation and the time integration: 1e-6 and
-/// below for smooth shapes at N ≤ 64, up to 1e-3 for the C¹ disk and slug at N = 32 (their flux
-/// error).
-///
-/// Beyond it, the usual cause is wrinkling: a membrane without bending stiffness under
+/// Default limit of the relative volume drift |V − V₀|/V₀ of a transient. The boundary velocity
+/// has zero flux, so volume changes only through the discretisation and the time integration;
+/// beyond the limit the usual cause is wrinkling: a membrane without bending stiffness under
 /// compression (σ < 0) is unstable to short waves, the normal displacement of wavenumber k
-/// growing at the rate `|σ| k / (4Ω)` (a planar membrane between two fluids of equal viscosity),
-/// without bound as k grows, so the transient is ill-posed while the compression lasts and the
-/// finest grid waves (k ≈ π/Δs) grow fastest. The sphere in elongational flow starts that way:
-/// its poles are compressed isotropically during the first tenth of a time unit (σ ≈ −0.07 at
-/// t = 0.1, Ω = 0.05), where the semi-discrete dynamics has dozens of real positive eigenvalues
-/// peaked at the polar nodes, up to 121 at N = 48 and 254 at N = 96 against the estimate 138 and
-/// 277 with k = π/Δs at the pole (`cargo run --release --example transient_spectrum -- N T`). The waves grown from
-/// round-off reach 1e-8 of the radius at N = 48, 1e-5 at N = 64 and O(1) at N ≥ 96, where the
-/// far-field quadrature no longer resolves them and their spurious flux drains the volume (a
-/// run at N = 128 lost 1.7 % and ended "steady"; without the far-field groups the volume holds
-/// but the wrinkles grow the same). The roughness ([`MAX_ROUGHNESS`]) flags them earlier, and
-/// [`SpectralFilter`] keeps them out. Steady states are not affected (tensions positive, no
-/// unstable mode at N = 64…128).
+/// growing at the rate `|σ| k / (4Ω)` (a planar membrane between two fluids of equal
+/// viscosity). The roughness ([`MAX_ROUGHNESS`]) flags them earlier, and [`SpectralFilter`]
+/// keeps them out. The drifts measured and the wrinkles' growth: docs/defaults.md.
 pub const MAX_VOLUME_DRIFT: f64 = 5e-3;
 
 /// Default limit of [`HistoryPoint::roughness`], the amplitude of the upper half of the
 /// positions' spectrum, in units of the length scale; the run fails as wrinkled beyond it (or
 /// beyond ten times the start's, for the C¹ shapes) only where the spectrum has turned up
-/// ([`HistoryPoint::roughness_ratio`] > [`WRINKLED_RATIO`]). Measured to t = 0.5:
-/// - the default problem (sphere, Ω = 0.05): roughness at most 4e-4 at N = 8, 2e-6 at N = 16,
-///   3e-10 at N = 32 (the smooth shape's tail, ratio ≤ 0.09), 1e-14 at N = 96 and 128 with the
-///   filter; without it, wrinkles at N = 64 and 96 (the roughness passes 1e-6 at t = 0.19 /
-///   0.10 with ratio 1.4 / 1.7, and keeps growing: N = 64 to 4e-6 by t = 0.5);
-/// - the C¹ slug (aspect 2) starts at 2e-4 (N = 32) and 1e-3 (N = 16), ratio ≤ 0.18;
-/// - the disks are compressed at their rim: aspect 0.71 near its fold (the report's Table 2
-///   transients, N = 24, Ω = 0.076–0.092) reaches 1.7e-3 with a flat spectrum (ratio 1.000–1.001,
-///   a spike at the rim) at t ≈ 0.13 and then recovers; aspect 0.5 at Ω = 0.05 reaches ratio
-///   1.07 / 1.19 at N = 32 / 48 (N = 48 and 64 then fail on their volume); at N = 16 0.45;
-/// - a capsule past the fold on its way to burst (Ω = 0.084, N = 24, D = 0.82): 1e-4, ratio
-///   0.09.
+/// ([`HistoryPoint::roughness_ratio`] > [`WRINKLED_RATIO`]). The roughness of smooth, C¹ and
+/// wrinkled runs, against which the limit was set: docs/defaults.md.
 pub const MAX_ROUGHNESS: f64 = 1e-6;
 
 /// The [`HistoryPoint::roughness_ratio`] above which the spectrum has turned up: wrinkles spread
-/// over the compressed region (1.5–1.7 measured), not a smooth tail (below 0.5) or a flat
-/// spectrum (1, a spike at one node; see [`MAX_ROUGHNESS`]).
+/// over the compressed region, not a smooth tail (below 0.5) or a flat spectrum (1, a spike at
+/// one node; docs/defaults.md).
 pub const WRINKLED_RATIO: f64 = 1.25;
 
 pub use capsim_core::rkc::MIN_STABLE_STEP;
