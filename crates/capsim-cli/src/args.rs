@@ -111,9 +111,11 @@ pub struct CaMaxKey {
 }
 
 impl CaMaxKey {
-    /// The value, checked ([`capsim::keywords::ca_max`]).
+    /// The value, checked ([`capsim_front::keys::problem2d::ca_max`]).
     pub fn get(&self) -> Result<Option<f64>, InputError> {
-        Ok(capsim::keywords::ca_max(self.ca_max.map(|c| c.get()))?)
+        Ok(capsim_front::keys::problem2d::ca_max(
+            self.ca_max.map(|c| c.get()),
+        )?)
     }
 }
 
@@ -276,7 +278,7 @@ pub struct ValidateArgs {
     pub json: bool,
 }
 
-pub use capsim::keywords::DEFAULT_NODES;
+pub use capsim_front::keys::problem2d::DEFAULT_NODES;
 
 /// A command's configuration file as a table of keys (empty without `--config`), its keys
 /// then layered under the flags of each struct of keys ([`layered`]); a key that none of

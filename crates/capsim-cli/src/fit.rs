@@ -157,7 +157,8 @@ pub fn fit(args: &FitArgs) -> Result<()> {
     let free = FreeParameter::from_switches(args.fit_psi, args.fit_c).map_err(InputError::from)?;
     let mut keywords = model.keywords().map_err(InputError::from)?;
     if let Some(free) = free {
-        free.prepare(&mut keywords).map_err(InputError::from)?;
+        capsim_front::keys::problem2d::prepare_free(free, &mut keywords)
+            .map_err(InputError::from)?;
     }
     let spec = keywords.resolve(FIT_NODES).map_err(InputError::from)?;
     let max_seconds = model.max_seconds().map_err(InputError::from)?;

@@ -4,9 +4,9 @@ use crate::compute::{value_error, without_gil};
 use capsim::fit::curve::SteadyCurve;
 use capsim::fit::law_parameter::{fit_measurements, FreeParameter, ParameterFit};
 use capsim::fit::{Experiment, Measurement, ModulusFit};
-use capsim::keywords::ProblemKeywords;
 use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::ContinuationOptions;
+use capsim_front::keys::problem2d::ProblemKeywords;
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
@@ -181,10 +181,10 @@ pub fn fit(
         paper_qs_factor: false,
     };
     if let Some(free) = free {
-        free.prepare(&mut keywords).map_err(value_error)?;
+        capsim_front::keys::problem2d::prepare_free(free, &mut keywords).map_err(value_error)?;
     }
     let spec = keywords.resolve(FIT_NODES).map_err(value_error)?;
-    let seconds = capsim::keywords::max_seconds(max_seconds).map_err(value_error)?;
+    let seconds = capsim_front::keys::problem2d::max_seconds(max_seconds).map_err(value_error)?;
     let opts = ContinuationOptions::bounded(0.5, Deadline::after_seconds(seconds).interruptible());
     let result = without_gil(py, || {
         fit_measurements(&spec, free, &data, &experiment, &opts)

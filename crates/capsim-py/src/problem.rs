@@ -5,7 +5,6 @@ use crate::keys::{keys, keys_except, same, Renamed};
 use crate::results::{
     json_to_python, solver_record, Branch, Critical, State, SteadyState, Transient,
 };
-use capsim::keywords::{self, DEFAULT_NODES};
 use capsim::problem::ProblemSpec;
 use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::{trace_branch, ContinuationOptions};
@@ -15,6 +14,7 @@ use capsim::solve::stability::unstable_modes;
 use capsim::solve::transient::run_transient;
 use capsim::solve::workflow::solve_steady;
 use capsim_front::keys::model2d::Model2dKeys;
+use capsim_front::keys::problem2d::{self as keywords, DEFAULT_NODES};
 use capsim_front::keys::transient2d::Transient2dKeys;
 use capsim_front::keys::PYTHON_SPELLING;
 use pyo3::exceptions::PyRuntimeError;

@@ -64,14 +64,15 @@ pub mod bim;
 pub mod fit;
 pub mod flow;
 pub mod geometry;
-pub mod keywords;
-pub mod load_jacobian;
 pub mod mechanics;
 pub mod observables;
 pub mod problem;
 pub mod solve;
-pub mod surface;
 pub mod validation;
 
 pub use capsim_core::{error, membrane};
 pub use error::CapsimError;
+/// The load's linearisation, at its former path (`mechanics::load_jacobian`).
+pub use mechanics::load_jacobian;
+/// The revolved surface mesh, at its former path (`observables::revolved`).
+pub use observables::revolved as surface;

@@ -321,7 +321,7 @@ impl Problem {
     }
 
     /// ∂(q_x, q_r)/∂(x, r) of [`Problem::mechanics`]'s load at the node positions of
-    /// `geometry` with its membrane state ([`crate::load_jacobian::load_jacobian`]); `None`
+    /// `geometry` with its membrane state ([`crate::mechanics::load_jacobian::load_jacobian`]); `None`
     /// with the paper's misprinted tangential load (not linearised).
     pub fn load_jacobian(
         &self,
@@ -329,7 +329,7 @@ impl Problem {
         membrane: &MembraneState,
     ) -> Option<faer::Mat<f64>> {
         (!self.spec.paper_qs_factor).then(|| {
-            crate::load_jacobian::load_jacobian(
+            crate::mechanics::load_jacobian::load_jacobian(
                 &self.disc,
                 geometry,
                 membrane,

@@ -7,6 +7,7 @@
 
 pub mod model2d;
 pub mod model3d;
+pub mod problem2d;
 pub mod range;
 pub mod run3d;
 pub mod transient2d;

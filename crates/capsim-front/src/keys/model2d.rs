@@ -1,10 +1,10 @@
 //! The keys of the axisymmetric problem (the flags and TOML keys of `capsim run`, `steady`,
 //! `sweep`, `critical` and `fit`), resolved into `capsim::problem::ProblemSpec` through
-//! `capsim::keywords::ProblemKeywords`. Defaults: the neo-Hookean sphere at Ω = 0.05, λ = 1.
+//! `crate::keys::problem2d::ProblemKeywords`. Defaults: the neo-Hookean sphere at Ω = 0.05, λ = 1.
 
 use super::range::{Nodes, NonNegative, Positive, UnitInterval, VALUE_MARK};
+use crate::keys::problem2d::{ProblemKeywords, DEFAULT_CA};
 use crate::CapsimError;
-use capsim::keywords::{ProblemKeywords, DEFAULT_CA};
 use capsim::problem::ProblemSpec;
 use clap::Args;
 use serde::{Deserialize, Deserializer, Serialize};
@@ -174,7 +174,7 @@ impl Model2dKeys {
 
     /// The time limit, seconds (default 900).
     pub fn max_seconds(&self) -> Result<f64, CapsimError> {
-        capsim::keywords::max_seconds(self.max_seconds.map(|s| s.get()))
+        crate::keys::problem2d::max_seconds(self.max_seconds.map(|s| s.get()))
     }
 
     /// Refuses Ω in a command that does not take one, saying `why`.

@@ -173,7 +173,7 @@ impl Run3dKeys {
         frame_interval: Option<f64>,
     ) -> Result<Plan3d, CapsimError> {
         let steady = self.fold || self.steady;
-        let max_seconds = capsim::keywords::max_seconds(self.max_seconds.map(|s| s.get()))?;
+        let max_seconds = crate::keys::problem2d::max_seconds(self.max_seconds.map(|s| s.get()))?;
         self.check_flow(&problem, steady)?;
         let deadline = Deadline::after_seconds(max_seconds).interruptible();
         let mut transient = self.transient(steady, frame_interval);

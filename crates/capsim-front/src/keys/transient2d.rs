@@ -29,7 +29,7 @@ pub struct Transient2dKeys {
 impl Transient2dKeys {
     /// The transient's options (each default when absent).
     pub fn options(&self) -> Result<TransientOptions, CapsimError> {
-        capsim::keywords::transient_options(
+        crate::keys::problem2d::transient_options(
             self.t_max.map(|v| v.get()),
             self.tol.map(|v| v.get()),
             self.burst_stretch.map(|v| v.get()),

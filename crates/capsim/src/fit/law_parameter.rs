@@ -10,7 +10,6 @@ use super::{
     capillary_number, fit_modulus, t_quantile_975, weight, Experiment, Measurement, ModulusFit,
 };
 use crate::error::CapsimError;
-use crate::keywords::ProblemKeywords;
 use crate::problem::{LawSpec, ProblemSpec};
 use crate::solve::continuation::ContinuationOptions;
 
@@ -172,7 +171,7 @@ impl FreeParameter {
     }
 
     /// The law the parameter belongs to.
-    fn law_name(self) -> &'static str {
+    pub fn law_name(self) -> &'static str {
         self.law(0.0).name()
     }
 
@@ -188,27 +187,6 @@ impl FreeParameter {
             (false, true) => Ok(Some(FreeParameter::SkalakC)),
             (false, false) => Ok(None),
         }
-    }
-
-    /// Prepares the keywords of a problem whose parameter this fit finds: refuses a value
-    /// given for it, and under its law puts a placeholder that the fit replaces (under another
-    /// law [`fit_measurements`] refuses the law, naming it).
-    pub fn prepare(self, keywords: &mut ProblemKeywords) -> Result<(), CapsimError> {
-        let (given, placeholder) = match self {
-            FreeParameter::Psi => (&mut keywords.psi, 0.0),
-            FreeParameter::SkalakC => (&mut keywords.skalak_c, 1.0),
-        };
-        if let Some(v) = *given {
-            return Err(CapsimError::Refused {
-                field: self.name().into(),
-                value: v.to_string(),
-                reason: "the fit finds it (drop it or the fit switch)".into(),
-            });
-        }
-        if keywords.law.as_deref() == Some(self.law_name()) {
-            *given = Some(placeholder);
-        }
-        Ok(())
     }
 }
 
@@ -277,23 +255,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_fit_switches_prepare_the_keywords_or_refuse_them() {
+    fn one_fit_switch_at_a_time() {
         assert!(FreeParameter::from_switches(true, true).is_err());
         assert_eq!(
             FreeParameter::from_switches(false, true).unwrap(),
             Some(FreeParameter::SkalakC)
         );
-        let mut k = ProblemKeywords {
-            law: Some("mooney".into()),
-            ..Default::default()
-        };
-        FreeParameter::Psi.prepare(&mut k).unwrap();
-        assert_eq!(k.psi, Some(0.0));
-        let e = FreeParameter::Psi.prepare(&mut k).unwrap_err().to_string();
-        assert!(e.starts_with("invalid psi = 0"), "{e}");
-        // Another law: no placeholder (the fit refuses the law itself).
-        let mut k = ProblemKeywords::default();
-        FreeParameter::Psi.prepare(&mut k).unwrap();
-        assert_eq!(k.psi, None);
     }
 }

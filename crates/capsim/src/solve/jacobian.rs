@@ -9,7 +9,7 @@
 //!
 //! with `(G, S)` the linearised single layer ([`crate::bim::linearisation`]: one traversal of
 //! the panels) and `∂q/∂y` the Jacobian of the membrane load at the nodes, a local and spectral
-//! function of the positions, linearised exactly ([`crate::load_jacobian`]: the chain rule
+//! function of the positions, linearised exactly ([`crate::mechanics::load_jacobian`]: the chain rule
 //! through the differentiation matrices, one matrix product; by fourth-order central
 //! differences, 4 × 2M mechanics evaluations, with the paper's misprinted tangential load);
 //! `∂v∞/∂y` by central differences (exact for the linear imposed flows). The steady equations are a cheap,
@@ -29,7 +29,7 @@ use crate::bim::double_layer::{deflation, viscosity_ratio_operator};
 use crate::bim::linearisation::{double_layer_linearisation, single_layer_linearisation};
 use crate::geometry::meridian::Meridian;
 use crate::geometry::Geometry;
-use crate::load_jacobian::normal_jacobian;
+use crate::mechanics::load_jacobian::normal_jacobian;
 use crate::problem::{Evaluation, Problem};
 use crate::solve::budget::Deadline;
 use crate::solve::equations::{

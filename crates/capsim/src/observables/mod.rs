@@ -1,6 +1,8 @@
 //! Observables of a meridian: one function each, one meaning each, used by every solver and
 //! front end.
 
+pub mod revolved;
+
 use crate::geometry::meridian::Meridian;
 use crate::mechanics::MembraneState;
 use crate::problem::Problem;

@@ -1,12 +1,12 @@
-//! A problem as its user names it: the keywords shared by the command line's flags, the TOML
-//! configuration file and the Python module (`capsim.Problem(shape=…, law=…, ca=…)`), resolved
-//! into a checked [`ProblemSpec`]. One resolution serves all three, so a bad value is refused
-//! with the same message whichever way it came in.
+//! The axisymmetric problem's keywords resolved into a checked [`ProblemSpec`] (the keys of
+//! [`super::model2d::Model2dKeys`] become these), and the run settings' resolution (time limit,
+//! largest Ω, the transient's options). One resolution serves the command line, its TOML file
+//! and Python, so a bad value is refused with the same message whichever way it came in.
 
-use crate::error::CapsimError;
-use crate::geometry::shape::{Shape, ShapeKind};
-use crate::problem::{DiscretizationOptions, ProblemSpec};
-use crate::solve::transient::TransientOptions;
+use capsim::error::CapsimError;
+use capsim::geometry::shape::{Shape, ShapeKind};
+use capsim::problem::{DiscretizationOptions, ProblemSpec};
+use capsim::solve::transient::TransientOptions;
 
 /// Default number of material points on the quarter meridian.
 pub const DEFAULT_NODES: usize = 32;
@@ -42,7 +42,7 @@ pub fn ca_max(v: Option<f64>) -> Result<Option<f64>, CapsimError> {
 
 /// The transient's options with the user's settings (each default when absent): final time
 /// `t_max` > 0, steady tolerance `tol` > 0 (units Gd), burst stretch > 1, the spectral filter
-/// (`auto`, `off` or a cut in (0, 1), [`crate::solve::transient::SpectralFilter`]).
+/// (`auto`, `off` or a cut in (0, 1), [`capsim::solve::transient::SpectralFilter`]).
 pub fn transient_options(
     t_max: Option<f64>,
     tol: Option<f64>,
@@ -69,7 +69,7 @@ pub fn transient_options(
             "a finite number > 1",
         )?,
         spectral_filter: spectral_filter
-            .map(crate::solve::transient::SpectralFilter::parse)
+            .map(capsim::solve::transient::SpectralFilter::parse)
             .transpose()?
             .unwrap_or_default(),
         ..d
@@ -159,10 +159,35 @@ impl ProblemKeywords {
 
 pub use capsim_core::membrane::law_spec;
 
+/// Prepares the keywords of a problem whose parameter `free` the fit finds
+/// (`capsim::fit::law_parameter`): refuses a value given for it, and under its law puts a
+/// placeholder that the fit replaces (under another law the fit refuses the law, naming it).
+pub fn prepare_free(
+    free: capsim::fit::law_parameter::FreeParameter,
+    keywords: &mut ProblemKeywords,
+) -> Result<(), CapsimError> {
+    use capsim::fit::law_parameter::FreeParameter;
+    let (given, placeholder) = match free {
+        FreeParameter::Psi => (&mut keywords.psi, 0.0),
+        FreeParameter::SkalakC => (&mut keywords.skalak_c, 1.0),
+    };
+    if let Some(v) = *given {
+        return Err(CapsimError::Refused {
+            field: free.name().into(),
+            value: v.to_string(),
+            reason: "the fit finds it (drop it or the fit switch)".into(),
+        });
+    }
+    if keywords.law.as_deref() == Some(free.law_name()) {
+        *given = Some(placeholder);
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::problem::LawSpec;
+    use capsim::problem::LawSpec;
 
     #[test]
     fn defaults_are_the_papers_sphere_and_bad_keywords_name_their_field() {
@@ -194,5 +219,24 @@ mod tests {
             }),
             "semi_axes",
         );
+    }
+
+    #[test]
+    fn the_fit_switches_prepare_the_keywords_or_refuse_them() {
+        use capsim::fit::law_parameter::FreeParameter;
+        let mut k = ProblemKeywords {
+            law: Some("mooney".into()),
+            ..Default::default()
+        };
+        prepare_free(FreeParameter::Psi, &mut k).unwrap();
+        assert_eq!(k.psi, Some(0.0));
+        let e = prepare_free(FreeParameter::Psi, &mut k)
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("invalid psi = 0"), "{e}");
+        // Another law: no placeholder (the fit refuses the law itself).
+        let mut k = ProblemKeywords::default();
+        prepare_free(FreeParameter::Psi, &mut k).unwrap();
+        assert_eq!(k.psi, None);
     }
 }

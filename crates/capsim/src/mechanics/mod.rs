@@ -12,6 +12,8 @@
 //! equilibrium equations of Green & Adkins; with it, the sphere's branch would fold near
 //! Ω ≈ 0.03 instead of the paper's own 0.083–0.086). It is omitted here.
 
+pub mod load_jacobian;
+
 use crate::bim::discretization::Discretization;
 use crate::geometry::Geometry;
 use crate::membrane::MembraneLaw;
