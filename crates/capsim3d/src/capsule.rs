@@ -3,13 +3,13 @@
 //! axisymmetric solver's scales: lengths by d, velocities by Gd, tensions by E_s,
 //! `Ω = μGd/E_s`).
 
+use crate::bim::single_layer::SingleLayer;
 use crate::error::CapsimError;
 use crate::flow::LinearFlow;
+use crate::geometry::sht::{triangle_len, Coefficients, SphericalTransform};
+use crate::geometry::surface::{rotation, Surface, IDENTITY};
+use crate::geometry::vector::{add, cross, dot, norm, scale, sub, Vec3};
 use crate::mechanics::{Membrane, MembraneState};
-use crate::sht::{triangle_len, Coefficients, SphericalTransform};
-use crate::single_layer::SingleLayer;
-use crate::surface::{rotation, Surface, IDENTITY};
-use crate::vector::{add, cross, dot, norm, scale, sub, Vec3};
 use capsim_core::membrane::MembraneLaw;
 
 /// The unstressed shape, isovolumic with the unit sphere (V = 4π/3).

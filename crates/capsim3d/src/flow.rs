@@ -2,7 +2,7 @@
 //! uniaxial extension, or any traceless velocity gradient L.
 
 use crate::error::CapsimError;
-use crate::vector::{mat_vec, Vec3};
+use crate::geometry::vector::{mat_vec, Vec3};
 
 /// A linear flow `u∞(x) = L·x` with `tr L = 0`.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -9,12 +9,14 @@
 //! The surface is a map of the unit sphere, `X(θ, φ)`, expanded in real spherical harmonics of
 //! degree ≤ p ([`sht`]); the labels (θ, φ) are the material points of the reference sphere.
 //!
-//! The pipeline, one module each: [`sht`] (grid, Legendre functions, transform) →
-//! [`surface`] (fundamental forms, normal, curvatures, area, volume) → [`mechanics`]
-//! (stretches, tensions from `capsim::membrane`, load q = ∇_s·τ) → [`single_layer`] (singular
-//! quadrature by rotation) → [`capsule`] (v = u∞ + (1/Ω)·single layer, with [`flow`]) →
-//! [`transient`] (RKC to a steady or tank-treading shape) → [`observables`] (D₁₂, θ, the
-//! tank-treading tracer). [`problem`] is the user's specification, [`mesh`] the display mesh.
+//! The pipeline, in the same rooms as the axisymmetric crate: [`geometry`] ([`sht`]: grid,
+//! Legendre functions, transform; [`surface`]: fundamental forms, normal, curvatures, area,
+//! volume; [`mesh`]: the display mesh) → [`mechanics`] (stretches, tensions from
+//! `capsim::membrane`, load q = ∇_s·τ) → [`bim`] ([`single_layer`]: singular quadrature by
+//! rotation) → [`capsule`] (v = u∞ + (1/Ω)·single layer, with [`flow`]) → [`solve`]
+//! ([`transient`]: RKC to a steady or tank-treading shape; [`steady`], [`fold`],
+//! [`fold_study`]) → [`observables`] (D₁₂, θ, the tank-treading tracer). [`problem`] is the
+//! specification.
 //!
 //! ```
 //! use capsim_core::membrane::Mooney;
@@ -30,19 +32,18 @@
 //! assert!((v.velocity[7][0] - x[7][1]).abs() < 1e-14);
 //! ```
 
+pub mod bim;
 pub mod capsule;
 pub mod error;
 pub mod flow;
-pub mod fold;
-pub mod fold_study;
+pub mod geometry;
 
 pub mod mechanics;
-pub mod mesh;
 pub mod observables;
 pub mod problem;
-pub mod sht;
-pub mod single_layer;
-pub mod steady;
-pub mod surface;
-pub mod transient;
-pub mod vector;
+pub mod solve;
+
+// The modules at their former paths (`capsim3d::transient`, `capsim3d::sht`, …).
+pub use bim::single_layer;
+pub use geometry::{mesh, sht, surface, vector};
+pub use solve::{fold, fold_study, steady, transient};

@@ -20,9 +20,9 @@
 //! differentiated spectrally; the products are formed on a finer grid (degree P ≥ p) and the
 //! load is filtered back to degree p (dealiasing).
 
-use crate::sht::{Coefficients, SphericalTransform};
-use crate::surface::{Surface, SurfacePoint};
-use crate::vector::{scale, Vec3};
+use crate::geometry::sht::{Coefficients, SphericalTransform};
+use crate::geometry::surface::{Surface, SurfacePoint};
+use crate::geometry::vector::{scale, Vec3};
 use capsim_core::membrane::MembraneLaw;
 
 /// The membrane of a capsule: its reference surface and law, on the dealiasing grid.

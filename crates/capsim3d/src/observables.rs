@@ -2,8 +2,8 @@
 //! inclination in the shear plane), area change, volume, the largest principal tension and
 //! where it acts.
 
-use crate::surface::{Geometry, Surface};
-use crate::vector::{cross, dot, norm, scale, sub, Vec3};
+use crate::geometry::surface::{Geometry, Surface};
+use crate::geometry::vector::{cross, dot, norm, scale, sub, Vec3};
 
 /// The ellipsoid with the volume's second moments: for a solid ellipsoid of semi-axes aₖ the
 /// tensor `Mᵢⱼ = ∫_V (xᵢ − cᵢ)(xⱼ − cⱼ) dV` is `(V/5) Σₖ aₖ² eₖeₖᵀ`, so `aₖ = √(5mₖ/V)` from its

@@ -11,9 +11,9 @@
 //! step without a component along its null space.
 
 use crate::capsule::Capsule;
-use crate::sht::{triangle_index, Coefficients};
-use crate::surface::Surface;
-use crate::vector::{cross, dot, mat_vec, norm, sub, Vec3};
+use crate::geometry::sht::{triangle_index, Coefficients};
+use crate::geometry::surface::Surface;
+use crate::geometry::vector::{cross, dot, mat_vec, norm, sub, Vec3};
 use capsim_core::budget::Deadline;
 use capsim_core::error::CapsimError;
 use capsim_core::newton::{self, Gmres, LinearSolve, NewtonOptions, NewtonSystem, Residual};

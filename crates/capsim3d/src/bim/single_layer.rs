@@ -16,11 +16,11 @@
 //! the turned points of all 2p+2 targets of that latitude come from one real FFT per point.
 //! Cost O(p²·q²·p) per evaluation (O(p⁵) at q = p), parallel over the latitudes.
 
-use crate::sht::{
+use crate::geometry::sht::{
     fill_normalized_legendre, triangle_index, triangle_len, Coefficients, Grid, SphericalTransform,
 };
-use crate::surface::Surface;
-use crate::vector::Vec3;
+use crate::geometry::surface::Surface;
+use crate::geometry::vector::Vec3;
 use capsim_core::quadrature::GaussRule;
 use rayon::prelude::*;
 use realfft::num_complex::Complex;

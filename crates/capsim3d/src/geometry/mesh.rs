@@ -1,9 +1,9 @@
 //! A display mesh of the surface (for ParaView, as capsim's revolved meridian) and its planar
 //! sections (for figures).
 
-use crate::sht::SphericalTransform;
-use crate::surface::Surface;
-use crate::vector::Vec3;
+use crate::geometry::sht::SphericalTransform;
+use crate::geometry::surface::Surface;
+use crate::geometry::vector::Vec3;
 
 /// The grid points of `transform` (degree ≥ p samples finely) plus the two label poles, quads
 /// between latitudes and triangle fans at the poles, outward-oriented; `fields` are values at

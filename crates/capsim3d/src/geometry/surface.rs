@@ -5,8 +5,8 @@
 //! a surface that the map does not turn inside out; the normal n is outward; the mean curvature
 //! `H = (κ₁ + κ₂)/2` is positive on a sphere (`H = 1/R`), the Gaussian curvature `K = κ₁κ₂`.
 
-use crate::sht::{Coefficients, SphericalTransform};
-use crate::vector::{cross, dot, mat_vec, norm, scale, Vec3};
+use crate::geometry::sht::{Coefficients, SphericalTransform};
+use crate::geometry::vector::{cross, dot, mat_vec, norm, scale, Vec3};
 
 /// The three Cartesian components of `X(θ, φ)`, each an expansion of degree p.
 #[derive(Debug, Clone, PartialEq)]
@@ -77,7 +77,7 @@ impl Surface {
         let d = self.position.each_ref().map(|c| transform.derivatives(c));
         let r = rate.position.each_ref().map(|c| transform.derivatives(c));
         let grid = transform.grid();
-        let pick = |g: &[crate::sht::GridDerivatives; 3], k: usize| -> [Vec3; 3] {
+        let pick = |g: &[crate::geometry::sht::GridDerivatives; 3], k: usize| -> [Vec3; 3] {
             [
                 [g[0].value[k], g[1].value[k], g[2].value[k]],
                 [g[0].d_theta[k], g[1].d_theta[k], g[2].d_theta[k]],
@@ -101,9 +101,9 @@ impl Surface {
     pub fn geometry(&self, transform: &SphericalTransform) -> Geometry {
         let d = self.position.each_ref().map(|c| transform.derivatives(c));
         let grid = transform.grid();
-        let at = |field: fn(&crate::sht::GridDerivatives) -> &Vec<f64>, k: usize| -> Vec3 {
-            [field(&d[0])[k], field(&d[1])[k], field(&d[2])[k]]
-        };
+        let at = |field: fn(&crate::geometry::sht::GridDerivatives) -> &Vec<f64>,
+                  k: usize|
+         -> Vec3 { [field(&d[0])[k], field(&d[1])[k], field(&d[2])[k]] };
         let mut points = Vec::with_capacity(grid.len());
         for k in 0..grid.len() {
             let i = k / grid.n_phi();

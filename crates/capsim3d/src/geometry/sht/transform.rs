@@ -224,7 +224,10 @@ impl SphericalTransform {
     }
 
     /// Grid points of a vector field given by three expansions.
-    pub fn synthesise_many(&self, components: &[Coefficients; 3]) -> Vec<crate::vector::Vec3> {
+    pub fn synthesise_many(
+        &self,
+        components: &[Coefficients; 3],
+    ) -> Vec<crate::geometry::vector::Vec3> {
         let [x, y, z] = components.each_ref().map(|c| self.synthesise(c));
         (0..x.len()).map(|k| [x[k], y[k], z[k]]).collect()
     }

@@ -5,9 +5,9 @@
 //! burst.
 
 use crate::capsule::{Capsule, Velocity};
+use crate::geometry::surface::Surface;
+use crate::geometry::vector::{dot, norm, Vec3};
 use crate::observables::EquivalentEllipsoid;
-use crate::surface::Surface;
-use crate::vector::{dot, norm, Vec3};
 use capsim_core::budget::Deadline;
 pub use capsim_core::outcome::Status;
 use capsim_core::rkc::{integrate, Evolution, IntegratorOptions, Stop};

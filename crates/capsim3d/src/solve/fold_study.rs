@@ -1,4 +1,4 @@
-//! Ω_c's error bar from the fold at several degrees p: the fold of [`crate::fold`] carries
+//! Ω_c's error bar from the fold at several degrees p: the fold of [`crate::solve::fold`] carries
 //! only the error of its search at one resolution, so the discretisation's error comes from
 //! a study in p with capsim's one resolution study ([`study_folds`], [`MeshEstimate::from_sequence`]: the last
 //! change or the distance to the extrapolation, whichever is larger; not converged unless
@@ -16,9 +16,9 @@
 
 use crate::capsule::Resolution;
 use crate::error::CapsimError;
-use crate::fold::{fold, FoldOptions, FoldResult};
+use crate::geometry::surface::Surface;
 use crate::problem::Problem3d;
-use crate::surface::Surface;
+use crate::solve::fold::{fold, FoldOptions, FoldResult};
 use capsim_core::continuation::{study_folds, FoldAtResolution, MeshEstimate};
 
 /// The resolution of `resolution` at another degree: the dealiasing and quadrature degrees

@@ -11,12 +11,12 @@
 //! (a study in p gives that). An unconverged search reports no Ω_c (NaN).
 
 use crate::capsule::Capsule;
+use crate::geometry::surface::Surface;
+use crate::geometry::vector::Vec3;
 use crate::observables::EquivalentEllipsoid;
-use crate::steady::{
+use crate::solve::steady::{
     half_length, steady_state, steady_state_controlled, Control, SteadyOptions, SteadyResult,
 };
-use crate::surface::Surface;
-use crate::vector::Vec3;
 use capsim_core::outcome::Status;
 
 /// Options of the fold search.
