@@ -1,5 +1,5 @@
 //! capsim's Python module, `capsim._capsim` (re-exported by the package `capsim`): a problem
-//! built from keywords with the command line's validation ([`capsim::keywords`]), its steady
+//! built from keywords with the command line's validation (`capsim_front::keys`), its steady
 //! state, transient, branch and critical capillary number, and the results as objects with
 //! numpy arrays. Every computation runs with the GIL released and stops at Ctrl-C
 //! (`compute::without_gil`).
