@@ -104,7 +104,7 @@ def test_branch_has_its_fold_and_states():
     (dict(shape="slug"), 'shape = "slug"'),
     (dict(ca=0.0), "ca = 0.0"),
     (dict(ca=float("nan")), "ca = nan"),
-    (dict(viscosity_ratio=-1.0), "lambda = -1.0"),
+    (dict(viscosity_ratio=-1.0), "viscosity_ratio = -1.0"),
     (dict(nodes=3), "nodes = 3"),
     (dict(aspect=1.5, semi_axes=(1.0, 1.0)), "aspect = 1.5\nsemi_axes = [1.0, 1.0]"),
 ])
@@ -166,9 +166,8 @@ def test_ctrl_c_interrupts_a_long_computation():
 
 
 def test_keywords_are_the_clis_keys():
-    # capsim.Problem's keywords are the command line's keys (Python spells lambda
-    # viscosity_ratio): an unknown one or a method's is a TypeError naming it, and the stub
-    # generated from the same declaration lists them.
+    # capsim.Problem's keywords are the command line's keys: an unknown one or a method's is
+    # a TypeError naming it, and the stub generated from the same declaration lists them.
     with pytest.raises(TypeError, match="unknown field `bogus`"):
         capsim.Problem(bogus=1)
     with pytest.raises(TypeError, match="invalid max_seconds: not a keyword here"):

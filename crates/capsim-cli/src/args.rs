@@ -261,9 +261,9 @@ pub struct ReproduceArgs {
     #[arg(long)]
     pub quick: bool,
     /// Viscosity ratio λ of the paper's study in [0, 1e4] (default 1, the paper's; the report's
-    /// λ section has its own values).
-    #[arg(long, value_parser = non_negative, allow_hyphen_values = true)]
-    pub lambda: Option<f64>,
+    /// λ section has its own values; --lambda, the name of 0.1, is accepted with a warning).
+    #[arg(long, alias = "lambda", value_parser = non_negative, allow_hyphen_values = true)]
+    pub viscosity_ratio: Option<f64>,
     /// Add the 3D section (Tables 6–7, Figure 16: spheres in shear, the uniaxial check against
     /// the axisymmetric solver) at p = 12 (p = 8 with --quick); a few minutes more
     #[arg(long = "with-3d")]
@@ -287,7 +287,8 @@ pub fn read_config(path: &Option<PathBuf>, takes: &[Vec<String>]) -> Result<Tabl
     let Some(path) = path else {
         return Ok(Table::new());
     };
-    let table = keys::read_toml(path)?;
+    let mut table = keys::read_toml(path)?;
+    keys::rename_keys(&mut table)?;
     keys::refuse_unknown(&table, takes)?;
     Ok(table)
 }

@@ -197,6 +197,19 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    // The flags renamed since 0.1, read under their aliases: a warning once the work is done.
+    for arg in std::env::args().skip(1) {
+        let name = arg.split('=').next().unwrap_or("").trim_start_matches("--");
+        if let Some((old, new)) = capsim_front::keys::RENAMED
+            .iter()
+            .find(|(old, _)| arg.starts_with("--") && *old == name.replace('-', "_"))
+        {
+            capsim_front::keys::deprecate(
+                &format!("--{old}"),
+                &format!("--{}", new.replace('_', "-")),
+            );
+        }
+    }
     let result = match cli.command {
         Command::Run(a) => run::run(&a).map(|status| exit_code(&status)),
         Command::Run3d(a) => run3d::run3d(&a).map(|status| exit_code(&status)),
@@ -213,6 +226,11 @@ fn main() -> ExitCode {
         Command::Reproduce(a) => reproduce::reproduce(&a).map(|_| ExitCode::SUCCESS),
         Command::Validate(a) => validate::validate(&a).map(|_| ExitCode::SUCCESS),
     };
+    for warning in capsim_front::keys::deprecated() {
+        if !matches!(&result, Err(e) if refused_input(e).is_some()) {
+            eprintln!("warning: {warning}");
+        }
+    }
     match result {
         Ok(code) => code,
         Err(e) => {

@@ -45,10 +45,10 @@ const MARKERS: [&str; 2] = ["report.md", "report.html"];
 /// Runs the command.
 pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     // Refuse a bad λ and an unusable output directory before minutes of computing.
-    let lambda = args.lambda.unwrap_or(1.0);
+    let lambda = args.viscosity_ratio.unwrap_or(1.0);
     if !capsim::problem::VISCOSITY_RATIO_RANGE.contains(&lambda) {
         return Err(InputError(format!(
-            "invalid lambda = {lambda}: expected a number in [0, 1e4] (inner over outer viscosity)"
+            "invalid viscosity_ratio = {lambda}: expected a number in [0, 1e4] (inner over outer viscosity)"
         ))
         .into());
     }
@@ -83,7 +83,7 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
         if args.quick { " --quick" } else { "" },
         if args.with_3d { " --with-3d" } else { "" },
         if lambda != 1.0 {
-            format!(" --lambda {lambda}")
+            format!(" --viscosity-ratio {lambda}")
         } else {
             String::new()
         },

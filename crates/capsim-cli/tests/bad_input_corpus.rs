@@ -144,7 +144,7 @@ fn numeric_flags() -> Vec<NumericFlag> {
             bad: &["-1", "-1e-9", "-1e308"],
         },
         NumericFlag {
-            flag: "--lambda",
+            flag: "--viscosity-ratio",
             context: &[],
             commands: SOLVERS,
             bad: &["-1", "-1e-9", "1.1e4", "1e308"],
@@ -383,9 +383,24 @@ fn conflict_cases() -> Vec<Case> {
         case(&["shapes", "--json", "x"], &["x"]),
         case(&["validate", "--ca", "0.05"], &["ca"]),
         case(&["reproduce", "--nodes", "8"], &["nodes"]),
-        case(&["reproduce", "--lambda", "2e4"], &["lambda"]),
-        case(&["reproduce", "--lambda", "-1"], &["lambda"]),
-        case(&["reproduce", "--lambda", "nan"], &["lambda"]),
+        case(
+            &["reproduce", "--viscosity-ratio", "2e4"],
+            &["viscosity_ratio"],
+        ),
+        case(
+            &["reproduce", "--viscosity-ratio", "-1"],
+            &["viscosity_ratio"],
+        ),
+        case(
+            &["reproduce", "--viscosity-ratio", "nan"],
+            &["viscosity_ratio"],
+        ),
+        // The name of 0.1, an alias: refused as the key it now is.
+        case(&["reproduce", "--lambda", "-1"], &["viscosity_ratio"]),
+        case(
+            &["run", "--lambda", "-1", "--nodes", "8"],
+            &["viscosity_ratio"],
+        ),
         case(&["reproduce", "--quick=3"], &["quick"]),
         case(&["reproduce", "--out"], &["out"]),
         case(&["stedy"], &["stedy"]),
@@ -408,7 +423,8 @@ fn config_cases() -> Vec<Case> {
         ("aspect", &["-1.0", "0.0", "11.0", "nan", "inf"][..]),
         ("psi", &["-0.1", "1.5", "nan"][..]),
         ("skalak_c", &["-1.0", "nan", "inf"][..]),
-        ("lambda", &["-1.0", "2e4", "nan"][..]),
+        ("viscosity_ratio", &["-1.0", "2e4", "nan"][..]),
+        ("lambda", &["-1.0", "nan"][..]),
         ("nodes", &["0", "3", "-1", "1025", "1e3", "8.5"][..]),
         ("max_seconds", &["0.0", "-1.0", "nan"][..]),
         ("t_max", &["0.0", "-1.0", "nan", "inf"][..]),
@@ -435,7 +451,14 @@ fn config_cases() -> Vec<Case> {
                     continue; // the flag overrides it; covered below
                 }
                 let text = format!("{context}{key} = {v}\n");
-                cases.push(with_config(&cmd, text.as_bytes(), &[key]));
+                // A renamed key (lambda) is refused as the key it now is.
+                let names = [key, "viscosity_ratio"];
+                let fields = if key == "lambda" {
+                    &names[..]
+                } else {
+                    &names[..1]
+                };
+                cases.push(with_config(&cmd, text.as_bytes(), fields));
             }
         }
         for (text, fields) in [

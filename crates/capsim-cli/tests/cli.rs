@@ -82,7 +82,9 @@ fn bad_input_is_refused_cleanly() {
     refused(&["run", "--shape", "disk", "--aspect", "1.2"], "aspect");
     refused(&["run", "--nodes", "2"], "nodes");
     refused(&["run", "--semi-axes", "1,x"], "semi-axes");
-    refused(&["run", "--lambda", "2e4"], "lambda");
+    refused(&["run", "--viscosity-ratio", "2e4"], "viscosity_ratio");
+    // The name of 0.1 is an alias, refused as the key it now is.
+    refused(&["run", "--lambda", "2e4"], "viscosity_ratio");
     refused(&["run", "--lambda", "2", "--nodes", "300"], "nodes");
     // A parameter of another law is refused, not ignored.
     refused(&["run", "--psi", "0.5"], "psi");

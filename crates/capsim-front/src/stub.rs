@@ -11,7 +11,6 @@ use crate::keys::range::{
 };
 use crate::keys::run3d::Run3dKeys;
 use crate::keys::transient2d::Transient2dKeys;
-use crate::keys::PYTHON_SPELLING;
 use clap::builder::ArgAction;
 use std::any::TypeId;
 
@@ -51,7 +50,7 @@ fn python_type(arg: &clap::Arg) -> &'static str {
 }
 
 /// The keyword parameters of a struct of keys, one per line with its help as a comment, in
-/// Python's spelling ([`PYTHON_SPELLING`]), without the keys `skip`.
+/// without the keys `skip`.
 fn parameters<K: clap::Args>(indent: &str, skip: &[&str]) -> String {
     let command = K::augment_args(clap::Command::new("keys"));
     let mut text = String::new();
@@ -60,10 +59,7 @@ fn parameters<K: clap::Args>(indent: &str, skip: &[&str]) -> String {
         if skip.contains(&id) {
             continue;
         }
-        let name = PYTHON_SPELLING
-            .iter()
-            .find(|(key, _)| *key == id)
-            .map_or(id, |(_, python)| python);
+        let name = id;
         let ty = match (id, python_type(arg)) {
             ("ca", _) => "float | None",
             ("semi_axes", _) => "tuple[float, float] | None",

@@ -3,7 +3,7 @@
 //! raises `ValueError`, an unknown keyword or a value of the wrong type `TypeError`; a
 //! keyword renamed since an earlier version is accepted with a `DeprecationWarning`.
 
-use capsim_front::keys::{from_value, names, Keys, PYTHON_SPELLING};
+use capsim_front::keys::{from_value, names, Keys};
 use capsim_front::CapsimError;
 use pyo3::exceptions::{PyDeprecationWarning, PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -30,14 +30,6 @@ pub fn negated(v: Value) -> Value {
         Value::Bool(b) => Value::Bool(!b),
         other => other,
     }
-}
-
-/// A key's Python spelling ([`PYTHON_SPELLING`]).
-fn python_name(key: &str) -> &str {
-    PYTHON_SPELLING
-        .iter()
-        .find(|(k, _)| *k == key)
-        .map_or(key, |(_, python)| python)
 }
 
 /// A Python value as data: None, a bool, an int, a finite float, a str, or a sequence of
@@ -119,7 +111,6 @@ pub fn keys_except<K: Keys>(
     let known: Vec<String> = names::<K>()
         .into_iter()
         .filter(|k| !refused.contains(&k.as_str()))
-        .map(|k| python_name(&k).to_string())
         .collect();
     let mut map = Map::new();
     for (key, value) in kwargs.into_iter().flat_map(|d| d.iter()) {

@@ -1,7 +1,7 @@
 //! `capsim.Problem`: the problem from keywords, and its computations.
 
 use crate::compute::{value_error, without_gil};
-use crate::keys::{keys, keys_except, same, Renamed};
+use crate::keys::{keys, keys_except};
 use crate::results::{
     json_to_python, solver_record, Branch, Critical, State, SteadyState, Transient,
 };
@@ -16,7 +16,6 @@ use capsim::solve::workflow::solve_steady;
 use capsim_front::keys::model2d::Model2dKeys;
 use capsim_front::keys::problem2d::{self as keywords, DEFAULT_NODES};
 use capsim_front::keys::transient2d::Transient2dKeys;
-use capsim_front::keys::PYTHON_SPELLING;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -51,14 +50,6 @@ pub struct Problem {
     spec: ProblemSpec,
 }
 
-/// Python's spelling of the viscosity ratio: the key `lambda` of the command line.
-const RENAMED: [Renamed; 1] = [Renamed {
-    old: PYTHON_SPELLING[0].1,
-    new: PYTHON_SPELLING[0].0,
-    value: same,
-    deprecated: false,
-}];
-
 impl Problem {
     /// Refuses a capillary number given to the Problem in a method that traces the branch from
     /// Ω = 0.002 (as `capsim critical` and `sweep --continuation` refuse `--ca`).
@@ -90,7 +81,7 @@ impl Problem {
             py,
             kwargs,
             &[],
-            &RENAMED,
+            &[],
             &["max_seconds"],
             "the time limit is each method's max_seconds",
         )?;

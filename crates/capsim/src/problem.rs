@@ -143,7 +143,7 @@ impl ProblemSpec {
         let lambda = self.viscosity_ratio;
         if !VISCOSITY_RATIO_RANGE.contains(&lambda) {
             return Err(CapsimError::invalid(
-                "lambda",
+                "viscosity_ratio",
                 lambda,
                 "a number in [0, 1e4] (inner over outer viscosity)",
             ));

@@ -171,8 +171,50 @@ pub fn layered<K: Keys>(flags: &K, table: &Map<String, Value>) -> Result<K, Caps
     layer(flags, &take(table)?)
 }
 
-/// Keys that Python spells otherwise (`lambda` is a reserved word there): (key, keyword).
-pub const PYTHON_SPELLING: [(&str, &str); 1] = [("lambda", "viscosity_ratio")];
+/// Keys renamed since 0.1: (old, new). A file's old key is read as the new one, with a
+/// warning ([`deprecated`]); the flags take the old names as aliases.
+pub const RENAMED: [(&str, &str); 1] = [("lambda", "viscosity_ratio")];
+
+/// The warnings of the renamed keys this process has read, for the face to print once its
+/// work is done (a refused input prints its one line only).
+static DEPRECATED: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
+
+/// Records the warning that `old` is now `new`.
+pub fn deprecate(old: &str, new: &str) {
+    let text = format!("{old} is now {new} (the old name is read until 0.3)");
+    if let Ok(mut list) = DEPRECATED.lock() {
+        if !list.contains(&text) {
+            list.push(text);
+        }
+    }
+}
+
+/// The warnings recorded so far (and forgets them).
+pub fn deprecated() -> Vec<String> {
+    DEPRECATED
+        .lock()
+        .map(|mut list| std::mem::take(&mut *list))
+        .unwrap_or_default()
+}
+
+/// A table's renamed keys under their new names, each with its warning; an old and a new
+/// name given together are refused.
+pub fn rename_keys(table: &mut Map<String, Value>) -> Result<(), CapsimError> {
+    for (old, new) in RENAMED {
+        if let Some(value) = table.remove(old) {
+            if table.contains_key(new) {
+                return Err(CapsimError::refused(
+                    old,
+                    value,
+                    format!("give {new} (its new name) only"),
+                ));
+            }
+            deprecate(&format!("the key {old}"), new);
+            table.insert(new.to_string(), value);
+        }
+    }
+    Ok(())
+}
 
 /// The help's words on the precedence of flags, files and defaults.
 pub const PRECEDENCE: &str = "Every flag is also a key of the --config TOML file, '_' for '-' \

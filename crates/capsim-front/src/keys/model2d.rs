@@ -133,9 +133,10 @@ pub struct Model2dKeys {
     #[arg(long, allow_hyphen_values = true)]
     pub ca: Option<CaKey>,
     /// Viscosity ratio λ (inner over outer) in [0, 1e4]; a capsule's steady shapes do not depend
-    /// on it, its transient and stability do, and a drop's everything.
-    #[arg(long, allow_hyphen_values = true)]
-    pub lambda: Option<NonNegative>,
+    /// on it, its transient and stability do, and a drop's everything (--lambda, the name of
+    /// 0.1, is accepted with a warning)
+    #[arg(long, alias = "lambda", allow_hyphen_values = true)]
+    pub viscosity_ratio: Option<NonNegative>,
     /// Material points on the quarter meridian, equator to pole (4–1024).
     #[arg(long, allow_hyphen_values = true)]
     pub nodes: Option<Nodes>,
@@ -161,7 +162,7 @@ impl Model2dKeys {
             psi: self.psi.map(|p| p.get()),
             skalak_c: self.skalak_c.map(|c| c.get()),
             ca: Some(ca),
-            lambda: self.lambda.map(|l| l.get()),
+            lambda: self.viscosity_ratio.map(|l| l.get()),
             nodes: self.nodes.map(|n| n.get()),
             paper_qs_factor: self.paper_qs_factor,
         })

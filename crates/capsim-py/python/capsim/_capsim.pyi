@@ -16,7 +16,7 @@ class Problem:
         psi: float | None = None,  # Mooney nonlinearity ψ' in [0, 1] (0 = neo-Hookean)
         skalak_c: float | None = None,  # Skalak area-dilatation parameter C ≥ 0
         ca: float | None = None,  # Capillary number Ω = μGd/E_s (for a drop μGd/γ), > 0; for `sweep` a list `0.01,0.02` or a range `start:stop:step`
-        viscosity_ratio: float | None = None,  # Viscosity ratio λ (inner over outer) in [0, 1e4]; a capsule's steady shapes do not depend on it, its transient and stability do, and a drop's everything
+        viscosity_ratio: float | None = None,  # Viscosity ratio λ (inner over outer) in [0, 1e4]; a capsule's steady shapes do not depend on it, its transient and stability do, and a drop's everything (--lambda, the name of 0.1, is accepted with a warning)
         nodes: int | None = None,  # Material points on the quarter meridian, equator to pole (4–1024)
         paper_qs_factor: bool = False,  # Use the tangential load as printed in the paper's (3.10a), q_s/λ_s² (a misprint; only to show its effect)
     ) -> None: ...
