@@ -160,6 +160,32 @@ pub struct RunArgs {
     pub vtk_every: Option<f64>,
 }
 
+/// The keys of run and steady, flags over the file.
+pub struct RunKeys {
+    pub model: Model2dKeys,
+    pub transient: Transient2dKeys,
+    pub out: OutKey,
+}
+
+impl RunArgs {
+    /// The flags over the `--config` file's keys.
+    pub fn keys(&self) -> Result<RunKeys, InputError> {
+        let table = read_config(
+            &self.model.config,
+            &[
+                names::<Model2dKeys>(),
+                names::<Transient2dKeys>(),
+                names::<OutKey>(),
+            ],
+        )?;
+        Ok(RunKeys {
+            model: layered(&self.model.keys, &table)?,
+            transient: layered(&self.transient, &table)?,
+            out: layered(&self.out, &table)?,
+        })
+    }
+}
+
 /// `capsim sweep` flags.
 #[derive(Debug, Args)]
 #[command(after_help = capsim_front::keys::PRECEDENCE)]

@@ -1,6 +1,6 @@
 //! `capsim run`: a transient from the reference shape to steady state, burst or failure.
 
-use super::args::{layered, names, read_config, OutKey, RunArgs, DEFAULT_NODES};
+use super::args::{RunArgs, DEFAULT_NODES};
 use super::output::{json_text, OutputDir};
 use super::provenance::Provenance;
 use super::InputError;
@@ -10,8 +10,6 @@ use capsim::problem::Problem;
 use capsim::solve::budget::Deadline;
 use capsim::solve::transient::{run_transient, HistoryPoint, TransientResult};
 use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
-use capsim_front::keys::model2d::Model2dKeys;
-use capsim_front::keys::transient2d::Transient2dKeys;
 use capsim_io::plot::{closed_profile, line_chart, to_scale, Curve, Frame, PALETTE};
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::style::RGBColor;
@@ -67,19 +65,10 @@ pub fn progress_bar(hidden: bool) -> ProgressBar {
 
 /// Runs the command; returns the run's status.
 pub fn run(args: &RunArgs) -> Result<String> {
-    let table = read_config(
-        &args.model.config,
-        &[
-            names::<Model2dKeys>(),
-            names::<Transient2dKeys>(),
-            names::<OutKey>(),
-        ],
-    )?;
-    let model = layered(&args.model.keys, &table)?;
+    let keys = args.keys()?;
+    let model = &keys.model;
     let spec = model.resolve(DEFAULT_NODES).map_err(InputError::from)?;
-    let mut opts = layered(&args.transient, &table)?
-        .options()
-        .map_err(InputError::from)?;
+    let mut opts = keys.transient.options().map_err(InputError::from)?;
     let max_seconds = model.max_seconds().map_err(InputError::from)?;
     opts.frame_interval = match (args.vtk, args.vtk_every) {
         (true, every) => Some(every.unwrap_or(DEFAULT_VTK_EVERY)),
@@ -91,7 +80,7 @@ pub fn run(args: &RunArgs) -> Result<String> {
         }
         (false, None) => None,
     };
-    let out = prepare_results(&layered(&args.out, &table)?.dir(DEFAULT_OUT)?)?;
+    let out = prepare_results(&keys.out.dir(DEFAULT_OUT)?)?;
     let problem = spec.build()?;
     opts.deadline = Deadline::after_seconds(max_seconds);
     let pb = progress_bar(args.json);

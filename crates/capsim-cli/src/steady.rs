@@ -1,6 +1,6 @@
 //! `capsim steady`: the steady shape by Newton's method, with its stability.
 
-use super::args::{layered, names, read_config, OutKey, RunArgs, DEFAULT_NODES};
+use super::args::{RunArgs, DEFAULT_NODES};
 use super::run::{
     prepare_results, report_summary, residuals_table, solver_settings, summarize, surface_file,
     write_results, Outcome,
@@ -11,8 +11,6 @@ use capsim::solve::budget::Deadline;
 use capsim::solve::newton::NewtonOptions;
 use capsim::solve::stability::unstable_modes;
 use capsim::solve::workflow::solve_steady;
-use capsim_front::keys::model2d::Model2dKeys;
-use capsim_front::keys::transient2d::Transient2dKeys;
 use std::time::Instant;
 
 /// Default output directory of `capsim steady`.
@@ -20,17 +18,10 @@ pub const DEFAULT_OUT: &str = "out/steady";
 
 /// `capsim steady`; returns the status (`steady` or `failed`).
 pub fn steady(args: &RunArgs) -> Result<String> {
-    let table = read_config(
-        &args.model.config,
-        &[
-            names::<Model2dKeys>(),
-            names::<Transient2dKeys>(),
-            names::<OutKey>(),
-        ],
-    )?;
-    let model = layered(&args.model.keys, &table)?;
+    let keys = args.keys()?;
+    let model = &keys.model;
     let spec = model.resolve(DEFAULT_NODES).map_err(InputError::from)?;
-    layered(&args.transient, &table)?
+    keys.transient
         .refuse("steady (Newton's method)")
         .map_err(InputError::from)?;
     let max_seconds = model.max_seconds().map_err(InputError::from)?;
@@ -40,7 +31,7 @@ pub fn steady(args: &RunArgs) -> Result<String> {
         ))
         .into());
     }
-    let out = prepare_results(&layered(&args.out, &table)?.dir(DEFAULT_OUT)?)?;
+    let out = prepare_results(&keys.out.dir(DEFAULT_OUT)?)?;
     let problem = spec.build()?;
     let start = Instant::now();
     let opts = NewtonOptions {

@@ -305,3 +305,44 @@ fn shapes_prints_table_3_and_flags_the_misprint() {
     assert_eq!(text.matches("DIFFERS").count(), 2, "{text}"); // the 4:1 row and the footnote
     assert!(text.contains("0.7819"));
 }
+
+/// The names of 0.1 still work: `--lambda` and the file's `lambda` are the viscosity ratio,
+/// with one warning each on stderr once the run is done; both names at once are refused.
+#[test]
+fn the_renamed_viscosity_ratio_is_read_with_a_warning() {
+    let out = temp_dir("lambda-alias");
+    let config = out.with_extension("toml");
+    std::fs::write(&config, "lambda = 2\n").unwrap();
+    for args in [
+        vec!["run", "--lambda", "2"],
+        vec!["run", "--config", config.to_str().unwrap()],
+    ] {
+        let mut all = args.clone();
+        all.extend([
+            "--nodes",
+            "8",
+            "--t-max",
+            "0.01",
+            "--json",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        let res = capsim(&all);
+        let stderr = String::from_utf8_lossy(&res.stderr);
+        assert_eq!(res.status.code(), Some(3), "{args:?}: {stderr}");
+        assert!(stderr.contains("is now"), "{args:?}: {stderr}");
+        let summary: serde_json::Value = serde_json::from_slice(&res.stdout).unwrap();
+        assert_eq!(summary["lambda"], 2.0, "{args:?}");
+    }
+    std::fs::write(&config, "lambda = 2\nviscosity_ratio = 2\n").unwrap();
+    let res = capsim(&[
+        "run",
+        "--config",
+        config.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(res.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&out);
+    let _ = std::fs::remove_file(&config);
+}

@@ -77,9 +77,15 @@ fn parameters<K: clap::Args>(indent: &str, skip: &[&str]) -> String {
 
 /// A method taking the run's keys.
 fn method(name: &str, returns: &str, doc: &str) -> String {
+    // steady() and fold() set their own switch.
+    let skip: &[&str] = if name == "run" {
+        &[]
+    } else {
+        &["steady", "fold"]
+    };
     format!(
         "    def {name}(\n        self,\n        *,\n{}    ) -> {returns}:\n        \"\"\"{doc}\"\"\"\n",
-        parameters::<Run3dKeys>("        ", &[])
+        parameters::<Run3dKeys>("        ", skip)
     )
 }
 
