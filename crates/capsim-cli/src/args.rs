@@ -1,11 +1,9 @@
 //! Flags and the TOML configuration file (same keys; flags override the file).
 
-use super::InputError;
-use capsim_front::keys::range::{Folder, Positive};
+use capsim::CapsimError;
 use capsim_front::keys::transient2d::Transient2dKeys;
 use capsim_front::keys::{self, model2d::Model2dKeys};
 use clap::{Args, Parser, Subcommand};
-use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 use std::path::PathBuf;
 
@@ -82,60 +80,7 @@ pub struct ModelArgs {
     pub config: Option<PathBuf>,
 }
 
-/// The output folder (a flag and a key of the file).
-#[derive(Debug, Args, Clone, Default, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct OutKey {
-    /// Output directory.
-    #[arg(long)]
-    pub out: Option<Folder>,
-}
-
-impl OutKey {
-    /// The output directory, `default` when not given.
-    pub fn dir(&self, default: &str) -> Result<PathBuf, InputError> {
-        Ok(self
-            .out
-            .as_ref()
-            .map_or_else(|| default.into(), |o| o.path().to_path_buf()))
-    }
-}
-
-/// The largest Ω of a continuation (sweep --continuation, critical).
-#[derive(Debug, Args, Clone, Default, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct CaMaxKey {
-    /// Largest Ω searched by continuation or for a fold, in (0.002, 1e3].
-    #[arg(long, allow_hyphen_values = true)]
-    pub ca_max: Option<Positive>,
-}
-
-impl CaMaxKey {
-    /// The value, checked ([`capsim_front::keys::problem2d::ca_max`]).
-    pub fn get(&self) -> Result<Option<f64>, InputError> {
-        Ok(capsim_front::keys::problem2d::ca_max(
-            self.ca_max.map(|c| c.get()),
-        )?)
-    }
-}
-
-/// `sweep --continuation`.
-#[derive(Debug, Args, Clone, Default, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct ContinuationKey {
-    /// Trace the whole branch by pseudo-arclength continuation instead of a list.
-    #[arg(long)]
-    pub continuation: bool,
-}
-
-/// `critical --bounds`.
-#[derive(Debug, Args, Clone, Default, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct BoundsKey {
-    /// Also bracket Ω_c by transient runs at this spacing in Ω (the paper's procedure).
-    #[arg(long, allow_hyphen_values = true)]
-    pub bounds: Option<Positive>,
-}
+pub use capsim_front::keys::command::{BoundsKey, CaMaxKey, ContinuationKey, OutKey};
 
 /// `capsim run` flags.
 #[derive(Debug, Args)]
@@ -169,7 +114,7 @@ pub struct RunKeys {
 
 impl RunArgs {
     /// The flags over the `--config` file's keys.
-    pub fn keys(&self) -> Result<RunKeys, InputError> {
+    pub fn keys(&self) -> Result<RunKeys, CapsimError> {
         let table = read_config(
             &self.model.config,
             &[
@@ -306,22 +251,14 @@ pub struct ValidateArgs {
 
 pub use capsim_front::keys::problem2d::DEFAULT_NODES;
 
-/// A command's configuration file as a table of keys (empty without `--config`), its keys
-/// then layered under the flags of each struct of keys ([`layered`]); a key that none of
-/// `takes` (each struct's [`keys::names`]) declares is refused.
-pub fn read_config(path: &Option<PathBuf>, takes: &[Vec<String>]) -> Result<Table, InputError> {
-    let Some(path) = path else {
-        return Ok(Table::new());
-    };
-    let mut table = keys::read_toml(path)?;
-    keys::rename_keys(&mut table)?;
-    keys::refuse_unknown(&table, takes)?;
-    Ok(table)
+/// A command's configuration file as a table of keys ([`keys::read_config`]).
+pub fn read_config(path: &Option<PathBuf>, takes: &[Vec<String>]) -> Result<Table, CapsimError> {
+    keys::read_config(path, takes)
 }
 
 /// The flags of one struct of keys over the file's.
-pub fn layered<K: keys::Keys>(flags: &K, table: &Table) -> Result<K, InputError> {
-    Ok(keys::layered(flags, table)?)
+pub fn layered<K: keys::Keys>(flags: &K, table: &Table) -> Result<K, CapsimError> {
+    keys::layered(flags, table)
 }
 
 /// The names of a struct's keys.

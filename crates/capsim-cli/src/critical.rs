@@ -5,8 +5,6 @@ use super::args::{layered, names, read_config, BoundsKey, CaMaxKey, CriticalArgs
 use super::output::json_text;
 use super::provenance::Provenance;
 use super::run::{progress_bar, solver_settings};
-use super::sweep::problem_at;
-use super::InputError;
 use anyhow::Result;
 use capsim::problem::ProblemSpec;
 use capsim::solve::bounds::TransientBounds;
@@ -17,6 +15,7 @@ use capsim::solve::transient::TransientOptions;
 use capsim::CapsimError;
 use capsim_front::keys::model2d::Model2dKeys;
 use capsim_front::records::critical::{problem_record, CriticalFailure, CriticalRecord};
+use capsim_front::workflow::sweep::problem_at;
 use std::time::Instant;
 
 /// Accepted spacing of the transient bounds in Ω: finer than 1e-4 resolves nothing that the
@@ -52,30 +51,26 @@ fn plan(args: &CriticalArgs) -> Result<CriticalPlan> {
         ],
     )?;
     let model = layered(&args.model.keys, &table)?;
-    model
-        .refuse_ca("critical traces the steady branch from Ω = 0.002 and takes no ca")
-        .map_err(InputError::from)?;
+    model.refuse_ca("critical traces the steady branch from Ω = 0.002 and takes no ca")?;
     let ca_max = layered(&args.ca_max, &table)?.get()?;
     let bounds = layered(&args.bounds, &table)?.bounds.map(|b| b.get());
     if let Some(out) = &layered(&OutKey::default(), &table)?.out {
-        return Err(InputError(format!(
-            "invalid out = {}: critical writes no files (use --json for its result)",
-            out.path().display()
-        ))
+        return Err(CapsimError::refused(
+            "out",
+            out.path().display(),
+            "critical writes no files (use --json for its result)",
+        )
         .into());
     }
-    let spec = model.resolve(24).map_err(InputError::from)?;
+    let spec = model.resolve(24)?;
     let nodes: Vec<usize> = match model.nodes {
-        Some(n) => mesh_study_nodes(n.get()).map_err(InputError::from)?,
+        Some(n) => mesh_study_nodes(n.get())?,
         None => CRITICAL_NODES.to_vec(),
     };
     if let Some(step) = bounds.filter(|s| !BOUNDS_RANGE.contains(s)) {
-        return Err(InputError(format!(
-            "invalid bounds = {step}: expected a spacing in Ω in [1e-4, 0.1]"
-        ))
-        .into());
+        return Err(CapsimError::invalid("bounds", step, "a spacing in Ω in [1e-4, 0.1]").into());
     }
-    let max_seconds = model.max_seconds().map_err(InputError::from)?;
+    let max_seconds = model.max_seconds()?;
     // The study reports folds, not the stability of the branch points.
     let opts = ContinuationOptions {
         stability: false,

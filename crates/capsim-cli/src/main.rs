@@ -26,7 +26,6 @@ mod reproduce;
 mod run;
 mod run3d;
 mod shapes;
-mod shard;
 mod steady;
 mod sweep;
 mod validate;
@@ -34,24 +33,6 @@ mod validate;
 use args::{Cli, Command};
 use clap::Parser;
 use std::process::ExitCode;
-
-/// A user-input error: printed on one line, exit status 2.
-#[derive(Debug)]
-pub struct InputError(pub String);
-
-impl std::fmt::Display for InputError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for InputError {}
-
-impl From<capsim::CapsimError> for InputError {
-    fn from(e: capsim::CapsimError) -> Self {
-        InputError(e.to_string())
-    }
-}
 
 /// Writes to stdout; on a closed pipe exits with status 0 (the reader has what it wanted), on
 /// another write error with status 1.
@@ -126,14 +107,10 @@ fn exit_code(status: &str) -> ExitCode {
     ExitCode::from(status.map_or(0, |s| s.exit_code()))
 }
 
-/// The message of a refused input (exit status 2): an [`InputError`], or a library error that
-/// refuses a parameter (`CapsimError::InvalidParameter`, `CapsimError::Refused`, e.g. an
-/// unusable output folder).
+/// The message of a refused input (exit status 2): an error that refuses a parameter
+/// (`CapsimError::InvalidParameter`, `CapsimError::Refused`, e.g. an unusable output folder).
 fn refused_input(e: &anyhow::Error) -> Option<String> {
     use capsim::CapsimError;
-    if let Some(input) = e.downcast_ref::<InputError>() {
-        return Some(input.to_string());
-    }
     e.downcast_ref::<CapsimError>()
         .filter(|c| {
             matches!(
@@ -219,7 +196,7 @@ fn main() -> ExitCode {
         }
         Command::Fit(a) => fit::fit(&a).map(|_| ExitCode::SUCCESS),
         Command::Merge(a) => {
-            shard::merge(&a).map(|all| exit_code(if all { "steady" } else { "failed" }))
+            sweep::merge(&a).map(|all| exit_code(if all { "steady" } else { "failed" }))
         }
         Command::Critical(a) => critical::critical(&a).map(ExitCode::from),
         Command::Shapes(a) => shapes::shapes(&a).map(|_| ExitCode::SUCCESS),

@@ -4,7 +4,6 @@
 use super::args::ReproduceArgs;
 use super::output::OutputDir;
 use super::provenance::Provenance;
-use super::InputError;
 use anyhow::Result;
 use capsim_report::compute::Resolution;
 use capsim_report::Progress;
@@ -47,9 +46,11 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     // Refuse a bad λ and an unusable output directory before minutes of computing.
     let lambda = args.viscosity_ratio.unwrap_or(1.0);
     if !capsim::problem::VISCOSITY_RATIO_RANGE.contains(&lambda) {
-        return Err(InputError(format!(
-            "invalid viscosity_ratio = {lambda}: expected a number in [0, 1e4] (inner over outer viscosity)"
-        ))
+        return Err(capsim::CapsimError::invalid(
+            "viscosity_ratio",
+            lambda,
+            "a number in [0, 1e4] (inner over outer viscosity)",
+        )
         .into());
     }
     let out = OutputDir::prepare(&args.out, &MARKERS)?;

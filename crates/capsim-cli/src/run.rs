@@ -3,7 +3,6 @@
 use super::args::{RunArgs, DEFAULT_NODES};
 use super::output::{json_text, OutputDir};
 use super::provenance::Provenance;
-use super::InputError;
 use anyhow::Result;
 use capsim::geometry::meridian::Meridian;
 use capsim::problem::Problem;
@@ -12,7 +11,6 @@ use capsim::solve::transient::{run_transient, HistoryPoint, TransientResult};
 use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
 use capsim_io::plot::{closed_profile, line_chart, to_scale, Curve, Frame, PALETTE};
 use indicatif::{ProgressBar, ProgressStyle};
-use plotters::style::RGBColor;
 use serde::Serialize;
 use std::io::IsTerminal;
 use std::path::Path;
@@ -67,20 +65,22 @@ pub fn progress_bar(hidden: bool) -> ProgressBar {
 pub fn run(args: &RunArgs) -> Result<String> {
     let keys = args.keys()?;
     let model = &keys.model;
-    let spec = model.resolve(DEFAULT_NODES).map_err(InputError::from)?;
-    let mut opts = keys.transient.options().map_err(InputError::from)?;
-    let max_seconds = model.max_seconds().map_err(InputError::from)?;
+    let spec = model.resolve(DEFAULT_NODES)?;
+    let mut opts = keys.transient.options()?;
+    let max_seconds = model.max_seconds()?;
     opts.frame_interval = match (args.vtk, args.vtk_every) {
         (true, every) => Some(every.unwrap_or(DEFAULT_VTK_EVERY)),
         (false, Some(every)) => {
-            return Err(crate::InputError(format!(
-                "invalid vtk_every = {every}: it spaces the frames of --vtk (give --vtk too)"
-            ))
+            return Err(capsim::CapsimError::refused(
+                "vtk_every",
+                every,
+                "it spaces the frames of --vtk (give --vtk too)",
+            )
             .into())
         }
         (false, None) => None,
     };
-    let out = prepare_results(&keys.out.dir(DEFAULT_OUT)?)?;
+    let out = prepare_results(&keys.out.dir(DEFAULT_OUT))?;
     let problem = spec.build()?;
     opts.deadline = Deadline::after_seconds(max_seconds);
     let pb = progress_bar(args.json);
@@ -241,7 +241,7 @@ fn profile_files(
         Curve {
             label: "reference".into(),
             points: reference,
-            color: RGBColor(120, 120, 120),
+            color: capsim_io::plot::GREY,
             dashed: true,
             markers: false,
             line: true,

@@ -5,7 +5,6 @@ use super::run::{
     prepare_results, report_summary, residuals_table, solver_settings, summarize, surface_file,
     write_results, Outcome,
 };
-use super::InputError;
 use anyhow::Result;
 use capsim::solve::budget::Deadline;
 use capsim::solve::newton::NewtonOptions;
@@ -20,18 +19,18 @@ pub const DEFAULT_OUT: &str = "out/steady";
 pub fn steady(args: &RunArgs) -> Result<String> {
     let keys = args.keys()?;
     let model = &keys.model;
-    let spec = model.resolve(DEFAULT_NODES).map_err(InputError::from)?;
-    keys.transient
-        .refuse("steady (Newton's method)")
-        .map_err(InputError::from)?;
-    let max_seconds = model.max_seconds().map_err(InputError::from)?;
+    let spec = model.resolve(DEFAULT_NODES)?;
+    keys.transient.refuse("steady (Newton's method)")?;
+    let max_seconds = model.max_seconds()?;
     if let Some(every) = args.vtk_every {
-        return Err(crate::InputError(format!(
-            "invalid vtk_every = {every}: steady has no transient to take frames of"
-        ))
+        return Err(capsim::CapsimError::refused(
+            "vtk_every",
+            every,
+            "steady has no transient to take frames of",
+        )
         .into());
     }
-    let out = prepare_results(&keys.out.dir(DEFAULT_OUT)?)?;
+    let out = prepare_results(&keys.out.dir(DEFAULT_OUT))?;
     let problem = spec.build()?;
     let start = Instant::now();
     let opts = NewtonOptions {

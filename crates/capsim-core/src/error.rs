@@ -16,8 +16,9 @@ pub enum CapsimError {
         expected: String,
     },
     /// A value refused for a reason other than its range (a missing or conflicting keyword,
-    /// a parameter of another law).
-    #[error("invalid {field} = {value}: {reason}")]
+    /// a parameter of another law, a folder holding another problem's results). Printed
+    /// `invalid field = value: reason`, or `invalid field: reason` when `value` is empty.
+    #[error("invalid {field}{}: {reason}", equals(.value))]
     Refused {
         /// Name of the keyword.
         field: String,
@@ -82,6 +83,15 @@ pub enum CapsimError {
     },
 }
 
+/// ` = value`, or nothing for an empty value.
+fn equals(value: &str) -> String {
+    if value.is_empty() {
+        String::new()
+    } else {
+        format!(" = {value}")
+    }
+}
+
 impl CapsimError {
     /// Builds a [`CapsimError::InvalidParameter`].
     /// A number is shown in its shortest form (`1e308`, not 309 digits).
@@ -100,6 +110,11 @@ impl CapsimError {
             value,
             expected: expected.into(),
         }
+    }
+
+    /// A [`CapsimError::Refused`] without a value: `invalid field: reason`.
+    pub fn refused_setting(field: &str, reason: impl Into<String>) -> Self {
+        Self::refused(field, "", reason)
     }
 
     /// Builds a [`CapsimError::Refused`].

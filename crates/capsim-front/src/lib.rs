@@ -6,12 +6,14 @@
 //!   type, [`keys::range`]). Precedence: flag over file over default.
 //! - [`workflow`]: the chains of solvers a command runs (transient → Newton → fold → study),
 //!   written once.
+//! - [`files`]: the result files of the workflows (CSV, SVG, JSON, VTK).
 //! - [`records`]: the results as data (`Serialize`), written by the command line as JSON and
 //!   handed to Python as dictionaries.
 //!
 //! The front door imports the engine (`capsim-core`) and the two discretisations (`capsim`,
 //! `capsim3d`); nothing below imports it.
 
+pub mod files;
 pub mod keys;
 pub mod records;
 pub mod stub;

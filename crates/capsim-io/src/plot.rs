@@ -41,6 +41,9 @@ impl Curve {
     }
 }
 
+/// The grey of reference lines (the rest shape, a zero line).
+pub const GREY: RGBColor = RGBColor(120, 120, 120);
+
 /// Palette for successive curves.
 pub const PALETTE: [RGBColor; 6] = [
     RGBColor(31, 119, 180),

@@ -2,17 +2,14 @@
 
 use crate::compute::{value_error, without_gil};
 use capsim::fit::curve::SteadyCurve;
-use capsim::fit::law_parameter::{fit_measurements, FreeParameter, ParameterFit};
+use capsim::fit::law_parameter::{FreeParameter, ParameterFit};
 use capsim::fit::{Experiment, Measurement, ModulusFit};
 use capsim::solve::budget::Deadline;
-use capsim::solve::continuation::ContinuationOptions;
 use capsim_front::keys::problem2d::ProblemKeywords;
+use capsim_front::workflow::fit::{fit as fit_data, FitPlan};
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
-
-/// Default resolution of the model's branch (as `capsim fit`).
-const FIT_NODES: usize = 24;
 
 /// The fitted membrane modulus (capsim.fit): modulus E_s (N/m), standard_error, interval (the
 /// 95 % confidence interval), chi_square, degrees_of_freedom, weighted (whether the
@@ -167,8 +164,7 @@ pub fn fit(
         })
         .collect();
     let experiment = Experiment { viscosity, radius };
-    capsim::fit::check(&data, &experiment).map_err(value_error)?;
-    let mut keywords = ProblemKeywords {
+    let keywords = ProblemKeywords {
         shape,
         aspect,
         semi_axes: semi_axes.map(|(a, b)| [a, b]),
@@ -180,21 +176,15 @@ pub fn fit(
         nodes: nodes_keyword(nodes)?,
         paper_qs_factor: false,
     };
-    if let Some(free) = free {
-        capsim_front::keys::problem2d::prepare_free(free, &mut keywords).map_err(value_error)?;
-    }
-    let spec = keywords.resolve(FIT_NODES).map_err(value_error)?;
     let seconds = capsim_front::keys::problem2d::max_seconds(max_seconds).map_err(value_error)?;
-    let opts = ContinuationOptions::bounded(0.5, Deadline::after_seconds(seconds).interruptible());
-    let result = without_gil(py, || {
-        fit_measurements(&spec, free, &data, &experiment, &opts)
-    })?;
-    let result = result.map_err(|e| match e {
+    let plan = FitPlan::new(data, experiment, keywords, free, seconds).map_err(value_error)?;
+    let deadline = Deadline::after_seconds(seconds).interruptible();
+    let result = without_gil(py, || fit_data(&plan, deadline))?;
+    let fitted = result.map_err(|e| match e {
         capsim::CapsimError::Refused { .. } => value_error(e),
         other => PyRuntimeError::new_err(other.to_string()),
     })?;
-    let (fit, curve) = (result.modulus, result.curve);
-    let parameter = free.zip(result.parameter);
+    let (fit, curve, parameter) = (fitted.modulus, fitted.curve, fitted.parameter);
     Ok(Fit {
         fit,
         curve,

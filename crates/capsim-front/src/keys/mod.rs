@@ -5,6 +5,7 @@
 //!
 //! Precedence: a flag over the `--config` file over the default ([`layer`]).
 
+pub mod command;
 pub mod model2d;
 pub mod model3d;
 pub mod problem2d;
@@ -219,6 +220,22 @@ pub fn rename_keys(table: &mut Map<String, Value>) -> Result<(), CapsimError> {
 /// The help's words on the precedence of flags, files and defaults.
 pub const PRECEDENCE: &str = "Every flag is also a key of the --config TOML file, '_' for '-' \
 (e.g. t_max = 5 for --t-max 5); a flag overrides the file, the file the default.";
+
+/// A command's configuration file as a table of keys (empty without `--config`), its keys
+/// then layered under the flags of each struct of keys ([`layered`]); a key that none of
+/// `takes` (each struct's [`names`]) declares is refused.
+pub fn read_config(
+    path: &Option<std::path::PathBuf>,
+    takes: &[Vec<String>],
+) -> Result<Map<String, Value>, CapsimError> {
+    let Some(path) = path else {
+        return Ok(Map::new());
+    };
+    let mut table = read_toml(path)?;
+    rename_keys(&mut table)?;
+    refuse_unknown(&table, takes)?;
+    Ok(table)
+}
 
 #[cfg(test)]
 mod tests {

@@ -88,6 +88,17 @@ impl CaKey {
         }
     }
 
+    /// The list of a sweep: `a,b,c` or `start:stop:step` (stop included), or a list of
+    /// numbers in the file ([`parse_ca_list`]).
+    pub fn values(&self) -> Result<Vec<f64>, CapsimError> {
+        match self {
+            CaKey::List(v) if v.is_empty() => {
+                Err(CapsimError::invalid("ca", "[]", "at least one value"))
+            }
+            value => parse_ca_list(&value.as_flag_text()),
+        }
+    }
+
     /// One capillary number (run, steady, the Python problem).
     pub fn number(&self) -> Result<f64, CapsimError> {
         match self {
@@ -183,6 +194,86 @@ impl Model2dKeys {
         match &self.ca {
             Some(ca) => Err(CapsimError::refused("ca", ca.as_flag_text(), why)),
             None => Ok(()),
+        }
+    }
+}
+/// Parses `a,b,c` or `start:stop:step` (stop included) of capillary numbers in
+/// [`capsim::problem::CAPILLARY_NUMBER_RANGE`], none repeated; range values are rounded to 12
+/// significant digits, so that `0.01:0.08:0.01` gives 0.06 and not 0.060000000000000005.
+pub fn parse_ca_list(s: &str) -> Result<Vec<f64>, CapsimError> {
+    let bad = || {
+        CapsimError::invalid(
+            "ca",
+            s,
+            "a list 0.01,0.02 or a range start:stop:step of numbers in [1e-6, 1e3]",
+        )
+    };
+    let values: Vec<f64> = if s.contains(':') {
+        let p: Vec<f64> = s
+            .split(':')
+            .map(|v| v.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
+            .map_err(|_| bad())?;
+        if p.len() != 3 || p.iter().any(|v| !v.is_finite()) || p[2] <= 0.0 || p[1] < p[0] {
+            return Err(bad());
+        }
+        let n = ((p[1] - p[0]) / p[2] + 1e-9).floor();
+        if n > 10_000.0 {
+            return Err(bad());
+        }
+        (0..=n as usize)
+            .map(|i| round_to_12_digits(p[0] + i as f64 * p[2]))
+            .collect()
+    } else {
+        s.split(',')
+            .map(|v| v.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
+            .map_err(|_| bad())?
+    };
+    let range = capsim::problem::CAPILLARY_NUMBER_RANGE;
+    if values.is_empty() || values.len() > 10_001 || values.iter().any(|v| !range.contains(v)) {
+        return Err(bad());
+    }
+    let mut unique = values.clone();
+    unique.sort_by(f64::total_cmp);
+    unique.dedup();
+    if unique.len() != values.len() {
+        return Err(CapsimError::refused("ca", s, "a value is repeated"));
+    }
+    Ok(values)
+}
+
+/// The nearest double to `v` rounded to 12 significant decimal digits.
+fn round_to_12_digits(v: f64) -> f64 {
+    format!("{v:.11e}").parse().unwrap_or(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn range_values_are_the_decimals_typed() {
+        let v = parse_ca_list("0.01:0.08:0.01").unwrap();
+        assert_eq!(v.len(), 8);
+        assert_eq!(v[5], 0.06);
+        assert_eq!(format!("{}", v[2]), "0.03");
+        assert_eq!(v[7], 0.08);
+    }
+
+    #[test]
+    fn bad_ranges_are_refused() {
+        for bad in [
+            "0.01:nan:0.01",
+            "0.01:0.02:0",
+            "0.02:0.01:0.01",
+            "0.01:inf:1",
+            "1e-9",
+            "a,b",
+            "0.01,0.01",
+        ] {
+            let e = parse_ca_list(bad).unwrap_err().to_string();
+            assert!(e.starts_with(&format!("invalid ca = {bad}: ")), "{e}");
         }
     }
 }

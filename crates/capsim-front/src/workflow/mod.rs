@@ -1,4 +1,7 @@
 //! The workflows: the chains of solvers a command runs, written once for the command line and
 //! Python.
 
+pub mod fit;
 pub mod run3d;
+pub mod store;
+pub mod sweep;

@@ -1,0 +1,88 @@
+//! The record of a fit of the membrane modulus: fit.json, and the rows of fit.csv.
+
+use super::provenance::Provenance;
+use capsim::fit::law_parameter::ParameterFit;
+use serde::Serialize;
+
+/// fit.json (and the dictionary of Python's `Fit.to_dict`).
+#[derive(Debug, Clone, Serialize)]
+pub struct FitRecord {
+    /// E_s, N/m.
+    pub modulus: f64,
+    /// The standard error of E_s, N/m.
+    pub standard_error: f64,
+    /// 95 % confidence interval, N/m.
+    pub interval: [f64; 2],
+    /// The shear modulus G_s = E_s/3, N/m.
+    pub shear_modulus: f64,
+    /// χ² of the residuals (weighted by the uncertainties when given).
+    pub chi_square: f64,
+    /// Points less fitted parameters.
+    pub degrees_of_freedom: usize,
+    /// Whether the uncertainties weighted the fit.
+    pub weighted: bool,
+    /// Ω_c of the model (the curve's end).
+    pub ca_critical: f64,
+    /// The shear rate at which Ω_c is reached, 1/s.
+    pub critical_shear_rate: f64,
+    /// The outer viscosity μ, Pa·s.
+    pub viscosity: f64,
+    /// The radius d, m.
+    pub radius: f64,
+    /// The Mooney parameter ψ', when fitted.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub psi: Option<ParameterRecord>,
+    /// The Skalak parameter C, when fitted.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub skalak_c: Option<ParameterRecord>,
+    /// One row per measurement.
+    pub points: Vec<FitRow>,
+    /// The problem of the model (with the fitted law).
+    pub problem: serde_json::Value,
+    /// The continuation's settings.
+    pub solver: serde_json::Value,
+    /// Where the fit comes from.
+    pub provenance: Provenance,
+}
+
+/// A fitted law parameter in fit.json.
+#[derive(Debug, Clone, Serialize)]
+pub struct ParameterRecord {
+    /// The value.
+    pub value: f64,
+    /// Its standard error.
+    pub standard_error: f64,
+    /// Its 95 % confidence interval.
+    pub interval: [f64; 2],
+    /// True when the value is at a bound of the law's range.
+    pub at_bound: bool,
+}
+
+impl From<&ParameterFit> for ParameterRecord {
+    fn from(p: &ParameterFit) -> Self {
+        ParameterRecord {
+            value: p.value,
+            standard_error: p.standard_error,
+            interval: [p.interval.0, p.interval.1],
+            at_bound: p.at_bound,
+        }
+    }
+}
+
+/// A row of fit.csv: a measurement, its capillary number at the fitted modulus, the model's D
+/// there and the residual D − D_model.
+#[derive(Debug, Clone, Serialize)]
+pub struct FitRow {
+    /// G, 1/s.
+    pub shear_rate: f64,
+    /// The measured D.
+    pub deformation: f64,
+    /// Its uncertainty, when given.
+    pub uncertainty: Option<f64>,
+    /// Ω = μGd/E_s at the fitted E_s.
+    pub capillary_number: f64,
+    /// The model's D at that Ω.
+    pub model: f64,
+    /// D − D_model.
+    pub residual: f64,
+}
