@@ -1,9 +1,9 @@
 //! `capsim run3d --fold`: the steady branch in an extensional flow followed to its fold
 //! (`capsim3d::fold`), written as branch.csv and branch.svg.
 
-use super::run::csv_columns;
 use anyhow::Result;
 use capsim3d::fold::{BranchPoint, FoldResult};
+use capsim_io::output::csv_columns;
 use capsim_io::plot::{line_chart, Curve, Frame};
 
 /// branch.csv: one row per solved point in order of the half-length.

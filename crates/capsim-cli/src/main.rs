@@ -190,7 +190,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Run(a) => run::run(&a).map(|status| exit_code(&status)),
         Command::Run3d(a) => run3d::run3d(&a).map(|status| exit_code(&status)),
-        Command::Steady(a) => steady::steady(&a).map(|status| exit_code(&status)),
+        Command::Steady(a) => steady::steady_command(&a).map(|status| exit_code(&status)),
         Command::Sweep(a) => {
             sweep::sweep(&a).map(|all| exit_code(if all { "steady" } else { "failed" }))
         }

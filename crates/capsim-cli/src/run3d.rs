@@ -4,7 +4,7 @@
 use super::fold3d::{branch_plot, branch_table};
 use super::output::{json_text, OutputDir};
 use super::provenance::Provenance;
-use super::run::{csv_columns, progress_bar};
+use super::run::progress_bar;
 use anyhow::Result;
 use capsim3d::capsule::Capsule;
 use capsim3d::mesh::{section, surface_mesh};
@@ -19,6 +19,7 @@ use capsim_front::keys::{self};
 use capsim_front::records::run3d::Run3dRecord;
 use capsim_front::workflow::run3d::{self as workflow, Progress3d, Run3dOutcome};
 use capsim_front::CapsimError;
+use capsim_io::output::csv_columns;
 use capsim_io::plot::{line_chart, to_scale, Curve, Frame};
 use clap::Args;
 use serde::{Deserialize, Serialize};

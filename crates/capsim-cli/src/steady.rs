@@ -1,22 +1,20 @@
 //! `capsim steady`: the steady shape by Newton's method, with its stability.
 
 use super::args::{RunArgs, DEFAULT_NODES};
-use super::run::{
-    prepare_results, report_summary, residuals_table, solver_settings, summarize, surface_file,
-    write_results, Outcome,
-};
+use super::run::{report_summary, summarize, Outcome};
 use anyhow::Result;
 use capsim::solve::budget::Deadline;
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::stability::unstable_modes;
-use capsim::solve::workflow::solve_steady;
+use capsim_front::files::run2d::{prepare_results, residuals_table, surface_file, write_results};
+use capsim_front::records::solver_record;
+use capsim_front::workflow::steady2d::steady;
 use std::time::Instant;
 
 /// Default output directory of `capsim steady`.
 pub const DEFAULT_OUT: &str = "out/steady";
 
 /// `capsim steady`; returns the status (`steady` or `failed`).
-pub fn steady(args: &RunArgs) -> Result<String> {
+pub fn steady_command(args: &RunArgs) -> Result<String> {
     let keys = args.keys()?;
     let model = &keys.model;
     let spec = model.resolve(DEFAULT_NODES)?;
@@ -37,21 +35,22 @@ pub fn steady(args: &RunArgs) -> Result<String> {
         deadline: Deadline::after_seconds(max_seconds),
         ..Default::default()
     };
-    let reference = problem.reference_meridian().clone();
-    let (meridian, status, reason, residuals) = match solve_steady(&problem, &reference, &opts) {
+    let (meridian, status, reason, residuals) = match steady(&problem, &opts) {
         Ok(s) => {
-            let modes = match unstable_modes(&problem, &s) {
-                Ok(n) => format!("{n} unstable mode(s)"),
-                Err(e) => format!("stability unknown ({e})"),
-            };
-            let reason = format!(
-                "Newton residual {:.1e}, volume multiplier {:.1e}, {modes}",
-                s.residuals.last().copied().unwrap_or(f64::NAN),
-                s.unknowns.multiplier,
-            );
-            (s.unknowns.meridian, "steady", reason, s.residuals)
+            let reason = s.reason();
+            (
+                s.state.unknowns.meridian,
+                "steady",
+                reason,
+                s.state.residuals,
+            )
         }
-        Err(e) => (reference, "failed", e.to_string(), vec![]),
+        Err(e) => (
+            problem.reference_meridian().clone(),
+            "failed",
+            e.to_string(),
+            vec![],
+        ),
     };
     let outcome = Outcome {
         meridian: &meridian,
@@ -59,7 +58,7 @@ pub fn steady(args: &RunArgs) -> Result<String> {
         reason,
         steps: residuals.len().saturating_sub(1),
         time: 0.0,
-        solver: solver_settings(&opts, max_seconds),
+        solver: solver_record(&opts, max_seconds),
     };
     let summary = summarize(&problem, &outcome, start.elapsed().as_secs_f64());
     let mut files = vec![(

@@ -234,6 +234,26 @@ pub fn json_text<T: Serialize>(value: &T) -> Result<Vec<u8>> {
     Ok(v)
 }
 
+/// A CSV table of named columns after comment lines.
+pub fn csv_columns(comments: &[String], columns: &[(&str, Vec<f64>)]) -> Vec<u8> {
+    let rows: Vec<Vec<String>> = (0..columns.first().map_or(0, |c| c.1.len()))
+        .map(|i| columns.iter().map(|c| format!("{:?}", c.1[i])).collect())
+        .collect();
+    let mut text: Vec<u8> = comments
+        .iter()
+        .flat_map(|c| c.lines().map(|l| format!("# {l}\n")).collect::<Vec<_>>())
+        .collect::<String>()
+        .into_bytes();
+    let names: Vec<&str> = columns.iter().map(|c| c.0).collect();
+    text.extend(names.join(",").into_bytes());
+    text.push(b'\n');
+    for row in rows {
+        text.extend(row.join(",").into_bytes());
+        text.push(b'\n');
+    }
+    text
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

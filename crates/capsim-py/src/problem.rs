@@ -8,23 +8,19 @@ use crate::results::{
 use capsim::problem::ProblemSpec;
 use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::{trace_branch, ContinuationOptions};
-use capsim::solve::critical::{critical_study, mesh_study_nodes, CRITICAL_NODES};
 use capsim::solve::newton::NewtonOptions;
-use capsim::solve::stability::unstable_modes;
 use capsim::solve::transient::run_transient;
-use capsim::solve::workflow::solve_steady;
 use capsim_front::keys::model2d::Model2dKeys;
 use capsim_front::keys::problem2d::{self as keywords, DEFAULT_NODES};
 use capsim_front::keys::transient2d::Transient2dKeys;
+use capsim_front::records::provenance::Provenance;
+use capsim_front::workflow::critical::{critical as run_study, CriticalPlan};
+use capsim_front::workflow::steady2d::steady;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::sync::Arc;
 use std::time::Instant;
-
-/// Default resolution of `critical`'s mesh study when `nodes` is not given: 16, 20, 24
-/// (as `capsim critical`).
-const CRITICAL_DEFAULT_NODES: usize = 24;
 
 /// Default largest Ω of a continuation (as the command line's).
 const DEFAULT_CA_MAX: f64 = 0.5;
@@ -59,11 +55,6 @@ impl Problem {
                 "{method}() traces the steady branch from Ω = 0.002 and takes no ca (make the Problem without it)"
             ))
             .map_err(value_error)
-    }
-
-    /// The specification with a command's default resolution when `nodes` was not given.
-    fn spec_with_default_nodes(&self, nodes: usize) -> PyResult<ProblemSpec> {
-        self.keys.resolve(nodes).map_err(value_error)
     }
 }
 
@@ -144,24 +135,19 @@ impl Problem {
             ..Default::default()
         };
         let start = Instant::now();
-        let solved = without_gil(py, || {
-            solve_steady(&problem, problem.reference_meridian(), &opts).map(|s| {
-                let modes = unstable_modes(&problem, &s).map_err(|e| e.to_string());
-                (s, modes)
-            })
-        })?;
-        let (solved, modes) = solved.map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+        let solved = without_gil(py, || steady(&problem, &opts))?;
+        let solved = solved.map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
         let state = State::new(
             problem,
-            solved.unknowns.meridian.clone(),
+            solved.state.unknowns.meridian.clone(),
             "steady",
-            SteadyState::reason(&solved, &modes),
-            solved.residuals.len().saturating_sub(1),
+            solved.reason(),
+            solved.state.residuals.len().saturating_sub(1),
             0.0,
             start.elapsed().as_secs_f64(),
             solver_record(&opts, seconds),
         );
-        SteadyState::create(py, state, &solved, modes)
+        SteadyState::create(py, state, &solved.state, solved.unstable_modes)
     }
 
     /// A transient from the reference shape (as `capsim run`): to a steady state (max surface
@@ -238,23 +224,11 @@ impl Problem {
     ) -> PyResult<Critical> {
         let ca_max = keywords::ca_max(ca_max).map_err(value_error)?;
         self.refuse_ca("critical")?;
-        let (deadline, seconds) = deadline(max_seconds)?;
-        let spec = self.spec_with_default_nodes(CRITICAL_DEFAULT_NODES)?;
-        let nodes = match self.keys.nodes {
-            Some(n) => mesh_study_nodes(n.get()).map_err(value_error)?,
-            None => CRITICAL_NODES.to_vec(),
-        };
-        let opts = ContinuationOptions {
-            stability: false,
-            ..ContinuationOptions::bounded(ca_max.unwrap_or(DEFAULT_CA_MAX), deadline)
-        };
-        let study = without_gil(py, || critical_study(&spec, &nodes, &opts, &mut |_, _| {}))?;
-        let study = study.map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
-        Ok(Critical::new(
-            &spec,
-            study,
-            opts.ca_max,
-            solver_record(&opts, seconds),
-        ))
+        let budget = deadline(max_seconds)?;
+        let plan = CriticalPlan::new(&self.keys, ca_max, None, budget).map_err(value_error)?;
+        let provenance = Provenance::through("python");
+        let done = without_gil(py, || run_study(&plan, provenance, &mut |_| {}))?;
+        let done = done.map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+        Ok(Critical::new(done.record))
     }
 }

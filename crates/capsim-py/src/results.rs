@@ -3,9 +3,8 @@
 
 use capsim::geometry::meridian::Meridian;
 use capsim::observables::{profile_columns, taylor_deformation, Observables};
-use capsim::problem::{Problem, ProblemSpec};
+use capsim::problem::Problem;
 use capsim::solve::continuation::Branch as BranchResult;
-use capsim::solve::critical::CriticalStudy;
 use capsim::solve::steady::SteadyState as SteadySolution;
 use capsim::solve::transient::TransientResult;
 use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
@@ -25,14 +24,7 @@ pub fn json_to_python(py: Python<'_>, value: &Value) -> PyResult<Py<PyAny>> {
     Ok(py.import("json")?.call_method1("loads", (text,))?.unbind())
 }
 
-/// The solver's settings as recorded in summary.json: the options and the time limit.
-pub fn solver_record<T: serde::Serialize>(options: &T, max_seconds: f64) -> Value {
-    let mut v = serde_json::to_value(options).unwrap_or_default();
-    if let Some(map) = v.as_object_mut() {
-        map.insert("max_seconds".into(), max_seconds.into());
-    }
-    v
-}
+pub use capsim_front::records::solver_record;
 
 fn array<'py>(py: Python<'py>, v: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
     PyArray1::from_vec(py, v)
@@ -239,19 +231,6 @@ pub struct SteadyState {
 }
 
 impl SteadyState {
-    /// The reason recorded by `capsim steady`.
-    pub fn reason(s: &SteadySolution, modes: &Result<usize, String>) -> String {
-        let modes = match modes {
-            Ok(n) => format!("{n} unstable mode(s)"),
-            Err(e) => format!("stability unknown ({e})"),
-        };
-        format!(
-            "Newton residual {:.1e}, volume multiplier {:.1e}, {modes}",
-            s.residuals.last().copied().unwrap_or(f64::NAN),
-            s.unknowns.multiplier,
-        )
-    }
-
     pub fn create(
         py: Python<'_>,
         state: State,
@@ -456,9 +435,7 @@ pub struct Critical {
 
 impl Critical {
     /// The record of `capsim critical --json` (`capsim_front::records::critical`).
-    pub fn new(spec: &ProblemSpec, study: CriticalStudy, ca_max: f64, solver: Value) -> Self {
-        let record =
-            CriticalRecord::of(&study, spec, ca_max, solver, Provenance::through("python"));
+    pub fn new(record: CriticalRecord) -> Self {
         Critical {
             record: serde_json::to_value(record).unwrap_or_default(),
         }

@@ -2,4 +2,5 @@
 //! into capsim-io's atomic output folder, the same for the command line and Python.
 
 pub mod fit;
+pub mod run2d;
 pub mod sweep;

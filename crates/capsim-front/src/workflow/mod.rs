@@ -1,7 +1,9 @@
 //! The workflows: the chains of solvers a command runs, written once for the command line and
 //! Python.
 
+pub mod critical;
 pub mod fit;
 pub mod run3d;
+pub mod steady2d;
 pub mod store;
 pub mod sweep;
