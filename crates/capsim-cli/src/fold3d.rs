@@ -14,8 +14,8 @@ pub fn branch_table(result: &FoldResult, comments: &[String]) -> Vec<u8> {
     };
     let columns = vec![
         column("half_length", |p| p.half_length),
-        column("ca", |p| p.capillary_number),
-        column("ca_g", |p| 3.0 * p.capillary_number),
+        column("ca", |p| p.ca),
+        column("ca_g", |p| 3.0 * p.ca),
         column("deformation", |p| p.deformation),
         column("semi_axis_1", |p| p.semi_axes[0]),
         column("semi_axis_2", |p| p.semi_axes[1]),
@@ -31,10 +31,10 @@ pub fn branch_plot(result: &FoldResult) -> Result<String> {
     let points: Vec<(f64, f64)> = result
         .branch
         .iter()
-        .map(|b| (b.capillary_number, b.deformation))
+        .map(|b| (b.ca, b.deformation))
         .collect();
     let mut curves = vec![Curve::new("steady branch", points, 0).with_markers()];
-    if result.capillary_number.is_finite() {
+    if result.ca.is_finite() {
         let (low, high) = result
             .branch
             .iter()
@@ -42,7 +42,7 @@ pub fn branch_plot(result: &FoldResult) -> Result<String> {
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), d| {
                 (l.min(d), h.max(d))
             });
-        let omega = result.capillary_number;
+        let omega = result.ca;
         curves.push(
             Curve::new(
                 format!("fold Ω_c = {omega:.8}"),

@@ -293,7 +293,7 @@ impl Steady3d {
         Ok(Steady3d {
             converged: block.converged,
             reason: newton.reason.clone(),
-            ca: newton.capillary_number,
+            ca: newton.ca,
             semi_axes: r.semi_axes.to_vec(),
             deformation_d12: r.deformation_d12,
             axisymmetric_semi_axes: r
@@ -363,7 +363,7 @@ impl Fold3d {
             ca_critical: block.ca_critical,
             ca_g_critical: block.ca_g_critical,
             ca_critical_error: block.ca_critical_error,
-            ca: column(|b| b.capillary_number),
+            ca: column(|b| b.ca),
             half_length: column(|b| b.half_length),
             deformation: column(|b| b.deformation),
             best: found.best,

@@ -30,7 +30,10 @@ fn fold_slope_sign_change_and_one_eigenvalue_crosses() {
     let fold = b.fold.expect("a fold");
     println!(
         "Ω_c = {:.8}, D = {:.5}, λ_s = {:.4}, refined: {}",
-        fold.ca, fold.deformation, fold.max_stretch, fold.refined
+        fold.ca,
+        fold.deformation,
+        fold.max_stretch,
+        fold.refined()
     );
     // Before and after the fold along the branch (by the pole half-length: the secant slope of
     // the first point past the fold can still be positive).
@@ -66,7 +69,7 @@ fn no_steady_state_beyond_the_reported_fold() {
         let p = common::sphere(law, 0.002, 16);
         let b = trace_branch(&p, &ContinuationOptions::default(), &mut |_| {}).unwrap();
         let fold = b.fold.expect("a fold");
-        assert!(fold.refined, "{fold:?}");
+        assert!(fold.refined(), "{fold:?}");
         assert!(b.points.iter().all(|q| q.ca <= fold.ca + 1e-12));
         let nearest = b
             .points

@@ -55,6 +55,6 @@ fn the_extended_system_converges_to_the_maximum_of_the_branch() {
         );
         // The branch's fold is the extended system's, from Brent's best point.
         assert!((ca - fold.ca).abs() < 1e-14, "{ca} vs {}", fold.ca);
-        assert!(fold.refined && fold.residual.is_some(), "{fold:?}");
+        assert!(fold.refined() && fold.residual.is_some(), "{fold:?}");
     }
 }

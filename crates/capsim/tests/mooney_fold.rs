@@ -27,7 +27,7 @@ fn the_mooney_fold_is_the_same_from_n_16_to_48() {
                 .unwrap()
                 .fold
                 .expect("a fold");
-            assert!(fold.refined, "N = {n}: {fold:?}");
+            assert!(fold.refined(), "N = {n}: {fold:?}");
             (n, fold.ca, fold.deformation)
         })
         .collect();

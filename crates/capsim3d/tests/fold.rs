@@ -52,7 +52,7 @@ fn the_half_length_of_an_ellipsoid_is_its_semi_axis() {
     let b = capsule(biaxial.unwrap(), 0.05, 8, 0.0);
     assert_eq!(stretching_axis(&b), None);
     let refused = fold(&b, b.reference(), &FoldOptions::default());
-    assert!(!refused.converged() && refused.capillary_number.is_nan() && refused.best.is_none());
+    assert!(!refused.converged() && refused.ca.is_nan() && refused.best.is_none());
 }
 
 /// Planar extension, Mooney ψ' = 1, p = 10, labels clustered toward x by α = 0.3.
@@ -61,13 +61,13 @@ fn no_steady_shape_beyond_the_planar_fold() {
     let c = capsule(LinearFlow::planar_extension(), 0.05, 10, 0.3);
     let found = fold_of(&c, &FoldOptions::default());
     assert!(found.converged(), "{}", found.reason);
-    let omega_c = found.capillary_number;
+    let omega_c = found.ca;
     // Measured 0.0715617 at p = 10 (p = 16: 0.0716771), the vertex 3e-12 above the best point.
     assert!((omega_c - 0.07156).abs() < 1e-4, "{omega_c}");
     assert!(found.error <= 1e-9, "{}", found.error);
     let best = &found.branch[found.best.unwrap()];
-    assert!(found.branch.iter().all(|b| b.capillary_number <= omega_c));
-    assert!(best.capillary_number <= omega_c && omega_c - best.capillary_number <= found.error);
+    assert!(found.branch.iter().all(|b| b.ca <= omega_c));
+    assert!(best.ca <= omega_c && omega_c - best.ca <= found.error);
     // Newton at fixed Ω from the fold's shape: converges 1e-4 below Ω_c, not 1e-4 above.
     let newton = SteadyOptions {
         max_newton: 12,
@@ -101,7 +101,7 @@ fn uniaxial_fold_error(p: usize) -> f64 {
     let c = capsule(LinearFlow::uniaxial_extension(), 0.02, p, 0.3);
     let found = fold_of(&c, &FoldOptions::default());
     assert!(found.converged(), "p = {p}: {}", found.reason);
-    found.capillary_number - 0.0381411058
+    found.ca - 0.0381411058
 }
 
 #[test]

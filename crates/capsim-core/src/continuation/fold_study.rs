@@ -9,7 +9,7 @@ use super::estimate::{MeshEstimate, ACCURACY_FLOOR};
 /// A fold at one resolution, as the study reads it.
 pub trait FoldAtResolution {
     /// Ω_c, when the search found one (refined or not).
-    fn capillary_number(&self) -> Option<f64>;
+    fn ca(&self) -> Option<f64>;
     /// True when the search converged to the fold (its Ω_c is not only the best point found).
     fn refined(&self) -> bool;
     /// D at the fold, when the discretisation pins the fold's position well enough to study it.
@@ -28,7 +28,7 @@ pub trait FoldAtResolution {
 pub struct FoldStudy {
     /// Ω_c with its error bar, when every resolution has a fold; not converged when a fold is
     /// not refined or the resolutions did not find the same fold.
-    pub capillary_number: Option<MeshEstimate>,
+    pub ca: Option<MeshEstimate>,
     /// D at the fold by the same rule (floor [`POINT_FLOOR`]), when every fold reports it.
     pub deformation: Option<MeshEstimate>,
     /// The null vector's shape by the same rule (floor [`POINT_FLOOR`]), when every fold
@@ -47,19 +47,15 @@ pub fn study_folds(resolutions: &[usize], folds: &[&dyn FoldAtResolution]) -> Fo
             .filter(|v| v.len() == resolutions.len())
             .and_then(|v| MeshEstimate::with_floor(resolutions, &v, proper, floor))
     };
-    let mut capillary_number = sequence(&|f| f.capillary_number(), ACCURACY_FLOOR);
+    let mut ca = sequence(&|f| f.ca(), ACCURACY_FLOOR);
     let deformation = sequence(&|f| f.deformation(), POINT_FLOOR);
     let mode = sequence(&|f| f.mode(), POINT_FLOOR);
-    let disagreement = same_fold(
-        capillary_number.as_ref(),
-        deformation.as_ref(),
-        mode.as_ref(),
-    );
-    if let (Some(e), Some(_)) = (capillary_number.as_mut(), &disagreement) {
+    let disagreement = same_fold(ca.as_ref(), deformation.as_ref(), mode.as_ref());
+    if let (Some(e), Some(_)) = (ca.as_mut(), &disagreement) {
         e.converged = false;
     }
     FoldStudy {
-        capillary_number,
+        ca,
         deformation,
         mode,
         disagreement,

@@ -110,12 +110,12 @@ impl CriticalRecord {
             nodes: nodes.clone(),
             ca_critical_by_nodes: study.folds(),
             fold_gap_by_nodes: fold_records(study, |f| f.ca_gap),
-            fold_converged_by_nodes: fold_records(study, |f| f.refined),
+            fold_converged_by_nodes: fold_records(study, |f| f.refined()),
             fold_residual_by_nodes: fold_records(study, |f| f.residual)
                 .into_iter()
                 .map(Option::flatten)
                 .collect(),
-            fold_failure_by_nodes: fold_records(study, |f| f.failure.clone()),
+            fold_failure_by_nodes: fold_records(study, |f| f.failure().to_string()),
             deformation_at_critical_by_nodes: fold_records(study, |f| f.deformation),
             deformation_at_critical_error: study.deformation.as_ref().map(|e| e.error),
             fold_mode_by_nodes: fold_records(study, |f| f.mode)
@@ -216,8 +216,8 @@ impl FoldRecord {
             deformation: f.deformation,
             max_stretch: f.max_stretch,
             equator_tension: (!fluid).then_some(f.equator_tension),
-            refined: f.refined,
-            failure: f.failure.clone(),
+            refined: f.refined(),
+            failure: f.failure().to_string(),
         }
     }
 }

@@ -190,11 +190,11 @@ impl Fold3dRecord {
         Fold3dRecord {
             converged: found.converged(),
             reason: found.reason.clone(),
-            ca_critical: finite(found.capillary_number),
-            ca_g_critical: finite(3.0 * found.capillary_number),
+            ca_critical: finite(found.ca),
+            ca_g_critical: finite(3.0 * found.ca),
             ca_critical_error: finite(found.error),
             best_solved: best.map(|b| BranchPointRecord {
-                ca: b.capillary_number,
+                ca: b.ca,
                 half_length: b.half_length,
                 semi_axes: b.semi_axes,
                 deformation: b.deformation,
@@ -250,7 +250,7 @@ impl FoldStudy3dRecord {
         let e = study.estimate.as_ref();
         FoldStudy3dRecord {
             degrees: study.degrees.clone(),
-            ca_critical: study.capillary_numbers.iter().map(|&v| finite(v)).collect(),
+            ca_critical: study.ca_by_degree.iter().map(|&v| finite(v)).collect(),
             fold_converged: study.folds_converged.clone(),
             reasons: study.reasons.clone(),
             dealiasing_degrees: study.resolutions.iter().map(|r| r.dealiasing_degree).collect(),
@@ -264,7 +264,7 @@ impl FoldStudy3dRecord {
             quadrature_check: study.check.as_ref().map(|c| QuadratureCheckRecord {
                 degree: c.resolution.degree,
                 quadrature_degree: c.resolution.quadrature_degree,
-                ca_critical: finite(c.capillary_number),
+                ca_critical: finite(c.ca),
                 converged: c.converged,
                 reason: c.reason.clone(),
                 change: finite(c.change),
@@ -331,7 +331,7 @@ impl Run3dRecord {
         let (problem, run) = (&plan.problem, &outcome.run);
         let last = run.history.last().expect("a run has its start");
         let start = capsule.capillary_number();
-        let ca = outcome.best_capillary_number().unwrap_or(start);
+        let ca = outcome.best_ca().unwrap_or(start);
         let axial = (problem.flow == FlowSpec::UniaxialExtension
             && problem.shape == ReferenceShape::Sphere)
             .then(|| {
@@ -348,7 +348,7 @@ impl Run3dRecord {
             flow: problem.flow.name(),
             ca,
             ca_g: 3.0 * ca,
-            ca_start: outcome.best_capillary_number().map(|_| start),
+            ca_start: outcome.best_ca().map(|_| start),
             law: problem.law.name(),
             psi: problem.law.psi(),
             skalak_c: problem.law.skalak_c(),

@@ -38,12 +38,9 @@ pub struct Run3dOutcome {
 
 impl Run3dOutcome {
     /// The fold's best solved point's Ω (with `fold`, when a point was solved).
-    pub fn best_capillary_number(&self) -> Option<f64> {
+    pub fn best_ca(&self) -> Option<f64> {
         let found = self.fold.as_ref()?;
-        found
-            .best
-            .and_then(|b| found.branch.get(b))
-            .map(|b| b.capillary_number)
+        found.best.and_then(|b| found.branch.get(b)).map(|b| b.ca)
     }
 }
 
@@ -115,7 +112,7 @@ fn end_at_fold(
 ) -> Result<(), CapsimError> {
     if let Some(best) = found.best.and_then(|b| found.branch.get(b)) {
         let at_best = Problem3d {
-            capillary_number: best.capillary_number,
+            capillary_number: best.ca,
             ..problem.clone()
         }
         .build()?;

@@ -2,6 +2,7 @@
 
 use crate::geometry::meridian::Meridian;
 use crate::solve::equations::SteadyUnknowns;
+use capsim_core::outcome::Status;
 
 /// One point of the branch.
 #[derive(Debug, Clone)]
@@ -108,12 +109,12 @@ pub struct Fold {
     pub bracket: f64,
     /// Estimated Ω_max − Ω_c from the parabola through the last three points (≥ 0).
     pub ca_gap: f64,
-    /// True when the maximisation converged (bracket below [`crate::solve::fold::BRACKET_TOLERANCE`] × a) and, where
+    /// `Steady` when the fold is refined: the maximisation converged (bracket below [`crate::solve::fold::BRACKET_TOLERANCE`] × a) and, where
     /// the linearised-velocity Jacobian exists, the extended system converged to the same fold;
     /// false when a solve failed, the branch points did not bracket a maximum, the steps ran
     /// out, or the extended system failed or disagreed: the fold is then only the best point
     /// found and no mesh study built on it converges.
-    pub refined: bool,
+    pub status: Status,
     /// The extended system's final residual (max |F| and the last Newton step, see
     /// [`crate::solve::fold_system`]) when it gave the fold; None when it was not solved
     /// (N above [`crate::solve::jacobian::MAX_LINEARISED_NODES`], or the maximisation failed).
@@ -122,6 +123,22 @@ pub struct Fold {
     /// the fold): `δb/δa`, the change of the equatorial radius over that of the pole
     /// half-length along φ (resolution-independent; None without the extended system).
     pub mode: Option<f64>,
-    /// Why the fold is not refined, in words (empty when it is).
-    pub failure: String,
+    /// What happened, in words (why the fold is not refined, when it is not).
+    pub reason: String,
+}
+
+impl Fold {
+    /// True when the fold is refined ([`Fold::status`] `Steady`).
+    pub fn refined(&self) -> bool {
+        self.status == Status::Steady
+    }
+
+    /// Why the fold is not refined, in words; empty when it is (the results' `failure`).
+    pub fn failure(&self) -> &str {
+        if self.refined() {
+            ""
+        } else {
+            &self.reason
+        }
+    }
 }

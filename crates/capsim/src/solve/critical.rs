@@ -13,12 +13,12 @@ use capsim_core::continuation::{FoldAtResolution, FoldStudy};
 /// A branch's fold as the resolution study reads it: D at the fold only when the extended
 /// system pinned it, the null vector's shape `δb/δa`.
 impl FoldAtResolution for Branch {
-    fn capillary_number(&self) -> Option<f64> {
+    fn ca(&self) -> Option<f64> {
         self.fold.as_ref().map(|f| f.ca)
     }
 
     fn refined(&self) -> bool {
-        self.fold.as_ref().is_some_and(|f| f.refined)
+        self.fold.as_ref().is_some_and(|f| f.refined())
     }
 
     fn deformation(&self) -> Option<f64> {
@@ -112,7 +112,7 @@ pub fn critical_study(
         .map(|b| b as &dyn FoldAtResolution)
         .collect();
     let FoldStudy {
-        capillary_number: estimate,
+        ca: estimate,
         deformation,
         mode,
         disagreement,

@@ -31,6 +31,7 @@ use crate::solve::fold_system::solve_fold_system;
 use crate::solve::jacobian::velocity_jacobian;
 use crate::solve::newton::NewtonOptions;
 use crate::solve::steady::{newton_near, FinalJacobian, SteadyUnknowns};
+use capsim_core::outcome::Status;
 use faer::prelude::*;
 use faer::Mat;
 
@@ -320,14 +321,15 @@ fn unrefined(problem: &Problem, p: &BranchPoint) -> Fold {
         pole: problem.semi_axes(&p.meridian).0,
         bracket: f64::NAN,
         ca_gap: f64::NAN,
-        refined: false,
+        status: Status::Failed,
         residual: None,
         mode: None,
-        failure: "the steady solve at the pole position of the branch's best point failed".into(),
+        reason: "the steady solve at the pole position of the branch's best point failed".into(),
     }
 }
 
-/// The fold reported at the steady state `u`, with the maximisation's outcome.
+/// The fold reported at the steady state `u`, with the maximisation's outcome: refined when
+/// `failure` is empty.
 fn fold_at(
     problem: &Problem,
     u: &SteadyUnknowns,
@@ -345,10 +347,18 @@ fn fold_at(
         pole: o.semi_axes.0,
         bracket,
         ca_gap,
-        refined: failure.is_empty(),
+        status: if failure.is_empty() {
+            Status::Steady
+        } else {
+            Status::Failed
+        },
         residual: None,
         mode: None,
-        failure: failure.into(),
+        reason: if failure.is_empty() {
+            "the maximisation of Ω(a) converged".into()
+        } else {
+            failure.into()
+        },
     }
 }
 
@@ -380,6 +390,9 @@ fn polished(
             };
             let mut fold = fold_at(problem, &s.unknowns, bracket, ca_gap, &failure);
             fold.maximum = brent.ca;
+            if fold.refined() {
+                fold.reason = "the extended system converged to the maximum of Ω(a)".into();
+            }
             fold.residual = s.residuals.last().copied();
             let m = problem.nodes();
             let (da, db) = problem
@@ -390,8 +403,8 @@ fn polished(
         }
         Err(e) if e.is_budget() => Err(e),
         Err(e) => Ok(Fold {
-            refined: false,
-            failure: format!("the extended system did not converge: {e}"),
+            status: Status::Failed,
+            reason: format!("the extended system did not converge: {e}"),
             ..brent
         }),
     }

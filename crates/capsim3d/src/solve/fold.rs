@@ -47,7 +47,7 @@ impl Default for FoldOptions {
 #[derive(Debug, Clone)]
 pub struct BranchPoint {
     /// Ω.
-    pub capillary_number: f64,
+    pub ca: f64,
     /// ℓ along the stretching axis.
     pub half_length: f64,
     /// The three semi-axes of the equivalent ellipsoid, largest first.
@@ -71,7 +71,7 @@ pub struct FoldResult {
     /// What happened.
     pub reason: String,
     /// Ω_c, the vertex of Ω(ℓ) (NaN unless converged).
-    pub capillary_number: f64,
+    pub ca: f64,
     /// The gap `Ω_c − Ω_best` ≥ 0 between the vertex and the best solved point (NaN unless
     /// converged): Ω_best ≤ Ω_c at this resolution, the vertex Ω_best + gap.
     pub error: f64,
@@ -121,7 +121,7 @@ fn point(capsule: &Capsule, axis: Vec3, result: SteadyResult) -> BranchPoint {
     let geometry = surface.geometry(capsule.transform());
     let semi_axes = EquivalentEllipsoid::of(&geometry).semi_axes();
     BranchPoint {
-        capillary_number: result.capillary_number,
+        ca: result.ca,
         half_length: half_length(capsule, &surface, axis),
         deformation: (semi_axes[0] - semi_axes[2]) / (semi_axes[0] + semi_axes[2]),
         semi_axes,
@@ -208,18 +208,18 @@ impl Search<'_> {
         });
         let near = &self.branch[order[0]];
         let Some(&second) = order.get(1) else {
-            return (near.surface.clone(), near.capillary_number);
+            return (near.surface.clone(), near.ca);
         };
         let other = &self.branch[second];
         let t = (value - near.half_length) / (other.half_length - near.half_length);
-        let omega = near.capillary_number + t * (other.capillary_number - near.capillary_number);
+        let omega = near.ca + t * (other.ca - near.ca);
         (blend(&near.surface, &other.surface, t), omega)
     }
 
     fn best(&self) -> Option<usize> {
         (0..self.branch.len()).max_by(|&a, &b| {
             let (x, y) = (&self.branch[a], &self.branch[b]);
-            x.capillary_number.total_cmp(&y.capillary_number)
+            x.ca.total_cmp(&y.ca)
         })
     }
 
@@ -229,7 +229,7 @@ impl Search<'_> {
         let mut step = self.options.step;
         loop {
             let n = self.branch.len();
-            if n >= 3 && self.branch[n - 1].capillary_number < self.branch[n - 2].capillary_number {
+            if n >= 3 && self.branch[n - 1].ca < self.branch[n - 2].ca {
                 return Ok(());
             }
             if n >= self.options.max_points {
@@ -263,9 +263,9 @@ impl Search<'_> {
                     )
                 }
             };
-            let triple = [best - 1, best, best + 1]
-                .map(|k| (self.branch[k].half_length, self.branch[k].capillary_number));
-            let top = self.branch[best].capillary_number;
+            let triple =
+                [best - 1, best, best + 1].map(|k| (self.branch[k].half_length, self.branch[k].ca));
+            let top = self.branch[best].ca;
             let Some((value, omega)) = vertex(triple) else {
                 return Err("Ω(ℓ) is not concave at its largest solved point".into());
             };
@@ -304,7 +304,7 @@ pub fn fold(capsule: &Capsule, start: &Surface, options: &FoldOptions) -> FoldRe
         return FoldResult {
             status: Status::Failed,
             reason: "the flow has no single stretching axis (its largest strain rate is repeated or not positive)".into(),
-            capillary_number: f64::NAN,
+            ca: f64::NAN,
             error: f64::NAN,
             branch: vec![],
             best: None,
@@ -326,14 +326,14 @@ pub fn fold(capsule: &Capsule, start: &Surface, options: &FoldOptions) -> FoldRe
     } else {
         Err(format!("the first steady solve failed: {}", first.reason))
     };
-    let (status, reason, capillary_number, error) = match outcome.and_then(|()| search.refine()) {
+    let (status, reason, ca, error) = match outcome.and_then(|()| search.refine()) {
         Ok((omega, gap, reason)) => (Status::Steady, reason, omega, gap),
         Err(reason) => (Status::Failed, reason, f64::NAN, f64::NAN),
     };
     FoldResult {
         status,
         reason,
-        capillary_number,
+        ca,
         error,
         best: search.best(),
         evaluations: search.evaluations,

@@ -81,7 +81,7 @@ pub struct QuadratureCheck {
     /// The resolution ([`check_resolution`] of the study's at that degree).
     pub resolution: Resolution,
     /// Its Ω_c (NaN when the fold did not converge).
-    pub capillary_number: f64,
+    pub ca: f64,
     /// Whether the fold converged, and its reason.
     pub converged: bool,
     /// The fold's reason.
@@ -98,7 +98,7 @@ pub struct DegreeStudy {
     /// The resolution at each degree ([`at_degree`]).
     pub resolutions: Vec<Resolution>,
     /// Ω_c at each degree (NaN where the fold did not converge).
-    pub capillary_numbers: Vec<f64>,
+    pub ca_by_degree: Vec<f64>,
     /// Whether each fold converged.
     pub folds_converged: Vec<bool>,
     /// Each fold's reason.
@@ -141,13 +141,13 @@ pub fn degree_study(
             }
             .build()?;
             let found = fold(&capsule, &start.resized(degree), options);
-            let base = all[all.len() - 2].capillary_number;
+            let base = all[all.len() - 2].ca;
             Some(QuadratureCheck {
                 resolution,
-                capillary_number: found.capillary_number,
+                ca: found.ca,
                 converged: found.converged(),
                 reason: found.reason.clone(),
-                change: found.capillary_number - base,
+                change: found.ca - base,
             })
         }
         _ => None,
@@ -158,7 +158,7 @@ pub fn degree_study(
             .iter()
             .map(|&d| at_degree(&problem.resolution, d))
             .collect(),
-        capillary_numbers: all.iter().map(|f| f.capillary_number).collect(),
+        ca_by_degree: all.iter().map(|f| f.ca).collect(),
         folds_converged: all.iter().map(|f| f.converged()).collect(),
         reasons: all.iter().map(|f| f.reason.clone()).collect(),
         estimate,
@@ -191,14 +191,14 @@ impl DegreeStudy {
     /// One line: the degrees, the values, the check and whether the study converged.
     pub fn verdict(&self) -> String {
         let values: Vec<String> = self
-            .capillary_numbers
+            .ca_by_degree
             .iter()
             .map(|v| format!("{v:.8}"))
             .collect();
         let check = self.check.as_ref().map_or(String::new(), |c| {
             format!(
                 "; with q = {} at p = {}: {:.8} (change {:.1e})",
-                c.resolution.quadrature_degree, c.resolution.degree, c.capillary_number, c.change
+                c.resolution.quadrature_degree, c.resolution.degree, c.ca, c.change
             )
         });
         let verdict = if self.converged() {
@@ -227,14 +227,14 @@ pub fn degree_estimate(degrees: &[usize], folds: &[&FoldResult]) -> Option<MeshE
     }
     let folds: Vec<&dyn FoldAtResolution> =
         folds.iter().map(|f| *f as &dyn FoldAtResolution).collect();
-    study_folds(degrees, &folds).capillary_number
+    study_folds(degrees, &folds).ca
 }
 
 /// A fold search's result as the resolution study reads it: Ω_c only when the search
 /// converged (D at the fold is not studied: the search pins Ω, not the fold's position).
 impl FoldAtResolution for FoldResult {
-    fn capillary_number(&self) -> Option<f64> {
-        self.converged().then_some(self.capillary_number)
+    fn ca(&self) -> Option<f64> {
+        self.converged().then_some(self.ca)
     }
 
     fn refined(&self) -> bool {

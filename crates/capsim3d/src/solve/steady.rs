@@ -75,7 +75,7 @@ pub struct SteadyResult {
     /// The last shape.
     pub surface: Surface,
     /// Its Ω (the control's, or the unknown's with a half-length control).
-    pub capillary_number: f64,
+    pub ca: f64,
     /// The largest material speed after each Newton step (the first: at the start).
     pub speeds: Vec<f64>,
     /// The volume multiplier μ.
@@ -287,17 +287,17 @@ impl System<'_> {
         matches!(self.control, Control::HalfLength { .. })
     }
 
-    /// The unknowns of `surface` at `capillary_number` (Ω is used only when it is free).
-    fn unknowns(&self, surface: &Surface, capillary_number: f64) -> Vec<f64> {
+    /// The unknowns of `surface` at `ca` (Ω is used only when it is free).
+    fn unknowns(&self, surface: &Surface, ca: f64) -> Vec<f64> {
         let mut y = pack(surface);
         y.extend(std::iter::repeat_n(0.0, 1 + self.gauge.fields.len()));
         if self.free() {
-            y.push(capillary_number);
+            y.push(ca);
         }
         y
     }
 
-    fn capillary_number(&self, unknowns: &[f64]) -> f64 {
+    fn ca(&self, unknowns: &[f64]) -> f64 {
         match self.control {
             Control::CapillaryNumber(omega) => omega,
             Control::HalfLength { .. } => unknowns[unknowns.len() - 1],
@@ -311,7 +311,7 @@ impl System<'_> {
         let p = capsule.transform().degree();
         let (shape, multipliers) = unknowns.split_at(unknowns.len() - self.extra());
         let surface = unpack(p, shape);
-        let omega = self.capillary_number(unknowns);
+        let omega = self.ca(unknowns);
         if !(omega.is_finite() && omega > 0.0) {
             return (vec![f64::NAN; unknowns.len()], f64::NAN);
         }
@@ -414,11 +414,11 @@ pub fn steady_state(capsule: &Capsule, start: &Surface, options: &SteadyOptions)
 }
 
 /// The steady shape with the point on the branch fixed by `control`, from `start` at
-/// `start_capillary_number` (the first guess of Ω when it is free).
+/// `start_ca` (the first guess of Ω when it is free).
 pub fn steady_state_controlled(
     capsule: &Capsule,
     start: &Surface,
-    start_capillary_number: f64,
+    start_ca: f64,
     control: Control,
     options: &SteadyOptions,
 ) -> SteadyResult {
@@ -440,15 +440,11 @@ pub fn steady_state_controlled(
         min_damping: 1.0 / 64.0,
         deadline: options.deadline,
     };
-    let (report, failure) = match newton::solve(
-        &krylov,
-        &system.unknowns(start, start_capillary_number),
-        None,
-        &newton,
-    ) {
-        Ok(report) => (report, None),
-        Err(failure) => (*failure.last, Some(failure.error)),
-    };
+    let (report, failure) =
+        match newton::solve(&krylov, &system.unknowns(start, start_ca), None, &newton) {
+            Ok(report) => (report, None),
+            Err(failure) => (*failure.last, Some(failure.error)),
+        };
     let (y, r) = (&report.solution, &report.residual);
     let speed = *report.residuals.last().expect("the start's residual");
     let reason = match failure {
@@ -474,7 +470,7 @@ pub fn steady_state_controlled(
         ),
     };
     let evaluations = report.statistics.residual_evaluations + report.statistics.linear_products;
-    let capillary_number = system.capillary_number(y);
+    let ca = system.ca(y);
     let multipliers = y[y.len() - extra..y.len() - usize::from(system.free())].to_vec();
     let largest = multipliers.iter().map(|m| m.abs()).fold(0.0, f64::max);
     let constraints = constraints_of(r, extra);
@@ -493,7 +489,7 @@ pub fn steady_state_controlled(
         },
         reason,
         surface: unpack(p, &y[..y.len() - extra]),
-        capillary_number,
+        ca,
         speeds: report.residuals.clone(),
         volume_multiplier: multipliers[0],
         gauge_multipliers: multipliers[1..].to_vec(),
