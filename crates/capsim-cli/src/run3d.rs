@@ -6,11 +6,11 @@ use super::output::{json_text, OutputDir};
 use super::provenance::Provenance;
 use super::run::progress_bar;
 use anyhow::Result;
-use capsim3d::capsule::Capsule;
+use capsim3d::capsule::Problem;
 use capsim3d::mesh::{section, surface_mesh};
 use capsim3d::sht::SphericalTransform;
 use capsim3d::surface::Surface;
-use capsim3d::transient::RunResult;
+use capsim3d::transient::TransientResult;
 use capsim3d::vector::dot;
 use capsim_front::keys::model3d::Model3dKeys;
 use capsim_front::keys::range::Positive;
@@ -175,7 +175,7 @@ fn write_files(
     out: &OutputDir,
     vtk: bool,
     record: &Run3dRecord,
-    capsule: &Capsule,
+    capsule: &Problem,
     outcome: &Run3dOutcome,
 ) -> Result<()> {
     let result = &outcome.run;
@@ -214,7 +214,7 @@ fn write_files(
     Ok(())
 }
 
-fn history_table(result: &RunResult, comments: &[String]) -> Vec<u8> {
+fn history_table(result: &TransientResult, comments: &[String]) -> Vec<u8> {
     let h = &result.history;
     let column = |name: &'static str, f: fn(&capsim3d::transient::HistoryPoint) -> f64| {
         (name, h.iter().map(f).collect::<Vec<_>>())
@@ -240,7 +240,7 @@ fn history_table(result: &RunResult, comments: &[String]) -> Vec<u8> {
     csv_columns(comments, &columns)
 }
 
-fn history_plot(result: &RunResult, omega: f64) -> Result<String> {
+fn history_plot(result: &TransientResult, omega: f64) -> Result<String> {
     let curves = vec![
         Curve::new(
             "D12",
@@ -270,7 +270,7 @@ fn history_plot(result: &RunResult, omega: f64) -> Result<String> {
 
 /// The sections of the final and the reference surface by the planes z = 0 (the shear
 /// plane), y = 0 and x = 0, to scale.
-fn sections_plot(capsule: &Capsule, surface: &Surface) -> Result<String> {
+fn sections_plot(capsule: &Problem, surface: &Surface) -> Result<String> {
     let fine = SphericalTransform::new(3 * capsule.transform().degree());
     let deformed = surface_mesh(surface, &fine, vec![]);
     let reference = surface_mesh(capsule.reference(), &fine, vec![]);
@@ -292,7 +292,7 @@ fn sections_plot(capsule: &Capsule, surface: &Surface) -> Result<String> {
 
 /// The surface as VTK PolyData with the principal stretches and tensions, the area
 /// dilatation and the normal load at the material points.
-fn vtk_text(capsule: &Capsule, surface: &Surface) -> String {
+fn vtk_text(capsule: &Problem, surface: &Surface) -> String {
     let state = capsule.membrane().state(surface);
     let geometry = surface.geometry(capsule.transform());
     let pick = |f: &dyn Fn(usize) -> f64| (0..geometry.points.len()).map(f).collect::<Vec<f64>>();

@@ -42,27 +42,8 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
     let out_path = layered(&args.out, &table)?.dir(DEFAULT_OUT);
     if continuation {
         refuse_list_settings(args, list.is_some())?;
-        let out = OutputDir::prepare(&out_path, &SWEEP_FILES)?;
         let opts = ContinuationOptions::bounded(ca_max.unwrap_or(0.5), deadline);
-        let pb = progress_bar(args.json);
-        let traced = trace_sweep(&spec, &opts, max_seconds, &out, args.vtk, &mut |m| {
-            pb.set_message(m)
-        })?;
-        pb.finish_and_clear();
-        return match traced {
-            Ok(t) => {
-                report_rows(args.json, &t.rows, out.path())?;
-                if !args.json {
-                    outln!("branch end: {}", t.end);
-                }
-                Ok(!matches!(t.end, BranchEnd::StepCollapsed))
-            }
-            Err(e) => {
-                // Nothing traced: the reason, and no files that look like a result.
-                eprintln!("error: continuation failed: {e}");
-                Ok(false)
-            }
-        };
+        return continuation_sweep(args, &spec, &opts, max_seconds, &out_path);
     }
     if ca_max.is_some() {
         return Err(CapsimError::refused_setting(
@@ -105,6 +86,37 @@ pub fn sweep(args: &SweepArgs) -> Result<bool> {
         None => report_rows(args.json, &swept.rows, &out_path)?,
     }
     Ok(swept.rows.iter().all(SweepRow::solved))
+}
+
+/// `sweep --continuation`: true when the branch ended by one of its stopping rules (not a
+/// collapsed step or a budget).
+fn continuation_sweep(
+    args: &SweepArgs,
+    spec: &capsim::problem::ProblemSpec,
+    opts: &ContinuationOptions,
+    max_seconds: f64,
+    out_path: &Path,
+) -> Result<bool> {
+    let out = OutputDir::prepare(out_path, &SWEEP_FILES)?;
+    let pb = progress_bar(args.json);
+    let traced = trace_sweep(spec, opts, max_seconds, &out, args.vtk, &mut |m| {
+        pb.set_message(m)
+    })?;
+    pb.finish_and_clear();
+    match traced {
+        Ok(t) => {
+            report_rows(args.json, &t.rows, out.path())?;
+            if !args.json {
+                outln!("branch end: {}", t.end);
+            }
+            Ok(!matches!(t.end, BranchEnd::StepCollapsed))
+        }
+        Err(e) => {
+            // Nothing traced: the reason, and no files that look like a result.
+            eprintln!("error: continuation failed: {e}");
+            Ok(false)
+        }
+    }
 }
 
 /// The settings of a list sweep (a list, shards, resume) refused with `--continuation`.

@@ -6,7 +6,8 @@
 //! ([`budget`]), the one error type ([`error`]), the one outcome enum with its exit status
 //! ([`outcome`]), the RKC time step and the one adaptive integrator ([`rkc`]), the one damped Newton method
 //! over a dense or Krylov linear solve ([`newton`]) and the resolution study's error-bar rule
-//! ([`continuation`]).
+//! ([`continuation`]), and the shape of a validation problem with its reference solution
+//! ([`validation`]).
 //!
 //! Scales as in capsim: lengths by the radius d of the sphere of equal volume, tensions by the
 //! surface modulus E_s (by γ for a drop). Layers: this crate imports no other capsim crate;
@@ -23,6 +24,7 @@ pub mod newton;
 pub mod outcome;
 pub mod quadrature;
 pub mod rkc;
+pub mod validation;
 
 pub use error::CapsimError;
 pub use outcome::Status;

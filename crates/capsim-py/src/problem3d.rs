@@ -6,8 +6,8 @@
 use crate::compute::{value_error, without_gil};
 use crate::keys::{keys, negated, same, Renamed};
 use crate::results::json_to_python;
-use capsim3d::capsule::Capsule;
-use capsim3d::problem::Problem3d as Spec;
+use capsim3d::capsule::Problem;
+use capsim3d::problem::ProblemSpec as Spec;
 use capsim3d::surface::Surface;
 use capsim_front::keys::model3d::Model3dKeys;
 use capsim_front::keys::run3d::Run3dKeys;
@@ -41,11 +41,11 @@ use serde_json::Value;
 #[pyclass(module = "capsim", frozen)]
 pub struct Problem3d {
     spec: Spec,
-    capsule: Capsule,
+    capsule: Problem,
 }
 
 /// The surface's material points (n × 3) as a numpy array.
-fn points(py: Python<'_>, capsule: &Capsule, surface: &Surface) -> Py<PyAny> {
+fn points(py: Python<'_>, capsule: &Problem, surface: &Surface) -> Py<PyAny> {
     let xyz: Vec<f64> = capsule
         .transform()
         .synthesise_many(&surface.position)
@@ -219,7 +219,7 @@ pub struct Run3d {
 }
 
 impl Run3d {
-    fn new(py: Python<'_>, capsule: &Capsule, solved: &Solved) -> PyResult<Self> {
+    fn new(py: Python<'_>, capsule: &Problem, solved: &Solved) -> PyResult<Self> {
         let (h, r) = (&solved.outcome.run.history, &solved.record);
         let column = |f: fn(&capsim3d::transient::HistoryPoint) -> f64| {
             PyArray1::from_vec(py, h.iter().map(f).collect()).unbind()
@@ -282,7 +282,7 @@ pub struct Steady3d {
 }
 
 impl Steady3d {
-    fn new(py: Python<'_>, capsule: &Capsule, solved: &Solved) -> PyResult<Self> {
+    fn new(py: Python<'_>, capsule: &Problem, solved: &Solved) -> PyResult<Self> {
         let (Some(newton), Some(block)) = (&solved.outcome.newton, &solved.record.newton) else {
             return Err(PyRuntimeError::new_err(format!(
                 "the transient before Newton: {}",

@@ -2,12 +2,12 @@
 //! and a transient built on it, a branch and a critical capillary number.
 
 use capsim::geometry::meridian::Meridian;
+use capsim::observables::revolved::{revolved_surface, DEFAULT_AZIMUTHS};
 use capsim::observables::{profile_columns, taylor_deformation, Observables};
 use capsim::problem::Problem;
 use capsim::solve::continuation::Branch as BranchResult;
 use capsim::solve::steady::SteadyState as SteadySolution;
 use capsim::solve::transient::TransientResult;
-use capsim::surface::{revolved_surface, DEFAULT_AZIMUTHS};
 use capsim_front::records::critical::{CriticalRecord, FoldRecord};
 use capsim_front::records::provenance::Provenance;
 use capsim_front::records::run2d::{Outcome, Run2dRecord};

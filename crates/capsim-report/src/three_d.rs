@@ -13,11 +13,11 @@ use capsim::membrane::{MembraneLaw, Mooney, Skalak};
 use capsim::problem::{LawSpec, ProblemSpec};
 use capsim::solve::newton::NewtonOptions;
 use capsim::solve::workflow::solve_steady;
-use capsim3d::capsule::{Capsule, Clustering, ReferenceShape, Resolution};
+use capsim3d::capsule::{Clustering, Problem, ReferenceShape, Resolution};
 use capsim3d::flow::LinearFlow;
 use capsim3d::observables::axial_semi_axes;
 use capsim3d::steady::{steady_state, SteadyOptions};
-use capsim3d::transient::{run, RunOptions};
+use capsim3d::transient::{run_transient, TransientOptions};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -113,7 +113,7 @@ fn law(name: &str) -> Result<Box<dyn MembraneLaw>> {
 fn shear_row(name: &str, ca_g: f64, s: &Settings3d) -> Result<ShearRow> {
     let flow = LinearFlow::simple_shear();
     let resolution = Resolution::new(s.degree);
-    let capsule = Capsule::new(
+    let capsule = Problem::new(
         ReferenceShape::Sphere,
         law(name)?,
         flow,
@@ -121,13 +121,13 @@ fn shear_row(name: &str, ca_g: f64, s: &Settings3d) -> Result<ShearRow> {
         resolution,
     )
     .map_err(|e| anyhow!("{e}"))?;
-    let options = RunOptions {
+    let options = TransientOptions {
         t_max: s.t_max,
         // The tank-treading period needs one turn of the tracer (about 4π/γ̇).
         full_turn: true,
-        ..RunOptions::default()
+        ..TransientOptions::default()
     };
-    let result = run(&capsule, &options, &mut |_| {});
+    let result = run_transient(&capsule, &options, &mut |_| {});
     let last = result
         .history
         .last()
@@ -157,7 +157,7 @@ fn uniaxial_row(ca: f64, s: &Settings3d) -> Result<UniaxialRow> {
         alpha: UNIAXIAL_CLUSTERING,
     });
     let flow = LinearFlow::uniaxial_extension();
-    let capsule = Capsule::new(
+    let capsule = Problem::new(
         ReferenceShape::Sphere,
         law("neo-Hookean")?,
         flow,
@@ -165,11 +165,11 @@ fn uniaxial_row(ca: f64, s: &Settings3d) -> Result<UniaxialRow> {
         resolution,
     )
     .map_err(|e| anyhow!("{e}"))?;
-    let start = run(
+    let start = run_transient(
         &capsule,
-        &RunOptions {
+        &TransientOptions {
             tol: 1e-2,
-            ..RunOptions::default()
+            ..TransientOptions::default()
         },
         &mut |_| {},
     );

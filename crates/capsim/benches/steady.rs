@@ -13,6 +13,7 @@ use capsim::solve::critical::{critical_study, CRITICAL_NODES};
 use capsim::solve::newton::NewtonOptions;
 use capsim::solve::transient::{run_transient, Status, TransientOptions};
 use capsim::solve::workflow::solve_steady;
+use capsim::validation::problems::default_sphere;
 
 fn main() {
     divan::main();
@@ -26,9 +27,10 @@ fn sphere(ca: f64, n: usize) -> Problem {
     spec(ca).with_nodes(n).build().unwrap()
 }
 
+/// The validation problem `default_sphere` (the neo-Hookean sphere at Ω = 0.05).
 #[divan::bench(args = [16, 32], sample_count = 5)]
 fn newton_steady_state(bencher: divan::Bencher, n: usize) {
-    let p = sphere(0.05, n);
+    let p = default_sphere(n).problem.build().unwrap();
     bencher.bench(|| solve_steady(&p, p.reference_meridian(), &NewtonOptions::default()).unwrap());
 }
 

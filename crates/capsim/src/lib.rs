@@ -74,5 +74,3 @@ pub use capsim_core::{error, membrane};
 pub use error::CapsimError;
 /// The load's linearisation, at its former path (`mechanics::load_jacobian`).
 pub use mechanics::load_jacobian;
-/// The revolved surface mesh, at its former path (`observables::revolved`).
-pub use observables::revolved as surface;

@@ -48,6 +48,14 @@ fn deformation_converges_spectrally_in_the_nodes() {
         assert!(w[1] < w[0], "{changes:?}");
     }
     assert!(changes[2] < CHANGE_FLOOR, "{changes:?}");
+    // The validation problem records the converged value (its reference, to 1e-11).
+    let reference = capsim::validation::problems::default_sphere(32).reference;
+    assert!(
+        (d[3] - reference.value).abs() < reference.uncertainty,
+        "{} against {}",
+        d[3],
+        reference.value
+    );
 }
 
 /// |D(32) − D(24)| at Gauss order 16: 6.3e-13 reached; bound 10× above.

@@ -2,15 +2,20 @@
 //! D/Ω tends to 75/4 as Ω → 0 for the Mooney law at any ψ' (Barthès-Biesel & Rallison 1981;
 //! reference/physics.md §1) and to (45/4)(2+3C)/(1+2C) for Skalak; for a drop at λ = 1, D/Ca
 //! tends to Taylor's 105/32 (§3). The limit is taken by quadratic extrapolation of Newton
-//! steady states at Ω, 2Ω, 4Ω (error O(Ω³) of the extrapolation); the truths are typed here.
+//! steady states at Ω, 2Ω, 4Ω (error O(Ω³) of the extrapolation). The problems are the
+//! validation problems of `capsim::validation::problems`; their truths are typed here too.
 
 use capsim::problem::LawSpec;
-use capsim::validation::checks::small_deformation_limit;
+use capsim::validation::checks::small_deformation_limit_of;
+use capsim::validation::problems::small_deformation_sphere;
 
-/// Relative error of the extrapolated limit of D/Ω (N = 16) against `theory`.
+/// Relative error of the extrapolated limit of D/Ω (N = 16) against the validation problem's
+/// reference, which must be `theory`.
 fn error(law: LawSpec, h: f64, theory: f64) -> f64 {
-    let limit = small_deformation_limit(law, h, 16).unwrap();
-    let err = (limit - theory).abs() / theory;
+    let v = small_deformation_sphere(law, h);
+    assert_eq!(v.reference.value, theory, "{}", v.reference.source);
+    let limit = small_deformation_limit_of(&v.problem.with_nodes(16), h).unwrap();
+    let err = v.reference.relative_error(limit);
     println!("{law:?}: lim D/Ω = {limit:.8}; theory {theory:.8}; rel. error {err:.2e}");
     err
 }

@@ -79,7 +79,7 @@ fn the_filtered_run_at_n_64_agrees_with_n_32_and_the_unfiltered_one_wrinkles() {
     assert!(rough_off > 1e-6 && rough_off > 1e3 * rough, "{rough_off:e}");
 }
 
-/// Issue 11's transient that lost volume at N = 128: to steady, D converges in N and agrees
+/// The transient that once lost volume at N = 128: to steady, D converges in N and agrees
 /// with Newton's steady state (the transient stops at the speed 1e-6: D within ~2e-7).
 #[test]
 fn the_run_to_steady_converges_up_to_n_128() {

@@ -5,7 +5,7 @@
 //! Run: `cargo bench -p capsim3d --bench velocity3d` (`RAYON_NUM_THREADS=1` for one core).
 
 use capsim::membrane::Mooney;
-use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+use capsim3d::capsule::{Problem, ReferenceShape, Resolution};
 use capsim3d::flow::LinearFlow;
 use capsim3d::surface::{rotation, Surface};
 
@@ -14,9 +14,9 @@ fn main() {
 }
 
 /// The capsule at degree p and a deformed state: the turned isovolumic 1.5 : 1 : 0.8 ellipsoid.
-fn deformed(p: usize) -> (Capsule, Surface) {
+fn deformed(p: usize) -> (Problem, Surface) {
     let law = Box::new(Mooney::new(0.0).unwrap());
-    let capsule = Capsule::new(
+    let capsule = Problem::new(
         ReferenceShape::Sphere,
         law,
         LinearFlow::simple_shear(),

@@ -229,7 +229,7 @@ fn clustered_sphere(
 
 /// A capsule in a linear flow.
 #[derive(Debug)]
-pub struct Capsule {
+pub struct Problem {
     membrane: Membrane,
     layer: SingleLayer,
     flow: LinearFlow,
@@ -246,7 +246,7 @@ pub struct Velocity {
     pub membrane: MembraneState,
 }
 
-impl Capsule {
+impl Problem {
     /// The capsule with reference shape `shape`, membrane `law`, in `flow` at capillary number
     /// `Ω = μGd/E_s > 0`.
     pub fn new(
@@ -277,7 +277,7 @@ impl Capsule {
             resolution.degree,
             resolution.dealiasing_degree,
         );
-        Ok(Capsule {
+        Ok(Problem {
             membrane,
             layer,
             flow,

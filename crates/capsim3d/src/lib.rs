@@ -20,12 +20,12 @@
 //!
 //! ```
 //! use capsim_core::membrane::Mooney;
-//! use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+//! use capsim3d::capsule::{Problem, ReferenceShape, Resolution};
 //! use capsim3d::flow::LinearFlow;
 //!
 //! // A neo-Hookean sphere in simple shear at Ω = 0.05 (Ca_G = μγ̇a/G_s = 0.15), degree 4.
 //! let law = Box::new(Mooney::new(0.0).unwrap());
-//! let capsule = Capsule::new(ReferenceShape::Sphere, law, LinearFlow::simple_shear(), 0.05, Resolution::new(4)).unwrap();
+//! let capsule = Problem::new(ReferenceShape::Sphere, law, LinearFlow::simple_shear(), 0.05, Resolution::new(4)).unwrap();
 //! let v = capsule.velocity(capsule.reference());
 //! // At rest the membrane carries no load: the material points move with the imposed flow.
 //! let x = capsule.transform().synthesise_many(&capsule.reference().position);
@@ -42,6 +42,7 @@ pub mod mechanics;
 pub mod observables;
 pub mod problem;
 pub mod solve;
+pub mod validation;
 
 // The modules at their former paths (`capsim3d::transient`, `capsim3d::sht`, …).
 pub use bim::single_layer;

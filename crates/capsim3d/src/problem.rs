@@ -1,8 +1,8 @@
-//! The specification of a 3D problem ([`Problem3d`]: law, reference shape, flow, capillary
-//! number, resolution), built into a [`Capsule`]. The user's keys that resolve into it are the
+//! The specification of a 3D problem ([`ProblemSpec`]: law, reference shape, flow, capillary
+//! number, resolution), built into a [`Problem`]. The user's keys that resolve into it are the
 //! front door's (`capsim_front::keys::model3d`).
 
-use crate::capsule::{Capsule, ReferenceShape, Resolution};
+use crate::capsule::{Problem, ReferenceShape, Resolution};
 use crate::error::CapsimError;
 use crate::flow::LinearFlow;
 use capsim_core::membrane::LawSpec;
@@ -58,7 +58,7 @@ impl FlowSpec {
 
 /// A capsule problem in 3D.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Problem3d {
+pub struct ProblemSpec {
     /// The membrane law (a drop is refused: a later stage).
     pub law: LawSpec,
     /// The reference shape.
@@ -71,9 +71,9 @@ pub struct Problem3d {
     pub resolution: Resolution,
 }
 
-impl Problem3d {
+impl ProblemSpec {
     /// The capsule, every field checked.
-    pub fn build(&self) -> Result<Capsule, CapsimError> {
+    pub fn build(&self) -> Result<Problem, CapsimError> {
         if self.law == LawSpec::Drop {
             return Err(CapsimError::invalid(
                 "law",
@@ -82,7 +82,7 @@ impl Problem3d {
             ));
         }
         let law = self.law.law()?;
-        Capsule::new(
+        Problem::new(
             self.shape,
             law,
             self.flow.flow()?,
@@ -92,7 +92,7 @@ impl Problem3d {
     }
 }
 
-impl Problem3d {
+impl ProblemSpec {
     /// True when the flow has no vorticity (a symmetric gradient): the membrane can be at rest,
     /// so steady shapes and folds are defined (`steady`, `fold`).
     pub fn is_extensional(&self) -> Result<bool, CapsimError> {

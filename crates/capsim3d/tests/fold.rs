@@ -4,30 +4,30 @@
 //! The convergence in p of the planar fold is in the README (a few minutes per degree).
 
 use capsim::membrane::Mooney;
-use capsim3d::capsule::{Capsule, Clustering, ReferenceShape, Resolution};
+use capsim3d::capsule::{Clustering, Problem, ReferenceShape, Resolution};
 use capsim3d::flow::LinearFlow;
 use capsim3d::fold::{fold, stretching_axis, FoldOptions, FoldResult};
 use capsim3d::steady::{half_length, steady_state, SteadyOptions};
 use capsim3d::surface::Surface;
-use capsim3d::transient::{run, RunOptions};
+use capsim3d::transient::{run_transient, TransientOptions};
 
-fn capsule(flow: LinearFlow, omega: f64, p: usize, alpha: f64) -> Capsule {
+fn capsule(flow: LinearFlow, omega: f64, p: usize, alpha: f64) -> Problem {
     let mut resolution = Resolution::new(p);
     resolution.clustering = Some(Clustering {
         axis: [1.0, 0.0, 0.0],
         alpha,
     });
     let law = Box::new(Mooney::new(1.0).unwrap());
-    Capsule::new(ReferenceShape::Sphere, law, flow, omega, resolution).unwrap()
+    Problem::new(ReferenceShape::Sphere, law, flow, omega, resolution).unwrap()
 }
 
 /// The fold from the transient's shape at Ω (|v·n| < 1e-2).
-fn fold_of(capsule: &Capsule, options: &FoldOptions) -> FoldResult {
-    let transient = RunOptions {
+fn fold_of(capsule: &Problem, options: &FoldOptions) -> FoldResult {
+    let transient = TransientOptions {
         tol: 1e-2,
-        ..RunOptions::default()
+        ..TransientOptions::default()
     };
-    let start = run(capsule, &transient, &mut |_| {});
+    let start = run_transient(capsule, &transient, &mut |_| {});
     fold(capsule, &start.surface, options)
 }
 
@@ -134,9 +134,9 @@ fn the_uniaxial_fold_at_p_12() {
 fn the_planar_fold_converges_in_the_degree() {
     use capsim3d::capsule::{Clustering, ReferenceShape, Resolution};
     use capsim3d::fold_study::{degree_study, fold_at_degree, study_degrees};
-    use capsim3d::problem::{FlowSpec, Problem3d};
+    use capsim3d::problem::{FlowSpec, ProblemSpec};
     use capsim_core::membrane::LawSpec;
-    let problem = Problem3d {
+    let problem = ProblemSpec {
         law: LawSpec::Mooney { psi: 1.0 },
         shape: ReferenceShape::Sphere,
         flow: FlowSpec::PlanarExtension,
@@ -155,12 +155,12 @@ fn the_planar_fold_converges_in_the_degree() {
         },
     };
     let degrees = study_degrees(&[12, 16], 20).unwrap();
-    let transient = RunOptions {
+    let transient = TransientOptions {
         tol: 1e-2,
-        ..RunOptions::default()
+        ..TransientOptions::default()
     };
     let coarse = fold_study_capsule(&problem, 12);
-    let start = run(&coarse, &transient, &mut |_| {}).surface;
+    let start = run_transient(&coarse, &transient, &mut |_| {}).surface;
     let options = FoldOptions::default();
     let finest = fold_at_degree(&problem, 20, &start, &options).unwrap();
     let study = degree_study(&problem, &start, &options, &degrees, &finest, &mut |line| {
@@ -178,8 +178,8 @@ fn the_planar_fold_converges_in_the_degree() {
 }
 
 /// The capsule of `problem` at degree p (the study's proportions).
-fn fold_study_capsule(problem: &capsim3d::problem::Problem3d, p: usize) -> Capsule {
-    capsim3d::problem::Problem3d {
+fn fold_study_capsule(problem: &capsim3d::problem::ProblemSpec, p: usize) -> Problem {
+    capsim3d::problem::ProblemSpec {
         resolution: capsim3d::fold_study::at_degree(&problem.resolution, p),
         ..problem.clone()
     }

@@ -5,7 +5,7 @@
 //! across the plane, from g(θ) = θ ∓ (a/2) sin 2θ.
 
 use capsim::membrane::Mooney;
-use capsim3d::capsule::{Capsule, Clustering, ReferenceShape, Resolution};
+use capsim3d::capsule::{Clustering, Problem, ReferenceShape, Resolution};
 use capsim3d::flow::LinearFlow;
 use capsim3d::sht::SphericalTransform;
 use std::f64::consts::PI;
@@ -72,7 +72,7 @@ fn clustered_labels_describe_the_unit_sphere() {
         axis: [0.0, 1.0, 0.0],
         alpha: 0.5,
     });
-    let capsule = Capsule::new(
+    let capsule = Problem::new(
         ReferenceShape::Sphere,
         Box::new(Mooney::new(1.0).unwrap()),
         LinearFlow::planar_extension(),

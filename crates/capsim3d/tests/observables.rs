@@ -48,12 +48,12 @@ fn an_ellipsoid_turned_in_the_shear_plane_is_its_own_equivalent_ellipsoid() {
 #[test]
 fn the_membrane_observables_of_a_stretched_sphere() {
     use capsim::membrane::{MembraneLaw, Mooney};
-    use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+    use capsim3d::capsule::{Problem, ReferenceShape, Resolution};
     use capsim3d::flow::LinearFlow;
     use capsim3d::transient::observe_state;
     let a: f64 = 1.3;
     let law = Mooney::new(0.0).unwrap();
-    let capsule = Capsule::new(
+    let capsule = Problem::new(
         ReferenceShape::Sphere,
         Box::new(law),
         LinearFlow::simple_shear(),

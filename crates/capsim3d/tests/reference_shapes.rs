@@ -5,7 +5,7 @@
 //! material points move with the imposed flow.
 
 use capsim::membrane::Skalak;
-use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+use capsim3d::capsule::{Problem, ReferenceShape, Resolution};
 use capsim3d::flow::LinearFlow;
 use capsim3d::observables::EquivalentEllipsoid;
 use capsim3d::vector::{cross, norm, scale};
@@ -27,7 +27,7 @@ fn a_turned_reference_spheroid_is_isovolumic_oriented_and_unstressed() {
         let shape = ReferenceShape::Spheroid { aspect, axis };
         let law = Box::new(Skalak::new(1.0).unwrap());
         let flow = LinearFlow::simple_shear();
-        let capsule = Capsule::new(shape, law, flow, 0.1, Resolution::new(12)).unwrap();
+        let capsule = Problem::new(shape, law, flow, 0.1, Resolution::new(12)).unwrap();
         let reference = capsule.reference();
         let ellipsoid = EquivalentEllipsoid::of(&reference.geometry(capsule.transform()));
         let (a, b) = (aspect.powf(2.0 / 3.0), aspect.powf(-1.0 / 3.0));

@@ -1,4 +1,4 @@
-//! The convergence study of the neo-Hookean sphere in simple shear (issue 13, item 7): D₁₂ and
+//! The convergence study of the neo-Hookean sphere in simple shear: D₁₂ and
 //! θ/π of the steady tank-treading shape at Ca_G = μγ̇a/G_s = 0.15, 0.3, 0.6 in the degree p
 //! and in the time step (the RKC step's absolute tolerance), a truth by self-convergence:
 //! the finer values must agree with each other better than the coarser, and the coarsest
@@ -6,9 +6,9 @@
 //! `cargo test --release -p capsim3d --test shear_convergence -- --ignored --nocapture`.
 
 use capsim::membrane::Mooney;
-use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+use capsim3d::capsule::{Problem, ReferenceShape, Resolution};
 use capsim3d::flow::LinearFlow;
-use capsim3d::transient::{run, shape_spread, RunOptions, Status};
+use capsim3d::transient::{run_transient, shape_spread, Status, TransientOptions};
 
 /// (D₁₂, θ/π, volume drift) at the end of a run from rest to the steady tank-treading shape;
 /// a run still breathing at t = 60 (Ca_G = 0.6 at p = 12: the shape varies by ~1e-5–1e-4 with
@@ -17,7 +17,7 @@ use capsim3d::transient::{run, shape_spread, RunOptions, Status};
 fn steady(ca_g: f64, p: usize, atol: f64) -> (f64, f64, f64) {
     let law = Box::new(Mooney::new(0.0).unwrap());
     let flow = LinearFlow::simple_shear();
-    let capsule = Capsule::new(
+    let capsule = Problem::new(
         ReferenceShape::Sphere,
         law,
         flow,
@@ -25,12 +25,12 @@ fn steady(ca_g: f64, p: usize, atol: f64) -> (f64, f64, f64) {
         Resolution::new(p),
     )
     .unwrap();
-    let options = RunOptions {
+    let options = TransientOptions {
         t_max: 60.0,
         atol,
-        ..RunOptions::default()
+        ..TransientOptions::default()
     };
-    let result = run(&capsule, &options, &mut |_| {});
+    let result = run_transient(&capsule, &options, &mut |_| {});
     let spread = shape_spread(&result.history, options.window).unwrap_or(f64::INFINITY);
     assert!(
         result.status == Status::Steady || spread < 2e-4,

@@ -4,39 +4,38 @@
 //! (`Ca_G = μγ̇a/G_s = 3Ω`, E_s = 3G_s), with the major axis at 45° to the flow (θ/π → 1/4).
 //! D₁₂/Ca_G at two small Ca is extrapolated linearly to Ca → 0.
 
-use capsim::membrane::{MembraneLaw, Mooney, Skalak};
-use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
-use capsim3d::flow::LinearFlow;
-use capsim3d::transient::{run, RunOptions, Status};
+use capsim3d::transient::{run_transient, Status, TransientOptions};
+use capsim3d::validation::shear_small_deformation;
+use capsim_core::membrane::LawSpec;
 
-/// Steady `(D₁₂, θ/π)` in shear at `Ca_G`.
-fn steady_shear(law: Box<dyn MembraneLaw>, ca_g: f64, p: usize) -> (f64, f64) {
-    let capsule = Capsule::new(
-        ReferenceShape::Sphere,
-        law,
-        LinearFlow::simple_shear(),
-        ca_g / 3.0,
-        Resolution::new(p),
-    )
-    .unwrap();
-    let options = RunOptions {
+/// Steady `(D₁₂, θ/π)` of the validation problem with `law` in shear at `Ca_G`, degree `p`.
+fn steady_shear(law: LawSpec, ca_g: f64, p: usize) -> (f64, f64) {
+    let capsule = shear_small_deformation(law, ca_g, p)
+        .problem
+        .build()
+        .unwrap();
+    let options = TransientOptions {
         t_max: 20.0,
         tol: 1e-12,
         shape_tol: 1e-9,
         window: 1.0,
         atol: 1e-9,
-        ..RunOptions::default()
+        ..TransientOptions::default()
     };
-    let result = run(&capsule, &options, &mut |_| {});
+    let result = run_transient(&capsule, &options, &mut |_| {});
     let last = result.history.last().unwrap();
     assert_eq!(result.status, Status::Steady, "{}", result.reason);
     (last.deformation, last.inclination / std::f64::consts::PI)
 }
 
-fn first_order_limit(law: impl Fn() -> Box<dyn MembraneLaw>) -> (f64, f64) {
+/// D₁₂/Ca_G and θ/π extrapolated linearly to Ca → 0 from Ca_G = 0.004 and 0.002 at p = 6,
+/// with the validation problem's reference slope, which must be `theory`.
+fn first_order_limit(law: LawSpec, theory: f64) -> (f64, f64) {
+    let reference = shear_small_deformation(law, 0.004, 6).reference;
+    assert_eq!(reference.value, theory, "{}", reference.source);
     let (small, smaller) = (0.004, 0.002);
-    let (d1, t1) = steady_shear(law(), small, 6);
-    let (d2, t2) = steady_shear(law(), smaller, 6);
+    let (d1, t1) = steady_shear(law, small, 6);
+    let (d2, t2) = steady_shear(law, smaller, 6);
     let (r1, r2) = (d1 / small, d2 / smaller);
     (2.0 * r2 - r1, 2.0 * t2 - t1)
 }
@@ -44,7 +43,7 @@ fn first_order_limit(law: impl Fn() -> Box<dyn MembraneLaw>) -> (f64, f64) {
 #[test]
 fn neo_hookean_sphere() {
     // Measured at p = 6 from Ca_G = 0.004 and 0.002: 2.0832729 (−6.0e-5), θ/π 0.24999992.
-    let (slope, angle) = first_order_limit(|| Box::new(Mooney::new(0.0).unwrap()));
+    let (slope, angle) = first_order_limit(LawSpec::NeoHookean, 25.0 / 12.0);
     assert!((slope - 25.0 / 12.0).abs() < 6e-4, "D12/Ca_G → {slope}");
     assert!((angle - 0.25).abs() < 1e-6, "θ/π → {angle}");
 }
@@ -55,7 +54,7 @@ fn skalak_sphere_with_c_2() {
     // 2.0003116, θ/π 0.24999932. (At C = 10 the O(Ca²) term is larger: from Ca_G = 0.01 and
     // 0.005 the limit is 3.1e-3 above the theory's 1.9048, from 0.004 and 0.002 5.1e-4: the
     // gap shrinks as Ca₁Ca₂, as the extrapolation's remainder must.)
-    let (slope, angle) = first_order_limit(|| Box::new(Skalak::new(2.0).unwrap()));
+    let (slope, angle) = first_order_limit(LawSpec::Skalak { c: 2.0 }, 2.0);
     assert!((slope - 2.0).abs() < 3e-3, "D12/Ca_G → {slope}");
     assert!((angle - 0.25).abs() < 7e-6, "θ/π → {angle}");
 }

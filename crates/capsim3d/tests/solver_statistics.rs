@@ -7,10 +7,10 @@
 //!
 //! Truth: none — these are regression records, not checks of accuracy (see the other files).
 
-use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+use capsim3d::capsule::{Problem, ReferenceShape, Resolution};
 use capsim3d::flow::LinearFlow;
 use capsim3d::steady::{steady_state, SteadyOptions};
-use capsim3d::transient::{run, RunOptions};
+use capsim3d::transient::{run_transient, TransientOptions};
 use capsim_core::membrane::Mooney;
 
 fn one_thread<T: Send>(f: impl FnOnce() -> T + Send) -> T {
@@ -21,9 +21,9 @@ fn one_thread<T: Send>(f: impl FnOnce() -> T + Send) -> T {
         .install(f)
 }
 
-fn capsule(flow: LinearFlow, omega: f64, degree: usize) -> Capsule {
+fn capsule(flow: LinearFlow, omega: f64, degree: usize) -> Problem {
     let law = Box::new(Mooney::new(0.0).expect("ψ' = 0"));
-    Capsule::new(
+    Problem::new(
         ReferenceShape::Sphere,
         law,
         flow,
@@ -48,11 +48,11 @@ struct RunCost {
 fn shear_run_of_the_neo_hookean_sphere() {
     let cost = one_thread(|| {
         let capsule = capsule(LinearFlow::simple_shear(), 0.05, 6);
-        let options = RunOptions {
+        let options = TransientOptions {
             t_max: 1.0,
-            ..RunOptions::default()
+            ..TransientOptions::default()
         };
-        let result = run(&capsule, &options, &mut |_| {});
+        let result = run_transient(&capsule, &options, &mut |_| {});
         let d = result.history.last().expect("a history").deformation;
         RunCost {
             status: result.status.name(),
@@ -78,11 +78,11 @@ struct NewtonCost {
 fn newton_krylov_in_uniaxial_extension_from_a_transient() {
     let cost = one_thread(|| {
         let capsule = capsule(LinearFlow::uniaxial_extension(), 0.02, 6);
-        let options = RunOptions {
+        let options = TransientOptions {
             tol: 1e-2,
-            ..RunOptions::default()
+            ..TransientOptions::default()
         };
-        let start = run(&capsule, &options, &mut |_| {});
+        let start = run_transient(&capsule, &options, &mut |_| {});
         let steady = steady_state(&capsule, &start.surface, &SteadyOptions::default());
         NewtonCost {
             converged: steady.converged(),

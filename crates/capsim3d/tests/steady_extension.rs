@@ -6,13 +6,13 @@
 //! there, so D/Ω is extrapolated in Ω²). Each solve starts from a transient's shape on its way.
 
 use capsim::membrane::Mooney;
-use capsim3d::capsule::{Capsule, Clustering, ReferenceShape, Resolution};
+use capsim3d::capsule::{Clustering, Problem, ReferenceShape, Resolution};
 use capsim3d::flow::LinearFlow;
 use capsim3d::observables::{axial_semi_axes, EquivalentEllipsoid};
 use capsim3d::steady::{steady_state, SteadyOptions, SteadyResult};
-use capsim3d::transient::{run, RunOptions};
+use capsim3d::transient::{run_transient, TransientOptions};
 
-fn solve(flow: LinearFlow, omega: f64, p: usize, start_speed: f64) -> (Capsule, SteadyResult) {
+fn solve(flow: LinearFlow, omega: f64, p: usize, start_speed: f64) -> (Problem, SteadyResult) {
     solve_at(flow, omega, Resolution::new(p), start_speed)
 }
 
@@ -21,7 +21,7 @@ fn solve_at(
     omega: f64,
     resolution: Resolution,
     start_speed: f64,
-) -> (Capsule, SteadyResult) {
+) -> (Problem, SteadyResult) {
     solve_with(0.0, flow, omega, resolution, start_speed)
 }
 
@@ -32,15 +32,15 @@ fn solve_with(
     omega: f64,
     resolution: Resolution,
     start_speed: f64,
-) -> (Capsule, SteadyResult) {
+) -> (Problem, SteadyResult) {
     let p = resolution.degree;
     let law = Box::new(Mooney::new(psi).unwrap());
-    let capsule = Capsule::new(ReferenceShape::Sphere, law, flow, omega, resolution).unwrap();
-    let start = run(
+    let capsule = Problem::new(ReferenceShape::Sphere, law, flow, omega, resolution).unwrap();
+    let start = run_transient(
         &capsule,
-        &RunOptions {
+        &TransientOptions {
             tol: start_speed,
-            ..RunOptions::default()
+            ..TransientOptions::default()
         },
         &mut |_| {},
     );
@@ -108,7 +108,7 @@ fn the_hoop_compressed_mooney_sphere_converges_quadratically() {
 
 #[test]
 fn uniaxial_steady_state_within_1e_4_of_the_axisymmetric_one_at_p_16() {
-    // Issue 13's target: within 1e-4 at moderate p. Measured −2.17e-5 at p = 16.
+    // The target: within 1e-4 at moderate p. Measured −2.17e-5 at p = 16.
     let (_, error) = uniaxial(16);
     assert!(error.abs() < 1e-4, "p = 16: {error:e}");
 }
@@ -135,7 +135,7 @@ fn uniaxial_steady_state_converges_to_the_axisymmetric_one() {
         "{errors:?}"
     );
     // Ω = 0.05, labels clustered: measured −1.1e-4 / −3.5e-5 at p = 16 / 20 (README), within
-    // the issue's 1e-4 at p = 20.
+    // the target 1e-4 at p = 20.
     let clustered = [16, 20].map(clustered_uniaxial_error);
     eprintln!("Ω = 0.02: {errors:?}; Ω = 0.05 clustered, p = 16 / 20: {clustered:?}");
     assert!(

@@ -4,14 +4,14 @@
 //! 8.2e-5 at Ω = 0.001 and 1.8e-5 at Ω = 0.0005, ratio 4.5): extrapolated in Ω².
 
 use capsim::membrane::Mooney;
-use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+use capsim3d::capsule::{Problem, ReferenceShape, Resolution};
 use capsim3d::flow::LinearFlow;
-use capsim3d::transient::{run, RunOptions};
+use capsim3d::transient::{run_transient, TransientOptions};
 use std::f64::consts::PI;
 
 fn relative_period_gap(omega: f64) -> f64 {
     let law = Box::new(Mooney::new(0.0).unwrap());
-    let capsule = Capsule::new(
+    let capsule = Problem::new(
         ReferenceShape::Sphere,
         law,
         LinearFlow::simple_shear(),
@@ -19,13 +19,13 @@ fn relative_period_gap(omega: f64) -> f64 {
         Resolution::new(4),
     )
     .unwrap();
-    let options = RunOptions {
+    let options = TransientOptions {
         t_max: 14.0,
         tol: 1e-14,
         shape_tol: 1e-14,
-        ..RunOptions::default()
+        ..TransientOptions::default()
     };
-    let result = run(&capsule, &options, &mut |_| {});
+    let result = run_transient(&capsule, &options, &mut |_| {});
     let period = result
         .tank_treading_period()
         .expect("one full turn by t = 14");
@@ -53,7 +53,7 @@ fn the_period_tends_to_the_rigid_spheres_4_pi() {
 #[test]
 fn a_full_turn_is_awaited_when_asked() {
     let capsule = |omega| {
-        Capsule::new(
+        Problem::new(
             ReferenceShape::Sphere,
             Box::new(Mooney::new(0.0).unwrap()),
             LinearFlow::simple_shear(),
@@ -62,14 +62,14 @@ fn a_full_turn_is_awaited_when_asked() {
         )
         .unwrap()
     };
-    let early = run(&capsule(0.001), &RunOptions::default(), &mut |_| {});
+    let early = run_transient(&capsule(0.001), &TransientOptions::default(), &mut |_| {});
     assert_eq!(early.status.name(), "steady");
     assert!(early.tank_treading_period().is_none(), "{}", early.reason);
-    let options = RunOptions {
+    let options = TransientOptions {
         full_turn: true,
-        ..RunOptions::default()
+        ..TransientOptions::default()
     };
-    let turned = run(&capsule(0.001), &options, &mut |_| {});
+    let turned = run_transient(&capsule(0.001), &options, &mut |_| {});
     assert_eq!(turned.status.name(), "steady", "{}", turned.reason);
     let period = turned.tank_treading_period().expect("one full turn");
     println!(

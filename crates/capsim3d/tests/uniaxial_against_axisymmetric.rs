@@ -6,10 +6,10 @@
 //! ((1, 1, 1)/√3: a velocity gradient with every entry nonzero, given as a matrix).
 
 use capsim::membrane::Mooney;
-use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+use capsim3d::capsule::{Problem, ReferenceShape, Resolution};
 use capsim3d::flow::LinearFlow;
 use capsim3d::observables::axial_semi_axes;
-use capsim3d::transient::{run, RunOptions, Status};
+use capsim3d::transient::{run_transient, Status, TransientOptions};
 
 const AXISYMMETRIC_A: f64 = 1.2030560469694387;
 const AXISYMMETRIC_B: f64 = 0.9122036120708552;
@@ -32,13 +32,13 @@ fn errors_along(p: usize, unit: [f64; 3]) -> (f64, f64, f64) {
     let flow = LinearFlow::from_gradient(gradient).unwrap();
     let law = Box::new(Mooney::new(0.0).unwrap());
     let capsule =
-        Capsule::new(ReferenceShape::Sphere, law, flow, 0.05, Resolution::new(p)).unwrap();
-    let options = RunOptions {
+        Problem::new(ReferenceShape::Sphere, law, flow, 0.05, Resolution::new(p)).unwrap();
+    let options = TransientOptions {
         t_max: 0.1,
         atol: 1e-8,
-        ..RunOptions::default()
+        ..TransientOptions::default()
     };
-    let result = run(&capsule, &options, &mut |_| {});
+    let result = run_transient(&capsule, &options, &mut |_| {});
     assert_eq!(result.status, Status::Unfinished, "{}", result.reason);
     let (a, b) = axial_semi_axes(&result.surface, unit);
     let last = result.history.last().unwrap();

@@ -1,16 +1,16 @@
 //! Volume conservation in 3D, against two truths: the quadrature's volume V(X) is a cubic in
 //! the coefficients, so its derivative along a rate is the Richardson combination of two
 //! central differences exactly (to round-off); and the single layer has no flux, so with the
-//! discretisation's flux removed from the rate (`RunOptions::volume_correction`) the volume
+//! discretisation's flux removed from the rate (`TransientOptions::volume_correction`) the volume
 //! of a capsule in shear is conserved to the time integration's accuracy, 1e-6, where the
 //! uncorrected rate loses 1e-4 (the velocity's truncation to degree p).
 
 use capsim::membrane::Mooney;
-use capsim3d::capsule::{Capsule, ReferenceShape, Resolution};
+use capsim3d::capsule::{Problem, ReferenceShape, Resolution};
 use capsim3d::flow::LinearFlow;
 use capsim3d::sht::SphericalTransform;
 use capsim3d::surface::{rotation, Surface};
-use capsim3d::transient::{run, RunOptions};
+use capsim3d::transient::{run_transient, TransientOptions};
 
 #[test]
 fn the_volume_derivative_is_exact_for_the_quadrature() {
@@ -54,19 +54,19 @@ fn the_volume_derivative_is_exact_for_the_quadrature() {
 fn drift(volume_correction: bool) -> (f64, f64) {
     let law = Box::new(Mooney::new(0.0).unwrap());
     let flow = LinearFlow::simple_shear();
-    let capsule = Capsule::new(ReferenceShape::Sphere, law, flow, 0.2, Resolution::new(8)).unwrap();
-    let options = RunOptions {
+    let capsule = Problem::new(ReferenceShape::Sphere, law, flow, 0.2, Resolution::new(8)).unwrap();
+    let options = TransientOptions {
         t_max: 5.0,
         volume_correction,
-        ..RunOptions::default()
+        ..TransientOptions::default()
     };
-    let result = run(&capsule, &options, &mut |_| {});
+    let result = run_transient(&capsule, &options, &mut |_| {});
     let last = result.history.last().unwrap();
     (last.volume_drift, last.removed_volume)
 }
 
 /// The neo-Hookean sphere in shear at Ca_G = 0.6 (Ω = 0.2), p = 8, t = 5, atol 1e-8: the drift
-/// measured −3.7e-7 corrected (the target 1e-6), −1.64e-4 uncorrected.
+/// measured −3.7e-7 corrected (the target 1e-6), −1.64e-4 uncorrected.
 #[test]
 fn the_corrected_rate_conserves_the_volume() {
     let ((with, removed), (without, none)) = (drift(true), drift(false));

@@ -28,8 +28,8 @@ pub struct MeshEstimate {
 }
 
 /// The relative accuracy of one computed value independent of the resolution (Newton's
-/// tolerance 1e-10, finite-difference Jacobians, Gauss order 8 per panel: the steady D of the
-/// sphere at N = 16 carries 2.2e-10 from the quadrature). Three resolutions agreeing within it
+/// tolerance 1e-10, finite-difference Jacobians, Gauss order 8 per panel: docs/defaults.md).
+/// Three resolutions agreeing within it
 /// have converged to it; their error bar is never below it.
 pub const ACCURACY_FLOOR: f64 = 1e-8;
 

@@ -65,17 +65,13 @@ pub fn study_folds(resolutions: &[usize], folds: &[&dyn FoldAtResolution]) -> Fo
 /// The accuracy floor of D and of the null vector's shape at the fold: the extended system
 /// pins the fold's position along the branch to its step tolerance
 /// (capsim's `solve::fold_system::STEP_TOLERANCE`, 1e-7), and both are first-order in it
-/// (measured: D to 2e-9 across N = 16…48 for the Mooney sphere, the null vector's δb/δa to
-/// 3.5e-8 for the drop at λ = 0.1).
+/// (the values measured: docs/defaults.md, "The fold and its study").
 pub const POINT_FLOOR: f64 = 1e-6;
 
 /// Largest change of D or of the null vector's shape δb/δa at the fold between the two finest
 /// resolutions (relative to max(|value|, 1)) that can still be the same fold when the changes
 /// do not shrink. D and the null vector converge more slowly than Ω_c (first order in the
-/// fold's position, Ω second order): at N = 16, 20, 24 the oblate spheroid 0.75 and the C¹ slug
-/// 1.33 change D by 1.5e-4 and 2.4e-4 and δb/δa by 6e-5 without a clear order while Ω_c
-/// converges; a maximisation that had converged to the wrong point differed in the third digit
-/// of D.
+/// fold's position, Ω second order; the changes measured: docs/defaults.md).
 pub const SAME_FOLD_TOLERANCE: f64 = 1e-3;
 
 /// Why a converged Ω_c may still not be one fold: D at the fold or the null vector's shape

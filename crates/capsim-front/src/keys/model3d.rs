@@ -1,12 +1,12 @@
 //! The keys of the 3D problem (`capsim run3d`'s model flags, its TOML keys, the arguments of
-//! `capsim.Problem3d`), resolved into [`Problem3d`]: flow, capillary number, law, reference
+//! `capsim.Problem3d`), resolved into [`ProblemSpec`]: flow, capillary number, law, reference
 //! shape, resolution. Defaults: simple shear, Ca_G = 0.3, neo-Hookean, a sphere, p = 12.
 
 use super::range::{values, ClusteringStrength, Degree, FineDegree, Finite, NonNegative};
 use super::range::{Positive, UnitInterval};
 use crate::CapsimError;
 use capsim3d::capsule::{Clustering, ReferenceShape, Resolution};
-use capsim3d::problem::{FlowSpec, Problem3d};
+use capsim3d::problem::{FlowSpec, ProblemSpec};
 use capsim3d::vector::Vec3;
 use clap::Args;
 use serde::{Deserialize, Serialize};
@@ -202,14 +202,14 @@ impl Model3dKeys {
         Ok(resolution)
     }
 
-    /// The problem (its capsule is checked by [`Problem3d::build`]).
-    pub fn resolve(&self) -> Result<Problem3d, CapsimError> {
+    /// The problem (its capsule is checked by [`ProblemSpec::build`]).
+    pub fn resolve(&self) -> Result<ProblemSpec, CapsimError> {
         let law = capsim_core::membrane::law_spec(
             self.law.as_deref(),
             self.psi.map(|p| p.get()),
             self.skalak_c.map(|c| c.get()),
         )?;
-        Ok(Problem3d {
+        Ok(ProblemSpec {
             law,
             shape: self.reference_shape()?,
             flow: self.flow_spec()?,

@@ -7,9 +7,9 @@ use super::range::{Positive, Stretch};
 use crate::CapsimError;
 use capsim3d::fold::FoldOptions;
 use capsim3d::fold_study::study_degrees;
-use capsim3d::problem::Problem3d;
+use capsim3d::problem::ProblemSpec;
 use capsim3d::steady::{SteadyOptions, TRANSIENT_HANDOVER};
-use capsim3d::transient::RunOptions;
+use capsim3d::transient::TransientOptions;
 use capsim_core::budget::Deadline;
 use clap::Args;
 use serde::{Deserialize, Serialize};
@@ -75,9 +75,9 @@ pub struct Run3dKeys {
 #[derive(Debug, Clone)]
 pub struct Plan3d {
     /// The problem.
-    pub problem: Problem3d,
+    pub problem: ProblemSpec,
     /// The transient's options (to the hand-over speed when Newton follows).
-    pub transient: RunOptions,
+    pub transient: TransientOptions,
     /// Newton's, with `steady` or `fold`.
     pub newton: Option<SteadyOptions>,
     /// The fold search's, with `fold` (its `steady` field is `newton`).
@@ -99,9 +99,9 @@ fn needs(field: &str, value: impl std::fmt::Display, what: &str) -> CapsimError 
 impl Run3dKeys {
     /// The transient's options; `frame_interval` the spacing of the surface frames (none when
     /// `None`).
-    fn transient(&self, steady: bool, frame_interval: Option<f64>) -> RunOptions {
-        let d = RunOptions::default();
-        RunOptions {
+    fn transient(&self, steady: bool, frame_interval: Option<f64>) -> TransientOptions {
+        let d = TransientOptions::default();
+        TransientOptions {
             t_max: or(self.t_max, d.t_max),
             tol: if steady {
                 TRANSIENT_HANDOVER
@@ -121,7 +121,7 @@ impl Run3dKeys {
 
     /// `full_turn` needs a transient in a flow with vorticity; `steady` and `fold` an
     /// extensional flow.
-    fn check_flow(&self, problem: &Problem3d, steady: bool) -> Result<(), CapsimError> {
+    fn check_flow(&self, problem: &ProblemSpec, steady: bool) -> Result<(), CapsimError> {
         let extensional = problem.is_extensional()?;
         let flow = problem.flow.name();
         if self.full_turn && (extensional || steady) {
@@ -166,10 +166,10 @@ impl Run3dKeys {
         }
     }
 
-    /// The run of `problem` with these keys; `frame_interval` as in [`RunOptions`].
+    /// The run of `problem` with these keys; `frame_interval` as in [`TransientOptions`].
     pub fn plan(
         &self,
-        problem: Problem3d,
+        problem: ProblemSpec,
         frame_interval: Option<f64>,
     ) -> Result<Plan3d, CapsimError> {
         let steady = self.fold || self.steady;

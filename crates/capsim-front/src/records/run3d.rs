@@ -4,13 +4,13 @@
 
 use crate::keys::run3d::Plan3d;
 use crate::workflow::run3d::Run3dOutcome;
-use capsim3d::capsule::{Capsule, ReferenceShape};
+use capsim3d::capsule::{Problem, ReferenceShape};
 use capsim3d::fold::{FoldOptions, FoldResult};
 use capsim3d::fold_study::DegreeStudy;
 use capsim3d::observables::axial_semi_axes;
-use capsim3d::problem::{FlowSpec, Problem3d};
+use capsim3d::problem::{FlowSpec, ProblemSpec};
 use capsim3d::steady::{SteadyOptions, SteadyResult, TRANSIENT_HANDOVER};
-use capsim3d::transient::RunOptions;
+use capsim3d::transient::TransientOptions;
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -44,7 +44,7 @@ pub struct Problem3dRecord {
 
 impl Problem3dRecord {
     /// The record of `problem` (its flow's gradient `gradient`).
-    pub fn of(problem: &Problem3d, gradient: [[f64; 3]; 3]) -> Self {
+    pub fn of(problem: &ProblemSpec, gradient: [[f64; 3]; 3]) -> Self {
         let (shape, aspect, axis) = shape_words(problem);
         let r = &problem.resolution;
         Problem3dRecord {
@@ -69,7 +69,7 @@ impl Problem3dRecord {
 }
 
 /// The shape's name, aspect ratio and axis.
-fn shape_words(problem: &Problem3d) -> (&'static str, f64, Option<[f64; 3]>) {
+fn shape_words(problem: &ProblemSpec) -> (&'static str, f64, Option<[f64; 3]>) {
     match problem.shape {
         ReferenceShape::Sphere => ("sphere", 1.0, None),
         ReferenceShape::Spheroid { aspect, axis } => ("spheroid", aspect, Some(axis)),
@@ -95,7 +95,7 @@ pub struct Transient3dRecord {
 }
 
 impl Transient3dRecord {
-    fn of(o: &RunOptions, max_seconds: f64) -> Self {
+    fn of(o: &TransientOptions, max_seconds: f64) -> Self {
         Transient3dRecord {
             method: "RKC (capsim::solve::rkc) on the position coefficients",
             t_max: o.t_max,
@@ -327,7 +327,7 @@ pub struct Run3dRecord {
 
 impl Run3dRecord {
     /// The record of a run made by `plan` on `capsule`, `wall` seconds long.
-    pub fn of(plan: &Plan3d, capsule: &Capsule, outcome: &Run3dOutcome, wall: f64) -> Self {
+    pub fn of(plan: &Plan3d, capsule: &Problem, outcome: &Run3dOutcome, wall: f64) -> Self {
         let (problem, run) = (&plan.problem, &outcome.run);
         let last = run.history.last().expect("a run has its start");
         let start = capsule.capillary_number();

@@ -6,12 +6,12 @@
 
 use crate::keys::run3d::Plan3d;
 use crate::CapsimError;
-use capsim3d::capsule::Capsule;
+use capsim3d::capsule::Problem;
 use capsim3d::fold::{fold, FoldResult};
 use capsim3d::fold_study::{degree_study, DegreeStudy};
-use capsim3d::problem::Problem3d;
+use capsim3d::problem::ProblemSpec;
 use capsim3d::steady::{steady_state, SteadyResult};
-use capsim3d::transient::{observe_state, run, HistoryPoint, RunResult, Status};
+use capsim3d::transient::{observe_state, run_transient, HistoryPoint, Status, TransientResult};
 
 /// What a 3D run reports while it works.
 pub enum Progress3d<'a> {
@@ -27,7 +27,7 @@ pub enum Progress3d<'a> {
 pub struct Run3dOutcome {
     /// The transient, its status, reason and final shape replaced by Newton's or the fold's
     /// when they ran (the final shape's observation appended to the history).
-    pub run: RunResult,
+    pub run: TransientResult,
     /// Newton's solve (with `steady`, after a transient that did not fail).
     pub newton: Option<SteadyResult>,
     /// The fold search (with `fold`, after a transient that did not fail).
@@ -48,10 +48,10 @@ impl Run3dOutcome {
 /// prepares its outputs); `progress` sees the transient's steps and the stages.
 pub fn run3d(
     plan: &Plan3d,
-    capsule: &Capsule,
+    capsule: &Problem,
     progress: &mut dyn FnMut(Progress3d),
 ) -> Result<Run3dOutcome, CapsimError> {
-    let mut result = run(capsule, &plan.transient, &mut |h| {
+    let mut result = run_transient(capsule, &plan.transient, &mut |h| {
         progress(Progress3d::Step(h))
     });
     let transient_ok = result.status != Status::Failed;
@@ -96,7 +96,7 @@ pub fn run3d(
 }
 
 /// The run's last shape `surface`, observed at the end of the transient.
-fn end_at(capsule: &Capsule, result: &mut RunResult, surface: &capsim3d::surface::Surface) {
+fn end_at(capsule: &Problem, result: &mut TransientResult, surface: &capsim3d::surface::Surface) {
     let t = result.history.last().map_or(0.0, |h| h.t);
     result.history.push(observe_state(capsule, surface, t));
     result.surface = surface.clone();
@@ -105,13 +105,13 @@ fn end_at(capsule: &Capsule, result: &mut RunResult, surface: &capsim3d::surface
 /// The run's end at the fold's best solved point (observed at its own Ω: the velocity, hence
 /// the normal speed, depends on it), the status the fold's and its study's.
 fn end_at_fold(
-    problem: &Problem3d,
-    result: &mut RunResult,
+    problem: &ProblemSpec,
+    result: &mut TransientResult,
     found: &FoldResult,
     study: Option<&DegreeStudy>,
 ) -> Result<(), CapsimError> {
     if let Some(best) = found.best.and_then(|b| found.branch.get(b)) {
-        let at_best = Problem3d {
+        let at_best = ProblemSpec {
             capillary_number: best.ca,
             ..problem.clone()
         }

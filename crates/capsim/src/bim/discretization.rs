@@ -17,8 +17,8 @@
 //! from it (distance in t at least [`QuadratureOptions::separation`] group lengths, from the target and from its
 //! images through the axes, where the kernel's analytic continuation is singular); Gauss then
 //! converges like ρ^{−2n}, ρ = 5 + √24 ≈ 9.9 for a separation of 2 (an estimate for the far
-//! groups only). Measured on the whole evaluation (`tests/convergence.rs`), the steady D of the
-//! sphere carries a quadrature error of about 2e-10 at the default n = 8 and 1e-13 at n = 12.
+//! groups only). The whole evaluation's quadrature error is measured by `tests/convergence.rs`
+//! (the figures: docs/defaults.md).
 //! The cost of one velocity evaluation drops from O(M²) to O(M log M) kernel evaluations.
 
 use crate::bim::quadrature::GaussRule;

@@ -16,8 +16,7 @@
 //! reported from it with its residual, and only when it agrees with Brent's maximum to
 //! [`FOLD_AGREEMENT`] (two routes to the same point). Without the linearised-velocity Jacobian
 //! (N > 256) Brent's maximum is reported alone: with difference Jacobians the extended system's
-//! test function is biased (for the neo-Hookean sphere at N = 48 a tangent-based one put Ω_c 4e-6
-//! low; the capsule's fold is flat, |d²Ω/da²| ≈ 4e-3).
+//! test function is biased (the capsule's fold is flat; the bias measured: docs/defaults.md).
 //!
 //! Mesh study: the fold at three or more increasing resolutions N₁ < N₂ < N₃, and the one
 //! error-bar rule of the project, [`MeshEstimate::from_sequence`].
@@ -176,6 +175,31 @@ pub fn refine_fold(
     f: usize,
     opts: &NewtonOptions,
 ) -> Result<Fold, CapsimError> {
+    let mut solved = match bracket(problem, points, f, opts)? {
+        Ok(solved) => solved,
+        Err(fold) => return Ok(fold),
+    };
+    let end = maximise(&mut solved)?;
+    let pt = |i: usize| (solved.points[i].a, solved.points[i].ca());
+    let gap = parabola_gap(pt(end.x), pt(end.w), pt(end.v));
+    let best = &solved.points[end.x].unknowns;
+    let width = end.hi - end.lo;
+    if !end.refined {
+        let failure = "the maximisation of Ω(a) stopped before its bracket converged";
+        return Ok(fold_at(problem, best, width, gap, failure));
+    }
+    polished(problem, best, width, gap)
+}
+
+/// The steady states at the pole positions of the branch point of largest Ω around index `f`
+/// and of its two neighbours, sorted by a: `Ok(Err(fold))` (an unrefined fold) when the centre
+/// fails or the three do not bracket a maximum of Ω(a).
+fn bracket<'a>(
+    problem: &'a Problem,
+    points: &[BranchPoint],
+    f: usize,
+    opts: &'a NewtonOptions,
+) -> Result<Result<Solved<'a>, Fold>, CapsimError> {
     // The point of largest Ω around the fold; the maximum lies between its neighbours.
     let best = (f.saturating_sub(2)..(f + 2).min(points.len()))
         .max_by(|&a, &b| points[a].ca.total_cmp(&points[b].ca))
@@ -190,7 +214,7 @@ pub fn refine_fold(
     let centre = match solve_at_pole(problem, pole_of(best), &points[best].unknowns(), None, opts) {
         Ok(p) => p,
         Err(e) if e.is_budget() => return Err(e),
-        Err(_) => return Ok(unrefined(problem, &points[best])),
+        Err(_) => return Ok(Err(unrefined(problem, &points[best]))),
     };
     let seed = centre.jacobian.clone();
     solved.points.push(centre);
@@ -220,15 +244,26 @@ pub fn refine_fold(
         && solved.points[1].a < solved.points[2].a;
     if !bracketed {
         let failure = "the branch points around the fold do not bracket a maximum of Ω(a)";
-        return Ok(fold_at(
-            problem,
-            &solved.points[centre].unknowns,
-            0.0,
-            0.0,
-            failure,
-        ));
+        let u = &solved.points[centre].unknowns;
+        return Ok(Err(fold_at(problem, u, 0.0, 0.0, failure)));
     }
-    // Brent's minimisation of −Ω(a) on [lo, hi] from x (Brent 1973, ch. 5).
+    Ok(Ok(solved))
+}
+
+/// Where Brent's maximisation ended: the best point x, the two before it w and v, the bracket
+/// [lo, hi] in a, and whether the bracket converged.
+struct BrentEnd {
+    x: usize,
+    w: usize,
+    v: usize,
+    lo: f64,
+    hi: f64,
+    refined: bool,
+}
+
+/// Brent's minimisation of −Ω(a) on the bracket of the three points of `solved` from the
+/// middle one (Brent 1973, ch. 5); a failed solve ends it unrefined.
+fn maximise(solved: &mut Solved) -> Result<BrentEnd, CapsimError> {
     let (mut lo, mut hi) = (solved.points[0].a, solved.points[2].a);
     let (mut x, mut w, mut v) = (1usize, 1usize, 1usize);
     let value = |s: &Solved, i: usize| -s.points[i].ca();
@@ -242,32 +277,17 @@ pub fn refine_fold(
             refined = true;
             break;
         }
-        let (fx, fw, fv) = (value(&solved, x), value(&solved, w), value(&solved, v));
+        let (fx, fw, fv) = (value(solved, x), value(solved, w), value(solved, v));
         let (wa, va) = (solved.points[w].a, solved.points[v].a);
-        let mut golden = true;
-        if e.abs() > tol {
-            let r = (xa - wa) * (fx - fv);
-            let q = (xa - va) * (fx - fw);
-            let mut p = (xa - va) * q - (xa - wa) * r;
-            let mut q = 2.0 * (q - r);
-            if q > 0.0 {
-                p = -p;
+        let parabolic = (e.abs() > tol)
+            .then(|| parabolic_step(xa, (wa, va), (fx, fw, fv), (lo, hi), e, tol, mid))
+            .flatten();
+        match parabolic {
+            Some(step) => (e, d) = (d, step),
+            None => {
+                e = if xa >= mid { lo - xa } else { hi - xa };
+                d = GOLDEN * e;
             }
-            q = q.abs();
-            let previous = e;
-            if p.abs() < (0.5 * q * previous).abs() && p > q * (lo - xa) && p < q * (hi - xa) {
-                e = d;
-                d = p / q;
-                let u = xa + d;
-                if u - lo < 2.0 * tol || hi - u < 2.0 * tol {
-                    d = tol.copysign(mid - xa);
-                }
-                golden = false;
-            }
-        }
-        if golden {
-            e = if xa >= mid { lo - xa } else { hi - xa };
-            d = GOLDEN * e;
         }
         let ua = if d.abs() >= tol {
             xa + d
@@ -279,7 +299,7 @@ pub fn refine_fold(
             Err(e) if e.is_budget() => return Err(e),
             Err(_) => break,
         };
-        let fu = value(&solved, u);
+        let fu = value(solved, u);
         if fu <= fx {
             if ua >= xa {
                 lo = xa;
@@ -300,14 +320,45 @@ pub fn refine_fold(
             }
         }
     }
-    let pt = |i: usize| (solved.points[i].a, solved.points[i].ca());
-    let gap = parabola_gap(pt(x), pt(w), pt(v));
-    let best = &solved.points[x].unknowns;
-    if !refined {
-        let failure = "the maximisation of Ω(a) stopped before its bracket converged";
-        return Ok(fold_at(problem, best, hi - lo, gap, failure));
+    Ok(BrentEnd {
+        x,
+        w,
+        v,
+        lo,
+        hi,
+        refined,
+    })
+}
+
+/// Brent's parabolic step from x through w and v (their positions `(wa, va)` and values
+/// `(fx, fw, fv)`), when it is acceptable: shorter than half the step before last `e`, inside
+/// the bracket `(lo, hi)`; kept `tol` away from the bracket's ends.
+fn parabolic_step(
+    xa: f64,
+    (wa, va): (f64, f64),
+    (fx, fw, fv): (f64, f64, f64),
+    (lo, hi): (f64, f64),
+    e: f64,
+    tol: f64,
+    mid: f64,
+) -> Option<f64> {
+    let r = (xa - wa) * (fx - fv);
+    let q = (xa - va) * (fx - fw);
+    let mut p = (xa - va) * q - (xa - wa) * r;
+    let mut q = 2.0 * (q - r);
+    if q > 0.0 {
+        p = -p;
     }
-    polished(problem, best, hi - lo, gap)
+    q = q.abs();
+    if !(p.abs() < (0.5 * q * e).abs() && p > q * (lo - xa) && p < q * (hi - xa)) {
+        return None;
+    }
+    let mut d = p / q;
+    let u = xa + d;
+    if u - lo < 2.0 * tol || hi - u < 2.0 * tol {
+        d = tol.copysign(mid - xa);
+    }
+    Some(d)
 }
 
 /// The branch point `p` reported as an unrefined fold (its pole solve failed).

@@ -33,13 +33,13 @@ use faer::Mat;
 const DIRECTION_STEP: f64 = 1e-5;
 /// Most Newton iterations on the extended system.
 const MAX_ITERATIONS: usize = 12;
-/// Converged when max |F| is below this (the velocity evaluation's round-off floor is near
-/// 1e-11 at λ = 1 and 1e-10 at λ = 5, measured) and the Newton step below [`STEP_TOLERANCE`].
+/// Converged when max |F| is below this (above the velocity evaluation's round-off floor:
+/// docs/defaults.md) and the Newton step below [`STEP_TOLERANCE`].
 pub const FOLD_TOLERANCE: f64 = 1e-9;
 /// Largest last Newton step (node positions, and Ω relative to Ω) of a converged fold. At a
 /// flat fold the test function pins the position along the branch only to the accuracy of the
-/// Jacobian over the curvature: the steps stagnate at 1e-8 … 3e-8 (measured at N = 16, 24), so
-/// D at the fold carries about that, Ω_c (second order there) far less.
+/// Jacobian over the curvature, where the steps stagnate (docs/defaults.md), so D at the fold
+/// carries about that, Ω_c (second order there) far less.
 pub const STEP_TOLERANCE: f64 = 1e-7;
 
 /// The fold from the extended system.

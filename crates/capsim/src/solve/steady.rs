@@ -25,9 +25,8 @@ use faer::prelude::*;
 use faer::Mat;
 
 /// Largest volume multiplier |μ| of an accepted steady state. At an exact steady state μ = 0;
-/// the discrete flux of the single layer leaves 1e-12 … 1e-9 on smooth shapes. A converged
-/// root with a larger μ is spurious: at N = 8 (Ω = 0.03) Newton from the sphere can reach one
-/// with μ = −2.2e-2 and an unstable mode.
+/// the discrete flux of the single layer leaves far less on smooth shapes. A converged root
+/// with a larger μ is spurious (an example: docs/defaults.md).
 pub const MAX_MULTIPLIER: f64 = 1e-3;
 
 /// An extra scalar equation `e(w) = 0` that frees Ω (continuation).
@@ -276,13 +275,9 @@ fn natural_continuation(
 /// Factor of the continuation's increment in Ω after a successful step.
 const CONTINUATION_GROWTH: f64 = 4.0;
 
-/// Largest node displacement (units d) that one step of [`natural_continuation`] predicts.
-/// Without a bound, at N = 16 the increments ×4 from Ω = 0.025 to 0.079 (just below the fold
-/// 0.0819) predicted a shape beyond the fold and the corrector converged to a spurious root
-/// (μ = −2.3e-4, D = 0.837, one unstable mode) instead of the stable state D = 0.7207. With
-/// 0.3 d every solve from rest at 12 values of Ω in [0.8, 1) Ω_c, for the neo-Hookean, Mooney
-/// (ψ' = 0.5, 1) and drop laws at N = 8, 16, 24, 32, is stable with |μ| < 1e-5 (0.05 d did as
-/// well but made the steady solve at Ω = 0.05, N = 32 2.5× slower).
+/// Largest node displacement (units d) that one step of [`natural_continuation`] predicts:
+/// without a bound a long step can predict a shape beyond the fold, whose corrector then
+/// converges to a spurious root (the case and the choice of 0.3 d: docs/defaults.md).
 const MAX_PREDICTED_DISPLACEMENT: f64 = 0.3;
 
 /// The state predicted at `to_ca` along the tangent of the branch at `state` (from its

@@ -47,8 +47,9 @@ impl PositionFilter {
 /// `(Σ_{k ≥ M/2} a_k² + b_k²)^{1/2}` with x = Σ a_k cos((2k+1)t) and r = Σ b_k sin((2k+1)t)
 /// on the M nodes of the quarter meridian (units of the length scale, the equivalent radius).
 /// On the nodes' uniform labels this is the part of the shape the resolution cannot claim to
-/// resolve: 3e-10 for the default problem at N = 32, growing by orders of magnitude when the
-/// membrane wrinkles (measured values at [`crate::solve::transient::MAX_ROUGHNESS`]).
+/// resolve: small on a smooth shape, growing by orders of magnitude when the membrane
+/// wrinkles (the values measured: docs/defaults.md, at
+/// [`crate::solve::transient::MAX_ROUGHNESS`]).
 pub(crate) struct Roughness {
     axial: Matrix,
     radial: Matrix,

@@ -184,6 +184,20 @@ pub fn small_deformation_limit_at(
     h: f64,
     nodes: usize,
 ) -> Result<f64, crate::CapsimError> {
+    use crate::problem::ProblemSpec;
+    let spec = ProblemSpec {
+        viscosity_ratio: lambda,
+        ..ProblemSpec::new(Shape::unit_sphere(), law, h).with_nodes(nodes)
+    };
+    small_deformation_limit_of(&spec, h)
+}
+
+/// The small-deformation limit of D/Ω of `spec` (its Ω replaced): Newton steady states at
+/// Ω = h, 2h, 4h and the quadratic extrapolation `(8s₁ − 6s₂ + s₄)/3` to Ω → 0 (error O(h³)).
+pub fn small_deformation_limit_of(
+    spec: &crate::problem::ProblemSpec,
+    h: f64,
+) -> Result<f64, crate::CapsimError> {
     use crate::observables::deformation;
     use crate::problem::ProblemSpec;
     use crate::solve::newton::NewtonOptions;
@@ -196,8 +210,8 @@ pub fn small_deformation_limit_at(
     let mut s = vec![];
     for k in [1.0, 2.0, 4.0] {
         let p = ProblemSpec {
-            viscosity_ratio: lambda,
-            ..ProblemSpec::new(Shape::unit_sphere(), law, k * h).with_nodes(nodes)
+            capillary_number: k * h,
+            ..spec.clone()
         }
         .build()?;
         let st = solve_steady(&p, p.reference_meridian(), &opts)?;

@@ -3,6 +3,7 @@
 
 pub mod checks;
 pub mod exact;
+pub mod problems;
 pub mod rigid_spheroid;
 
 /// A reproducible pseudo-random sequence uniform on [0, 1) from `seed` (a 64-bit linear

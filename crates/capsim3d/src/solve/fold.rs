@@ -10,7 +10,7 @@
 //! interpolation's error near a quadratic top. Neither includes the discretisation's error
 //! (a study in p gives that). An unconverged search reports no Ω_c (NaN).
 
-use crate::capsule::Capsule;
+use crate::capsule::Problem;
 use crate::geometry::surface::Surface;
 use crate::geometry::vector::Vec3;
 use crate::observables::EquivalentEllipsoid;
@@ -92,7 +92,7 @@ impl FoldResult {
 
 /// The axis of the strain rate's largest eigenvalue (the direction the capsule stretches), or
 /// None when that eigenvalue is repeated (biaxial extension: no single axis) or not positive.
-pub fn stretching_axis(capsule: &Capsule) -> Option<Vec3> {
+pub fn stretching_axis(capsule: &Problem) -> Option<Vec3> {
     let e = capsule.flow().strain_rate();
     let matrix = faer::Mat::from_fn(3, 3, |i, j| e[i][j]);
     match matrix.self_adjoint_eigen(faer::Side::Lower) {
@@ -116,7 +116,7 @@ pub fn stretching_axis(capsule: &Capsule) -> Option<Vec3> {
     }
 }
 
-fn point(capsule: &Capsule, axis: Vec3, result: SteadyResult) -> BranchPoint {
+fn point(capsule: &Problem, axis: Vec3, result: SteadyResult) -> BranchPoint {
     let surface = result.surface;
     let geometry = surface.geometry(capsule.transform());
     let semi_axes = EquivalentEllipsoid::of(&geometry).semi_axes();
@@ -166,7 +166,7 @@ fn vertex(points: [(f64, f64); 3]) -> Option<(f64, f64)> {
 }
 
 struct Search<'a> {
-    capsule: &'a Capsule,
+    capsule: &'a Problem,
     axis: Vec3,
     options: FoldOptions,
     branch: Vec<BranchPoint>,
@@ -299,7 +299,7 @@ impl Search<'_> {
 
 /// The fold of the steady branch of `capsule` (an extensional flow), starting from the
 /// steady shape at the capsule's Ω found from `start`.
-pub fn fold(capsule: &Capsule, start: &Surface, options: &FoldOptions) -> FoldResult {
+pub fn fold(capsule: &Problem, start: &Surface, options: &FoldOptions) -> FoldResult {
     let Some(axis) = stretching_axis(capsule) else {
         return FoldResult {
             status: Status::Failed,

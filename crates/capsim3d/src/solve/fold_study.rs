@@ -7,17 +7,15 @@
 //! spectral convergence — when the degrees are equally spaced.
 //!
 //! The quadrature degree grows with p in the study, so the rule alone can be fooled when the
-//! quadrature's error and the degree's partly cancel: in planar extension's fold (flat, its
-//! faces 0.84 apart — likely a near-singular interaction for the turned rule) the Mooney ψ' = 1 study
-//! at p = 12 / 16 / 20 with q = 1.5p changes by 3.5e-6 then 3.1e-7, while at p = 16 raising q
-//! from 24 to 32 moves Ω_c by 2.4e-6. So the study also solves the fold at the second-finest
+//! quadrature's error and the degree's partly cancel (as in planar extension's flat fold:
+//! docs/defaults.md). So the study also solves the fold at the second-finest
 //! degree with the quadrature degree raised by a third ([`check_resolution`]), and its error
 //! bar is the larger of the rule's and that change.
 
 use crate::capsule::Resolution;
 use crate::error::CapsimError;
 use crate::geometry::surface::Surface;
-use crate::problem::Problem3d;
+use crate::problem::ProblemSpec;
 use crate::solve::fold::{fold, FoldOptions, FoldResult};
 use capsim_core::continuation::{study_folds, FoldAtResolution, MeshEstimate};
 
@@ -36,12 +34,12 @@ pub fn at_degree(resolution: &Resolution, degree: usize) -> Resolution {
 /// The fold of `problem` at degree `degree` ([`at_degree`]), from `start` truncated or padded
 /// to that degree.
 pub fn fold_at_degree(
-    problem: &Problem3d,
+    problem: &ProblemSpec,
     degree: usize,
     start: &Surface,
     options: &FoldOptions,
 ) -> Result<FoldResult, CapsimError> {
-    let capsule = Problem3d {
+    let capsule = ProblemSpec {
         resolution: at_degree(&problem.resolution, degree),
         ..problem.clone()
     }
@@ -113,7 +111,7 @@ pub struct DegreeStudy {
 /// `finest` is given, the others solved here from `start` resized), then the quadrature
 /// check; `observe` sees a line before each fold.
 pub fn degree_study(
-    problem: &Problem3d,
+    problem: &ProblemSpec,
     start: &Surface,
     options: &FoldOptions,
     degrees: &[usize],
@@ -135,7 +133,7 @@ pub fn degree_study(
                 "the fold's study in p: the quadrature check at p = {degree}, q = {}",
                 resolution.quadrature_degree
             ));
-            let capsule = Problem3d {
+            let capsule = ProblemSpec {
                 resolution,
                 ..problem.clone()
             }

@@ -10,7 +10,7 @@
 //! invariant: the Jacobian is singular along them, and GMRES, started from zero, takes the
 //! step without a component along its null space.
 
-use crate::capsule::Capsule;
+use crate::capsule::Problem;
 use crate::geometry::sht::{triangle_index, Coefficients};
 use crate::geometry::surface::Surface;
 use crate::geometry::vector::{cross, dot, mat_vec, norm, sub, Vec3};
@@ -42,9 +42,8 @@ pub struct SteadyOptions {
     /// Most Jacobian–vector products per Newton step.
     pub max_products: usize,
     /// Largest accepted |μ| and gauge multiplier: at a discrete steady state they measure the
-    /// discretisation's flux and equivariance errors (the volume multiplier of the neo-Hookean
-    /// sphere at Ω = 0.05 is 2.2e-5 / 2.9e-6 / 4.6e-7 at p = 12 / 16 / 20); a root needing more is
-    /// refused as spurious.
+    /// discretisation's flux and equivariance errors, which shrink spectrally with p
+    /// (docs/defaults.md); a root needing more is refused as spurious.
     pub max_multiplier: f64,
     /// Wall-clock limit and interrupts, checked before every Newton step.
     pub deadline: Deadline,
@@ -147,7 +146,7 @@ struct Gauge {
 }
 
 impl Gauge {
-    fn new(capsule: &Capsule, start: &Surface) -> Self {
+    fn new(capsule: &Problem, start: &Surface) -> Self {
         let transform = capsule.transform();
         let grid = transform.grid();
         let geometry = start.geometry(transform);
@@ -251,7 +250,7 @@ pub enum Control {
 }
 
 /// The half-length ℓ(X) of [`Control::HalfLength`] along the unit vector `axis`.
-pub fn half_length(capsule: &Capsule, surface: &Surface, axis: Vec3) -> f64 {
+pub fn half_length(capsule: &Problem, surface: &Surface, axis: Vec3) -> f64 {
     let transform = capsule.transform();
     let grid = transform.grid();
     let points = transform.synthesise_many(&surface.position);
@@ -271,7 +270,7 @@ pub fn half_length(capsule: &Capsule, surface: &Surface, axis: Vec3) -> f64 {
 /// coefficients, μ, the νₖ and (with a half-length control) Ω; the residual is
 /// `(v + μn + Σ νₖGₖ as coefficients, (V − V₀)/V₀, ⟨X − X₀, Gₖ⟩, ℓ(X) − ℓ₀)`.
 struct System<'a> {
-    capsule: &'a Capsule,
+    capsule: &'a Problem,
     gauge: Gauge,
     volume: f64,
     control: Control,
@@ -408,7 +407,7 @@ fn two_norm(v: &[f64]) -> f64 {
 
 /// The steady shape of `capsule` from `start` (e.g. a transient's shape on its way), with the
 /// reference shape's volume, at the capsule's Ω.
-pub fn steady_state(capsule: &Capsule, start: &Surface, options: &SteadyOptions) -> SteadyResult {
+pub fn steady_state(capsule: &Problem, start: &Surface, options: &SteadyOptions) -> SteadyResult {
     let control = Control::CapillaryNumber(capsule.capillary_number());
     steady_state_controlled(capsule, start, capsule.capillary_number(), control, options)
 }
@@ -416,7 +415,7 @@ pub fn steady_state(capsule: &Capsule, start: &Surface, options: &SteadyOptions)
 /// The steady shape with the point on the branch fixed by `control`, from `start` at
 /// `start_ca` (the first guess of Ω when it is free).
 pub fn steady_state_controlled(
-    capsule: &Capsule,
+    capsule: &Problem,
     start: &Surface,
     start_ca: f64,
     control: Control,

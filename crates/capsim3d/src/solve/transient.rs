@@ -4,7 +4,7 @@
 //! extensional flow, tank-treading in shear: in both the normal velocity vanishes — or to
 //! burst.
 
-use crate::capsule::{Capsule, Velocity};
+use crate::capsule::{Problem, Velocity};
 use crate::geometry::surface::Surface;
 use crate::geometry::vector::{dot, norm, Vec3};
 use crate::observables::EquivalentEllipsoid;
@@ -12,9 +12,9 @@ use capsim_core::budget::Deadline;
 pub use capsim_core::outcome::Status;
 use capsim_core::rkc::{integrate, Evolution, IntegratorOptions, Stop};
 
-/// Options of a 3D run (defaults in [`RunOptions::default`]).
+/// Options of a 3D run (defaults in [`TransientOptions::default`]).
 #[derive(Debug, Clone, Copy)]
-pub struct RunOptions {
+pub struct TransientOptions {
     /// Final time, units 1/G (default 30).
     pub t_max: f64,
     /// Steady when the largest normal speed |v·n| falls below this, units Gd (default 1e-5).
@@ -38,23 +38,23 @@ pub struct RunOptions {
     pub max_steps: usize,
     /// Wall-clock limit and interrupts.
     pub deadline: Deadline,
-    /// Keep the surface every this much time (units 1/G) in [`RunResult::frames`].
+    /// Keep the surface every this much time (units 1/G) in [`TransientResult::frames`].
     pub frame_interval: Option<f64>,
     /// Remove the velocity's discretisation flux from the rate
-    /// ([`Capsule::volume_preserving_rate`], default true): the volume is then conserved to
+    /// ([`Problem::volume_preserving_rate`], default true): the volume is then conserved to
     /// the time integration's accuracy instead of drifting with the truncation of the
     /// velocity to degree p.
     pub volume_correction: bool,
     /// Declare a steady state only after the tracer has made one full turn about the
-    /// vorticity axis (default false), so that [`RunResult::tank_treading_period`] is measured
+    /// vorticity axis (default false), so that [`TransientResult::tank_treading_period`] is measured
     /// for a capsule that settles before one turn. A flow without rotation never turns it:
     /// leave this off there.
     pub full_turn: bool,
 }
 
-impl Default for RunOptions {
+impl Default for TransientOptions {
     fn default() -> Self {
-        RunOptions {
+        TransientOptions {
             t_max: 30.0,
             tol: 1e-5,
             shape_tol: 1e-5,
@@ -96,7 +96,7 @@ pub struct HistoryPoint {
     /// Relative volume change V/V₀ − 1.
     pub volume_drift: f64,
     /// The volume the correction removed so far, relative to V₀ (`∫ c A dt / V₀`, c the
-    /// discretisation's flux per area that [`Capsule::volume_preserving_rate`] takes out):
+    /// discretisation's flux per area that [`Problem::volume_preserving_rate`] takes out):
     /// what the drift would have been without it, the resolution's measure (0 without the
     /// correction). The run fails when it passes `max_volume_drift` as the drift would have.
     pub removed_volume: f64,
@@ -111,7 +111,7 @@ pub struct HistoryPoint {
 
 /// The outcome of a run.
 #[derive(Debug, Clone)]
-pub struct RunResult {
+pub struct TransientResult {
     /// Steady, burst, unfinished (t_max) or failed.
     pub status: Status,
     /// Why it stopped.
@@ -135,7 +135,7 @@ pub struct RunResult {
     pub shape_spread: Option<f64>,
 }
 
-impl RunResult {
+impl TransientResult {
     /// The tank-treading period: the time of the tracer's last full turn, if it made one. The
     /// time at which the tracer's unwrapped angle was one turn short of its last value is the
     /// cubic through the four history points around that crossing, as a function of the
@@ -146,7 +146,7 @@ impl RunResult {
     }
 }
 
-/// [`RunResult::tank_treading_period`] of a history.
+/// [`TransientResult::tank_treading_period`] of a history.
 pub fn last_turn(h: &[HistoryPoint]) -> Option<f64> {
     let last = h.last()?;
     let turned = last.tracer_angle - h[0].tracer_angle;
@@ -192,7 +192,7 @@ fn inverse_cubic(points: &[HistoryPoint], angle: f64) -> Option<f64> {
 
 /// The observables of a surface with its velocity.
 fn observe(
-    capsule: &Capsule,
+    capsule: &Problem,
     surface: &Surface,
     v: &Velocity,
     t: f64,
@@ -242,7 +242,7 @@ fn observe(
 
 /// The observables of `surface` at time `t` (the history's line of a state computed
 /// elsewhere, e.g. by Newton's method); the tracer angle in (−π, π].
-pub fn observe_state(capsule: &Capsule, surface: &Surface, t: f64) -> HistoryPoint {
+pub fn observe_state(capsule: &Problem, surface: &Surface, t: f64) -> HistoryPoint {
     let reference_geometry = capsule.reference().geometry(capsule.transform());
     let reference = (reference_geometry.volume(), reference_geometry.area());
     observe(
@@ -256,11 +256,11 @@ pub fn observe_state(capsule: &Capsule, surface: &Surface, t: f64) -> HistoryPoi
 }
 
 /// Runs the capsule from its reference shape; `progress` sees every accepted step.
-pub fn run(
-    capsule: &Capsule,
-    options: &RunOptions,
+pub fn run_transient(
+    capsule: &Problem,
+    options: &TransientOptions,
     progress: &mut dyn FnMut(&HistoryPoint),
-) -> RunResult {
+) -> TransientResult {
     let reference_geometry = capsule.reference().geometry(capsule.transform());
     let start = capsule.start();
     let y0 = start.to_vector();
@@ -292,7 +292,7 @@ pub fn run(
     }
     let history = evolution.history;
     let shape_spread = shape_spread(&history, spread_window(&history, options).1);
-    RunResult {
+    TransientResult {
         status: end.stop.status,
         reason: end.stop.reason,
         surface,
@@ -308,8 +308,8 @@ pub fn run(
 /// A run as the engine's integrator sees it: the material points' rate (with the volume
 /// correction), the history with the volume the correction removed, the frames.
 struct Run<'a> {
-    capsule: &'a Capsule,
-    options: &'a RunOptions,
+    capsule: &'a Problem,
+    options: &'a TransientOptions,
     /// Volume and area of the reference shape.
     reference: (f64, f64),
     history: Vec<HistoryPoint>,
@@ -415,7 +415,7 @@ pub fn shape_spread(history: &[HistoryPoint], window: f64) -> Option<f64> {
 /// Whether the run may stop as steady, and the window of its shape spread: with `full_turn`,
 /// only once the shape has held still over a whole turn of the tracer (the window stretched to
 /// the last turn), so that the period is the steady one.
-fn spread_window(history: &[HistoryPoint], options: &RunOptions) -> (bool, f64) {
+fn spread_window(history: &[HistoryPoint], options: &TransientOptions) -> (bool, f64) {
     if !options.full_turn {
         return (true, options.window);
     }
@@ -432,7 +432,7 @@ fn spread_window(history: &[HistoryPoint], options: &RunOptions) -> (bool, f64) 
 /// Why the run stops before the next step, if it does: a non-finite shape, the volume drift or
 /// the volume removed, steady, burst or t_max (the integrator adds its budgets: steps, the
 /// deadline, the stiffness).
-fn stopping(history: &[HistoryPoint], options: &RunOptions) -> Option<Stop> {
+fn stopping(history: &[HistoryPoint], options: &TransientOptions) -> Option<Stop> {
     let point = history
         .last()
         .expect("the history starts with the reference state");
