@@ -54,38 +54,7 @@ pub fn fit_modulus_and_parameter(
         Ok(fit_modulus(&curve, data, experiment).map_or(f64::INFINITY, |f| f.chi_square))
     };
     let (lo, hi) = range;
-    let grid: Vec<f64> = (0..SCAN)
-        .map(|k| lo + (hi - lo) * k as f64 / (SCAN - 1) as f64)
-        .collect();
-    let values = grid
-        .iter()
-        .map(|&p| profile(p))
-        .collect::<Result<Vec<_>, _>>()?;
-    let best = (0..SCAN)
-        .min_by(|&i, &j| values[i].total_cmp(&values[j]))
-        .unwrap_or(0);
-    let (mut a, mut b) = (grid[best.saturating_sub(1)], grid[(best + 1).min(SCAN - 1)]);
-    let ratio = (5f64.sqrt() - 1.0) / 2.0;
-    let (mut x1, mut x2) = (b - ratio * (b - a), a + ratio * (b - a));
-    let (mut f1, mut f2) = (profile(x1)?, profile(x2)?);
-    for _ in 0..GOLDEN_STEPS {
-        if f1 < f2 {
-            (b, x2, f2) = (x2, x1, f1);
-            x1 = b - ratio * (b - a);
-            f1 = profile(x1)?;
-        } else {
-            (a, x1, f1) = (x1, x2, f2);
-            x2 = a + ratio * (b - a);
-            f2 = profile(x2)?;
-        }
-    }
-    // The best of the golden bracket and the scan (a minimum on a bound stays there).
-    let mut candidates = vec![(x1, f1), (x2, f2)];
-    candidates.extend(grid.iter().copied().zip(values.iter().copied()));
-    let (p, _) = candidates
-        .into_iter()
-        .min_by(|u, v| u.1.total_cmp(&v.1))
-        .unwrap_or((lo, f64::INFINITY));
+    let p = profile_minimum(&profile, range)?;
     let curve = curve_at(p)?;
     let mut fit = fit_modulus(&curve, data, experiment)?;
     // The p-column of the Jacobian: D at each point's Ω (fixed E_s) on two nearby curves.
@@ -131,6 +100,47 @@ pub fn fit_modulus_and_parameter(
         at_bound: p <= lo || p >= hi,
     };
     Ok((fit, parameter))
+}
+
+/// The parameter minimising the profile χ²(p) over `range`: a scan of [`SCAN`] points, then
+/// [`GOLDEN_STEPS`] golden-section steps in the scan's best bracket; the best of the bracket
+/// and the scan (a minimum on a bound stays there).
+fn profile_minimum(
+    profile: &dyn Fn(f64) -> Result<f64, CapsimError>,
+    (lo, hi): (f64, f64),
+) -> Result<f64, CapsimError> {
+    let grid: Vec<f64> = (0..SCAN)
+        .map(|k| lo + (hi - lo) * k as f64 / (SCAN - 1) as f64)
+        .collect();
+    let values = grid
+        .iter()
+        .map(|&p| profile(p))
+        .collect::<Result<Vec<_>, _>>()?;
+    let best = (0..SCAN)
+        .min_by(|&i, &j| values[i].total_cmp(&values[j]))
+        .unwrap_or(0);
+    let (mut a, mut b) = (grid[best.saturating_sub(1)], grid[(best + 1).min(SCAN - 1)]);
+    let ratio = (5f64.sqrt() - 1.0) / 2.0;
+    let (mut x1, mut x2) = (b - ratio * (b - a), a + ratio * (b - a));
+    let (mut f1, mut f2) = (profile(x1)?, profile(x2)?);
+    for _ in 0..GOLDEN_STEPS {
+        if f1 < f2 {
+            (b, x2, f2) = (x2, x1, f1);
+            x1 = b - ratio * (b - a);
+            f1 = profile(x1)?;
+        } else {
+            (a, x1, f1) = (x1, x2, f2);
+            x2 = a + ratio * (b - a);
+            f2 = profile(x2)?;
+        }
+    }
+    let mut candidates = vec![(x1, f1), (x2, f2)];
+    candidates.extend(grid.iter().copied().zip(values.iter().copied()));
+    let (p, _) = candidates
+        .into_iter()
+        .min_by(|u, v| u.1.total_cmp(&v.1))
+        .unwrap_or((lo, f64::INFINITY));
+    Ok(p)
 }
 
 /// A law parameter fitted with the modulus.

@@ -16,6 +16,7 @@ use crate::solve::newton::NewtonOptions;
 use crate::solve::stability::unstable_modes;
 use crate::solve::steady::{newton_near, FinalJacobian, SteadyState, SteadyUnknowns};
 use crate::solve::workflow::solve_steady;
+use faer::Mat;
 
 /// Settings of the continuation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -104,23 +105,20 @@ fn point_from(problem: &Problem, state: &SteadyState, slope: f64, stability: boo
     }
 }
 
-/// Traces the steady branch from Ω = `ca_start` through the fold. `observe` sees every point.
-pub fn trace_branch(
+/// The first two points of the branch, at Ω = `ca_start` and twice that: the first by the
+/// robust steady solver (it falls back on natural continuation when Newton from the reference
+/// shape fails, e.g. for disks), the second from the first, with its Jacobian as the Broyden
+/// seed (the robust solver if that fails).
+fn first_two(
     problem: &Problem,
     opts: &ContinuationOptions,
-    observe: &mut dyn FnMut(&BranchPoint),
-) -> Result<Branch, CapsimError> {
-    let m = problem.nodes();
-    // The first two points by the robust steady solver (it falls back on natural continuation
-    // when Newton from the reference shape fails, e.g. for disks).
+) -> Result<(SteadyState, SteadyState), CapsimError> {
     let reference = problem.reference_meridian();
     let first = solve_steady(
         &problem.with_capillary_number(opts.ca_start),
         reference,
         &opts.newton,
     )?;
-    // The second from the first, with its Jacobian as the Broyden seed (the robust solver if
-    // that fails).
     let second_problem = problem.with_capillary_number(2.0 * opts.ca_start);
     let from_first = SteadyUnknowns {
         capillary_number: 2.0 * opts.ca_start,
@@ -138,6 +136,86 @@ pub fn trace_branch(
         Err(e) if e.is_budget() => return Err(e),
         Err(_) => solve_steady(&second_problem, first.meridian(), &opts.newton)?,
     };
+    Ok((first, second))
+}
+
+/// The pseudo-arclength step `step` along `tangent` from `current`, corrected by Newton with
+/// the arclength condition from the Jacobian `near`; `Ok(None)` when the corrector fails (the
+/// step is then halved).
+fn corrected(
+    problem: &Problem,
+    (current, tangent): (&[f64], &[f64]),
+    step: f64,
+    near: &Mat<f64>,
+    opts: &ContinuationOptions,
+) -> Result<Option<SteadyState>, CapsimError> {
+    let m = problem.nodes();
+    let predicted: Vec<f64> = current
+        .iter()
+        .zip(tangent)
+        .map(|(c, t)| c + step * t)
+        .collect();
+    let t_fixed = tangent.to_vec();
+    let p_fixed = predicted.clone();
+    let arclength = move |w: &[f64]| {
+        let d: Vec<f64> = w.iter().zip(&p_fixed).map(|(a, b)| a - b).collect();
+        metric_dot(&d, &t_fixed, w.len() / 2 - 1)
+    };
+    let start = SteadyUnknowns::from_vector(&predicted, m);
+    let last = if opts.stability {
+        FinalJacobian::Exact
+    } else {
+        FinalJacobian::Updated
+    };
+    match newton_near(
+        problem,
+        &start,
+        Some(&arclength),
+        Some(near),
+        last,
+        &opts.newton,
+    ) {
+        Ok(state) => Ok(Some(state)),
+        Err(e) if e.is_budget() => Err(e),
+        Err(_) => Ok(None),
+    }
+}
+
+/// The stopping rule of the continuation after each new point, if one applies.
+fn stop(
+    points: &[BranchPoint],
+    fold_index: Option<usize>,
+    opts: &ContinuationOptions,
+) -> Option<BranchEnd> {
+    let last = points.last().expect("non-empty");
+    if let Some(f) = fold_index {
+        if points.len() - f >= opts.points_after_fold {
+            return Some(BranchEnd::PastFold(opts.points_after_fold));
+        }
+    }
+    if last.max_stretch > opts.stretch_limit {
+        return Some(BranchEnd::StretchLimit {
+            stretch: last.max_stretch,
+            limit: opts.stretch_limit,
+        });
+    }
+    if last.ca > opts.ca_max {
+        return Some(BranchEnd::CaMax(opts.ca_max));
+    }
+    if points.len() > opts.max_points {
+        return Some(BranchEnd::TooManyPoints(opts.max_points));
+    }
+    None
+}
+
+/// Traces the steady branch from Ω = `ca_start` through the fold. `observe` sees every point.
+pub fn trace_branch(
+    problem: &Problem,
+    opts: &ContinuationOptions,
+    observe: &mut dyn FnMut(&BranchPoint),
+) -> Result<Branch, CapsimError> {
+    let m = problem.nodes();
+    let (first, second) = first_two(problem, opts)?;
     let wa = first.unknowns.to_vector();
     let wb = second.unknowns.to_vector();
     let (mut tangent, mut step) = secant(&wb, &wa, m);
@@ -153,40 +231,12 @@ pub fn trace_branch(
     let mut near = second.jacobian.clone();
     let mut fold_index: Option<usize> = None;
     let end = loop {
-        let predicted: Vec<f64> = current
-            .iter()
-            .zip(&tangent)
-            .map(|(c, t)| c + step * t)
-            .collect();
-        let t_fixed = tangent.clone();
-        let p_fixed = predicted.clone();
-        let arclength = move |w: &[f64]| {
-            let d: Vec<f64> = w.iter().zip(&p_fixed).map(|(a, b)| a - b).collect();
-            metric_dot(&d, &t_fixed, w.len() / 2 - 1)
-        };
-        let start = SteadyUnknowns::from_vector(&predicted, m);
-        let last = if opts.stability {
-            FinalJacobian::Exact
-        } else {
-            FinalJacobian::Updated
-        };
-        let state = match newton_near(
-            problem,
-            &start,
-            Some(&arclength),
-            Some(&near),
-            last,
-            &opts.newton,
-        ) {
-            Ok(state) => state,
-            Err(e) if e.is_budget() => return Err(e),
-            Err(_) => {
-                step *= 0.5;
-                if step < 1e-6 {
-                    break BranchEnd::StepCollapsed;
-                }
-                continue;
+        let Some(state) = corrected(problem, (&current, &tangent), step, &near, opts)? else {
+            step *= 0.5;
+            if step < 1e-6 {
+                break BranchEnd::StepCollapsed;
             }
+            continue;
         };
         let w = state.unknowns.to_vector();
         let (new_tangent, _) = secant(&w, &current, m);
@@ -204,23 +254,8 @@ pub fn trace_branch(
         if state.residuals.len() <= 4 {
             step = (step * 1.5).min(opts.max_step);
         }
-        let last = points.last().expect("non-empty");
-        if let Some(f) = fold_index {
-            if points.len() - f >= opts.points_after_fold {
-                break BranchEnd::PastFold(opts.points_after_fold);
-            }
-        }
-        if last.max_stretch > opts.stretch_limit {
-            break BranchEnd::StretchLimit {
-                stretch: last.max_stretch,
-                limit: opts.stretch_limit,
-            };
-        }
-        if last.ca > opts.ca_max {
-            break BranchEnd::CaMax(opts.ca_max);
-        }
-        if points.len() > opts.max_points {
-            break BranchEnd::TooManyPoints(opts.max_points);
+        if let Some(end) = stop(&points, fold_index, opts) {
+            break end;
         }
     };
     let fold = match fold_index {

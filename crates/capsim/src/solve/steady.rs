@@ -78,51 +78,14 @@ pub fn newton_near(
         }
         w
     };
-    // The residual with its Ω-derivative, cached for the Jacobian of the same iterate.
-    let cache: std::sync::Mutex<Option<(Vec<f64>, Vec<f64>)>> = std::sync::Mutex::new(None);
-    let full = |w: &[f64]| -> Vec<f64> {
-        if let Ok(guard) = cache.lock() {
-            if let Some((cw, cr)) = guard.as_ref() {
-                if cw.as_slice() == w {
-                    return cr.clone();
-                }
-            }
-        }
-        let (mut res, dca) = residual(problem, w);
-        if let Some(e) = extra {
-            res.push(e(w));
-        }
-        res.extend(dca);
-        if let Ok(mut guard) = cache.lock() {
-            *guard = Some((w.to_vec(), res.clone()));
-        }
-        res
-    };
+    let cache = Cached::default();
+    let full = |w: &[f64]| cache.full(problem, extra, w);
     let value = |v: &[f64]| -> Vec<f64> {
         let mut r = full(&expand(v));
         r.truncate(size);
         r
     };
-    // The square Jacobian of Newton's variables from a (2M+1)×(2M+2) one of the steady
-    // equations, with the extra equation's row by differences (it is cheap).
-    let square = |w: &[f64], r: &[f64], jw: &Mat<f64>| -> Mat<f64> {
-        let mut a = Mat::<f64>::zeros(size, size);
-        for i in 0..n {
-            for k in 0..size {
-                a[(i, k)] = jw[(i, k)];
-            }
-        }
-        if let Some(e) = extra {
-            let e0 = r[n];
-            for k in 0..size {
-                let h = 1e-7 * w[k].abs().max(1e-3);
-                let mut wp = w.to_vec();
-                wp[k] += h;
-                a[(n, k)] = (e(&wp) - e0) / h;
-            }
-        }
-        a
-    };
+    let square = |w: &[f64], r: &[f64], jw: &Mat<f64>| square(jw, w, r, extra, (n, size));
     let square_jacobian = |v: &[f64], _res: &[f64]| -> Mat<f64> {
         let w = expand(v);
         let r = full(&w);
@@ -151,8 +114,85 @@ pub fn newton_near(
     };
     let w = expand(&report.solution);
     let r = full(&w);
-    let jw = match (last, report.updated_jacobian) {
-        // At fixed Ω the Ω column is the residual's exact Ω-derivative.
+    let jw = state_jacobian(problem, (last, report.updated_jacobian), &w, &r, (n, size));
+    if w[2 * m].abs() > MAX_MULTIPLIER {
+        return Err(CapsimError::SpuriousRoot {
+            multiplier: w[2 * m],
+        });
+    }
+    Ok(SteadyState {
+        unknowns: SteadyUnknowns::from_vector(&w, m),
+        residuals: report.residuals,
+        jacobian: jw,
+    })
+}
+
+/// The residual with its Ω-derivative, cached for the Jacobian of the same iterate.
+#[derive(Default)]
+struct Cached(std::sync::Mutex<Option<(Vec<f64>, Vec<f64>)>>);
+
+impl Cached {
+    /// The steady residual at `w`, the extra equation's value, then the residual's
+    /// Ω-derivative.
+    fn full(&self, problem: &Problem, extra: Option<Extra>, w: &[f64]) -> Vec<f64> {
+        if let Ok(guard) = self.0.lock() {
+            if let Some((cw, cr)) = guard.as_ref() {
+                if cw.as_slice() == w {
+                    return cr.clone();
+                }
+            }
+        }
+        let (mut res, dca) = residual(problem, w);
+        if let Some(e) = extra {
+            res.push(e(w));
+        }
+        res.extend(dca);
+        if let Ok(mut guard) = self.0.lock() {
+            *guard = Some((w.to_vec(), res.clone()));
+        }
+        res
+    }
+}
+
+/// The square Jacobian of Newton's `size` variables from the (2M+1)×(2M+2) Jacobian `jw` of
+/// the steady equations (n = 2M + 1 rows) at `w` with residual `r`, with the extra equation's
+/// row by differences (it is cheap).
+fn square(
+    jw: &Mat<f64>,
+    w: &[f64],
+    r: &[f64],
+    extra: Option<Extra>,
+    (n, size): (usize, usize),
+) -> Mat<f64> {
+    let mut a = Mat::<f64>::zeros(size, size);
+    for i in 0..n {
+        for k in 0..size {
+            a[(i, k)] = jw[(i, k)];
+        }
+    }
+    if let Some(e) = extra {
+        let e0 = r[n];
+        for k in 0..size {
+            let h = 1e-7 * w[k].abs().max(1e-3);
+            let mut wp = w.to_vec();
+            wp[k] += h;
+            a[(n, k)] = (e(&wp) - e0) / h;
+        }
+    }
+    a
+}
+
+/// The converged state's (2M+1)×(2M+2) Jacobian: Broyden's updated one when `last` asks for it
+/// (at fixed Ω the Ω column is the residual's exact Ω-derivative, the tail of `r`), else
+/// computed afresh (for the state's stability: completed whatever the deadline).
+fn state_jacobian(
+    problem: &Problem,
+    (last, updated): (FinalJacobian, Option<Mat<f64>>),
+    w: &[f64],
+    r: &[f64],
+    (n, size): (usize, usize),
+) -> Mat<f64> {
+    match (last, updated) {
         (FinalJacobian::Updated, Some(a)) => {
             Mat::<f64>::from_fn(
                 n,
@@ -166,20 +206,8 @@ pub fn newton_near(
                 },
             )
         }
-        // The converged state's Jacobian (for its stability) is completed whatever the
-        // deadline.
-        _ => jacobian(problem, &w, &r[..n], &r[size..], &Deadline::none()),
-    };
-    if w[2 * m].abs() > MAX_MULTIPLIER {
-        return Err(CapsimError::SpuriousRoot {
-            multiplier: w[2 * m],
-        });
+        _ => jacobian(problem, w, &r[..n], &r[size..], &Deadline::none()),
     }
-    Ok(SteadyState {
-        unknowns: SteadyUnknowns::from_vector(&w, m),
-        residuals: report.residuals,
-        jacobian: jw,
-    })
 }
 
 /// The unknowns at rest: positions `start`, μ = 0, Ω = `ca`.

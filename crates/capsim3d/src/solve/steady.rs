@@ -16,7 +16,9 @@ use crate::geometry::surface::Surface;
 use crate::geometry::vector::{cross, dot, mat_vec, norm, sub, Vec3};
 use capsim_core::budget::Deadline;
 use capsim_core::error::CapsimError;
-use capsim_core::newton::{self, Gmres, LinearSolve, NewtonOptions, NewtonSystem, Residual};
+use capsim_core::newton::{
+    self, Gmres, LinearSolve, NewtonOptions, NewtonReport, NewtonSystem, Residual,
+};
 use capsim_core::outcome::Status;
 
 /// The largest normal speed |v·n| (units Gd) at which a transient from rest hands its shape
@@ -412,6 +414,38 @@ pub fn steady_state(capsule: &Problem, start: &Surface, options: &SteadyOptions)
     steady_state_controlled(capsule, start, capsule.capillary_number(), control, options)
 }
 
+/// Why Newton ended, in words: converged (the max speed and the constraints' residual
+/// `constraints` below tol), out of steps, stagnated, or another `failure`.
+fn newton_reason(
+    report: &NewtonReport,
+    failure: Option<CapsimError>,
+    constraints: f64,
+    options: &SteadyOptions,
+) -> String {
+    let speed = *report.residuals.last().expect("the start's residual");
+    match failure {
+        None => format!(
+            "max speed {speed:.2e} and the constraints' residual {:.1e} below tol {:.1e}",
+            constraints, options.tol
+        ),
+        Some(CapsimError::NewtonNotConverged { .. }) => format!(
+            "{} Newton steps without convergence (max speed {speed:.2e})",
+            options.max_newton
+        ),
+        Some(CapsimError::LineSearchFailed { .. }) => format!(
+            "Newton stagnated at the max speed {speed:.2e} (tol {:.1e}) after {} steps: \
+             the step does not reduce the residual (GMRES reached {:.1e})",
+            options.tol,
+            report.iterations(),
+            report.linear_residual
+        ),
+        Some(e) => format!(
+            "{e} after {} Newton steps (max speed {speed:.2e})",
+            report.iterations()
+        ),
+    }
+}
+
 /// The steady shape with the point on the branch fixed by `control`, from `start` at
 /// `start_ca` (the first guess of Ω when it is free).
 pub fn steady_state_controlled(
@@ -446,28 +480,7 @@ pub fn steady_state_controlled(
         };
     let (y, r) = (&report.solution, &report.residual);
     let speed = *report.residuals.last().expect("the start's residual");
-    let reason = match failure {
-        None => format!(
-            "max speed {speed:.2e} and the constraints' residual {:.1e} below tol {:.1e}",
-            constraints_of(r, extra),
-            options.tol
-        ),
-        Some(CapsimError::NewtonNotConverged { .. }) => format!(
-            "{} Newton steps without convergence (max speed {speed:.2e})",
-            options.max_newton
-        ),
-        Some(CapsimError::LineSearchFailed { .. }) => format!(
-            "Newton stagnated at the max speed {speed:.2e} (tol {:.1e}) after {} steps: \
-             the step does not reduce the residual (GMRES reached {:.1e})",
-            options.tol,
-            report.iterations(),
-            report.linear_residual
-        ),
-        Some(e) => format!(
-            "{e} after {} Newton steps (max speed {speed:.2e})",
-            report.iterations()
-        ),
-    };
+    let reason = newton_reason(&report, failure, constraints_of(r, extra), options);
     let evaluations = report.statistics.residual_evaluations + report.statistics.linear_products;
     let ca = system.ca(y);
     let multipliers = y[y.len() - extra..y.len() - usize::from(system.free())].to_vec();
