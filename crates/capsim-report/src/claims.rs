@@ -144,6 +144,14 @@ fn section4(study: &Study, out: &mut Vec<Claim>) {
 }
 
 fn section5_burst(study: &Study, out: &mut Vec<Claim>) {
+    burst_figure3(study, out);
+    let stretches = burst_table2(study, out);
+    burst_shapes(study, out);
+    burst_tensions(study, &stretches, out);
+}
+
+/// §5.3, Figure 3: σ_ss below and above Ω_c.
+fn burst_figure3(study: &Study, out: &mut Vec<Claim>) {
     let below = &study.fig3[0];
     let above = &study.fig3[1];
     let last = |j: &crate::compute::Judged| {
@@ -167,6 +175,11 @@ fn section5_burst(study: &Study, out: &mut Vec<Claim>) {
         agrees(below.strict_steady && above.status == capsim::solve::transient::Status::Burst),
         "",
     ));
+}
+
+/// §5.3, Table 2: the bounds of Ω_c and the stretch near burst; returns the max λ_s at each
+/// fold.
+fn burst_table2(study: &Study, out: &mut Vec<Claim>) -> Vec<f64> {
     let rows = table2(&study.table2_traced(), &study.bounds);
     let inside = rows.iter().filter(|r| r.critical_in_paper_bounds).count();
     let excess = range(
@@ -223,6 +236,11 @@ fn section5_burst(study: &Study, out: &mut Vec<Claim>) {
         "differs",
         "the printed λ_c is the stretch of a shape accepted by the 2.5 % test, not of the fold; the fold itself is reached at λ_s 3.1–3.7, still below 4, so the conclusion (burst by loss of equilibrium before material failure) stands",
     ));
+    ls
+}
+
+/// §5.4, Figures 4 and 5: the shapes just before burst.
+fn burst_shapes(study: &Study, out: &mut Vec<Claim>) {
     let oblate = study.traced("spheroid_0.75");
     let dc = fold_value(oblate, |f| f.deformation);
     out.push(claim(
@@ -254,13 +272,19 @@ fn section5_burst(study: &Study, out: &mut Vec<Claim>) {
         agrees(ad > bd && (ad - ap).abs() < 0.15 * ap && (bd - bp).abs() < 0.15 * bp),
         "",
     ));
+}
+
+/// §5.3, Figures 6 and 7: the tensions at the fold and along the oblate spheroid; `ls` the
+/// max λ_s at each fold.
+fn burst_tensions(study: &Study, ls: &[f64], out: &mut Vec<Claim>) {
+    let oblate = study.traced("spheroid_0.75");
     let fold_s: Vec<f64> = study
         .table2_traced()
         .iter()
         .map(|t| fold_value(t, |f| f.equator_tension))
         .collect();
     let (smin, smax) = range(&fold_s);
-    let (lmin, _) = range(&ls);
+    let (lmin, _) = range(ls);
     out.push(claim(
         "§5.3, Figure 7",
         "burst occurs when the slope of σ_ss(Ω) increases sharply, for σ_ss > 1.5 and λ_s > 2.5",
@@ -295,12 +319,23 @@ fn section5_burst(study: &Study, out: &mut Vec<Claim>) {
 }
 
 fn section5_shapes(study: &Study, out: &mut Vec<Claim>) {
-    let d = |key: &str, ca: f64| {
-        study
-            .traced(key)
-            .at_ca(ca, |p| p.deformation)
-            .unwrap_or(f64::NAN)
-    };
+    let ca = 0.03;
+    shapes_sphericity(study, ca, out);
+    shapes_superimposed(study, out);
+    shapes_sensitivity(study, out);
+    shapes_mooney(study, ca, out);
+}
+
+/// D of the traced branch `key` at Ω = `ca` (interpolated).
+fn deformation_at(study: &Study, key: &str, ca: f64) -> f64 {
+    study
+        .traced(key)
+        .at_ca(ca, |p| p.deformation)
+        .unwrap_or(f64::NAN)
+}
+
+/// §5.4, Figures 8 and 10: D against K_s at Ω = `ca`, at equal A/B and across the capsules.
+fn shapes_sphericity(study: &Study, ca: f64, out: &mut Vec<Claim>) {
     let exact = |key: &str, ca: f64| {
         study
             .traced(key)
@@ -308,7 +343,6 @@ fn section5_shapes(study: &Study, out: &mut Vec<Claim>) {
             .map(|s| s.deformation)
             .unwrap_or(f64::NAN)
     };
-    let ca = 0.03;
     let (sp, sl, ob, di) = (
         exact("spheroid_1.33", ca),
         exact("slug_1.33", ca),
@@ -341,6 +375,11 @@ fn section5_shapes(study: &Study, out: &mut Vec<Claim>) {
         agrees(monotone(&pro, true) && monotone(&obl, false)),
         "not monotone where two capsules of different shape have nearly equal K_s: K_s alone does not order D (see the row above)",
     ));
+}
+
+/// §5.4, Figure 9: capsules of the same K_s.
+fn shapes_superimposed(study: &Study, out: &mut Vec<Claim>) {
+    let d = |key: &str, ca: f64| deformation_at(study, key, ca);
     for (a, b, why) in [
         ("spheroid_1.33", "slug_1.29", "the prolate pair differs by a few per cent: close to superimposed"),
         ("spheroid_0.75", "disk_0.71", "the oblate pair is not superimposed: the disk deforms markedly more than the spheroid of equal K_s at moderate Ω, while their Ω_c nearly coincide — the reverse of the paper's picture"),
@@ -364,6 +403,10 @@ fn section5_shapes(study: &Study, out: &mut Vec<Claim>) {
             why,
         ));
     }
+}
+
+/// §5.4, Figure 10: the sensitivity of D to K_s.
+fn shapes_sensitivity(study: &Study, out: &mut Vec<Claim>) {
     let spread = |pts: &[(f64, f64)]| {
         let (k0, k1) = range(&pts.iter().map(|p| p.0).collect::<Vec<_>>());
         let (d0, d1) = range(&pts.iter().map(|p| p.1).collect::<Vec<_>>());
@@ -396,6 +439,11 @@ fn section5_shapes(study: &Study, out: &mut Vec<Claim>) {
         if strong { "agrees" } else if near { "agrees in order of magnitude" } else { "differs" },
         "the spread of D among the oblate capsules exceeds 30 % at small Ω and falls below it as Ω grows; D is not a function of K_s alone (rows above)",
     ));
+}
+
+/// §5.5, Figure 11: the Mooney parameter ψ'.
+fn shapes_mooney(study: &Study, ca: f64, out: &mut Vec<Claim>) {
+    let d = |key: &str, ca: f64| deformation_at(study, key, ca);
     let keys = [
         "spheroid_1.33",
         "spheroid_1.33_psi0.5",
@@ -419,6 +467,14 @@ fn section5_shapes(study: &Study, out: &mut Vec<Claim>) {
 }
 
 fn section5_area(study: &Study, out: &mut Vec<Claim>) {
+    let ob = area_dilatation(study, out);
+    area_tension_and_mooney(study, ob, out);
+    area_table3_and_burst(study, out);
+}
+
+/// §5.6, Figure 12: the area dilatation λ_sλ_φ; returns max(λ_sλ_φ − 1) of the oblate
+/// spheroid 0.75 at D = 0.6.
+fn area_dilatation(study: &Study, out: &mut Vec<Claim>) -> f64 {
     let states = [
         ("sphere_1.00", "sphere_d0.6"),
         ("spheroid_1.33", "spheroid_1.33_d0.6"),
@@ -468,6 +524,12 @@ fn section5_area(study: &Study, out: &mut Vec<Claim>) {
         },
         "the oblate capsule dilates less than the sphere everywhere, as the paper says; the ratio depends on where it is read: near one half at x = 0, much closer to one for the maxima along the meridian. The paper does not say which it used",
     ));
+    ob
+}
+
+/// §5.6, Figures 7, 8 and 13: the oblate spheroid's tension and D against the sphere's, and
+/// ψ' = 1 against `ob`, the oblate spheroid's max(λ_sλ_φ − 1) at ψ' = 0.
+fn area_tension_and_mooney(study: &Study, ob: f64, out: &mut Vec<Claim>) {
     let ca = 0.05;
     let (t_ob, t_sp) = (study.traced("spheroid_0.75"), study.traced("sphere_1.00"));
     let sig = |t: &Traced| t.at_ca(ca, |p| p.equator_tension).unwrap_or(f64::NAN);
@@ -493,6 +555,10 @@ fn section5_area(study: &Study, out: &mut Vec<Claim>) {
         agrees(p1 < ob),
         "",
     ));
+}
+
+/// §5.4, Table 3 and §6: the sphericity indices and the cause of burst.
+fn area_table3_and_burst(study: &Study, out: &mut Vec<Claim>) {
     let t3 = table3().unwrap_or_default();
     let bad: Vec<String> = t3
         .iter()

@@ -83,39 +83,7 @@ impl Study {
     /// progress on `pb`.
     pub fn compute(res: Resolution, lambda: f64, pb: &dyn Progress) -> Result<Self> {
         let mut timings: Vec<(String, f64)> = vec![];
-        let wanted = vec![
-            ("oblate_d0.4", "spheroid_0.75", 0.4),
-            ("oblate_d0.8", "spheroid_0.75", 0.8),
-            ("oblate_d0.6", "spheroid_0.75", 0.6),
-            ("sphere_d0.6", "sphere_1.00", 0.6),
-            ("sphere_d0.4", "sphere_1.00", 0.4),
-            ("spheroid_1.33_d0.6", "spheroid_1.33", 0.6),
-            ("slug_1.33_d0.6", "slug_1.33", 0.6),
-            ("disk_0.75_d0.6", "disk_0.75", 0.6),
-            ("oblate_psi1_d0.6", "spheroid_0.75_psi1", 0.6),
-        ];
-        let table2_cases: Vec<Case> = tables::TABLE2_PRINTED
-            .iter()
-            .map(|&(kind, aspect, ..)| {
-                Case::capsule(kind, aspect, 0.0).map(|c| c.with_viscosity_ratio(lambda))
-            })
-            .collect::<Result<_>>()?;
-        let mut jobs: Vec<(Case, bool)> = table2_cases.iter().map(|c| (c.clone(), true)).collect();
-        jobs.push((Case::drop().with_viscosity_ratio(lambda), false));
-        for (kind, aspect, psi) in [
-            (ShapeKind::Spheroid, 0.78, 0.0),
-            (ShapeKind::Spheroid, 4.0, 0.0),
-            (ShapeKind::Slug, 1.92, 0.0),
-            (ShapeKind::Spheroid, 1.33, figures::PSI_VALUES[1]),
-            (ShapeKind::Spheroid, 1.33, figures::PSI_VALUES[2]),
-            (ShapeKind::Spheroid, 0.75, 1.0),
-        ] {
-            jobs.push((
-                Case::capsule(kind, aspect, psi)?.with_viscosity_ratio(lambda),
-                false,
-            ));
-        }
-        jobs.push((table2_cases[1].clone().with_paper_qs_factor(), false));
+        let (table2_cases, jobs) = branch_jobs(lambda)?;
         // Items: Table 1, the branches, the transient bounds, 2 transients, the steady shapes,
         // the λ study.
         let (drop_lambdas, capsule_lambdas) = (
@@ -126,7 +94,7 @@ impl Study {
             (1 + jobs.len()
                 + table2_cases.len()
                 + 2
-                + wanted.len()
+                + STEADY_SHAPES.len()
                 + drop_lambdas.len()
                 + capsule_lambdas.len()) as u64,
         );
@@ -163,6 +131,21 @@ impl Study {
             capsules: vec![],
             timings: vec![],
         };
+        study.transients_and_shapes(&table2_cases, pb, &mut timings)?;
+        study.lambda_study((&drop_lambdas, &capsule_lambdas), pb, &mut timings)?;
+        study.timings = timings;
+        Ok(study)
+    }
+
+    /// The paper's transient bounds of Table 2, the transients of Figure 3 and the steady
+    /// shapes at given D ([`STEADY_SHAPES`]).
+    fn transients_and_shapes(
+        &mut self,
+        table2_cases: &[Case],
+        pb: &dyn Progress,
+        timings: &mut Vec<(String, f64)>,
+    ) -> Result<()> {
+        let res = self.res;
         let bound_jobs = table2_cases
             .iter()
             .zip(&tables::TABLE2_PRINTED)
@@ -170,53 +153,106 @@ impl Study {
                 let label = format!("transient bounds: {}", c.label);
                 (
                     label,
-                    (c.clone(), lo, hi - lo, study.traced(&c.key).critical()),
+                    (c.clone(), lo, hi - lo, self.traced(&c.key).critical()),
                 )
             })
             .collect();
-        study.bounds = timed(pb, &mut timings, bound_jobs, |(case, lo, step, guess)| {
+        self.bounds = timed(pb, timings, bound_jobs, |(case, lo, step, guess)| {
             guess
                 .ok_or_else(|| anyhow!("{}: no fold found", case.label))
                 .and_then(|g| transient_bounds(&case, lo, step, g, &res))
         })?;
-        let sphere = study.traced("sphere_1.00").case.clone();
+        let sphere = self.traced("sphere_1.00").case.clone();
         let runs = [0.075, 0.085]
             .map(|ca| (format!("Figure 3: transient of the sphere at Ω = {ca}"), ca))
             .to_vec();
-        study.fig3 = timed(pb, &mut timings, runs, |ca| {
-            judged_transient(&sphere, ca, &res)
-        })?;
-        let state_jobs = wanted
+        self.fig3 = timed(pb, timings, runs, |ca| judged_transient(&sphere, ca, &res))?;
+        let state_jobs = STEADY_SHAPES
             .iter()
             .map(|&(_, case, d)| (format!("steady shape at D = {d}: {case}"), (case, d)))
             .collect();
-        let states = timed(pb, &mut timings, state_jobs, |(case, d)| {
-            study.traced(case).state_at_deformation(d)
+        let states = timed(pb, timings, state_jobs, |(case, d)| {
+            self.traced(case).state_at_deformation(d)
         })?;
-        for ((key, ..), s) in wanted.into_iter().zip(states) {
-            study.states.insert(key.into(), s);
+        for ((key, ..), s) in STEADY_SHAPES.into_iter().zip(states) {
+            self.states.insert(key.into(), s);
         }
+        Ok(())
+    }
+
+    /// The viscosity-ratio study: the drop's fold and the capsule's transient at each λ.
+    fn lambda_study(
+        &mut self,
+        (drop_lambdas, capsule_lambdas): (&[f64], &[f64]),
+        pb: &dyn Progress,
+        timings: &mut Vec<(String, f64)>,
+    ) -> Result<()> {
+        let res = self.res;
         let lambda_jobs = |what: &str, lambdas: &[f64]| -> Vec<(String, f64)> {
             lambdas
                 .iter()
                 .map(|&l| (format!("{what} at λ = {l}"), l))
                 .collect()
         };
-        study.drops = timed(
+        self.drops = timed(
             pb,
-            &mut timings,
-            lambda_jobs("drop fold (mesh study)", &drop_lambdas),
+            timings,
+            lambda_jobs("drop fold (mesh study)", drop_lambdas),
             |l| viscosity::drop_row(l, &res),
         )?;
-        study.capsules = timed(
+        self.capsules = timed(
             pb,
-            &mut timings,
-            lambda_jobs("capsule transient and stability", &capsule_lambdas),
+            timings,
+            lambda_jobs("capsule transient and stability", capsule_lambdas),
             |l| viscosity::capsule_row(l, &res),
         )?;
-        study.timings = timings;
-        Ok(study)
+        Ok(())
     }
+}
+
+/// The steady shapes at given D: (key, traced case, D).
+const STEADY_SHAPES: [(&str, &str, f64); 9] = [
+    ("oblate_d0.4", "spheroid_0.75", 0.4),
+    ("oblate_d0.8", "spheroid_0.75", 0.8),
+    ("oblate_d0.6", "spheroid_0.75", 0.6),
+    ("sphere_d0.6", "sphere_1.00", 0.6),
+    ("sphere_d0.4", "sphere_1.00", 0.4),
+    ("spheroid_1.33_d0.6", "spheroid_1.33", 0.6),
+    ("slug_1.33_d0.6", "slug_1.33", 0.6),
+    ("disk_0.75_d0.6", "disk_0.75", 0.6),
+    ("oblate_psi1_d0.6", "spheroid_0.75_psi1", 0.6),
+];
+
+/// A branch to trace, and whether its fold gets an error bar (a mesh study).
+type BranchJob = (Case, bool);
+
+/// The cases of Table 2 at the viscosity ratio `lambda`, and every branch to trace (with
+/// whether its fold gets an error bar): Table 2's, the drop, the other shapes and laws of the
+/// figures, the paper's q_s factor.
+fn branch_jobs(lambda: f64) -> Result<(Vec<Case>, Vec<BranchJob>)> {
+    let table2_cases: Vec<Case> = tables::TABLE2_PRINTED
+        .iter()
+        .map(|&(kind, aspect, ..)| {
+            Case::capsule(kind, aspect, 0.0).map(|c| c.with_viscosity_ratio(lambda))
+        })
+        .collect::<Result<_>>()?;
+    let mut jobs: Vec<BranchJob> = table2_cases.iter().map(|c| (c.clone(), true)).collect();
+    jobs.push((Case::drop().with_viscosity_ratio(lambda), false));
+    for (kind, aspect, psi) in [
+        (ShapeKind::Spheroid, 0.78, 0.0),
+        (ShapeKind::Spheroid, 4.0, 0.0),
+        (ShapeKind::Slug, 1.92, 0.0),
+        (ShapeKind::Spheroid, 1.33, figures::PSI_VALUES[1]),
+        (ShapeKind::Spheroid, 1.33, figures::PSI_VALUES[2]),
+        (ShapeKind::Spheroid, 0.75, 1.0),
+    ] {
+        jobs.push((
+            Case::capsule(kind, aspect, psi)?.with_viscosity_ratio(lambda),
+            false,
+        ));
+    }
+    jobs.push((table2_cases[1].clone().with_paper_qs_factor(), false));
+    Ok((table2_cases, jobs))
 }
 
 /// Runs the independent labelled `jobs` in parallel (the machine's cores); the progress bar
@@ -306,50 +342,18 @@ pub fn reproduce(
             caption: "Figure 16 (beyond the paper): D₁₂ and θ/π of spheres in simple shear against Ca_G = μγ̇a/G_s (3D, Table 6: its steady runs), with the small-deformation limits.".into(),
         });
     }
-    let commented = |csv: Vec<u8>| -> Vec<u8> {
-        let mut text: Vec<u8> = provenance
-            .iter()
-            .flat_map(|l| format!("# {l}\n").into_bytes())
-            .collect();
-        text.extend(csv);
-        text
-    };
-    let t1 = commented(csv_text(&study.table1.rows)?);
-    let t2 = commented(csv_text(&tables::table2(
-        &study.table2_traced(),
-        &study.bounds,
-    ))?);
-    let t3 = commented(csv_text(&tables::table3()?)?);
-    let t4 = commented(csv_text(&study.drops)?);
-    let t5 = commented(csv_text(&study.capsules)?);
     let claims = claims::claims(&study);
-    let claims_csv = commented(csv_text(&claims)?);
     let wall = start.elapsed().as_secs_f64();
     let doc = report::report(&study, study3d.as_ref(), &figs, &claims, wall, provenance)?;
     let mut files: Vec<(String, Vec<u8>)> = figs
         .iter()
         .map(|f| (f.file.clone(), f.svg.clone().into_bytes()))
         .collect();
-    files.push(("table1.csv".into(), t1));
-    files.push(("table2.csv".into(), t2));
-    files.push(("table3.csv".into(), t3));
-    files.push(("table4.csv".into(), t4));
-    files.push(("table5.csv".into(), t5));
-    files.push(("claims.csv".into(), claims_csv));
-    if let Some(s3) = &study3d {
-        files.push(("table6.csv".into(), commented(csv_text(&s3.shear)?)));
-        files.push(("table7.csv".into(), commented(csv_text(&s3.uniaxial)?)));
-    }
+    files.extend(table_files(&study, study3d.as_ref(), &claims, provenance)?);
     let title = "capsim: Li, Barthès-Biesel & Helmy (1988) reproduced";
     files.push(("report.html".into(), doc.html_page(title).into_bytes()));
     files.push(("report.md".into(), doc.markdown.into_bytes()));
-    let mut verdicts: Vec<(String, usize)> = vec![];
-    for c in &claims {
-        match verdicts.iter_mut().find(|v| v.0 == c.verdict) {
-            Some(v) => v.1 += 1,
-            None => verdicts.push((c.verdict.clone(), 1)),
-        }
-    }
+    let verdicts = verdict_counts(&claims);
     let tables = files.iter().filter(|f| f.0.starts_with("table")).count();
     Ok(Report {
         files,
@@ -359,6 +363,56 @@ pub fn reproduce(
         claims: claims.len(),
         wall_seconds: wall,
     })
+}
+
+/// The report's CSV tables (1–5, the claims, and 6–7 with the 3D section), each headed by the
+/// `provenance` lines as `# ` comments.
+fn table_files(
+    study: &Study,
+    study3d: Option<&three_d::Study3d>,
+    claims: &[claims::Claim],
+    provenance: &[String],
+) -> Result<Vec<(String, Vec<u8>)>> {
+    let commented = |csv: Vec<u8>| -> Vec<u8> {
+        let mut text: Vec<u8> = provenance
+            .iter()
+            .flat_map(|l| format!("# {l}\n").into_bytes())
+            .collect();
+        text.extend(csv);
+        text
+    };
+    let t2 = tables::table2(&study.table2_traced(), &study.bounds);
+    let mut files = vec![
+        (
+            "table1.csv".into(),
+            commented(csv_text(&study.table1.rows)?),
+        ),
+        ("table2.csv".into(), commented(csv_text(&t2)?)),
+        (
+            "table3.csv".into(),
+            commented(csv_text(&tables::table3()?)?),
+        ),
+        ("table4.csv".into(), commented(csv_text(&study.drops)?)),
+        ("table5.csv".into(), commented(csv_text(&study.capsules)?)),
+        ("claims.csv".into(), commented(csv_text(claims)?)),
+    ];
+    if let Some(s3) = study3d {
+        files.push(("table6.csv".into(), commented(csv_text(&s3.shear)?)));
+        files.push(("table7.csv".into(), commented(csv_text(&s3.uniaxial)?)));
+    }
+    Ok(files)
+}
+
+/// The claims' verdicts with their counts, in order of first appearance.
+fn verdict_counts(claims: &[claims::Claim]) -> Vec<(String, usize)> {
+    let mut verdicts: Vec<(String, usize)> = vec![];
+    for c in claims {
+        match verdicts.iter_mut().find(|v| v.0 == c.verdict) {
+            Some(v) => v.1 += 1,
+            None => verdicts.push((c.verdict.clone(), 1)),
+        }
+    }
+    verdicts
 }
 
 /// CSV text of serialisable rows (header from the field names).
