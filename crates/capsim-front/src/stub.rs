@@ -3,6 +3,7 @@
 //! stub's test (`tests/python_stub.rs`) fails when the file in the package differs;
 //! `CAPSIM_WRITE_STUB=1 cargo test -p capsim-front --test python_stub` rewrites it.
 
+use crate::keys::command::CaMaxKey;
 use crate::keys::model2d::Model2dKeys;
 use crate::keys::model3d::Model3dKeys;
 use crate::keys::range::{
@@ -89,17 +90,26 @@ fn method(name: &str, returns: &str, doc: &str) -> String {
     )
 }
 
-/// The axisymmetric `Problem`: its keys, and `run`'s (the other methods' few arguments are
-/// in their docstrings).
+/// The axisymmetric `Problem`: its keys, and those of `run`, `steady`, `branch` and
+/// `critical`.
 fn problem_2d() -> String {
     format!(
         "class Problem:\n    \"\"\"A capsule or drop in elongational flow (capsim run's keys).\"\"\"\n    \
          def __init__(\n        self,\n        *,\n{}    ) -> None: ...\n    \
          def run(\n        self,\n        *,\n        max_seconds: float | None = None,\n{}    ) -> Any:\n        \
          \"\"\"A transient from the reference shape (capsim run).\"\"\"\n    \
+         def steady(self, *, max_seconds: float | None = None) -> Any:\n        \
+         \"\"\"The steady shape by Newton's method (capsim steady).\"\"\"\n    \
+         def branch(\n        self,\n        *,\n        stability: bool = True,\n        \
+         max_seconds: float | None = None,\n{}    ) -> Any:\n        \
+         \"\"\"The steady branch by continuation (capsim sweep --continuation).\"\"\"\n    \
+         def critical(\n        self,\n        *,\n        max_seconds: float | None = None,\n{}    ) -> Any:\n        \
+         \"\"\"Ω_c by a mesh study (capsim critical).\"\"\"\n    \
          def __getattr__(self, name: str) -> Any: ...\n\n",
         parameters::<Model2dKeys>("        ", &["max_seconds"]),
         parameters::<Transient2dKeys>("        ", &[]),
+        parameters::<CaMaxKey>("        ", &[]),
+        parameters::<CaMaxKey>("        ", &[]),
     )
 }
 

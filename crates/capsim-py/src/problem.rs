@@ -10,6 +10,7 @@ use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::{trace_branch, ContinuationOptions};
 use capsim::solve::newton::NewtonOptions;
 use capsim::solve::transient::run_transient;
+use capsim_front::keys::command::CaMaxKey;
 use capsim_front::keys::model2d::Model2dKeys;
 use capsim_front::keys::problem2d::{self as keywords, DEFAULT_NODES};
 use capsim_front::keys::transient2d::Transient2dKeys;
@@ -185,15 +186,17 @@ impl Problem {
     /// The steady branch from Ω = 0.002 by pseudo-arclength continuation (as `capsim sweep
     /// --continuation`), up to the fold and a few points past it, or to ca_max (default 0.5);
     /// with the number of unstable modes of every point when stability is true.
-    #[pyo3(signature = (*, ca_max=None, stability=true, max_seconds=None))]
+    #[pyo3(signature = (*, stability=true, max_seconds=None, **kwargs))]
     fn branch(
         &self,
         py: Python<'_>,
-        ca_max: Option<f64>,
         stability: bool,
         max_seconds: Option<f64>,
+        kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Branch> {
-        let ca_max = keywords::ca_max(ca_max).map_err(value_error)?;
+        let ca_max = keys::<CaMaxKey>(py, kwargs, &[], &[])?
+            .get()
+            .map_err(value_error)?;
         self.refuse_ca("branch")?;
         let (deadline, seconds) = deadline(max_seconds)?;
         let opts = ContinuationOptions {
@@ -215,14 +218,16 @@ impl Problem {
     /// The critical capillary number Ω_c (the fold of the steady branch) by a mesh study (as
     /// `capsim critical`): resolutions 16, 20, 24, or N/2, 3N/4, N when the problem was given
     /// nodes = N; the error bar, the observed order and whether it converged.
-    #[pyo3(signature = (*, ca_max=None, max_seconds=None))]
+    #[pyo3(signature = (*, max_seconds=None, **kwargs))]
     fn critical(
         &self,
         py: Python<'_>,
-        ca_max: Option<f64>,
         max_seconds: Option<f64>,
+        kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Critical> {
-        let ca_max = keywords::ca_max(ca_max).map_err(value_error)?;
+        let ca_max = keys::<CaMaxKey>(py, kwargs, &[], &[])?
+            .get()
+            .map_err(value_error)?;
         self.refuse_ca("critical")?;
         let budget = deadline(max_seconds)?;
         let plan = CriticalPlan::new(&self.keys, ca_max, None, budget).map_err(value_error)?;

@@ -1,4 +1,4 @@
-//! One fold at every resolution: the Mooney sphere with ψ' = 1 (version 0.1.0 before the fix gave at N = 16, 20, 24
+//! One fold at every resolution: the Mooney sphere with ψ' = 1 (an earlier version gave at N = 16, 20, 24
 //! and 16, 24, 32 a few units of the 5th digit below N = 36 and 48, with a claimed error of
 //! 1e-12, and a different D at the fold). Truth: the branch's fold at N = 16…48 (each refined,
 //! the same point: Ω_c and D at the fold agree across resolutions), and the default mesh

@@ -30,6 +30,23 @@ class Problem:
         spectral_filter: str | None = None,  # run: the spectral filter of the positions, auto (from N = 64 on), off, or a cut in (0, 1) (the fraction of the modes kept whole)
     ) -> Any:
         """A transient from the reference shape (capsim run)."""
+    def steady(self, *, max_seconds: float | None = None) -> Any:
+        """The steady shape by Newton's method (capsim steady)."""
+    def branch(
+        self,
+        *,
+        stability: bool = True,
+        max_seconds: float | None = None,
+        ca_max: float | None = None,  # Largest Ω searched by continuation or for a fold, in (0.002, 1e3]
+    ) -> Any:
+        """The steady branch by continuation (capsim sweep --continuation)."""
+    def critical(
+        self,
+        *,
+        max_seconds: float | None = None,
+        ca_max: float | None = None,  # Largest Ω searched by continuation or for a fold, in (0.002, 1e3]
+    ) -> Any:
+        """Ω_c by a mesh study (capsim critical)."""
     def __getattr__(self, name: str) -> Any: ...
 
 class Problem3d:
