@@ -55,6 +55,19 @@ def test_invalid_points_are_rows_with_the_reason(client):
     assert table["reason"][2].startswith("invalid law = rubber")
 
 
+def test_a_grid_wrong_as_a_whole_is_refused_before_computing(client, tmp_path):
+    store = tmp_path / "store"
+    for grid, error, words in [
+        ({"bogus": [1, 2]}, TypeError, "bogus"),
+        ({"ca": "abc"}, ValueError, "invalid ca"),
+        ({"ca": [-1.0, -2.0]}, ValueError, "invalid ca = -1"),
+    ]:
+        for route in (None, client):
+            with pytest.raises(error, match=words):
+                capsim.sweep(grid, client=route, store=store)
+    assert not list(store.glob("point-*.json"))
+
+
 def test_a_rerun_with_the_store_computes_only_the_missing_points(client, tmp_path):
     store = tmp_path / "store"
     first = capsim.sweep({"ca": [0.02, 0.03], "nodes": 8}, client=client, store=store)

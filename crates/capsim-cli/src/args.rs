@@ -10,9 +10,17 @@ use std::path::PathBuf;
 /// A configuration file's keys.
 pub type Table = Map<String, Value>;
 
+/// The version and the commit of the build (`capsim --version`).
+const VERSION: &str = concat!(
+    env!("CARGO_PKG_VERSION"),
+    " (commit ",
+    env!("CAPSIM_COMMIT"),
+    ")"
+);
+
 /// Axisymmetric boundary-integral solver for capsules and drops in elongational Stokes flow.
 #[derive(Debug, Parser)]
-#[command(name = "capsim", version, about, long_about = None)]
+#[command(name = "capsim", version = VERSION, about, long_about = None)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,

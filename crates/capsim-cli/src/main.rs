@@ -145,6 +145,19 @@ fn value_error_line(e: &clap::Error) -> Option<String> {
     Some(format!("error: invalid {field} = {value}: {why}"))
 }
 
+/// The parser's message of missing required arguments on one line: its first line and the
+/// indented list under it (`error: the following required arguments were not provided:
+/// --viscosity <VISCOSITY>, --radius <RADIUS>`).
+fn missing_arguments(text: &str) -> String {
+    let mut lines = text.lines();
+    let head = lines.next().unwrap_or("error: required arguments missing");
+    let missing: Vec<String> = lines
+        .take_while(|l| !l.trim().is_empty())
+        .map(|l| format!("'{}'", l.trim()))
+        .collect();
+    format!("{head} {}", missing.join(", "))
+}
+
 /// Parses the command line and runs the command.
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -165,6 +178,10 @@ fn main() -> ExitCode {
                 return ExitCode::from(2);
             }
             let text = e.render().to_string();
+            if e.kind() == ErrorKind::MissingRequiredArgument {
+                eprintln!("{}", clean_message(&missing_arguments(&text)));
+                return ExitCode::from(2);
+            }
             let line = text.lines().next().unwrap_or("error: bad arguments");
             // Keep the parser's "did you mean" suggestion on the same line.
             match text.lines().find(|l| l.trim_start().starts_with("tip:")) {

@@ -136,10 +136,10 @@ pub fn run3d(args: &Run3dArgs) -> Result<String> {
             count += 1;
             if count.is_multiple_of(5) {
                 pb.set_message(format!(
-                    "t = {:.3}  D12 = {:.6}  θ/π = {:.5}  max|v·n| = {:.1e}",
+                    "t = {:.3}  D12 = {}  θ/π = {}  max|v·n| = {:.1e}",
                     h.t,
-                    h.deformation,
-                    h.inclination / std::f64::consts::PI,
+                    significant(h.deformation),
+                    h.inclination_over_pi().map_or("—".into(), significant),
                     h.normal_speed
                 ));
                 pb.tick();
@@ -223,7 +223,7 @@ fn history_table(result: &TransientResult, comments: &[String]) -> Vec<u8> {
         column("t", |p| p.t),
         column("deformation_d12", |p| p.deformation),
         column("inclination_over_pi", |p| {
-            p.inclination / std::f64::consts::PI
+            p.inclination_over_pi().unwrap_or(f64::NAN)
         }),
         column("semi_axis_1", |p| p.semi_axes[0]),
         column("semi_axis_2", |p| p.semi_axes[1]),
@@ -256,14 +256,15 @@ fn history_plot(result: &TransientResult, omega: f64) -> Result<String> {
             result
                 .history
                 .iter()
-                .map(|h| (h.t, h.inclination / std::f64::consts::PI))
+                .filter_map(|h| Some((h.t, h.inclination_over_pi()?)))
                 .collect(),
             1,
         ),
     ];
     let title = format!(
-        "Deformation and inclination, Ω = {omega} (Ca_G = {:.4})",
-        3.0 * omega
+        "Deformation and inclination, Ω = {} (Ca_G = {})",
+        short(omega),
+        short(3.0 * omega)
     );
     line_chart(&Frame::fitted(&title, "t G", "D12, θ/π", &curves), &curves)
 }
@@ -313,21 +314,41 @@ fn vtk_text(capsule: &Problem, surface: &Surface) -> String {
     capsim_io::vtk::polydata(&surface_mesh(surface, capsule.transform(), fields))
 }
 
+/// A number with six significant digits: fixed-point from 1e-3 to 1e6, else in exponent form
+/// (so that Ω = 1e-320 does not print as 0.000000).
+fn significant(v: f64) -> String {
+    if v == 0.0 || (1e-3..1e6).contains(&v.abs()) {
+        format!("{v:.6}")
+    } else {
+        format!("{v:.5e}")
+    }
+}
+
+/// [`significant`] without trailing zeros (for titles: 0.2, not 0.19999999999999998).
+fn short(v: f64) -> String {
+    let text = significant(v);
+    if text.contains('e') || !text.contains('.') {
+        return text;
+    }
+    text.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
 fn print_summary(s: &Run3dRecord, out: &OutputDir) {
     outln!(
-        "capsim run3d: {}, law {}, flow {}, Ω = μGd/E_s = {:.6} (Ca_G = μγ̇a/G_s = {:.6}), p = {}",
+        "capsim run3d: {}, law {}, flow {}, Ω = μGd/E_s = {} (Ca_G = μγ̇a/G_s = {}), p = {}",
         s.shape,
         s.law,
         s.flow,
-        s.ca,
-        s.ca_g,
+        significant(s.ca),
+        significant(s.ca_g),
         s.degree
     );
     outln!("  status              {} ({})", s.status, s.reason);
     outln!(
-        "  D12, θ/π            {:.6}, {:.6}",
-        s.deformation_d12,
+        "  D12, θ/π            {}, {}",
+        significant(s.deformation_d12),
         s.inclination_over_pi
+            .map_or("undefined (a round shape)".into(), significant)
     );
     outln!("  semi-axes           {:?}", s.semi_axes);
     if let Some(fold) = &s.fold {

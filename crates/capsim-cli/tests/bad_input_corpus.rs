@@ -565,9 +565,59 @@ fn out_cases() -> Vec<Case> {
     cases
 }
 
+/// The commands added since the first corpus (run3d, fit, sweep's shards, merge) and the
+/// findings of the probe of 0.2.0: missing required arguments listed, a velocity gradient out
+/// of scale, a TOML key's wrong type named.
+fn newer_command_cases() -> Vec<Case> {
+    let mut cases = vec![
+        case(&["fit", "--data", "f", "--radius", "1e-5"], &["viscosity"]),
+        case(&["fit", "--data", "f"], &["viscosity", "radius"]),
+        case(&["fit", "--viscosity", "1", "--radius", "1"], &["data"]),
+        case(&["merge", "--out", "nowhere"], &["out"]),
+        case(
+            &["sweep", "--ca", "0.01,0.02", "--shard", "0/2"],
+            &["shard"],
+        ),
+        case(
+            &["sweep", "--ca", "0.01,0.02", "--shard", "3/2"],
+            &["shard"],
+        ),
+        case(&["run3d", "--flow", "vortex"], &["flow"]),
+        case(&["run3d", "--ca", "0.1", "--ca-g", "0.3"], &["ca", "ca_g"]),
+        case(&["run3d", "--degree", "1"], &["degree"]),
+        case(&["run3d", "--degree", "1000"], &["degree"]),
+        case(&["run3d", "--t-max", "-1"], &["t_max"]),
+        case(&["run3d", "--law", "drop"], &["law"]),
+    ];
+    for gradient in [
+        "0,1e300,0,0,0,0,0,0,0",
+        "0,1e-300,0,0,0,0,0,0,0",
+        "1,0,0,0,1,0,0,0,1",
+        "0,1,0,0,0,0,0,0",
+    ] {
+        cases.push(case(
+            &["run3d", "--velocity-gradient", gradient],
+            &["velocity_gradient", "velocity-gradient"],
+        ));
+    }
+    for (key, value) in [
+        ("degree", "\"twelve\""),
+        ("degree", "12.5"),
+        ("ca_g", "\"0.3\""),
+        ("t_max", "[1]"),
+        ("flow", "3"),
+        ("label_clustering", "\"x\""),
+    ] {
+        let text = format!("{key} = {value}\n");
+        cases.push(with_config(&["run3d"], text.as_bytes(), &[key]));
+    }
+    cases
+}
+
 /// The corpus.
 fn corpus() -> Vec<Case> {
     let mut all = flag_cases();
+    all.extend(newer_command_cases());
     all.extend(conflict_cases());
     all.extend(config_cases());
     all.extend(out_cases());

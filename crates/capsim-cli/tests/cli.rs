@@ -346,3 +346,18 @@ fn the_renamed_viscosity_ratio_is_read_with_a_warning() {
     let _ = std::fs::remove_dir_all(&out);
     let _ = std::fs::remove_file(&config);
 }
+
+#[test]
+fn the_version_names_the_commit() {
+    let out = capsim(&["--version"]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    let prefix = format!("capsim {} (commit ", env!("CARGO_PKG_VERSION"));
+    assert!(text.starts_with(&prefix), "{text}");
+    let commit = text[prefix.len()..].trim_end().trim_end_matches(')');
+    let hex = commit.trim_end_matches("-dirty");
+    assert!(
+        commit == "unknown" || (hex.len() == 40 && hex.chars().all(|c| c.is_ascii_hexdigit())),
+        "{text}"
+    );
+}

@@ -463,3 +463,28 @@ fn a_bad_file_key_is_refused_and_both_capillary_numbers_are_printed() {
         "{stdout}"
     );
 }
+
+#[test]
+fn a_round_shape_has_no_inclination_and_tiny_numbers_keep_their_digits() {
+    // At Ω = 1e-300 the sphere stays round (D12 near round-off): its inclination is undefined.
+    let dir = temp_dir("round");
+    let out = capsim(&[
+        "run3d",
+        "--ca",
+        "1e-300",
+        "--degree",
+        "4",
+        "--t-max",
+        "0.05",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("Ω = μGd/E_s = 1.00000e-300"), "{text}");
+    assert!(text.contains("undefined (a round shape)"), "{text}");
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("summary.json")).unwrap()).unwrap();
+    assert!(summary["inclination_over_pi"].is_null(), "{summary}");
+    assert!(summary["deformation_d12"].as_f64().unwrap() < 1e-9);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -229,7 +229,7 @@ impl Run3d {
             reason: r.reason.clone(),
             t: column(|p| p.t),
             deformation_d12: column(|p| p.deformation),
-            inclination_over_pi: column(|p| p.inclination / std::f64::consts::PI),
+            inclination_over_pi: column(|p| p.inclination_over_pi().unwrap_or(f64::NAN)),
             volume_drift: column(|p| p.volume_drift),
             removed_volume: column(|p| p.removed_volume),
             max_tension: column(|p| p.max_tension),

@@ -1,6 +1,6 @@
 //! What a transient's status says (truth: the steady branch of the neo-Hookean sphere, whose
 //! fold is at Ω_c = 0.0819): a run stopped early below Ω_c, while a stable steady state exists,
-//! is `unfinished`, not `burst`; a run above Ω_c that is still growing at t_max, where no
+//! is `unfinished`, not `burst` (nor resolution-limited when it stopped before relaxing); a run above Ω_c that is still growing at t_max, where no
 //! steady state exists, is `burst`; a run that reaches the tolerance is `steady`.
 
 mod common;
@@ -23,6 +23,19 @@ fn status(ca: f64, t_max: f64) -> (Status, String) {
 fn a_run_only_too_short_is_unfinished() {
     let (s, reason) = status(0.05, 0.5);
     assert_eq!(s, Status::Unfinished, "{reason}");
+}
+
+#[test]
+fn a_run_stopped_before_it_relaxed_is_unfinished_not_resolution_limited() {
+    // After a few steps the speed has not yet fallen: no evidence of a resolution limit.
+    for t_max in [1e-9, 1e-6] {
+        let (s, reason) = status(0.05, t_max);
+        assert_eq!(s, Status::Unfinished, "{reason}");
+        assert!(
+            reason.contains("raise t_max") || reason.contains("raise the final time"),
+            "{reason}"
+        );
+    }
 }
 
 #[test]

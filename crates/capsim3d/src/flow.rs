@@ -11,6 +11,10 @@ pub struct LinearFlow {
     pub gradient: [[f64; 3]; 3],
 }
 
+/// The accepted size of a velocity gradient's largest entry (units G): the capillary number
+/// carries the flow's strength, the gradient its shape.
+pub const GRADIENT_SCALE: std::ops::RangeInclusive<f64> = 1e-3..=1e3;
+
 impl LinearFlow {
     /// Simple shear `u∞ = (y, 0, 0)` (rate γ̇ = G): flow along x, gradient along y,
     /// vorticity along −z; its strain has eigenvalues ±1/2 (axes at 45° in the x–y plane).
@@ -46,6 +50,17 @@ impl LinearFlow {
                 "velocity_gradient",
                 format!("{gradient:?}"),
                 "nine finite numbers, not all zero",
+            ));
+        }
+        if !GRADIENT_SCALE.contains(&size) {
+            return Err(CapsimError::invalid(
+                "velocity_gradient",
+                format!("{gradient:?}"),
+                format!(
+                    "entries in units of the rate G, the largest |L_ij| in [{:e}, {:e}] (scale the capillary number instead)",
+                    GRADIENT_SCALE.start(),
+                    GRADIENT_SCALE.end()
+                ),
             ));
         }
         let trace = gradient[0][0] + gradient[1][1] + gradient[2][2];

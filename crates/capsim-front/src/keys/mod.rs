@@ -40,6 +40,9 @@ pub fn field_error(path: &str, message: &str) -> CapsimError {
         path
     };
     let message = message.replace('\n', " ");
+    if let Some(refusal) = wrong_type(field, &message) {
+        return refusal;
+    }
     match message.split_once(range::VALUE_MARK) {
         Some((value, expected)) => CapsimError::invalid(
             field,
@@ -221,6 +224,40 @@ pub fn rename_keys(table: &mut Map<String, Value>) -> Result<(), CapsimError> {
 pub const PRECEDENCE: &str = "Every flag is also a key of the --config TOML file, '_' for '-' \
 (e.g. t_max = 5 for --t-max 5); a flag overrides the file, the file the default.";
 
+/// serde's `invalid type: string "twelve", expected i64` in the words of a refused key:
+/// `invalid degree = "twelve": expected an integer (invalid type: a string)` (the words
+/// `invalid type` kept: Python raises `TypeError` for them).
+fn wrong_type(field: &str, message: &str) -> Option<CapsimError> {
+    let (found, expected) = message
+        .strip_prefix("invalid type: ")?
+        .split_once(", expected ")?;
+    let kinds = [
+        ("floating point ", "a number"),
+        ("string ", "a string"),
+        ("integer ", "an integer"),
+        ("boolean ", "a boolean"),
+    ];
+    let (value, kind) = kinds
+        .iter()
+        .find_map(|(prefix, kind)| Some((found.strip_prefix(prefix)?, *kind)))
+        .unwrap_or(match found {
+            "sequence" => ("[…]", "a list"),
+            "map" => ("{…}", "a table"),
+            other => (other, "a value of another type"),
+        });
+    let expected = match expected.trim() {
+        "i64" | "u64" | "usize" | "i32" | "u32" => "an integer",
+        "f64" | "f32" => "a number",
+        "a boolean" => "true or false",
+        other => other,
+    };
+    Some(CapsimError::invalid(
+        field,
+        value.trim_matches('`'),
+        format!("{expected} (invalid type: {kind})"),
+    ))
+}
+
 /// A command's configuration file as a table of keys (empty without `--config`), its keys
 /// then layered under the flags of each struct of keys ([`layered`]); a key that none of
 /// `takes` (each struct's [`names`]) declares is refused.
@@ -293,6 +330,13 @@ mod tests {
         );
         let typed = take::<Model3dKeys>(&table("axis = [1, \"x\", 0]")).unwrap_err();
         assert!(typed.to_string().starts_with("invalid axis[1]"), "{typed}");
+        let word = take::<Model3dKeys>(&table("degree = \"twelve\""))
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            word,
+            "invalid degree = \"twelve\": expected an integer (invalid type: a string)"
+        );
     }
 
     #[test]

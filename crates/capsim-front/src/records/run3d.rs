@@ -12,7 +12,6 @@ use capsim3d::problem::{FlowSpec, ProblemSpec};
 use capsim3d::steady::{SteadyOptions, SteadyResult, TRANSIENT_HANDOVER};
 use capsim3d::transient::TransientOptions;
 use serde::Serialize;
-use std::f64::consts::PI;
 
 /// A finite value, else none (NaN marks "not found" in the solvers' results).
 fn finite(v: f64) -> Option<f64> {
@@ -294,7 +293,8 @@ pub struct Run3dRecord {
     pub shape: &'static str,
     pub degree: usize,
     pub deformation_d12: f64,
-    pub inclination_over_pi: f64,
+    /// θ/π of the major axis in the shear plane; null for a round shape (undefined).
+    pub inclination_over_pi: Option<f64>,
     pub semi_axes: [f64; 3],
     pub tank_treading_period: Option<f64>,
     pub max_tension: f64,
@@ -355,7 +355,7 @@ impl Run3dRecord {
             shape: shape_words(problem).0,
             degree: problem.resolution.degree,
             deformation_d12: last.deformation,
-            inclination_over_pi: last.inclination / PI,
+            inclination_over_pi: last.inclination_over_pi(),
             semi_axes: last.semi_axes,
             tank_treading_period: run.tank_treading_period(),
             max_tension: last.max_tension,

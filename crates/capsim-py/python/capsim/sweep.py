@@ -25,6 +25,22 @@ def _points(grid):
     return [dict(point) for point in grid]
 
 
+def _check(points):
+    """Refuses, before any point is computed, a grid that is wrong as a whole: a keyword or a
+    value's type that a Problem does not take (TypeError), or a value refused at every point
+    (ValueError). A value refused at some points only stays a row of status "invalid"."""
+    refused = []
+    for keywords in points:
+        try:
+            Problem(**keywords)
+        except TypeError:
+            raise
+        except ValueError as e:
+            refused.append(e)
+    if points and len(refused) == len(points):
+        raise refused[0]
+
+
 def _key(keywords):
     text = json.dumps(keywords, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:20]
@@ -90,10 +106,15 @@ def sweep(grid, *, client=None, store=None, max_seconds=None):
         the points it lacks. A task that failed (a worker lost) is reported with its reason
         and not stored, so a rerun retries it.
     max_seconds: the time limit of each point (default that of Problem.steady, 900 s).
+
+    Raises TypeError for a keyword (or a value's type) that a Problem does not take and
+    ValueError for a value refused at every point, before any point is computed; a value
+    refused at some points only is a row of status "invalid" with the reason.
     """
     import pandas as pd
 
     points = _points(grid)
+    _check(points)
     store = Path(store) if store is not None else None
     if store is not None:
         store.mkdir(parents=True, exist_ok=True)

@@ -583,10 +583,15 @@ fn compression_note(history: &[HistoryPoint]) -> String {
     }
 }
 
+/// The fraction of its largest value below which the surface speed shows that a transient has
+/// relaxed (a speed that levels off above it is not yet evidence of a resolution limit).
+const RELAXED_SPEED_RATIO: f64 = 1e-2;
+
 /// At t_max: when the deformation still grows over the last tenth of the run, burst unless
 /// the steady solver from the current shape finds a stable steady state at this Ω (then the run
-/// is unfinished); otherwise unfinished while still relaxing, failed when the speed has levelled
-/// off above the tolerance (a resolution-limited steady state).
+/// is unfinished); otherwise unfinished while still relaxing, failed when the speed, fallen
+/// below [`RELAXED_SPEED_RATIO`] of its largest value, has levelled off above the tolerance (a
+/// resolution-limited steady state).
 fn verdict_at_t_max(
     problem: &Problem,
     y: &[f64],
@@ -624,7 +629,11 @@ fn verdict_at_t_max(
             ),
         }
     } else {
-        let (status, hint) = if last.max_speed > 0.5 * earlier.max_speed {
+        // A levelled-off speed is evidence of a resolution-limited state only once the run
+        // has relaxed: the speed fallen well below its largest value.
+        let peak = history.iter().map(|p| p.max_speed).fold(0.0, f64::max);
+        let relaxed = last.max_speed < RELAXED_SPEED_RATIO * peak;
+        let (status, hint) = if relaxed && last.max_speed > 0.5 * earlier.max_speed {
             (Status::Failed, "; the speed has levelled off, so the discrete steady state is resolution-limited: raise the resolution (nodes) or the steady tolerance (tol)")
         } else {
             (

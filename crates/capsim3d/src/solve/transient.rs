@@ -109,6 +109,18 @@ pub struct HistoryPoint {
     pub tracer_angle: f64,
 }
 
+/// Below this D₁₂ the shape is round to the accuracy of its second moments: its inclination
+/// is undefined (reported as none).
+pub const ROUND_DEFORMATION: f64 = 1e-9;
+
+impl HistoryPoint {
+    /// θ/π, the inclination of the major axis over π; None for a round shape (D₁₂ below
+    /// [`ROUND_DEFORMATION`]), whose inclination is undefined.
+    pub fn inclination_over_pi(&self) -> Option<f64> {
+        (self.deformation >= ROUND_DEFORMATION).then(|| self.inclination / std::f64::consts::PI)
+    }
+}
+
 /// The outcome of a run.
 #[derive(Debug, Clone)]
 pub struct TransientResult {
