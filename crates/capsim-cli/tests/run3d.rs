@@ -488,3 +488,28 @@ fn a_round_shape_has_no_inclination_and_tiny_numbers_keep_their_digits() {
     assert!(summary["deformation_d12"].as_f64().unwrap() < 1e-9);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+#[ignore = "about a minute: cargo test --release -p capsim-cli --test run3d -- --ignored"]
+fn a_compressed_membrane_is_named_and_a_growing_speed_is_not_steady() {
+    // Shear at Ca_G = 0.0375: the equator compressed, the normal speed growing again near
+    // t = 3 (the onset of buckling); the run goes on until the shape is still with a speed
+    // that does not grow, and names the compression.
+    let dir = temp_dir("compressed");
+    let out = capsim(&[
+        "run3d",
+        "--flow",
+        "shear",
+        "--ca-g",
+        "0.0375",
+        "--out",
+        dir.to_str().unwrap(),
+        "--json",
+    ]);
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(summary["compressed"], true, "{summary}");
+    let reason = summary["reason"].as_str().unwrap();
+    assert!(reason.contains("the membrane is compressed"), "{reason}");
+    assert!(summary["time"].as_f64().unwrap() > 4.0, "{summary}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -10,7 +10,7 @@ use capsim3d::fold_study::DegreeStudy;
 use capsim3d::observables::axial_semi_axes;
 use capsim3d::problem::{FlowSpec, ProblemSpec};
 use capsim3d::steady::{SteadyOptions, SteadyResult, TRANSIENT_HANDOVER};
-use capsim3d::transient::TransientOptions;
+use capsim3d::transient::{HistoryPoint, TransientOptions};
 use serde::Serialize;
 
 /// A finite value, else none (NaN marks "not found" in the solvers' results).
@@ -150,6 +150,26 @@ impl Newton3dRecord {
             start: format!("the transient's shape once max |v·n| < {TRANSIENT_HANDOVER}"),
         }
     }
+}
+
+/// The fraction of the largest principal tension below whose negative the smallest one makes
+/// the membrane compressed.
+pub const COMPRESSED_RATIO: f64 = 1e-3;
+
+/// True when the membrane of `h` is compressed ([`COMPRESSED_RATIO`]).
+fn compressed(h: &HistoryPoint) -> bool {
+    h.min_tension < -COMPRESSED_RATIO * h.max_tension.abs()
+}
+
+/// The reason's note on a compressed membrane (empty when it is not).
+fn compression_note(h: &HistoryPoint) -> String {
+    if !compressed(h) {
+        return String::new();
+    }
+    format!(
+        "; the membrane is compressed (smallest principal tension {:.3e} against the largest {:.3e}): without bending stiffness a compressed membrane wrinkles or buckles below the grid's scale",
+        h.min_tension, h.max_tension
+    )
 }
 
 /// A solved point of the steady branch.
@@ -300,6 +320,10 @@ pub struct Run3dRecord {
     pub max_tension: f64,
     pub max_tension_at: [f64; 3],
     pub min_tension: f64,
+    /// The membrane is compressed at the end: the smallest principal tension below
+    /// −[`COMPRESSED_RATIO`] of the largest (without bending stiffness a compressed membrane
+    /// wrinkles or buckles below the grid's scale; the reason says so).
+    pub compressed: bool,
     pub max_stretch: f64,
     pub area_change: f64,
     pub volume_drift: f64,
@@ -344,7 +368,7 @@ impl Run3dRecord {
             });
         Run3dRecord {
             status: run.status.name(),
-            reason: run.reason.clone(),
+            reason: format!("{}{}", run.reason, compression_note(last)),
             flow: problem.flow.name(),
             ca,
             ca_g: 3.0 * ca,
@@ -361,6 +385,7 @@ impl Run3dRecord {
             max_tension: last.max_tension,
             max_tension_at: last.max_tension_at,
             min_tension: last.min_tension,
+            compressed: compressed(last),
             max_stretch: last.max_stretch,
             area_change: last.area_change,
             volume_drift: last.volume_drift,

@@ -424,6 +424,25 @@ pub fn shape_spread(history: &[HistoryPoint], window: f64) -> Option<f64> {
     Some(worst)
 }
 
+/// Factor by which the largest normal speed grows over the stopping window that forbids
+/// calling the shape steady: a still shape whose normal speed grows is leaving its state (the
+/// onset of buckling of a compressed membrane), not settling.
+pub const SPEED_GROWTH: f64 = 2.0;
+
+/// True when the largest normal speed at the end exceeds [`SPEED_GROWTH`] times its smallest
+/// value over the last `window` time units.
+fn speed_growing(history: &[HistoryPoint], window: f64) -> bool {
+    let Some(last) = history.last() else {
+        return false;
+    };
+    let least = history
+        .iter()
+        .filter(|h| h.t >= last.t - window)
+        .map(|h| h.normal_speed)
+        .fold(f64::INFINITY, f64::min);
+    last.normal_speed > SPEED_GROWTH * least
+}
+
 /// Whether the run may stop as steady, and the window of its shape spread: with `full_turn`,
 /// only once the shape has held still over a whole turn of the tracer (the window stretched to
 /// the last turn), so that the period is the steady one.
@@ -485,8 +504,8 @@ fn stopping(history: &[HistoryPoint], options: &TransientOptions) -> Option<Stop
             ),
         ));
     }
-    if let Some(spread) =
-        shape_spread(history, window).filter(|&s| may_stop && s < options.shape_tol)
+    if let Some(spread) = shape_spread(history, window)
+        .filter(|&s| may_stop && s < options.shape_tol && !speed_growing(history, window))
     {
         return Some(Stop::new(
             Status::Steady,
@@ -503,6 +522,13 @@ fn stopping(history: &[HistoryPoint], options: &TransientOptions) -> Option<Stop
         ));
     }
     if point.t >= options.t_max {
+        let growing = if speed_growing(history, window) {
+            format!(
+                "; the max normal speed grew more than {SPEED_GROWTH}× over the last {window:.3} time units: the shape is leaving its state (a compressed membrane buckling?)"
+            )
+        } else {
+            String::new()
+        };
         let still_moving = match shape_spread(history, window) {
             Some(spread) => format!(
                 "; the shape (D12, θ/π, semi-axes) still varied by {spread:.1e} over the last {window:.3} time units (shape_tol {:.1e}): the final values carry that spread",
@@ -513,10 +539,57 @@ fn stopping(history: &[HistoryPoint], options: &TransientOptions) -> Option<Stop
         return Some(Stop::new(
             Status::Unfinished,
             format!(
-                "t_max = {} reached, max normal speed {:.2e}{still_moving}",
+                "t_max = {} reached, max normal speed {:.2e}{still_moving}{growing}",
                 options.t_max, point.normal_speed
             ),
         ));
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A history of a still shape whose normal speed follows `speed(t)`.
+    fn history(speed: impl Fn(f64) -> f64) -> Vec<HistoryPoint> {
+        (0..=40)
+            .map(|k| {
+                let t = 0.1 * k as f64;
+                HistoryPoint {
+                    t,
+                    deformation: 0.1,
+                    inclination: 0.7,
+                    semi_axes: [1.1, 1.0, 0.9],
+                    max_tension: 0.05,
+                    max_tension_at: [1.0, 0.0, 0.0],
+                    min_tension: -0.03,
+                    max_stretch: 1.1,
+                    area_change: 0.0,
+                    volume_drift: 0.0,
+                    removed_volume: 0.0,
+                    normal_speed: speed(t),
+                    speed: 0.1,
+                    tracer_angle: 0.0,
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_still_shape_whose_normal_speed_grows_is_not_steady() {
+        let options = TransientOptions {
+            t_max: 100.0,
+            ..TransientOptions::default()
+        };
+        // Growing threefold over the window: the onset of buckling, the run goes on.
+        let growing = history(|t| 1e-4 * (0.55 * t).exp());
+        assert!(speed_growing(&growing, options.window));
+        assert!(stopping(&growing, &options).is_none());
+        // Constant: the still shape is steady.
+        let settled = history(|_| 1e-4);
+        assert!(!speed_growing(&settled, options.window));
+        let stop = stopping(&settled, &options).expect("steady");
+        assert_eq!(stop.status, Status::Steady);
+    }
 }
