@@ -124,71 +124,131 @@ fn emptiest_corner(frame: &Frame, curves: &[Curve]) -> SeriesLabelPosition {
         .unwrap_or(SeriesLabelPosition::UpperRight)
 }
 
+/// The factor by which a figure is drawn on a finer canvas than its displayed size: plotters'
+/// SVG backend rounds every coordinate to an integer pixel (its issue #128), so the figure is
+/// drawn at `FINE`× the size and shown at its size through the SVG's `viewBox`, which leaves
+/// the curves' coordinates on a grid `FINE` times finer than the display's pixels.
+pub const FINE: u32 = 10;
+
+/// A length of the displayed figure (pixels) on the fine canvas.
+fn px(v: u32) -> u32 {
+    v * FINE
+}
+
 /// Line chart as SVG text.
 pub fn line_chart(frame: &Frame, curves: &[Curve]) -> Result<String> {
     let mut buf = String::new();
     {
-        let root = SVGBackend::with_string(&mut buf, frame.size).into_drawing_area();
+        let size = (px(frame.size.0), px(frame.size.1));
+        let root = SVGBackend::with_string(&mut buf, size).into_drawing_area();
         root.fill(&WHITE).map_err(|e| anyhow!("{e:?}"))?;
         let mut chart = ChartBuilder::on(&root)
-            .caption(&frame.title, ("sans-serif", 18))
-            .margin(12)
-            .x_label_area_size(42)
-            .y_label_area_size(60)
+            .caption(&frame.title, ("sans-serif", px(18)))
+            .margin(px(12))
+            .x_label_area_size(px(42))
+            .y_label_area_size(px(60))
             .build_cartesian_2d(frame.x.0..frame.x.1, frame.y.0..frame.y.1)
             .map_err(|e| anyhow!("{e:?}"))?;
         chart
             .configure_mesh()
             .x_desc(&frame.x_label)
             .y_desc(&frame.y_label)
+            .label_style(("sans-serif", px(12)))
+            .axis_desc_style(("sans-serif", px(14)))
+            .x_label_formatter(&|v| tick(*v))
+            .y_label_formatter(&|v| tick(*v))
+            .set_all_tick_mark_size(px(5))
             .light_line_style(RGBColor(235, 235, 235))
+            .bold_line_style(RGBColor(200, 200, 200).stroke_width(FINE))
+            .axis_style(BLACK.stroke_width(FINE))
             .draw()
             .map_err(|e| anyhow!("{e:?}"))?;
         for c in curves {
-            let color = c.color;
-            let style = ShapeStyle::from(&color).stroke_width(2);
-            let series = if c.line { c.points.clone() } else { vec![] };
-            let anno = if c.dashed {
-                chart
-                    .draw_series(DashedLineSeries::new(series, 6, 4, style))
-                    .map_err(|e| anyhow!("{e:?}"))?
-            } else {
-                chart
-                    .draw_series(LineSeries::new(series, style))
-                    .map_err(|e| anyhow!("{e:?}"))?
-            };
-            if c.label.is_empty() {
-                // Continuation of the previous curve: no legend entry.
-            } else {
-                // Two segments: joined for a solid curve, with a gap for a dashed one.
-                let gap = if c.dashed { 6 } else { 0 };
-                anno.label(c.label.clone()).legend(move |(x, y)| {
-                    let style = ShapeStyle::from(&color).stroke_width(2);
-                    EmptyElement::at((x, y))
-                        + PathElement::new(vec![(0, 0), (10 - gap / 2, 0)], style)
-                        + PathElement::new(vec![(10 + gap / 2, 0), (20, 0)], style)
-                });
-            }
-            if c.markers {
-                chart
-                    .draw_series(
-                        c.points
-                            .iter()
-                            .map(|&p| Circle::new(p, 4, ShapeStyle::from(&color).filled())),
-                    )
-                    .map_err(|e| anyhow!("{e:?}"))?;
-            }
+            draw_curve(&mut chart, c)?;
         }
         chart
             .configure_series_labels()
+            .label_font(("sans-serif", px(12)))
+            .legend_area_size(px(24))
+            .margin(px(8))
             .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
+            .border_style(BLACK.stroke_width(FINE))
             .position(emptiest_corner(frame, curves))
             .draw()
             .map_err(|e| anyhow!("{e:?}"))?;
         root.present().map_err(|e| anyhow!("{e:?}"))?;
     }
-    Ok(buf)
+    Ok(displayed(&buf, frame.size))
+}
+
+type Chart<'a, 'b> = ChartContext<
+    'a,
+    SVGBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// One curve of a chart (line, dashed line, markers) with its legend entry.
+fn draw_curve<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, c: &Curve) -> Result<()> {
+    let color = c.color;
+    let style = ShapeStyle::from(&color).stroke_width(px(2));
+    let series = if c.line { c.points.clone() } else { vec![] };
+    let anno = if c.dashed {
+        chart
+            .draw_series(DashedLineSeries::new(series, px(6), px(4), style))
+            .map_err(|e| anyhow!("{e:?}"))?
+    } else {
+        chart
+            .draw_series(LineSeries::new(series, style))
+            .map_err(|e| anyhow!("{e:?}"))?
+    };
+    if !c.label.is_empty() {
+        // Two segments: joined for a solid curve, with a gap for a dashed one (no label:
+        // the continuation of the previous curve, no legend entry).
+        let gap = if c.dashed { px(6) as i32 } else { 0 };
+        let (half, whole) = (px(10) as i32, px(20) as i32);
+        anno.label(c.label.clone()).legend(move |(x, y)| {
+            let style = ShapeStyle::from(&color).stroke_width(px(2));
+            EmptyElement::at((x, y))
+                + PathElement::new(vec![(0, 0), (half - gap / 2, 0)], style)
+                + PathElement::new(vec![(half + gap / 2, 0), (whole, 0)], style)
+        });
+    }
+    if c.markers {
+        chart
+            .draw_series(
+                c.points
+                    .iter()
+                    .map(|&p| Circle::new(p, px(4), ShapeStyle::from(&color).filled())),
+            )
+            .map_err(|e| anyhow!("{e:?}"))?;
+    }
+    Ok(())
+}
+
+/// The SVG drawn on the fine canvas, displayed at `size`: its `width` and `height` set to
+/// the displayed size, the `viewBox` kept at the fine canvas.
+fn displayed(svg: &str, size: (u32, u32)) -> String {
+    let fine = format!("width=\"{}\" height=\"{}\"", px(size.0), px(size.1));
+    let shown = format!("width=\"{}\" height=\"{}\"", size.0, size.1);
+    svg.replacen(&fine, &shown, 1)
+}
+
+/// A tick label: at most four significant digits without trailing zeros, no "-0".
+fn tick(v: f64) -> String {
+    if v == 0.0 || v.abs() < 1e-12 {
+        return "0".into();
+    }
+    let text = if (1e-3..1e5).contains(&v.abs()) {
+        let digits = (3 - v.abs().log10().floor() as i32).clamp(0, 8) as usize;
+        format!("{v:.digits$}")
+    } else {
+        format!("{v:.2e}")
+    };
+    if text.contains('.') && !text.contains('e') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    }
 }
 
 /// Frame with equal scales on both axes (for meridian profiles drawn to scale).
