@@ -272,7 +272,8 @@ fn history_plot(result: &TransientResult, omega: f64) -> Result<String> {
 /// The sections of the final and the reference surface by the planes z = 0 (the shear
 /// plane), y = 0 and x = 0, to scale.
 fn sections_plot(capsule: &Problem, surface: &Surface) -> Result<String> {
-    let fine = SphericalTransform::new(3 * capsule.transform().degree());
+    // The harmonics synthesised on a fine grid: a few hundred points around each section.
+    let fine = SphericalTransform::new((3 * capsule.transform().degree()).max(SECTION_DEGREE));
     let deformed = surface_mesh(surface, &fine, vec![]);
     let reference = surface_mesh(capsule.reference(), &fine, vec![]);
     let mut curves = Vec::new();
@@ -288,8 +289,14 @@ fn sections_plot(capsule: &Problem, surface: &Surface) -> Result<String> {
         curves
             .push(Curve::new(format!("reference, {name}"), section(&reference, axis), k).dashed());
     }
-    line_chart(&to_scale("Sections of the capsule", &curves), &curves)
+    let mut frame = to_scale("Sections of the capsule", &curves);
+    frame.x_label = "the plane's first coordinate (x, x, y) / d".into();
+    frame.y_label = "its second coordinate (y, z, z) / d".into();
+    line_chart(&frame, &curves)
 }
+
+/// The least degree of the grid the sections are drawn from.
+const SECTION_DEGREE: usize = 96;
 
 /// The surface as VTK PolyData with the principal stretches and tensions, the area
 /// dilatation and the normal load at the material points.
