@@ -424,6 +424,35 @@ pub fn shape_spread(history: &[HistoryPoint], window: f64) -> Option<f64> {
     Some(worst)
 }
 
+/// The stop at t_max: unfinished, with the shape's spread over the last `window` and whether
+/// the normal speed grows.
+fn at_t_max(history: &[HistoryPoint], window: f64, options: &TransientOptions) -> Stop {
+    let point = history
+        .last()
+        .expect("the history starts with the reference state");
+    let growing = if speed_growing(history, window) {
+        format!(
+            "; the max normal speed grew more than {SPEED_GROWTH}× over the last {window:.3} time units: the shape is leaving its state (a compressed membrane buckling?)"
+        )
+    } else {
+        String::new()
+    };
+    let still_moving = match shape_spread(history, window) {
+        Some(spread) => format!(
+            "; the shape (D12, θ/π, semi-axes) still varied by {spread:.1e} over the last {window:.3} time units (shape_tol {:.1e}): the final values carry that spread",
+            options.shape_tol
+        ),
+        None => String::new(),
+    };
+    Stop::new(
+        Status::Unfinished,
+        format!(
+            "t_max = {} reached, max normal speed {:.2e}{still_moving}{growing}",
+            options.t_max, point.normal_speed
+        ),
+    )
+}
+
 /// Factor by which the largest normal speed grows over the stopping window that forbids
 /// calling the shape steady: a still shape whose normal speed grows is leaving its state (the
 /// onset of buckling of a compressed membrane), not settling.
@@ -522,27 +551,7 @@ fn stopping(history: &[HistoryPoint], options: &TransientOptions) -> Option<Stop
         ));
     }
     if point.t >= options.t_max {
-        let growing = if speed_growing(history, window) {
-            format!(
-                "; the max normal speed grew more than {SPEED_GROWTH}× over the last {window:.3} time units: the shape is leaving its state (a compressed membrane buckling?)"
-            )
-        } else {
-            String::new()
-        };
-        let still_moving = match shape_spread(history, window) {
-            Some(spread) => format!(
-                "; the shape (D12, θ/π, semi-axes) still varied by {spread:.1e} over the last {window:.3} time units (shape_tol {:.1e}): the final values carry that spread",
-                options.shape_tol
-            ),
-            None => String::new(),
-        };
-        return Some(Stop::new(
-            Status::Unfinished,
-            format!(
-                "t_max = {} reached, max normal speed {:.2e}{still_moving}{growing}",
-                options.t_max, point.normal_speed
-            ),
-        ));
+        return Some(at_t_max(history, window, options));
     }
     None
 }
