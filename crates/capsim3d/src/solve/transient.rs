@@ -518,7 +518,7 @@ fn stopping(history: &[HistoryPoint], options: &TransientOptions) -> Option<Stop
         return Some(Stop::new(
             Status::Failed,
             format!(
-                "the discretisation's flux removed {:.2e} of the volume, beyond {:.1e}, by t = {:.4}: the resolution is too coarse for this flow",
+                "the discretisation's flux removed {:.2e} of the volume, beyond {:.1e}, by t = {:.4}: the resolution is too coarse for this flow (raise the degree, --degree; in an extensional flow the steady shape by Newton–Krylov, --steady, needs no long transient)",
                 point.removed_volume, options.max_volume_drift, point.t
             ),
         ));
