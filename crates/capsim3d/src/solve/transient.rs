@@ -464,9 +464,11 @@ fn speed_growing(history: &[HistoryPoint], window: f64) -> bool {
     let Some(last) = history.last() else {
         return false;
     };
+    // From the end back over the window only: this runs after every step.
     let least = history
         .iter()
-        .filter(|h| h.t >= last.t - window)
+        .rev()
+        .take_while(|h| h.t >= last.t - window)
         .map(|h| h.normal_speed)
         .fold(f64::INFINITY, f64::min);
     last.normal_speed > SPEED_GROWTH * least
