@@ -24,6 +24,8 @@ pub enum Quantity {
     Dimensionless,
     /// A length, in m.
     Length,
+    /// A volume flow rate, in m³/s.
+    FlowRate,
 }
 
 impl Quantity {
@@ -49,6 +51,25 @@ impl Quantity {
                 ("um", 1e-6),
                 ("nm", 1e-9),
             ],
+            Quantity::FlowRate => &[
+                ("m^3/s", 1.0),
+                ("m³/s", 1.0),
+                ("ml/s", 1e-6),
+                ("µl/s", 1e-9),
+                ("μl/s", 1e-9),
+                ("ul/s", 1e-9),
+                ("nl/s", 1e-12),
+                ("pl/s", 1e-15),
+                ("ml/min", 1e-6 / 60.0),
+                ("µl/min", 1e-9 / 60.0),
+                ("μl/min", 1e-9 / 60.0),
+                ("ul/min", 1e-9 / 60.0),
+                ("nl/min", 1e-12 / 60.0),
+                ("ml/h", 1e-6 / 3600.0),
+                ("µl/h", 1e-9 / 3600.0),
+                ("μl/h", 1e-9 / 3600.0),
+                ("ul/h", 1e-9 / 3600.0),
+            ],
         }
     }
 
@@ -58,6 +79,9 @@ impl Quantity {
             Quantity::Rate => "a rate (1/s, s^-1, /s, 1/ms or 1/min)",
             Quantity::Dimensionless => "a pure number (no unit, -, 1 or %)",
             Quantity::Length => "a length (m, mm, µm or nm)",
+            Quantity::FlowRate => {
+                "a flow rate (m^3/s, mL/s, µL/s, nL/s, pL/s, or per min or h: µL/min, mL/h, …)"
+            }
         }
     }
 

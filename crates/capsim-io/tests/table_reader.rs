@@ -153,3 +153,31 @@ fn a_file_of_comments_only_is_refused() {
     let e = error("empty.csv", "# nothing\n\n", &[]);
     assert!(e.contains("a header line and data rows"), "{e}");
 }
+
+#[test]
+fn flow_rates_are_read_in_cubic_metres_per_second() {
+    let columns = [Column {
+        field: "flow_rate",
+        quantity: Quantity::FlowRate,
+        required: true,
+    }];
+    // 0.04 µL/s = 4e-11 m³/s; 2.4 µL/min = 4e-11 m³/s; 144 µL/h = 4e-11 m³/s.
+    for header in ["Q [µL/s]", "Q [uL/min]", "Q (µl/h)", "Q [m^3/s]"] {
+        let value = match header {
+            "Q [µL/s]" => "0.04",
+            "Q [uL/min]" => "2.4",
+            "Q (µl/h)" => "144",
+            _ => "4e-11",
+        };
+        let path = file("flow.csv", &format!("{header}\n{value}\n"));
+        let map = mapping(&[("flow_rate", "Q")]);
+        let table = read_table(&path, &columns, &map).unwrap();
+        let q = table.values("flow_rate").unwrap()[0];
+        assert!((q / 4e-11 - 1.0).abs() < 1e-12, "{header}: {q:e}");
+    }
+    let path = file("flow_bad.csv", "Q [L/fortnight]\n1\n");
+    let e = read_table(&path, &columns, &mapping(&[("flow_rate", "Q")]))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("flow_rate") && e.contains("a flow rate"), "{e}");
+}

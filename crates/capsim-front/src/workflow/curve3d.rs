@@ -88,7 +88,7 @@ impl Curve3d {
 
 /// The measure of the capsule's shape `surface` as the data's camera sees it along z:
 /// D12 of the ellipsoid of second moments in the plane z = 0, Taylor's D of the section
-/// z = 0, or 1 − its circularity.
+/// z = 0, 1 − its circularity, or its longest radius over the rest radius (L/2a).
 pub fn measure_of(capsule: &Problem, surface: &Surface, measure: DeformationMeasure) -> f64 {
     measured(&observe_state(capsule, surface, 0.0), surface, measure)
 }
@@ -99,6 +99,8 @@ fn measured(state: &HistoryPoint, surface: &Surface, measure: DeformationMeasure
         DeformationMeasure::Ellipsoid => state.deformation,
         DeformationMeasure::Taylor => Profile::of(surface).deformation(),
         DeformationMeasure::Circularity => 1.0 - Section::of(surface).circularity(),
+        // The longest radius of the section over the rest radius (1): L/2a.
+        DeformationMeasure::Length => Profile::of(surface).longest,
     }
 }
 

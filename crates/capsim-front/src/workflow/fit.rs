@@ -109,6 +109,7 @@ impl FitPlan {
         (free, max_seconds): (Option<FreeParameter>, f64),
     ) -> Result<FitPlan, CapsimError> {
         capsim::fit::check(&data, &experiment)?;
+        capsim::fit::check_measure(&data, what.measure)?;
         Ok(FitPlan {
             data,
             flow: what.flow,

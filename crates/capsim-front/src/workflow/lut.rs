@@ -138,9 +138,9 @@ pub fn lut(
     })
 }
 
-/// The row a/R = `a`: the steady states at the plan's Ca_G (the first by continuation from
-/// 10⁻³, each next from the last), and why the row stops short, if it does. Errors on bad
-/// input and the time budget.
+/// The row a/R = `a`: the steady states at the plan's Ca_G
+/// ([`TubeSpec::steady_at`]), and why the row stops short, if it does. Errors on bad input
+/// and the time budget.
 fn lut_row(
     template: &TubeSpec,
     plan: &LutPlan,
@@ -151,29 +151,9 @@ fn lut_row(
     let ca: Vec<f64> = plan.ca_g.iter().map(|g| g / CA_G_PER_CA).collect();
     let spec = TubeSpec {
         confinement: a,
-        ca: ca[0],
         ..*template
     };
-    let mut branch = match spec.steady_branch(options, &mut |_| {}) {
-        Ok(b) => b,
-        Err(e @ (CapsimError::InvalidParameter { .. } | CapsimError::Refused { .. })) => {
-            return Err(e)
-        }
-        Err(e) if e.is_budget() => return Err(e),
-        Err(e) => return Ok((Vec::new(), Some(e.to_string()))),
-    };
-    let first = *branch.points.last().expect("a branch's point");
-    progress(a, &first);
-    let problem = &mut branch.problem;
-    let (states, stopped) = problem.steady_at_each_ca((ca[0], branch.last), &ca[1..], options)?;
-    let mut row = vec![first];
-    for (c, s) in &states {
-        problem.ca = *c;
-        let p = problem.observe(s, a);
-        progress(a, &p);
-        row.push(p);
-    }
-    Ok((row, stopped))
+    spec.steady_at(&ca, options, &mut |p| progress(a, p))
 }
 
 /// The steady state `p` of the row a/R = `a` in the laboratory's units.

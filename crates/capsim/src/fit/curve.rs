@@ -17,6 +17,7 @@ pub struct SteadyCurve {
     ca: Vec<f64>,
     deformation: Vec<f64>,
     end: CurveEnd,
+    even: bool,
 }
 
 /// Where a curve ends: at the fold of its branch (no steady state beyond: a fit may put its
@@ -133,7 +134,15 @@ impl SteadyCurve {
             ca,
             deformation,
             end,
+            even: false,
         })
+    }
+
+    /// The curve of a measure that is even in Ω (a capsule in a straight tube: the flow
+    /// reversed is the shape reflected, whose length, width and silhouette are the same), so
+    /// that below its first point it is `D₀ + bΩ² + cΩ⁴` rather than a quadratic.
+    pub fn even(self) -> Self {
+        SteadyCurve { even: true, ..self }
     }
 
     /// Where the curve ends.
@@ -148,14 +157,18 @@ impl SteadyCurve {
     }
 
     /// Below the branch's first point: the quadratic `D = D₀ + aΩ + bΩ²` through the rest
-    /// shape's and the first two points (D is analytic in Ω there, its error O(Ω³)).
+    /// shape's and the first two points (D is analytic in Ω there, its error O(Ω³)); for a
+    /// curve even in Ω, `D₀ + aΩ² + bΩ⁴` (error O(Ω⁶)).
     fn small_deformation(&self, ca: f64) -> (f64, f64) {
-        let (x1, x2) = (self.ca[1], self.ca[2]);
+        let square = |v: f64| if self.even { v * v } else { v };
+        let (x1, x2, x) = (square(self.ca[1]), square(self.ca[2]), square(ca));
         let y0 = self.deformation[0];
         let (y1, y2) = (self.deformation[1] - y0, self.deformation[2] - y0);
         let b = (y2 / x2 - y1 / x1) / (x2 - x1);
         let a = y1 / x1 - b * x1;
-        (y0 + a * ca + b * ca * ca, a + 2.0 * b * ca)
+        // dD/dΩ = (a + 2bX) dX/dΩ, X = Ω or Ω².
+        let dx = if self.even { 2.0 * ca } else { 1.0 };
+        (y0 + a * x + b * x * x, (a + 2.0 * b * x) * dx)
     }
 
     /// The largest Ω of the curve (its last branch point, just below the fold Ω_c).

@@ -19,6 +19,7 @@ pub mod curve;
 pub mod law_parameter;
 
 use crate::error::CapsimError;
+use crate::observables::DeformationMeasure;
 use curve::{CurveEnd, SteadyCurve};
 
 /// One measured point.
@@ -65,8 +66,8 @@ pub struct ModulusFit {
     pub residuals: Vec<f64>,
 }
 
-/// Checks the data: at least two points, G > 0, D in [0, 1), uncertainties all given (> 0) or
-/// none, μ and d > 0.
+/// Checks the data: at least two points, G > 0, D finite and ≥ 0 (its measure's range:
+/// [`check_measure`]), uncertainties all given (> 0) or none, μ and d > 0.
 pub fn check(data: &[Measurement], experiment: &Experiment) -> Result<(), CapsimError> {
     let positive = |v: f64| v.is_finite() && v > 0.0;
     if !positive(experiment.viscosity) {
@@ -99,11 +100,11 @@ pub fn check(data: &[Measurement], experiment: &Experiment) -> Result<(), Capsim
                 "a finite rate in 1/s > 0",
             ));
         }
-        if !(m.deformation.is_finite() && (0.0..1.0).contains(&m.deformation)) {
+        if !(m.deformation.is_finite() && m.deformation >= 0.0) {
             return Err(CapsimError::invalid(
                 "deformation",
                 format!("{} (point {row})", m.deformation),
-                "a number in [0, 1)",
+                "a finite number ≥ 0",
             ));
         }
         match m.uncertainty {
@@ -125,6 +126,23 @@ pub fn check(data: &[Measurement], experiment: &Experiment) -> Result<(), Capsim
         }
     }
     Ok(())
+}
+
+/// Checks that each deformation lies in the range of `measure`: [0, 1) for Taylor's D, D12
+/// and 1 − circularity, (0, 10] for the length L/2a.
+pub fn check_measure(data: &[Measurement], measure: DeformationMeasure) -> Result<(), CapsimError> {
+    let (inside, range): (fn(f64) -> bool, &str) = match measure {
+        DeformationMeasure::Length => (|d| d > 0.0 && d <= 10.0, "a length L/2a in (0, 10]"),
+        _ => (|d| (0.0..1.0).contains(&d), "a number in [0, 1)"),
+    };
+    match data.iter().position(|m| !inside(m.deformation)) {
+        Some(i) => Err(CapsimError::invalid(
+            "deformation",
+            format!("{} (point {})", data[i].deformation, i + 1),
+            format!("{range} ({} data)", measure.name()),
+        )),
+        None => Ok(()),
+    }
 }
 
 /// Student's t quantile at 97.5 % with ν degrees of freedom (ν ≥ 1): tabulated to ν = 30

@@ -43,6 +43,13 @@ pub fn one_minus_circularity(problem: &Problem, m: &Meridian) -> f64 {
     1.0 - 2.0 * (PI * moments.profile_area).sqrt() / moments.profile_perimeter
 }
 
+/// The length L/2a of the profile: its axial extent over the diameter 2a of the sphere of the
+/// rest shape's volume (1 at rest for a sphere).
+pub fn length_ratio(problem: &Problem, m: &Meridian) -> f64 {
+    let a = (3.0 * problem.reference_volume() / (4.0 * PI)).cbrt();
+    problem.semi_axes(m).0 / a
+}
+
 /// The deformation measure that measured data use, as a shape's function.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum DeformationMeasure {
@@ -52,6 +59,9 @@ pub enum DeformationMeasure {
     Ellipsoid,
     /// 1 − circularity of the side profile, [`one_minus_circularity`].
     Circularity,
+    /// The length L/2a: the axial extent over the diameter 2a of the sphere of the rest
+    /// shape's volume, [`length_ratio`].
+    Length,
 }
 
 impl DeformationMeasure {
@@ -61,6 +71,7 @@ impl DeformationMeasure {
             DeformationMeasure::Taylor => taylor_deformation(problem, m),
             DeformationMeasure::Ellipsoid => ellipsoid_deformation(problem, m),
             DeformationMeasure::Circularity => one_minus_circularity(problem, m),
+            DeformationMeasure::Length => length_ratio(problem, m),
         }
     }
 
@@ -70,6 +81,7 @@ impl DeformationMeasure {
             DeformationMeasure::Taylor => "taylor",
             DeformationMeasure::Ellipsoid => "d12",
             DeformationMeasure::Circularity => "circularity",
+            DeformationMeasure::Length => "length",
         }
     }
 
@@ -79,6 +91,7 @@ impl DeformationMeasure {
             DeformationMeasure::Taylor => "Taylor's D = (L − B)/(L + B) of the profile (L the half-length, B the largest radius)",
             DeformationMeasure::Ellipsoid => "D12 = (L₁ − L₂)/(L₁ + L₂) of the ellipsoid with the body's second moments of volume",
             DeformationMeasure::Circularity => "1 − circularity 2√(πA)/P of the side profile (A its area, P its perimeter), as in deformability cytometry",
+            DeformationMeasure::Length => "the length L/2a: the axial extent L over the diameter of the sphere of the rest shape's volume",
         }
     }
 }

@@ -9,6 +9,7 @@
 pub mod capsule;
 pub mod continuation;
 pub mod critical;
+pub mod curve;
 pub mod empty;
 pub mod loss;
 pub mod mesh;

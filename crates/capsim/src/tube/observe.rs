@@ -39,7 +39,7 @@ impl CapsuleInTube {
     pub fn measures(&self, x: &[f64], r: &[f64]) -> ShapeMeasures {
         let (a, b) = (self.disc.cos_series(x), self.disc.sin_series(r));
         let rule = GaussRule::new(POINTS_PER_NODE * x.len());
-        let (mut volume, mut moment, mut second, mut width) = (0.0, 0.0, 0.0, 0.0f64);
+        let (mut volume, mut moment, mut second) = (0.0, 0.0, 0.0);
         for (&v, &w) in rule.nodes.iter().zip(&rule.weights) {
             let tau = PI * v;
             let ((xv, xt), (rv, _)) = (cos_sum(&a, tau), sin_sum(&b, tau));
@@ -47,12 +47,9 @@ impl CapsuleInTube {
             volume += dv;
             moment += dv * xv;
             second += dv * xv * xv;
-            width = width.max(rv);
         }
+        let width = largest(&|tau| sin_sum(&b, tau).0, POINTS_PER_NODE * r.len());
         let centroid = moment / volume;
-        for &rj in r {
-            width = width.max(rj);
-        }
         ShapeMeasures {
             volume,
             centroid,
@@ -63,20 +60,15 @@ impl CapsuleInTube {
         }
     }
 
-    /// The axial extent `[x_min, x_max]` of the meridian through the nodes (x_j, r_j), over
-    /// the Gauss points of [`CapsuleInTube::measures`] and the poles (a parachute's rear lies off
-    /// the axis).
+    /// The axial extent `[x_min, x_max]` of the meridian through the nodes (x_j, r_j), its
+    /// extremes over the whole meridian (a parachute's rear lies off the axis), each refined
+    /// from the best of `4N + 1` samples by golden sections.
     pub fn axial_extent(&self, x: &[f64], _r: &[f64]) -> (f64, f64) {
         let a = self.disc.cos_series(x);
-        let rule = GaussRule::new(POINTS_PER_NODE * x.len());
-        let ends = [cos_sum(&a, 0.0).0, cos_sum(&a, PI).0];
-        rule.nodes
-            .iter()
-            .map(|&v| cos_sum(&a, PI * v).0)
-            .chain(ends)
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-                (lo.min(v), hi.max(v))
-            })
+        let samples = POINTS_PER_NODE * x.len();
+        let hi = largest(&|tau| cos_sum(&a, tau).0, samples);
+        let lo = -largest(&|tau| -cos_sum(&a, tau).0, samples);
+        (lo, hi)
     }
 
     /// The meridian's curvature at the front and rear poles (positive where the shape is
@@ -177,4 +169,33 @@ impl CapsuleInTube {
         }
         sum
     }
+}
+
+/// The largest value of `f` over [0, π]: the best of `samples + 1` equally spaced samples (the
+/// ends included), refined by golden sections over the samples' interval about it down to
+/// 1e-13 in τ (a smooth maximum is found to rounding; at an end, the end's value when no
+/// larger value lies beside it).
+pub(crate) fn largest(f: &dyn Fn(f64) -> f64, samples: usize) -> f64 {
+    let m = samples.max(2);
+    let tau = |k: usize| PI * k as f64 / m as f64;
+    let values: Vec<f64> = (0..=m).map(|k| f(tau(k))).collect();
+    let best = (0..=m)
+        .max_by(|&i, &j| values[i].total_cmp(&values[j]))
+        .unwrap_or(0);
+    let (mut lo, mut hi) = (tau(best.saturating_sub(1)), tau((best + 1).min(m)));
+    let ratio = (5f64.sqrt() - 1.0) / 2.0;
+    let (mut c, mut d) = (hi - ratio * (hi - lo), lo + ratio * (hi - lo));
+    let (mut fc, mut fd) = (f(c), f(d));
+    while hi - lo > 1e-13 {
+        if fc > fd {
+            (hi, d, fd) = (d, c, fc);
+            c = hi - ratio * (hi - lo);
+            fc = f(c);
+        } else {
+            (lo, c, fc) = (c, d, fd);
+            d = lo + ratio * (hi - lo);
+            fd = f(d);
+        }
+    }
+    values[best].max(fc).max(fd)
 }
