@@ -114,3 +114,32 @@ def test_a_planar_fit_runs_through_the_3d_solver():
                      radius=RADIUS, degree=6, ca_max=0.005)
     assert fit.ca_critical is None and fit.curve_ca_max == 0.005
     assert 3e-3 < fit.modulus / MODULUS - 1.0 < 7e-3, fit.modulus
+
+
+def test_a_tube_fit_is_the_clis_and_checks_its_rates(tmp_path):
+    # μ = 15 mPa·s, R = 10 µm, a = 9 µm, E_s = 0.05 N/m: Ca = μQ/(πR²E_s); the data are the
+    # tube solver's L/2a (from capsim.tube) at five flow rates.
+    mu, tube, radius, modulus = 0.015, 10e-6, 9e-6, 0.05
+    ca = np.array([0.004, 0.008, 0.012, 0.016, 0.02])
+    q = ca * modulus * np.pi * tube**2 / mu
+    length = np.array([capsim.tube(ca=c, nodes=16).length for c in ca])
+    fit = capsim.fit(flow_rate=q, deformation=length, flow="tube", measure="length", tube_radius=tube,
+                     viscosity=mu, radius=radius, nodes=16)
+    assert abs(fit.modulus / modulus - 1) < 1e-5, fit.modulus
+    assert abs(fit.curve(np.array([q[2]]))[0] - length[2]) < 1e-5
+    data = tmp_path / "tube.csv"
+    data.write_text("Q [nL/s],L\n" + "\n".join(f"{float(v) * 1e12!r},{float(d)!r}" for v, d in zip(q, length)) + "\n")
+    done = subprocess.run([CAPSIM, "fit", "--flow", "tube", "--measure", "length", "--tube-radius", str(tube),
+                           "--columns", "flow_rate=Q,deformation=L", "--data", str(data), "--viscosity", str(mu),
+                           "--radius", str(radius), "--nodes", "16", "--json", "--out", str(tmp_path / "out")],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert abs(json.loads(done.stdout)["modulus"] / fit.modulus - 1) < 1e-9
+    for kwargs, match in [(dict(shear_rate=q), "^invalid shear_rate"), (dict(), "^invalid flow_rate"),
+                          (dict(flow_rate=q, tube_radius=None), "tube_radius")]:
+        args = dict(flow_rate=q, deformation=length, flow="tube", measure="length", tube_radius=tube,
+                    viscosity=mu, radius=radius, nodes=16)
+        args.pop("flow_rate")
+        args.update(kwargs)
+        with pytest.raises(ValueError, match=match):
+            capsim.fit(**args)

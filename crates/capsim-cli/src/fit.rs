@@ -36,8 +36,8 @@ pub fn fit(args: &FitArgs) -> Result<String> {
     };
     let max_seconds = model.max_seconds()?;
     let free = FreeParameter::from_switches(args.fit_psi, args.fit_c)?;
-    let resolved = FitModel::resolve(&what, model.keywords()?, free)?;
-    let (data, columns) = read_measurements(&args.data, &what.columns)?;
+    let resolved = FitModel::resolve(&what, model.keywords()?, free, experiment.radius)?;
+    let (data, columns) = read_measurements(&args.data, &what, &experiment)?;
     let plan = FitPlan::new(
         (data, columns),
         (&what, resolved),
@@ -112,7 +112,16 @@ fn print_fit(f: &Fitted, out: &Path) {
         );
     }
     let end = match (record.critical_shear_rate, record.ca_critical) {
+        (_, Some(ca)) if record.curve_flow_rate.is_some() => format!(
+            "no steady state computed above Q = {:.4e} µL/s (Ca = {ca:.5})",
+            record.curve_flow_rate.unwrap_or(0.0) * 1e9
+        ),
         (Some(g), Some(ca)) => format!("burst above G = {g:.4e} 1/s (Ω_c = {ca:.5})"),
+        _ if record.curve_flow_rate.is_some() => format!(
+            "the model's curve computed to Q = {:.4e} µL/s (Ca = {:.5}, ca_max)",
+            record.curve_flow_rate.unwrap_or(0.0) * 1e9,
+            record.curve_ca_max
+        ),
         _ => format!(
             "the model's curve computed to G = {:.4e} 1/s (Ω = {:.5}, ca_max)",
             record.curve_shear_rate, record.curve_ca_max

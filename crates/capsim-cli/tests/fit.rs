@@ -233,3 +233,94 @@ fn a_model_without_steady_states_fails_with_status_4() {
     );
     assert!(!out.join("fit.json").exists());
 }
+
+/// Tube data in a deformability cytometer's units (truth: `capsim tube` at Ca = μQ/(πR²E_s)
+/// with E_s = 0.05 N/m, μ = 15 mPa·s, R = 10 µm, a = 9 µm): the flow rate in µL/s under
+/// "Q [µL/s]", 1 − circularity under "deform"; the modulus comes back inside its interval, the
+/// rows carry their flow rates, and tube keys without meaning are refused.
+#[test]
+fn the_modulus_behind_a_tube_s_steady_states_comes_back() {
+    let dir = temp_dir("tube");
+    let (mu, tube, e_s) = (0.015, 10e-6, 0.05);
+    let area = std::f64::consts::PI * tube * tube;
+    let mut csv = String::from("Q [µL/s];deform\n");
+    for (k, ca) in [0.004, 0.008, 0.012, 0.016, 0.02].iter().enumerate() {
+        let s = json(&capsim(&[
+            "tube",
+            "--nodes",
+            "16",
+            "--ca",
+            &ca.to_string(),
+            "--json",
+            "--out",
+            dir.join("steady").to_str().unwrap(),
+        ]));
+        let d = s["steady"]["deform"].as_f64().unwrap() * (1.0 + [1e-3, -1e-3][k % 2]);
+        let q = ca * e_s * area / mu * 1e9;
+        csv.push_str(&format!("{q};{d}\n"));
+    }
+    let data = dir.join("data.csv");
+    std::fs::write(&data, csv).unwrap();
+    let out_dir = dir.join("fit");
+    let args = |extra: &[&str]| {
+        let mut a = vec![
+            "fit",
+            "--flow",
+            "tube",
+            "--measure",
+            "circularity",
+            "--tube-radius",
+            "10e-6",
+            "--columns",
+            "flow_rate=Q,deformation=deform",
+            "--data",
+            data.to_str().unwrap(),
+            "--viscosity",
+            "0.015",
+            "--radius",
+            "9e-6",
+            "--nodes",
+            "16",
+            "--out",
+            out_dir.to_str().unwrap(),
+        ];
+        a.extend_from_slice(extra);
+        a.into_iter().map(String::from).collect::<Vec<String>>()
+    };
+    let run = |extra: &[&str]| {
+        let a = args(extra);
+        capsim(&a.iter().map(String::as_str).collect::<Vec<&str>>())
+    };
+    let out = run(&["--json"]);
+    assert_eq!(out.status.code(), Some(0), "{out:?}");
+    let fit = json(&out);
+    let (e, lo, hi) = (
+        fit["modulus"].as_f64().unwrap(),
+        fit["interval"][0].as_f64().unwrap(),
+        fit["interval"][1].as_f64().unwrap(),
+    );
+    println!("E_s = {e} in [{lo}, {hi}]");
+    assert!(
+        lo < e_s && e_s < hi && (e / e_s - 1.0).abs() < 0.01,
+        "{fit}"
+    );
+    assert_eq!(fit["flow"], "tube");
+    assert!((fit["problem"]["confinement"].as_f64().unwrap() - 0.9).abs() < 1e-15);
+    let q0 = fit["points"][0]["flow_rate"].as_f64().unwrap();
+    assert!((q0 / (0.004 * e_s * area / mu) - 1.0).abs() < 1e-12, "{q0}");
+    assert!(out_dir.join("fit.svg").exists());
+    let _ = std::fs::remove_dir_all(&out_dir);
+    for (extra, field) in [
+        (&["--measure", "d12"][..], "measure"),
+        (&["--viscosity-ratio", "5"][..], "viscosity_ratio"),
+        (&["--degree", "8"][..], "degree"),
+        (&["--fit-c", "--law", "skalak"][..], "fit_c"),
+    ] {
+        let out = run(extra);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(err.contains(field), "{extra:?}: {err}");
+        assert!(!out_dir.exists(), "no output for refused input");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

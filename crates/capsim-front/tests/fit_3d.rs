@@ -46,7 +46,7 @@ fn fitted_modulus(flow: &str, slope: f64, (top, ca_max): (f64, f64)) -> Result<f
         ..FitKeys::default()
     }
     .resolve()?;
-    let model = FitModel::resolve(&what, ProblemKeywords::default(), None)?;
+    let model = FitModel::resolve(&what, ProblemKeywords::default(), None, radius)?;
     let plan = FitPlan::new(
         (data, Vec::new()),
         (&what, model),
@@ -117,7 +117,7 @@ fn interpolation_error(flow: &str, ca_max: f64, smooth_from: f64) -> (f64, f64) 
     .resolve()
     .unwrap();
     let Ok(FitModel::ThreeD { spec, .. }) =
-        FitModel::resolve(&what, ProblemKeywords::default(), None)
+        FitModel::resolve(&what, ProblemKeywords::default(), None, 1e-5)
     else {
         panic!("a 3D model")
     };

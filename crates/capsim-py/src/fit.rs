@@ -25,6 +25,8 @@ pub struct Fit {
     experiment: Experiment,
     parameter: Option<(FreeParameter, ParameterFit)>,
     notes: Vec<String>,
+    /// G per unit of `curve`'s argument: 1 (shear rates), 1/(πR²a) in a tube (flow rates).
+    rate_per_input: f64,
 }
 
 #[pymethods]
@@ -106,7 +108,8 @@ impl Fit {
     fn residuals<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_vec(py, self.fit.residuals.clone())
     }
-    /// The fitted D at the shear rates G (1/s); NaN where G is beyond the burst.
+    /// The fitted D at the shear rates G (1/s), in a tube fit at the flow rates Q (m³/s); NaN
+    /// beyond the curve's end.
     fn curve<'py>(
         &self,
         py: Python<'py>,
@@ -116,7 +119,8 @@ impl Fit {
         let d: Vec<f64> = shear_rates
             .as_slice()?
             .iter()
-            .map(|g| {
+            .map(|v| {
+                let g = v * self.rate_per_input;
                 let ca = e.viscosity * g * e.radius / self.fit.modulus;
                 self.curve.deformation(ca).map_or(f64::NAN, |(d, _)| d)
             })
@@ -137,28 +141,33 @@ impl Fit {
 /// fit is weighted by it), the outer viscosity μ in Pa·s, the radius d in m, the flow the data
 /// come from (required: "uniaxial", the axisymmetric extension v∞ = G(2x, −r); "shear",
 /// v∞ = (G y, 0, 0), or "planar", v∞ = G(x, −y, 0), through the 3D solver as `capsim fit
-/// --flow`), the measure of D (required: "taylor", "d12" or "circularity", as `capsim fit
-/// --measure`), and the problem's keywords (shape, aspect, law, psi, skalak_c,
-/// viscosity_ratio, nodes, prestress, default nodes 24; for shear and planar law, psi,
-/// skalak_c, prestress, degree
-/// (default 12) and ca_max, the model curve's largest Ω (default 0.125 in shear, 0.05 in
-/// planar)). fit_psi=True (law "mooney") or fit_c=True (law "skalak", C in [0, 10]) also
-/// fits the law's parameter (uniaxial only). Returns a Fit.
+/// --flow`; "tube", the capsule on the axis of a round tube of radius tube_radius (m), the
+/// data then given at flow_rate Q (m³/s) instead of shear_rate), the measure of D (required:
+/// "taylor", "d12", "circularity" or "length" (L/2a), as `capsim fit --measure`), and the
+/// problem's keywords (shape, aspect, law, psi, skalak_c, viscosity_ratio, nodes, prestress,
+/// default nodes 24; for shear and planar law, psi, skalak_c, prestress, degree (default 12)
+/// and ca_max, the model curve's largest Ω (default 0.125 in shear, 0.05 in planar); for a
+/// tube law, psi, skalak_c, prestress (default 0.05), nodes on the whole meridian (default
+/// 32) and ca_max, the curve's largest Ca = μV/E_s (default 0.03)). fit_psi=True (law
+/// "mooney") or fit_c=True (law "skalak", C in [0, 10]) also fits the law's parameter
+/// (uniaxial only). Returns a Fit.
 #[pyfunction]
-#[pyo3(signature = (shear_rate, deformation, uncertainty=None, *, viscosity, radius,
-    flow=None, measure=None, shape=None, aspect=None, semi_axes=None, law=None, psi=None, skalak_c=None,
+#[pyo3(signature = (shear_rate=None, deformation=None, uncertainty=None, *, viscosity, radius,
+    flow=None, measure=None, flow_rate=None, tube_radius=None, shape=None, aspect=None, semi_axes=None, law=None, psi=None, skalak_c=None,
     viscosity_ratio=None, nodes=None, prestress=None, degree=None, ca_max=None, max_seconds=None,
     fit_psi=false, fit_c=false))]
 #[allow(clippy::too_many_arguments)]
 pub fn fit(
     py: Python<'_>,
-    shear_rate: Vec<f64>,
-    deformation: Vec<f64>,
+    shear_rate: Option<Vec<f64>>,
+    deformation: Option<Vec<f64>>,
     uncertainty: Option<Vec<f64>>,
     viscosity: f64,
     radius: f64,
     flow: Option<String>,
     measure: Option<String>,
+    flow_rate: Option<Vec<f64>>,
+    tube_radius: Option<f64>,
     shape: Option<String>,
     aspect: Option<f64>,
     semi_axes: Option<(f64, f64)>,
@@ -178,14 +187,18 @@ pub fn fit(
         flow,
         measure,
         columns: None,
+        tube_radius: tube_radius.map(|v| keyword("tube_radius", v)).transpose()?,
         degree: degree.map(|v| keyword("degree", v)).transpose()?,
         ca_max: ca_max.map(|v| keyword("ca_max", v)).transpose()?,
     }
     .resolve()
     .map_err(value_error)?;
     let free = FreeParameter::from_switches(fit_psi, fit_c).map_err(value_error)?;
-    let data = measurements(shear_rate, deformation, uncertainty)?;
     let experiment = Experiment { viscosity, radius };
+    let (rates, rate_per_input) = rates(&what, shear_rate, flow_rate, &experiment)?;
+    let deformation =
+        deformation.ok_or_else(|| PyValueError::new_err("invalid deformation: required"))?;
+    let data = measurements(rates, deformation, uncertainty)?;
     let keywords = ProblemKeywords {
         shape,
         aspect,
@@ -203,7 +216,7 @@ pub fn fit(
             .map(|p| p.get()),
     };
     let seconds = capsim_front::keys::problem2d::max_seconds(max_seconds).map_err(value_error)?;
-    let model = FitModel::resolve(&what, keywords, free).map_err(value_error)?;
+    let model = FitModel::resolve(&what, keywords, free, radius).map_err(value_error)?;
     let plan = FitPlan::new(
         (data, Vec::new()),
         (&what, model),
@@ -224,7 +237,36 @@ pub fn fit(
         experiment,
         parameter,
         notes: fitted.record.notes,
+        rate_per_input,
     })
+}
+
+/// The rates G of the data: the shear rates, or in a tube the flow rates Q turned into V/a
+/// (with G per unit Q); the other array refused.
+fn rates(
+    what: &capsim_front::keys::fit::FitData,
+    shear_rate: Option<Vec<f64>>,
+    flow_rate: Option<Vec<f64>>,
+    e: &Experiment,
+) -> PyResult<(Vec<f64>, f64)> {
+    let refuse = |field: &str, why: &str| PyValueError::new_err(format!("invalid {field}: {why}"));
+    match (what.tube, shear_rate, flow_rate) {
+        (Some(t), None, Some(q)) => {
+            let per = capsim::tube::curve::tube_rate(1.0, t.tube_radius, e.radius);
+            Ok((q.iter().map(|v| v * per).collect(), per))
+        }
+        (Some(_), Some(_), _) => Err(refuse(
+            "shear_rate",
+            "a tube's data are given at flow_rate (m³/s)",
+        )),
+        (Some(_), None, None) => Err(refuse("flow_rate", "required with flow \"tube\" (m³/s)")),
+        (None, _, Some(_)) => Err(refuse(
+            "flow_rate",
+            "flow \"tube\" only; the other flows' data are given at shear_rate (1/s)",
+        )),
+        (None, Some(g), None) => Ok((g, 1.0)),
+        (None, None, None) => Err(refuse("shear_rate", "required (1/s)")),
+    }
 }
 
 /// The measured points from the three arrays, of one length.
@@ -236,7 +278,7 @@ fn measurements(
     let n = shear_rate.len();
     if deformation.len() != n || uncertainty.as_ref().is_some_and(|u| u.len() != n) {
         return Err(PyValueError::new_err(format!(
-            "invalid data: shear_rate, deformation and uncertainty need the same length ({n}, {}, {})",
+            "invalid data: the rates, deformation and uncertainty need the same length ({n}, {}, {})",
             deformation.len(),
             uncertainty.as_ref().map_or(n, Vec::len)
         )));

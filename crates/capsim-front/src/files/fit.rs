@@ -54,14 +54,18 @@ fn plots(
 ) -> Result<(String, String)> {
     let g_max = data.iter().map(|m| m.shear_rate).fold(0.0, f64::max);
     let top = record.curve_shear_rate.min(1.2 * g_max);
+    let (per_g, label) = axis(record);
     let model: Vec<(f64, f64)> = (0..=200)
         .filter_map(|k| {
             let g = top * k as f64 / 200.0;
             let ca = e.viscosity * g * e.radius / fitted.modulus;
-            curve.deformation(ca).map(|(d, _)| (g, d))
+            curve.deformation(ca).map(|(d, _)| (per_g * g, d))
         })
         .collect();
-    let measured: Vec<(f64, f64)> = data.iter().map(|m| (m.shear_rate, m.deformation)).collect();
+    let measured: Vec<(f64, f64)> = data
+        .iter()
+        .map(|m| (per_g * m.shear_rate, m.deformation))
+        .collect();
     let curves = vec![
         Curve {
             label: format!("model, E_s = {:.4e} N/m", fitted.modulus),
@@ -80,19 +84,34 @@ fn plots(
             line: false,
         },
     ];
-    let frame = Frame::fitted("Deformation against shear rate", "G (1/s)", "D", &curves);
+    let title = format!("{} against {}", record.measure, label);
+    let frame = Frame::fitted(&title, label, record.measure, &curves);
     let fit_svg = line_chart(&frame, &curves)?;
-    Ok((fit_svg, residual_plot(data, fitted, g_max)?))
+    Ok((fit_svg, residual_plot(data, fitted, record)?))
 }
 
-/// residuals.svg: D − D_model against G, with the zero line.
-fn residual_plot(data: &[Measurement], fitted: &ModulusFit, g_max: f64) -> Result<String> {
+/// The abscissa of the plots: its value per G and its label (the flow rate Q in µL/s for a
+/// tube's data, Q = πR²a·G; else G).
+fn axis(record: &FitRecord) -> (f64, &'static str) {
+    match record.points.first() {
+        Some(row) if row.flow_rate.is_some() && row.shear_rate > 0.0 => (
+            row.flow_rate.unwrap_or(0.0) / row.shear_rate * 1e9,
+            "Q (µL/s)",
+        ),
+        _ => (1.0, "G (1/s)"),
+    }
+}
+
+/// residuals.svg: D − D_model against G (or Q), with the zero line.
+fn residual_plot(data: &[Measurement], fitted: &ModulusFit, record: &FitRecord) -> Result<String> {
+    let (per_g, label) = axis(record);
+    let g_max = data.iter().map(|m| m.shear_rate).fold(0.0, f64::max);
     let residuals: Vec<(f64, f64)> = data
         .iter()
         .zip(&fitted.residuals)
-        .map(|(m, r)| (m.shear_rate, *r))
+        .map(|(m, r)| (per_g * m.shear_rate, *r))
         .collect();
-    let zero = vec![(0.0, 0.0), (1.05 * g_max, 0.0)];
+    let zero = vec![(0.0, 0.0), (1.05 * per_g * g_max, 0.0)];
     let curves = vec![
         Curve {
             label: String::new(),
@@ -111,6 +130,6 @@ fn residual_plot(data: &[Measurement], fitted: &ModulusFit, g_max: f64) -> Resul
             line: false,
         },
     ];
-    let frame = Frame::fitted("Residuals of the fit", "G (1/s)", "D − D_model", &curves);
+    let frame = Frame::fitted("Residuals of the fit", label, "D − D_model", &curves);
     line_chart(&frame, &curves)
 }

@@ -36,6 +36,9 @@ pub struct FitRecord {
     pub curve_ca_max: f64,
     /// The shear rate of `curve_ca_max` at the fitted modulus, 1/s.
     pub curve_shear_rate: f64,
+    /// In a tube, the flow rate at the curve's end, m³/s.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub curve_flow_rate: Option<f64>,
     /// Ω_c of the model when its curve ends at a fold (uniaxial), else null (the 3D curve
     /// stops at its ca_max with steady states beyond).
     pub ca_critical: Option<f64>,
@@ -91,7 +94,7 @@ impl From<&ParameterFit> for ParameterRecord {
 /// there and the residual D − D_model.
 #[derive(Debug, Clone, Serialize)]
 pub struct FitRow {
-    /// G, 1/s.
+    /// G, 1/s (in a tube, V/a: the mean velocity over the capsule's radius).
     pub shear_rate: f64,
     /// The measured D.
     pub deformation: f64,
@@ -103,6 +106,9 @@ pub struct FitRow {
     pub model: f64,
     /// D − D_model.
     pub residual: f64,
+    /// In a tube, the flow rate Q, m³/s (Q = πR²a·G).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flow_rate: Option<f64>,
 }
 
 /// The solver block of a 3D fit's record: the curve's grid and each solved point.

@@ -4,7 +4,8 @@
 //! fit, its record.
 
 use super::curve3d::{curve3d, CURVE_POINTS};
-use crate::keys::fit::{FitData, FitFlow, MEASUREMENT_COLUMNS};
+use super::fit_tube::tube_model;
+use crate::keys::fit::{FitData, FitFlow};
 use crate::keys::problem2d::{law_spec, prepare_free, ProblemKeywords, DEFAULT_CA};
 use crate::records::critical::problem_record;
 use crate::records::fit::{Curve3dRecord, FitRecord, FitRow, ParameterRecord};
@@ -19,34 +20,48 @@ use capsim::observables::DeformationMeasure;
 use capsim::problem::ProblemSpec;
 use capsim::solve::budget::Deadline;
 use capsim::solve::continuation::ContinuationOptions;
+use capsim::tube::curve::tube_rate;
+use capsim::tube::spec::TubeSpec;
 use capsim3d::capsule::{ReferenceShape, Resolution};
 use capsim3d::problem::{FlowSpec, ProblemSpec as Spec3d};
 use capsim_io::table::{read_table, ReadColumn};
-use std::collections::BTreeMap;
 use std::path::Path;
 
 /// Default resolution of the model's branch.
 pub const FIT_NODES: usize = 24;
 
 /// Reads the measurements from the table at `path` ([`capsim_io::table`]: the columns
-/// shear_rate in a rate's unit, deformation, optionally uncertainty, found by their names or
-/// by `columns`, a field → header mapping); returns them with the columns as read.
+/// shear_rate in a rate's unit (flow_rate in a volume rate's with flow tube), deformation,
+/// optionally uncertainty, found by their names or by the keys' `columns`, a field → header
+/// mapping); returns them with the columns as read. A tube's flow rates Q become the rates
+/// V/a ([`tube_rate`]) of the capsule of `experiment`.
 pub fn read_measurements(
     path: &Path,
-    columns: &BTreeMap<String, String>,
+    what: &FitData,
+    experiment: &Experiment,
 ) -> Result<(Vec<Measurement>, Vec<ReadColumn>), CapsimError> {
-    let table = read_table(path, &MEASUREMENT_COLUMNS, columns)?;
+    let table = read_table(path, what.columns_wanted(), &what.columns)?;
     let column = |field| table.values(field).unwrap_or(&[]);
-    let (g, d) = (column("shear_rate"), column("deformation"));
-    let u = table.values("uncertainty");
-    let points = (0..g.len())
+    let rates: Vec<f64> = match what.tube {
+        Some(t) => column("flow_rate")
+            .iter()
+            .map(|&q| tube_rate(q, t.tube_radius, experiment.radius))
+            .collect(),
+        None => column("shear_rate").to_vec(),
+    };
+    let points = measurements(&rates, column("deformation"), table.values("uncertainty"));
+    Ok((points, table.columns))
+}
+
+/// The measurements of the rates G, deformations and optional uncertainties (same lengths).
+pub fn measurements(g: &[f64], d: &[f64], u: Option<&[f64]>) -> Vec<Measurement> {
+    (0..g.len().min(d.len()))
         .map(|i| Measurement {
             shear_rate: g[i],
             deformation: d[i],
             uncertainty: u.map(|u| u[i]),
         })
-        .collect();
-    Ok((points, table.columns))
+        .collect()
 }
 
 /// The model of a fit: the axisymmetric branch of a problem, or the 3D solver's curve.
@@ -54,6 +69,15 @@ pub fn read_measurements(
 pub enum FitModel {
     /// Uniaxial extension: the axisymmetric branch of this problem to its fold.
     Axisymmetric(ProblemSpec),
+    /// A round tube: the tube solver's curve of this capsule up to `ca_max` (Ca = μV/E_s).
+    Tube {
+        /// The capsule in the tube (its Ca unused).
+        spec: TubeSpec,
+        /// The curve's largest Ca.
+        ca_max: f64,
+        /// The tube's radius R, m.
+        tube_radius: f64,
+    },
     /// Shear or planar extension: the 3D solver's curve of this problem up to `ca_max`.
     ThreeD {
         /// The problem (its Ω unused).
@@ -79,12 +103,20 @@ pub struct FitPlan {
 impl FitModel {
     /// The model's problem from `keywords` for the flow of `what` (its Ω refused by the
     /// caller: each point's follows from its shear rate; with `free`, the law's parameter left
-    /// to the fit).
+    /// to the fit), for the capsule of radius `radius` (m; a tube's confinement).
     pub fn resolve(
         what: &FitData,
         mut keywords: ProblemKeywords,
         free: Option<FreeParameter>,
+        radius: f64,
     ) -> Result<FitModel, CapsimError> {
+        if let Some(tube) = what.tube {
+            return Ok(FitModel::Tube {
+                spec: tube_model(&keywords, free, radius / tube.tube_radius)?,
+                ca_max: tube.ca_max,
+                tube_radius: tube.tube_radius,
+            });
+        }
         Ok(match what.model3d {
             None => {
                 if let Some(free) = free {
@@ -130,6 +162,21 @@ impl FitPlan {
     /// The measurements.
     pub fn data(&self) -> &[Measurement] {
         &self.data
+    }
+
+    /// The measure of the data.
+    pub fn measure(&self) -> DeformationMeasure {
+        self.measure
+    }
+
+    /// The flow of the data.
+    pub fn flow(&self) -> FitFlow {
+        self.flow
+    }
+
+    /// The time limit, seconds.
+    pub fn max_seconds(&self) -> f64 {
+        self.max_seconds
     }
 }
 
@@ -217,6 +264,11 @@ pub fn fit(
     match &plan.model {
         FitModel::Axisymmetric(spec) => fit_axisymmetric(plan, spec, deadline),
         FitModel::ThreeD { spec, ca_max } => fit_3d(plan, (spec, *ca_max), deadline, progress),
+        FitModel::Tube {
+            spec,
+            ca_max,
+            tube_radius,
+        } => super::fit_tube::fit_tube(plan, (spec, *ca_max, *tube_radius), deadline, progress),
     }
 }
 
@@ -302,7 +354,7 @@ fn fit_3d(
 
 /// The record of a fit of the plan's data by `curve` (its problem and solver left to the
 /// caller).
-fn fit_record(
+pub(crate) fn fit_record(
     plan: &FitPlan,
     curve: &SteadyCurve,
     fitted: &ModulusFit,
@@ -332,6 +384,7 @@ fn fit_record(
         weighted: fitted.weighted,
         curve_ca_max: curve.ca_max(),
         curve_shear_rate: rate(curve.ca_max()),
+        curve_flow_rate: None,
         ca_critical: critical,
         critical_shear_rate: critical.map(rate),
         viscosity: e.viscosity,
@@ -357,6 +410,7 @@ fn fit_rows(data: &[Measurement], fitted: &ModulusFit) -> Vec<FitRow> {
             capillary_number: fitted.capillary_numbers[i],
             model: fitted.model[i],
             residual: fitted.residuals[i],
+            flow_rate: None,
         })
         .collect()
 }

@@ -4,6 +4,7 @@
 pub mod critical;
 pub mod curve3d;
 pub mod fit;
+pub mod fit_tube;
 pub mod lut;
 pub mod run3d;
 pub mod steady2d;

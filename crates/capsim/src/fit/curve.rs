@@ -145,6 +145,11 @@ impl SteadyCurve {
         SteadyCurve { even: true, ..self }
     }
 
+    /// The curve ending at `end` instead (e.g. a fold where its states stop short).
+    pub fn with_end(self, end: CurveEnd) -> Self {
+        SteadyCurve { end, ..self }
+    }
+
     /// Where the curve ends.
     pub fn end(&self) -> CurveEnd {
         self.end

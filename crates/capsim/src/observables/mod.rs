@@ -90,7 +90,7 @@ impl DeformationMeasure {
         match self {
             DeformationMeasure::Taylor => "Taylor's D = (L − B)/(L + B) of the profile (L the half-length, B the largest radius)",
             DeformationMeasure::Ellipsoid => "D12 = (L₁ − L₂)/(L₁ + L₂) of the ellipsoid with the body's second moments of volume",
-            DeformationMeasure::Circularity => "1 − circularity 2√(πA)/P of the side profile (A its area, P its perimeter), as in deformability cytometry",
+            DeformationMeasure::Circularity => "1 − circularity 2√(πA)/P of the side profile (A its area, P its perimeter; in a tube, of the convex silhouette of its side view), as in deformability cytometry",
             DeformationMeasure::Length => "the length L/2a: the axial extent L over the diameter of the sphere of the rest shape's volume",
         }
     }
