@@ -10,6 +10,7 @@ use capsim::solve::budget::Deadline;
 use capsim_front::files::fit::{write_fit, FIT_FILES};
 use capsim_front::keys::fit::FitKeys;
 use capsim_front::keys::model2d::Model2dKeys;
+use capsim_front::records::fit::ParameterRecord;
 use capsim_front::workflow::fit::{fit as fit_data, read_measurements, FitModel, FitPlan, Fitted};
 use std::path::Path;
 
@@ -65,6 +66,32 @@ pub fn fit(args: &FitArgs) -> Result<String> {
     Ok("steady".into())
 }
 
+/// The fitted second parameter (ψ', C or a tube's α), if any, on the terminal.
+fn print_parameter(f: &Fitted) {
+    let record = &f.record;
+    let parameter = f
+        .parameter
+        .as_ref()
+        .map(|(free, p)| (free.name(), ParameterRecord::from(p)))
+        .or_else(|| record.prestress.clone().map(|p| ("prestress α", p)));
+    if let Some((name, p)) = parameter {
+        outln!(
+            "{} = {:.6} ± {:.2e} (95 % interval {:.6} … {:.6}; correlation with E_s {:.4}){}",
+            name,
+            p.value,
+            p.standard_error,
+            p.interval[0],
+            p.interval[1],
+            p.correlation,
+            if p.at_bound {
+                " — at a bound of its range: the data ask for a value outside the law"
+            } else {
+                ""
+            }
+        );
+    }
+}
+
 /// The result on the terminal.
 fn print_fit(f: &Fitted, out: &Path) {
     let (fitted, record) = (&f.modulus, &f.record);
@@ -96,21 +123,7 @@ fn print_fit(f: &Fitted, out: &Path) {
         fitted.interval.1,
         fitted.modulus / 3.0
     );
-    if let Some((free, p)) = &f.parameter {
-        outln!(
-            "{} = {:.6} ± {:.2e} (95 % interval {:.6} … {:.6}){}",
-            free.name(),
-            p.value,
-            p.standard_error,
-            p.interval.0,
-            p.interval.1,
-            if p.at_bound {
-                " — at a bound of its range: the data ask for a value outside the law"
-            } else {
-                ""
-            }
-        );
-    }
+    print_parameter(f);
     let end = match (record.critical_shear_rate, record.ca_critical) {
         (_, Some(ca)) if record.curve_flow_rate.is_some() => format!(
             "no steady state computed above Q = {:.4e} µL/s (Ca = {ca:.5})",

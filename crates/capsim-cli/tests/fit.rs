@@ -315,6 +315,7 @@ fn the_modulus_behind_a_tube_s_steady_states_comes_back() {
         (&["--viscosity-ratio", "5"][..], "viscosity_ratio"),
         (&["--degree", "8"][..], "degree"),
         (&["--fit-c", "--law", "skalak"][..], "fit_c"),
+        (&["--fit-prestress", "--prestress", "0.1"][..], "prestress"),
     ] {
         let out = run(extra);
         let err = String::from_utf8_lossy(&out.stderr);

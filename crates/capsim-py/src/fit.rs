@@ -27,23 +27,43 @@ pub struct Fit {
     notes: Vec<String>,
     /// G per unit of `curve`'s argument: 1 (shear rates), 1/(πR²a) in a tube (flow rates).
     rate_per_input: f64,
+    /// A tube fit's prestress α, when fitted.
+    prestress: Option<capsim_front::records::fit::ParameterRecord>,
 }
 
 #[pymethods]
 impl Fit {
-    /// The fitted law parameter (fit_psi or fit_c): a dict with name, value, standard_error,
-    /// interval (95 %) and at_bound; None when only E_s was fitted.
+    /// The fitted parameter (fit_psi, fit_c, or a tube's fit_prestress): a dict with name
+    /// (psi, skalak_c, prestress), value, standard_error, interval (95 %), at_bound and
+    /// correlation (of its estimate with E_s's); None when only E_s was fitted.
     #[getter]
     fn parameter<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, pyo3::types::PyDict>>> {
-        let Some((free, p)) = &self.parameter else {
-            return Ok(None);
+        let (name, value, se, interval, at_bound, rho) = match (&self.parameter, &self.prestress) {
+            (Some((free, p)), _) => (
+                free.name(),
+                p.value,
+                p.standard_error,
+                p.interval,
+                p.at_bound,
+                p.correlation,
+            ),
+            (None, Some(p)) => (
+                "prestress",
+                p.value,
+                p.standard_error,
+                (p.interval[0], p.interval[1]),
+                p.at_bound,
+                p.correlation,
+            ),
+            (None, None) => return Ok(None),
         };
         let d = pyo3::types::PyDict::new(py);
-        d.set_item("name", free.name())?;
-        d.set_item("value", p.value)?;
-        d.set_item("standard_error", p.standard_error)?;
-        d.set_item("interval", p.interval)?;
-        d.set_item("at_bound", p.at_bound)?;
+        d.set_item("name", name)?;
+        d.set_item("value", value)?;
+        d.set_item("standard_error", se)?;
+        d.set_item("interval", interval)?;
+        d.set_item("at_bound", at_bound)?;
+        d.set_item("correlation", rho)?;
         Ok(Some(d))
     }
     /// E_s, N/m.
@@ -150,12 +170,13 @@ impl Fit {
 /// tube law, psi, skalak_c, prestress (default 0.05), nodes on the whole meridian (default
 /// 32) and ca_max, the curve's largest Ca = μV/E_s (default 0.03)). fit_psi=True (law
 /// "mooney") or fit_c=True (law "skalak", C in [0, 10]) also fits the law's parameter
-/// (uniaxial only). Returns a Fit.
+/// (uniaxial only); fit_prestress=True the prestress α in [0, 0.25] (tube only). A second
+/// parameter the data cannot tell apart from E_s is refused (ValueError). Returns a Fit.
 #[pyfunction]
 #[pyo3(signature = (shear_rate=None, deformation=None, uncertainty=None, *, viscosity, radius,
     flow=None, measure=None, flow_rate=None, tube_radius=None, shape=None, aspect=None, semi_axes=None, law=None, psi=None, skalak_c=None,
     viscosity_ratio=None, nodes=None, prestress=None, degree=None, ca_max=None, max_seconds=None,
-    fit_psi=false, fit_c=false))]
+    fit_psi=false, fit_c=false, fit_prestress=false))]
 #[allow(clippy::too_many_arguments)]
 pub fn fit(
     py: Python<'_>,
@@ -182,17 +203,9 @@ pub fn fit(
     max_seconds: Option<f64>,
     fit_psi: bool,
     fit_c: bool,
+    fit_prestress: bool,
 ) -> PyResult<Fit> {
-    let what = FitKeys {
-        flow,
-        measure,
-        columns: None,
-        tube_radius: tube_radius.map(|v| keyword("tube_radius", v)).transpose()?,
-        degree: degree.map(|v| keyword("degree", v)).transpose()?,
-        ca_max: ca_max.map(|v| keyword("ca_max", v)).transpose()?,
-    }
-    .resolve()
-    .map_err(value_error)?;
+    let what = fit_keys(flow, measure, tube_radius, (degree, ca_max), fit_prestress)?;
     let free = FreeParameter::from_switches(fit_psi, fit_c).map_err(value_error)?;
     let experiment = Experiment { viscosity, radius };
     let (rates, rate_per_input) = rates(&what, shear_rate, flow_rate, &experiment)?;
@@ -236,9 +249,31 @@ pub fn fit(
         curve,
         experiment,
         parameter,
+        prestress: fitted.record.prestress.clone(),
         notes: fitted.record.notes,
         rate_per_input,
     })
+}
+
+/// The fit's keys from the keywords, each checked by its key type.
+fn fit_keys(
+    flow: Option<String>,
+    measure: Option<String>,
+    tube_radius: Option<f64>,
+    (degree, ca_max): (Option<i64>, Option<f64>),
+    fit_prestress: bool,
+) -> PyResult<capsim_front::keys::fit::FitData> {
+    FitKeys {
+        flow,
+        measure,
+        columns: None,
+        tube_radius: tube_radius.map(|v| keyword("tube_radius", v)).transpose()?,
+        fit_prestress,
+        degree: degree.map(|v| keyword("degree", v)).transpose()?,
+        ca_max: ca_max.map(|v| keyword("ca_max", v)).transpose()?,
+    }
+    .resolve()
+    .map_err(value_error)
 }
 
 /// The rates G of the data: the shear rates, or in a tube the flow rates Q turned into V/a

@@ -168,15 +168,24 @@ fn the_mooney_parameter_is_recovered_with_the_modulus() {
             })
             .collect()
     };
-    let (e, psi) =
-        fit_modulus_and_parameter(&curve_at, (0.0, 1.0), &data(&|_| 0.0), &experiment).unwrap();
+    let (e, psi) = fit_modulus_and_parameter(
+        &curve_at,
+        ("psi", "fit_psi", (0.0, 1.0)),
+        &data(&|_| 0.0),
+        &experiment,
+    )
+    .unwrap();
     println!("noise-free: E_s = {}, ψ' = {}", e.modulus, psi.value);
     assert!((e.modulus / 0.05 - 1.0).abs() < 7e-5 && (psi.value - 0.6).abs() < 4e-4);
     let mut normal = Normal(7);
     let noise: Vec<f64> = (0..rates.len()).map(|_| 0.003 * normal.next()).collect();
-    let (e, psi) =
-        fit_modulus_and_parameter(&curve_at, (0.0, 1.0), &data(&|i| noise[i]), &experiment)
-            .unwrap();
+    let (e, psi) = fit_modulus_and_parameter(
+        &curve_at,
+        ("psi", "fit_psi", (0.0, 1.0)),
+        &data(&|i| noise[i]),
+        &experiment,
+    )
+    .unwrap();
     println!(
         "noisy: E_s = {} {:?}, ψ' = {:?}",
         e.modulus, e.interval, psi

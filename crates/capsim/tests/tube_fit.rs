@@ -154,3 +154,62 @@ fn a_known_modulus_is_recovered_from_a_tube_within_its_interval() {
         "{covered:?}"
     );
 }
+
+/// E_s and the prestress α from one curve: to first order about the inflated sphere the steady
+/// shapes depend on E_s and α only through the incremental moduli (docs/guide/numerics.md, the
+/// inflated sphere's dD/dΩ), one combination for a single curve, so the two estimates are
+/// correlated at |ρ| close to 1 and the fit is refused, naming `fit_prestress` and ρ.
+/// Measured (N = 16, six flow rates, Ca = 0.003–0.018): ρ = −0.99939, 29 times E_s's error bar
+/// with α known.
+#[test]
+fn the_modulus_and_the_prestress_from_one_curve_are_refused() {
+    use capsim::fit::law_parameter::fit_modulus_and_parameter;
+    let at = |alpha: f64, ca: f64| TubeSpec {
+        prestress: alpha,
+        nodes: 16,
+        ..spec(ca)
+    };
+    let (viscosity, tube, radius, truth) = (0.015, 10e-6, 9e-6, 0.05);
+    let area = std::f64::consts::PI * tube * tube;
+    let offsets = [3e-4, -2e-4, 4e-4, -3e-4, 1e-4, -4e-4];
+    let data: Vec<Measurement> = (1..=6)
+        .map(|k| {
+            let ca = 0.003 * k as f64;
+            let branch = at(0.05, ca)
+                .steady_branch(&NewtonOptions::default(), &mut |_| {})
+                .unwrap();
+            let q = ca * truth * area / viscosity;
+            Measurement {
+                shear_rate: tube_rate(q, tube, radius),
+                deformation: branch.points.last().unwrap().deform + offsets[k - 1],
+                uncertainty: None,
+            }
+        })
+        .collect();
+    let curve_at = |alpha: f64| {
+        at(alpha, 0.02)
+            .steady_curve(
+                DeformationMeasure::Circularity,
+                0.02,
+                &NewtonOptions::default(),
+                &mut |_| {},
+            )
+            .map(|c| c.curve)
+    };
+    let experiment = Experiment { viscosity, radius };
+    let refused = fit_modulus_and_parameter(
+        &curve_at,
+        ("α", "fit_prestress", (0.0, 0.25)),
+        &data,
+        &experiment,
+    )
+    .unwrap_err();
+    println!("{refused}");
+    match refused {
+        capsim::CapsimError::Refused { field, reason, .. } => {
+            assert_eq!(field, "fit_prestress");
+            assert!(reason.contains("cannot tell E_s and α apart"), "{reason}");
+        }
+        other => panic!("{other}"),
+    }
+}

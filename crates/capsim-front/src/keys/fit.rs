@@ -106,6 +106,10 @@ pub struct FitKeys {
     /// --radius over it, in (0, 1)
     #[arg(long, allow_hyphen_values = true)]
     pub tube_radius: Option<Positive>,
+    /// Tube fits: also fit the prestress α in [0, 0.25] (prestress not given): a curve per α
+    /// tried; refused when the data cannot tell E_s and α apart
+    #[arg(long)]
+    pub fit_prestress: bool,
     /// Shear and planar fits: the degree p of the 3D solver's spherical harmonics, 2–64
     /// (default 12)
     #[arg(long)]
@@ -173,7 +177,12 @@ pub struct TubeFit {
     pub tube_radius: f64,
     /// The curve's largest Ca = μV/E_s.
     pub ca_max: f64,
+    /// Whether the prestress α is fitted too.
+    pub fit_prestress: bool,
 }
+
+/// The range of the prestress α searched by a tube fit.
+pub const PRESTRESS_FIT_RANGE: (f64, f64) = (0.0, 0.25);
 
 /// The resolved keys.
 #[derive(Debug, Clone, PartialEq)]
@@ -256,6 +265,7 @@ impl FitKeys {
             (FitFlow::Tube, Some(r)) => Ok(Some(TubeFit {
                 tube_radius: r.get(),
                 ca_max: self.ca_max.map_or(DEFAULT_TUBE_CA_MAX, |c| c.get()),
+                fit_prestress: self.fit_prestress,
             })),
             (FitFlow::Tube, None) => Err(CapsimError::refused_setting(
                 "tube_radius",
@@ -265,6 +275,11 @@ impl FitKeys {
                 "tube_radius",
                 r.get(),
                 "flow tube only (the other flows have no wall)",
+            )),
+            (_, None) if self.fit_prestress => Err(CapsimError::refused(
+                "fit_prestress",
+                "true",
+                "flow tube only (not yet for the free capsule's flows)",
             )),
             (_, None) => Ok(None),
         }

@@ -54,6 +54,9 @@ pub struct FitRecord {
     /// The Skalak parameter C, when fitted.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub skalak_c: Option<ParameterRecord>,
+    /// The fitted prestress α of a tube fit.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub prestress: Option<ParameterRecord>,
     /// What the reader of the fit should know about its model (e.g. a compressed membrane).
     pub notes: Vec<String>,
     /// One row per measurement.
@@ -77,6 +80,8 @@ pub struct ParameterRecord {
     pub interval: [f64; 2],
     /// True when the value is at a bound of the law's range.
     pub at_bound: bool,
+    /// The correlation of its estimate with E_s's.
+    pub correlation: f64,
 }
 
 impl From<&ParameterFit> for ParameterRecord {
@@ -84,6 +89,7 @@ impl From<&ParameterFit> for ParameterRecord {
         ParameterRecord {
             value: p.value,
             standard_error: p.standard_error,
+            correlation: p.correlation,
             interval: [p.interval.0, p.interval.1],
             at_bound: p.at_bound,
         }

@@ -97,6 +97,7 @@ pub struct FitPlan {
     experiment: Experiment,
     model: FitModel,
     free: Option<FreeParameter>,
+    fit_prestress: bool,
     max_seconds: f64,
 }
 
@@ -112,7 +113,11 @@ impl FitModel {
     ) -> Result<FitModel, CapsimError> {
         if let Some(tube) = what.tube {
             return Ok(FitModel::Tube {
-                spec: tube_model(&keywords, free, radius / tube.tube_radius)?,
+                spec: tube_model(
+                    &keywords,
+                    (free, tube.fit_prestress),
+                    radius / tube.tube_radius,
+                )?,
                 ca_max: tube.ca_max,
                 tube_radius: tube.tube_radius,
             });
@@ -150,6 +155,7 @@ impl FitPlan {
             experiment,
             model,
             free,
+            fit_prestress: what.tube.is_some_and(|t| t.fit_prestress),
             max_seconds,
         })
     }
@@ -172,6 +178,11 @@ impl FitPlan {
     /// The flow of the data.
     pub fn flow(&self) -> FitFlow {
         self.flow
+    }
+
+    /// Whether a tube fit finds the prestress too.
+    pub fn fits_prestress(&self) -> bool {
+        matches!(&self.model, FitModel::Tube { .. }) && self.fit_prestress
     }
 
     /// The time limit, seconds.
@@ -391,6 +402,7 @@ pub(crate) fn fit_record(
         radius: e.radius,
         psi: of(FreeParameter::Psi),
         skalak_c: of(FreeParameter::SkalakC),
+        prestress: None,
         notes: Vec::new(),
         points: fit_rows(data, fitted),
         problem: serde_json::Value::Null,

@@ -7,12 +7,15 @@
 
 use super::fit::{fit_record, FitPlan, Fitted};
 use crate::keys::fit::FitFlow;
+use crate::keys::fit::PRESTRESS_FIT_RANGE;
 use crate::keys::problem2d::{law_spec, ProblemKeywords};
 use crate::keys::tube::{CA_G_PER_CA, DEFAULT_TUBE_NODES, DEFAULT_TUBE_PRESTRESS};
+use crate::records::fit::ParameterRecord;
 use crate::CapsimError;
 use capsim::fit::curve::CurveEnd;
-use capsim::fit::fit_modulus;
-use capsim::fit::law_parameter::FreeParameter;
+use capsim::fit::law_parameter::{fit_modulus_and_parameter, FreeParameter, ParameterFit};
+use capsim::fit::{fit_modulus, ModulusFit};
+use capsim::tube::curve::TubeCurve;
 use capsim::tube::curve::TUBE_CURVE_POINTS;
 use capsim::tube::spec::TubeSpec;
 use capsim::tube::TubeResolution;
@@ -21,11 +24,12 @@ use capsim_core::newton::NewtonOptions;
 use serde::Serialize;
 
 /// The capsule of a tube fit at confinement a/R from `keywords`: its law and prestress
-/// (default [`DEFAULT_TUBE_PRESTRESS`], as `capsim tube`), its nodes on the whole meridian
-/// (default [`DEFAULT_TUBE_NODES`]); the keys without meaning in a tube refused.
+/// (default [`DEFAULT_TUBE_PRESTRESS`], as `capsim tube`; refused when the fit finds it,
+/// `fit_prestress`), its nodes on the whole meridian (default [`DEFAULT_TUBE_NODES`]); the
+/// keys without meaning in a tube refused.
 pub fn tube_model(
     keywords: &ProblemKeywords,
-    free: Option<FreeParameter>,
+    (free, fit_prestress): (Option<FreeParameter>, bool),
     confinement: f64,
 ) -> Result<TubeSpec, CapsimError> {
     let refuse = |field: &str, value: String, what: &str| {
@@ -36,6 +40,13 @@ pub fn tube_model(
             free.switch(),
             "true".into(),
             "it fits E_s alone; give the law's parameter",
+        ));
+    }
+    if let (true, Some(alpha)) = (fit_prestress, keywords.prestress) {
+        return Err(CapsimError::refused(
+            "prestress",
+            alpha,
+            "the fit finds it (drop it or fit_prestress)",
         ));
     }
     if !(confinement > 0.0 && confinement < 1.0) {
@@ -123,21 +134,18 @@ pub fn fit_tube(
         deadline,
         ..NewtonOptions::default()
     };
-    let measure = plan.measure();
-    let mut curve = spec.steady_curve(measure, ca_max, &options, &mut |p| {
-        progress(format!(
-            "  model: Ca = {:.5} (Ca_G = {:.5}), L/2a = {:.6}, deform = {:.6}",
-            p.ca,
-            CA_G_PER_CA * p.ca,
-            p.length,
-            p.deform
-        ))
-    })?;
-    if curve.stopped.is_some() {
-        // No steady state beyond the last one reached: data there are refused, not clipped.
-        curve.curve = curve.curve.with_end(CurveEnd::Fold);
-    }
-    let modulus = fit_modulus(&curve.curve, plan.data(), plan.experiment())?;
+    let fit_prestress = plan.fits_prestress();
+    let (curve, modulus, prestress) = if fit_prestress {
+        fit_with_prestress(plan, (spec, ca_max), &options, progress)?
+    } else {
+        let curve = tube_curve(plan, (spec, ca_max), &options, progress)?;
+        let modulus = fit_modulus(&curve.curve, plan.data(), plan.experiment())?;
+        (curve, modulus, None)
+    };
+    let spec = &TubeSpec {
+        prestress: prestress.as_ref().map_or(spec.prestress, |p| p.value),
+        ..*spec
+    };
     let problem = TubeFitProblem {
         channel: "tube",
         tube_radius,
@@ -157,6 +165,7 @@ pub fn fit_tube(
         max_seconds: plan.max_seconds(),
     };
     let mut record = fit_record(plan, &curve.curve, &modulus, &None);
+    record.prestress = prestress.as_ref().map(ParameterRecord::from);
     record.problem = serde_json::to_value(problem).unwrap_or_default();
     record.solver = serde_json::to_value(solver).unwrap_or_default();
     record.notes = tube_notes(&curve.points, curve.stopped.as_deref());
@@ -172,6 +181,72 @@ pub fn fit_tube(
         parameter: None,
         record,
     })
+}
+
+/// The curve of `spec` up to `ca_max` in the plan's measure, ending at a fold where its
+/// steady states stop short (data beyond are then refused, not clipped); `progress` sees a
+/// line per steady state.
+fn tube_curve(
+    plan: &FitPlan,
+    (spec, ca_max): (&TubeSpec, f64),
+    options: &NewtonOptions,
+    progress: &mut dyn FnMut(String),
+) -> Result<TubeCurve, CapsimError> {
+    let mut curve = spec.steady_curve(plan.measure(), ca_max, options, &mut |p| {
+        progress(format!(
+            "  model (α = {}): Ca = {:.5} (Ca_G = {:.5}), L/2a = {:.6}, deform = {:.6}",
+            spec.prestress,
+            p.ca,
+            CA_G_PER_CA * p.ca,
+            p.length,
+            p.deform
+        ))
+    })?;
+    if curve.stopped.is_some() {
+        curve.curve = curve.curve.with_end(CurveEnd::Fold);
+    }
+    Ok(curve)
+}
+
+/// E_s with the prestress α over [`PRESTRESS_FIT_RANGE`]: the profile χ² over α, a curve per
+/// α ([`fit_modulus_and_parameter`], which refuses data that cannot tell the two apart); the
+/// curve at the best α, the modulus and α's fit.
+fn fit_with_prestress(
+    plan: &FitPlan,
+    (spec, ca_max): (&TubeSpec, f64),
+    options: &NewtonOptions,
+    progress: &mut dyn FnMut(String),
+) -> Result<(TubeCurve, ModulusFit, Option<ParameterFit>), CapsimError> {
+    let progress = std::cell::RefCell::new(progress);
+    let curve_at = |alpha: f64| {
+        let at = TubeSpec {
+            prestress: alpha,
+            ..*spec
+        };
+        let mut lines = Vec::new();
+        let curve = tube_curve(plan, (&at, ca_max), options, &mut |l| lines.push(l));
+        let end = curve.as_ref().map_or("no curve".to_string(), |c| {
+            format!(
+                "{} steady states to Ca = {:.5}",
+                c.points.len(),
+                c.curve.ca_max()
+            )
+        });
+        (*progress.borrow_mut())(format!("  model: α = {alpha:.5}, {end}"));
+        curve.map(|c| c.curve)
+    };
+    let (modulus, alpha) = fit_modulus_and_parameter(
+        &curve_at,
+        ("α", "fit_prestress", PRESTRESS_FIT_RANGE),
+        plan.data(),
+        plan.experiment(),
+    )?;
+    let at = TubeSpec {
+        prestress: alpha.value,
+        ..*spec
+    };
+    let curve = tube_curve(plan, (&at, ca_max), options, &mut |_| {})?;
+    Ok((curve, modulus, Some(alpha)))
 }
 
 /// The notes of a tube fit: where the curve stopped, where its states are compressed.

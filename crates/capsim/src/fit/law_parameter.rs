@@ -26,19 +26,29 @@ pub struct ParameterFit {
     /// True when the best value lies on a bound of the range (the interval is then one-sided
     /// in truth: the data ask for a value outside the law's range).
     pub at_bound: bool,
+    /// The correlation ρ of the estimates of E_s and the parameter (from the 2×2 covariance).
+    pub correlation: f64,
 }
+
+/// The largest variance inflation 1/(1 − ρ²) accepted: beyond it (|ρ| > 0.995) E_s's error bar
+/// is more than 10 times the one with the parameter known, and the data are said not to tell
+/// E_s and the parameter apart.
+pub const MAX_VARIANCE_INFLATION: f64 = 100.0;
 
 /// Points of the first scan over the parameter's range.
 const SCAN: usize = 5;
 /// Golden-section steps after the scan (the bracket shrinks by 0.618 per step).
 const GOLDEN_STEPS: usize = 12;
 
-/// Fits E_s and the law's parameter p over `range` (closed; `upper` may be large for C):
-/// `curve_at(p)` gives the steady curve of the law with that p. Returns the modulus fit at the
-/// best p (its error from the 2×2 covariance) and the parameter's.
+/// Fits E_s and the parameter p (named `name`, e.g. "psi") over `range` (closed; `upper` may
+/// be large for C): `curve_at(p)` gives the steady curve with that p (a p without one, no
+/// steady state, is a χ² of +∞). Returns the modulus fit at the best p (its error from the
+/// 2×2 covariance) and the parameter's. Refused, naming `switch`, when the data cannot tell
+/// the two apart: the variance inflation 1/(1 − ρ²) above [`MAX_VARIANCE_INFLATION`], or the
+/// parameter's 95 % interval covering its whole range.
 pub fn fit_modulus_and_parameter(
-    curve_at: &(dyn Fn(f64) -> Result<SteadyCurve, CapsimError> + Sync),
-    range: (f64, f64),
+    curve_at: &dyn Fn(f64) -> Result<SteadyCurve, CapsimError>,
+    (name, switch, range): (&str, &str, (f64, f64)),
     data: &[Measurement],
     experiment: &Experiment,
 ) -> Result<(ModulusFit, ParameterFit), CapsimError> {
@@ -51,7 +61,11 @@ pub fn fit_modulus_and_parameter(
         ));
     }
     let profile = |p: f64| -> Result<f64, CapsimError> {
-        let curve = curve_at(p)?;
+        let curve = match curve_at(p) {
+            Ok(c) => c,
+            Err(CapsimError::NoSteadyState { .. }) => return Ok(f64::INFINITY),
+            Err(e) => return Err(e),
+        };
         Ok(fit_modulus(&curve, data, experiment).map_or(f64::INFINITY, |f| f.chi_square))
     };
     let (lo, hi) = range;
@@ -94,13 +108,55 @@ pub fn fit_modulus_and_parameter(
     );
     fit.degrees_of_freedom = dof;
     let se_p = var_p.sqrt();
+    let correlation = -a12 / (a11 * a22).sqrt();
     let parameter = ParameterFit {
         value: p,
         standard_error: se_p,
         interval: ((p - t * se_p).max(lo), (p + t * se_p).min(hi)),
         at_bound: p <= lo || p >= hi,
+        correlation,
     };
+    refuse_indistinct(&parameter, (name, switch), range, t)?;
     Ok((fit, parameter))
+}
+
+/// Refuses a fit whose data cannot tell E_s and the parameter apart
+/// ([`fit_modulus_and_parameter`]).
+fn refuse_indistinct(
+    p: &ParameterFit,
+    (name, switch): (&str, &str),
+    (lo, hi): (f64, f64),
+    t: f64,
+) -> Result<(), CapsimError> {
+    let inflation = 1.0 / (1.0 - p.correlation * p.correlation);
+    let value = format!(
+        "{name} = {:.4} ± {:.2e}, ρ = {:.5}",
+        p.value, p.standard_error, p.correlation
+    );
+    if inflation.is_nan() || inflation > MAX_VARIANCE_INFLATION {
+        return Err(CapsimError::refused(
+            switch,
+            value,
+            format!(
+                "the data cannot tell E_s and {name} apart: their estimates are correlated at ρ = {:.5}, \
+                 which widens E_s's error bar {:.0}-fold against {name} known (more than {}-fold: \
+                 |ρ| above {:.4}); give {name}, or add data that separate them (larger deformations, \
+                 another confinement)",
+                p.correlation,
+                inflation.sqrt(),
+                MAX_VARIANCE_INFLATION.sqrt(),
+                (1.0 - 1.0 / MAX_VARIANCE_INFLATION).sqrt()
+            ),
+        ));
+    }
+    if p.value - t * p.standard_error <= lo && p.value + t * p.standard_error >= hi {
+        return Err(CapsimError::refused(
+            switch,
+            value,
+            format!("the data do not determine {name}: its 95 % interval covers its whole range [{lo}, {hi}]; give {name}"),
+        ));
+    }
+    Ok(())
 }
 
 /// The parameter minimising the profile χ²(p) over `range`: a scan of [`SCAN`] points, then
@@ -260,8 +316,12 @@ pub fn fit_measurements(
         });
     }
     let curve_at = |p: f64| curve_with(free.law(p));
-    let (modulus, parameter) =
-        fit_modulus_and_parameter(&curve_at, free.range(), data, experiment)?;
+    let (modulus, parameter) = fit_modulus_and_parameter(
+        &curve_at,
+        (free.name(), free.switch(), free.range()),
+        data,
+        experiment,
+    )?;
     Ok(MeasurementFit {
         curve: curve_at(parameter.value)?,
         modulus,

@@ -348,7 +348,7 @@ impl CapsuleInTube {
     /// steady state `from` = (α, state) of the law `law` (its α in turn), at the problem's Ca
     /// and rest radius, from [`PRESTRESS_STEP`]: an uninflated capsule whose membrane is
     /// compressed at small Ca is reached from an inflated one at its own Ca. The branch's
-    /// (α, state) in order.
+    /// (α, state) in order; a continuation that stalls is no steady state (in α).
     pub fn steady_in_prestress(
         &mut self,
         law: &LawSpec,
@@ -368,14 +368,13 @@ impl CapsuleInTube {
         match self.natural_continuation(parameter, from, range, options, &mut |_, _, _| {}) {
             (branch, None) => Ok(branch),
             (_, Some(Halt::Failed(e))) if e.is_budget() => Err(e),
-            (branch, Some(e)) => Err(CapsimError::refused(
-                "prestress",
+            (_, Some(Halt::Refused(why))) => Err(CapsimError::refused("prestress", target, why)),
+            (branch, Some(e)) => Err(CapsimError::NoSteadyState {
+                parameter: "α",
                 target,
-                format!(
-                    "the continuation in α from an inflated capsule stalled at {:.6}: {e}",
-                    branch[branch.len() - 1].0
-                ),
-            )),
+                reached: branch[branch.len() - 1].0,
+                cause: format!("the continuation in α from an inflated capsule stalled: {e}"),
+            }),
         }
     }
 }
