@@ -60,3 +60,26 @@ def test_tube_critical_matches_the_command(tmp_path):
         capsim.tube(critical=True)
     with pytest.raises(ValueError, match="nodes"):
         capsim.tube_critical(nodes=12)
+
+
+def test_passage_matches_the_command(tmp_path):
+    keys = dict(channel="pore", pore_radius=0.6, confinement=0.4, nodes=12, t_max=0.3)
+    p = capsim.passage(**keys)
+    out = subprocess.run(
+        [CAPSIM, "tube", "--channel", "pore", "--pore-radius", "0.6", "--confinement", "0.4",
+         "--nodes", "12", "--t-max", "0.3", "--json", "--out", str(tmp_path / "out")],
+        capture_output=True, text=True,
+    )
+    assert out.returncode == 3, out.stderr  # t_max before the pore: unfinished
+    summary = json.loads(out.stdout)
+    assert p.status == summary["status"] == "unfinished"
+    assert p.to_dict()["summary"] == summary["summary"]
+    assert p.to_dict()["problem"] == summary["problem"]
+    assert p.time[-1] == pytest.approx(0.3) and p.centroid.shape == p.velocity.shape
+    assert p.entry_time is None and p.wall_x.shape == p.wall_r.shape
+    with pytest.raises(TypeError, match="channel"):
+        capsim.tube(channel="pore", pore_radius=0.6)
+    with pytest.raises(ValueError, match="channel"):
+        capsim.passage(confinement=0.4)
+    with pytest.raises(ValueError, match="throat"):
+        capsim.passage(channel="constriction")

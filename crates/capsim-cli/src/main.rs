@@ -22,6 +22,7 @@ mod fit;
 mod fold3d;
 mod lut;
 mod output;
+mod passage;
 mod provenance;
 mod reproduce;
 mod run;

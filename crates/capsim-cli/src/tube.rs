@@ -1,6 +1,6 @@
 //! `capsim tube`: a capsule's steady motion on the axis of a straight tube
 //! (`capsim_front::workflow::tube`), written as summary.json, branch.csv/svg and
-//! profile.csv/svg.
+//! profile.csv/svg; with `--channel constriction|pore`, the passage (`super::passage`).
 
 use super::output::{json_text, OutputDir};
 use super::provenance::Provenance;
@@ -72,6 +72,18 @@ pub fn tube_command(args: &TubeArgs) -> Result<u8> {
     let spec = model.resolve()?;
     let max_seconds = model.max_seconds()?;
     let deadline = capsim::solve::budget::Deadline::after_seconds(max_seconds).interruptible();
+    if let Some(channel) = model.passage_channel()? {
+        if args.vtk {
+            return Err(CapsimError::refused(
+                "vtk",
+                "true",
+                "a passage writes no surfaces yet (its files: passage.csv/svg, pressure.svg, profile.svg)",
+            )
+            .into());
+        }
+        let channel = (&channel, model.t_max());
+        return super::passage::passage_command(args, &spec, channel, &files, deadline);
+    }
     if model.critical {
         if args.vtk {
             return Err(CapsimError::refused(

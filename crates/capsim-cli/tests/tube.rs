@@ -172,3 +172,131 @@ fn the_critical_study_reports_the_librarys_fold() {
         "{message}"
     );
 }
+
+/// A passage through a constriction (truth: the library's passage of the same capsule, the
+/// same numbers in summary.json) and through a pore stopped by t_max (exit 3); the channel's
+/// keys refused where they do not apply, with no output folder made.
+#[test]
+fn a_passage_reports_the_librarys_and_bad_channels_are_refused() {
+    use capsim::geometry::channel::Constriction;
+    use capsim::tube::passage::{default_path, pass_through};
+    use capsim_core::budget::Deadline;
+    use capsim_core::rkc::IntegratorOptions;
+    let dir = temp_dir("passage");
+    let out = dir.join("out");
+    let o = capsim(&[
+        "tube",
+        "--channel",
+        "constriction",
+        "--throat",
+        "0.8",
+        "--confinement",
+        "0.4",
+        "--nodes",
+        "12",
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{o:?}");
+    let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(s["status"], "passed");
+    let channel = Constriction::new(0.8, 1.0).unwrap();
+    let law = LawSpec::NeoHookean.law_with_prestress(0.05).unwrap();
+    let options = IntegratorOptions {
+        t_max: 30.0,
+        atol: 1e-9,
+        rtol: 1e-7,
+        max_steps: 1_000_000,
+        initial_step: 1e-3,
+        deadline: Deadline::none(),
+    };
+    let p = pass_through(
+        &channel,
+        (0.4, law, 0.05 / 3.0, 12),
+        default_path(&channel, 0.4),
+        (&TubeResolution::default(), &options),
+        &mut |_| {},
+    )
+    .unwrap();
+    let (entry, exit) = (p.summary.entry_time.unwrap(), p.summary.exit_time.unwrap());
+    println!(
+        "entry {entry}, exit {exit}, largest tension {:?}",
+        p.summary.max_tension
+    );
+    assert_eq!(s["summary"]["entry_time"].as_f64(), Some(entry));
+    assert_eq!(
+        s["summary"]["max_tension"][0].as_f64(),
+        Some(p.summary.max_tension[0])
+    );
+    assert!(entry < exit);
+    for f in [
+        "passage.csv",
+        "passage.svg",
+        "pressure.svg",
+        "profile.svg",
+        "summary.json",
+    ] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let pore = capsim(&[
+        "tube",
+        "--channel",
+        "pore",
+        "--pore-radius",
+        "0.6",
+        "--confinement",
+        "0.4",
+        "--nodes",
+        "12",
+        "--t-max",
+        "0.2",
+        "--json",
+        "--out",
+        dir.join("pore").to_str().unwrap(),
+    ]);
+    assert_eq!(pore.status.code(), Some(3), "{pore:?}");
+    for (args, field) in [
+        (&["--channel", "constriction"][..], "throat"),
+        (&["--throat", "0.5"][..], "throat"),
+        (
+            &[
+                "--channel",
+                "pore",
+                "--pore-radius",
+                "0.6",
+                "--throat",
+                "0.5",
+            ][..],
+            "throat",
+        ),
+        (
+            &[
+                "--channel",
+                "pore",
+                "--pore-radius",
+                "0.6",
+                "--corner",
+                "0.5",
+            ][..],
+            "corner",
+        ),
+        (
+            &["--channel", "constriction", "--throat", "0.5", "--critical"][..],
+            "critical",
+        ),
+        (&["--t-max", "3"][..], "t_max"),
+        (&["--channel", "venturi"][..], "channel"),
+    ] {
+        let bad = dir.join("bad");
+        let mut all = vec!["tube"];
+        all.extend_from_slice(args);
+        all.extend_from_slice(&["--out", bad.to_str().unwrap()]);
+        let o = capsim(&all);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(field), "{args:?}: {err}");
+        assert!(!bad.exists(), "{args:?}: no output for refused input");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

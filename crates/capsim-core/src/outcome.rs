@@ -16,6 +16,8 @@ pub enum Status {
     /// A numerical failure (NaN, tangled or crossed meridian, step-size collapse, a steady state
     /// limited by the resolution).
     Failed,
+    /// A particle carried through a channel's feature reached the end of its path.
+    Passed,
 }
 
 impl Status {
@@ -26,26 +28,29 @@ impl Status {
             Status::Burst => "burst",
             Status::Unfinished => "unfinished",
             Status::Failed => "failed",
+            Status::Passed => "passed",
         }
     }
 }
 
 impl Status {
     /// Every outcome, in the order of [`Status::exit_code`].
-    pub const ALL: [Status; 4] = [
+    pub const ALL: [Status; 5] = [
         Status::Steady,
         Status::Burst,
         Status::Unfinished,
         Status::Failed,
+        Status::Passed,
     ];
 
-    /// The exit status of a command that ends with this outcome: 0 for an answer (steady, or
-    /// burst: the capsule has no steady state, which is an answer), 3 for unfinished (a budget
+    /// The exit status of a command that ends with this outcome: 0 for an answer (steady;
+    /// burst: the capsule has no steady state, which is an answer; passed: it went through the
+    /// channel), 3 for unfinished (a budget
     /// of simulated time ran out on the way), 4 for a numerical failure. (1 is an I/O or
     /// internal error and 2 a refused input, both outside this enum.)
     pub fn exit_code(self) -> u8 {
         match self {
-            Status::Steady | Status::Burst => 0,
+            Status::Steady | Status::Burst | Status::Passed => 0,
             Status::Unfinished => 3,
             Status::Failed => 4,
         }
@@ -68,6 +73,6 @@ mod tests {
         }
         assert_eq!(Status::from_name("exploded"), None);
         let codes: Vec<u8> = Status::ALL.iter().map(|s| s.exit_code()).collect();
-        assert_eq!(codes, [0, 0, 3, 4]);
+        assert_eq!(codes, [0, 0, 3, 4, 0]);
     }
 }

@@ -164,9 +164,17 @@ pub fn python_stub() -> String {
              def to_dict(self) -> dict[str, Any]: ...\n"
         ));
     }
+    let mut steady_only = vec!["critical"];
+    steady_only.extend_from_slice(&crate::keys::tube::CHANNEL_KEYS);
     s.push_str(&format!(
         "\ndef tube(\n    *,\n{}) -> Tube:\n    \"\"\"A capsule's steady motion on the axis of a \
          straight tube (capsim tube).\"\"\"\n\nclass Tube:\n    def __getattr__(self, name: str) -> Any: \
+         ...\n    def to_dict(self) -> dict[str, Any]: ...\n",
+        parameters::<crate::keys::tube::TubeKeys>("    ", &steady_only)
+    ));
+    s.push_str(&format!(
+        "\ndef passage(\n    *,\n{}) -> Passage:\n    \"\"\"A capsule carried from rest through a \
+         constriction or a pore (capsim tube --channel).\"\"\"\n\nclass Passage:\n    def __getattr__(self, name: str) -> Any: \
          ...\n    def to_dict(self) -> dict[str, Any]: ...\n",
         parameters::<crate::keys::tube::TubeKeys>("    ", &["critical"])
     ));
@@ -175,7 +183,7 @@ pub fn python_stub() -> String {
          capsule's steady state at N/2, 3N/4, N nodes (capsim tube --critical).\"\"\"\n\n\
          class TubeCritical:\n    def __getattr__(self, name: str) -> Any: ...\n    \
          def to_dict(self) -> dict[str, Any]: ...\n",
-        parameters::<crate::keys::tube::TubeKeys>("    ", &["critical"])
+        parameters::<crate::keys::tube::TubeKeys>("    ", &steady_only)
     ));
     s
 }

@@ -83,6 +83,13 @@ impl Tube {
     }
 }
 
+/// The keys of `capsim tube` that are not keywords of capsim.tube and capsim.tube_critical.
+fn steady_only() -> Vec<&'static str> {
+    let mut keys = vec!["critical"];
+    keys.extend_from_slice(&capsim_front::keys::tube::CHANNEL_KEYS);
+    keys
+}
+
 /// A capsule's steady motion on the axis of a straight tube (as `capsim tube`):
 /// ``capsim.tube(confinement=0.9, ca=None, ca_g=None, law="neo-hookean", psi=None,
 /// skalak_c=None, prestress=0.05, nodes=32, max_seconds=900)``, one of ca = μV/E_s and
@@ -90,8 +97,8 @@ impl Tube {
 #[pyfunction]
 #[pyo3(signature = (**kwargs))]
 pub fn tube(py: Python<'_>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Tube> {
-    let why = "the critical study is capsim.tube_critical(**keys)";
-    let model: TubeKeys = keys_except(py, kwargs, &[], &[], &["critical"], why)?;
+    let why = "the critical study is capsim.tube_critical(**keys), a passage through a channel capsim.passage(**keys)";
+    let model: TubeKeys = keys_except(py, kwargs, &[], &[], &steady_only(), why)?;
     let spec = model.resolve().map_err(value_error)?;
     let seconds = model.max_seconds().map_err(value_error)?;
     let deadline = Deadline::after_seconds(seconds).interruptible();
@@ -130,8 +137,8 @@ impl TubeCritical {
 #[pyfunction]
 #[pyo3(signature = (**kwargs))]
 pub fn tube_critical(py: Python<'_>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<TubeCritical> {
-    let why = "capsim.tube_critical is the critical study already";
-    let model: TubeKeys = keys_except(py, kwargs, &[], &[], &["critical"], why)?;
+    let why = "capsim.tube_critical is the critical study already, of a straight tube";
+    let model: TubeKeys = keys_except(py, kwargs, &[], &[], &steady_only(), why)?;
     let spec = model.resolve().map_err(value_error)?;
     let seconds = model.max_seconds().map_err(value_error)?;
     let deadline = Deadline::after_seconds(seconds).interruptible();

@@ -3,6 +3,7 @@
 
 pub mod fit;
 pub mod lut;
+pub mod passage;
 pub mod run2d;
 pub mod sweep;
 pub mod tube;

@@ -4,6 +4,7 @@
 
 use super::range::{NonNegative, OpenUnit, Positive, Prestress, TubeNodes, UnitInterval};
 use crate::CapsimError;
+use capsim::geometry::channel::{Channel, Constriction, Pore};
 use capsim::tube::spec::TubeSpec;
 use capsim::tube::TubeResolution;
 use clap::Args;
@@ -61,6 +62,66 @@ pub struct TubeKeys {
     /// Time limit in seconds (default 900): past it the branch stops with status failed.
     #[arg(long, allow_hyphen_values = true)]
     pub max_seconds: Option<Positive>,
+    /// The channel: tube (default; the steady motion in a straight tube), constriction (the
+    /// cosine throat of radius --throat over |x| ≤ --throat-length) or pore (a cylinder of
+    /// radius --pore-radius and length --pore-length between wide tubes, corners of radius
+    /// --corner); with a constriction or a pore the capsule is carried from rest upstream of
+    /// it to as far downstream (the passage)
+    #[arg(long)]
+    pub channel: Option<String>,
+    /// A constriction's narrowest radius R_t/R in (0, 1) (required with --channel constriction)
+    #[arg(long, allow_hyphen_values = true)]
+    pub throat: Option<OpenUnit>,
+    /// A constriction's half-length ℓ/R > 0 (default 1)
+    #[arg(long, allow_hyphen_values = true)]
+    pub throat_length: Option<Positive>,
+    /// A pore's radius R_p/R in (0, 1) (required with --channel pore)
+    #[arg(long, allow_hyphen_values = true)]
+    pub pore_radius: Option<OpenUnit>,
+    /// A pore's length ℓ/R, face to face (default 1)
+    #[arg(long, allow_hyphen_values = true)]
+    pub pore_length: Option<Positive>,
+    /// A pore's corner radius c/R (default the smaller of 0.1 and its largest, half the step
+    /// 1 − R_p and half the length)
+    #[arg(long, allow_hyphen_values = true)]
+    pub corner: Option<Positive>,
+    /// A passage's final time, units R/V (default 30): reached before the capsule is through,
+    /// the run is unfinished
+    #[arg(long, allow_hyphen_values = true)]
+    pub t_max: Option<Positive>,
+}
+
+/// The keys of a passage through a channel (none of them a straight tube's steady state's).
+pub const CHANNEL_KEYS: [&str; 7] = [
+    "channel",
+    "throat",
+    "throat_length",
+    "pore_radius",
+    "pore_length",
+    "corner",
+    "t_max",
+];
+
+/// The default final time of a passage (units R/V).
+pub const DEFAULT_PASSAGE_T_MAX: f64 = 30.0;
+
+/// A channel a capsule passes through.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PassageChannel {
+    /// A cosine constriction.
+    Constriction(Constriction),
+    /// A pore.
+    Pore(Pore),
+}
+
+impl PassageChannel {
+    /// The channel's geometry.
+    pub fn geometry(&self) -> &dyn Channel {
+        match self {
+            PassageChannel::Constriction(c) => c,
+            PassageChannel::Pore(p) => p,
+        }
+    }
 }
 
 impl TubeKeys {
@@ -95,6 +156,93 @@ impl TubeKeys {
         };
         spec.validate()?;
         Ok(spec)
+    }
+
+    /// The channel of a passage (none for the straight tube's steady motion); the keys of the
+    /// other channels refused, and the critical study with a passage.
+    pub fn passage_channel(&self) -> Result<Option<PassageChannel>, CapsimError> {
+        let given = |v: &Option<Positive>| v.map(|p| p.get());
+        let unit = |v: &Option<OpenUnit>| v.map(|p| p.get());
+        let constriction = [
+            ("throat", unit(&self.throat)),
+            ("throat_length", given(&self.throat_length)),
+        ];
+        let pore = [
+            ("pore_radius", unit(&self.pore_radius)),
+            ("pore_length", given(&self.pore_length)),
+            ("corner", given(&self.corner)),
+        ];
+        let refuse_all = |keys: &[(&str, Option<f64>)], channel: &str| match keys
+            .iter()
+            .find(|(_, v)| v.is_some())
+        {
+            Some((field, Some(v))) => Err(CapsimError::refused(
+                field,
+                v,
+                format!("a key of another channel than {channel}"),
+            )),
+            _ => Ok(()),
+        };
+        let channel = match self.channel.as_deref().unwrap_or("tube") {
+            "tube" => {
+                refuse_all(&constriction, "tube")?;
+                refuse_all(&pore, "tube")?;
+                if let Some(t) = self.t_max {
+                    return Err(CapsimError::refused(
+                        "t_max",
+                        t.get(),
+                        "a passage's (channel constriction or pore); the tube's steady state has no final time",
+                    ));
+                }
+                return Ok(None);
+            }
+            "constriction" => {
+                refuse_all(&pore, "constriction")?;
+                let throat = unit(&self.throat).ok_or_else(|| {
+                    CapsimError::refused_setting(
+                        "throat",
+                        "required with channel constriction: its narrowest radius R_t/R in (0, 1)",
+                    )
+                })?;
+                PassageChannel::Constriction(Constriction::new(
+                    throat,
+                    given(&self.throat_length).unwrap_or(1.0),
+                )?)
+            }
+            "pore" => {
+                refuse_all(&constriction, "pore")?;
+                let radius = unit(&self.pore_radius).ok_or_else(|| {
+                    CapsimError::refused_setting(
+                        "pore_radius",
+                        "required with channel pore: its radius R_p/R in (0, 1)",
+                    )
+                })?;
+                let length = given(&self.pore_length).unwrap_or(1.0);
+                let largest = (0.5 * (1.0 - radius)).min(0.5 * length);
+                let corner = given(&self.corner).unwrap_or(largest.min(0.1));
+                PassageChannel::Pore(Pore::new(radius, length, corner)?)
+            }
+            other => {
+                return Err(CapsimError::invalid(
+                    "channel",
+                    other,
+                    "tube, constriction or pore",
+                ))
+            }
+        };
+        if self.critical {
+            return Err(CapsimError::refused(
+                "critical",
+                "true",
+                "the loss of the steady state is a straight tube's study (channel tube)",
+            ));
+        }
+        Ok(Some(channel))
+    }
+
+    /// A passage's final time (default [`DEFAULT_PASSAGE_T_MAX`]).
+    pub fn t_max(&self) -> f64 {
+        self.t_max.map_or(DEFAULT_PASSAGE_T_MAX, |t| t.get())
     }
 
     /// The time limit, seconds (default 900).

@@ -6,6 +6,7 @@ pub mod curve3d;
 pub mod fit;
 pub mod fit_tube;
 pub mod lut;
+pub mod passage;
 pub mod run3d;
 pub mod steady2d;
 pub mod store;

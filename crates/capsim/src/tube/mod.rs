@@ -15,6 +15,7 @@ pub mod loss;
 pub mod mesh;
 pub mod observe;
 pub mod outer;
+pub mod passage;
 pub mod rigid;
 pub mod spec;
 pub mod steady;

@@ -17,7 +17,7 @@ use super::capsule::{CapsuleInTube, MembraneFlow};
 use super::outer::Outer;
 use super::TubeResolution;
 use crate::bim::full_meridian::FullMeridian;
-use crate::geometry::channel::{build_wall, StraightTube, Truncation, END_DISTANCE};
+use crate::geometry::channel::{build_wall, Channel, StraightTube, Truncation};
 use crate::mechanics::ReferenceNodes;
 use crate::membrane::MembraneLaw;
 use crate::CapsimError;
@@ -25,8 +25,8 @@ use capsim_core::newton::{broyden_newton, NewtonOptions};
 use faer::Mat;
 use rayon::prelude::*;
 
-/// The elongation L/2a up to which the default truncation keeps [`END_DISTANCE`] beyond the
-/// capsule.
+/// The elongation L/2a up to which the default truncation keeps
+/// [`crate::geometry::channel::END_DISTANCE`] beyond the capsule.
 pub const ELONGATION_ROOM: f64 = 2.0;
 
 /// The capsule of rest radius `a` (= a/R, the confinement) on N nodes with `law` at `ca` in a
@@ -38,7 +38,26 @@ pub fn capsule_in_straight_tube(
     nodes: usize,
     resolution: &TubeResolution,
 ) -> Result<(CapsuleInTube, Vec<f64>, Vec<f64>), CapsimError> {
-    if !(confinement > 0.0 && confinement < 1.0) {
+    capsule_in_channel(
+        &StraightTube,
+        (confinement, law, ca, nodes),
+        (0.0, 0.0),
+        resolution,
+    )
+}
+
+/// The capsule of rest radius `a` (= a/R) on N nodes with `law` at `ca` in `channel`, at rest
+/// with its centroid at the start of `path` = (start, end), the centroid's axial positions
+/// the run will cover: the wall is cut [`crate::geometry::channel::END_DISTANCE`] beyond the
+/// path and the channel's feature (with room for an elongation [`ELONGATION_ROOM`]), its
+/// panels the near ones all along the path. With its rest meridian.
+pub fn capsule_in_channel(
+    channel: &dyn Channel,
+    (confinement, law, ca, nodes): (f64, Box<dyn MembraneLaw>, f64, usize),
+    (start, end): (f64, f64),
+    resolution: &TubeResolution,
+) -> Result<(CapsuleInTube, Vec<f64>, Vec<f64>), CapsimError> {
+    if !(confinement > 0.0 && confinement < channel.end_radii().0) {
         return Err(CapsimError::invalid(
             "confinement",
             confinement,
@@ -54,18 +73,15 @@ pub fn capsule_in_straight_tube(
     }
     resolution.validate()?;
     let a = confinement;
-    let reach = ELONGATION_ROOM * a + END_DISTANCE;
-    let truncation = Truncation {
-        inlet: reach,
-        outlet: reach,
-    };
-    let wall = build_wall(&StraightTube, truncation)?;
-    let extent = (-ELONGATION_ROOM * a, ELONGATION_ROOM * a);
+    let extent = (start - ELONGATION_ROOM * a, end + ELONGATION_ROOM * a);
+    let wall = build_wall(channel, Truncation::around(extent, channel))?;
+    let feature = channel.feature();
     let outer = Outer::new(&wall, resolution.order, |x, _| {
-        resolution.panel_size(x, extent, (0.0, 0.0))
+        resolution.panel_size(x, extent, feature)
     });
     let disc = FullMeridian::new(nodes);
-    let (x, r, reference) = rest_sphere(&disc, a);
+    let (mut x, r, reference) = rest_sphere(&disc, a);
+    x.iter_mut().for_each(|v| *v += start);
     Ok((CapsuleInTube::new(disc, reference, law, ca, outer), x, r))
 }
 

@@ -1,0 +1,100 @@
+//! The files of a passage (`capsim tube --channel constriction|pore`): passage.csv (every kept
+//! state), passage.svg (U/V, L/2a and the largest tension against the centroid's position),
+//! pressure.svg (Δp⁺ against it), profile.svg (the final membrane in the channel, to scale),
+//! summary.json last.
+
+use crate::workflow::passage::PassageOutcome;
+use anyhow::Result;
+use capsim::tube::transient::TubeRecord;
+use capsim_io::output::{csv_text, OutputDir};
+use capsim_io::plot::{line_chart, to_scale, Curve, Frame};
+
+/// The files a passage writes (a folder holding others of them is rewritten whole).
+pub const PASSAGE_FILES: [&str; 5] = [
+    "summary.json",
+    "passage.csv",
+    "passage.svg",
+    "pressure.svg",
+    "profile.svg",
+];
+
+/// A plotted quantity: its label and its value at a kept state.
+type Series<'a> = (&'a str, fn(&TubeRecord) -> f64);
+
+/// passage.svg or pressure.svg: `series` = (label, value) against the centroid's position.
+fn along_path(history: &[TubeRecord], title: &str, series: &[Series]) -> Result<String> {
+    let curves: Vec<Curve> = series
+        .iter()
+        .enumerate()
+        .map(|(i, (label, f))| {
+            let points = history.iter().map(|s| (s.centroid, f(s))).collect();
+            Curve::new(*label, points, i)
+        })
+        .collect();
+    let frame = Frame::fitted(title, "centroid x / R", "", &curves);
+    line_chart(&frame, &curves)
+}
+
+/// profile.svg: the final membrane (closed through the poles, mirrored below the axis) and the
+/// wall through its nodes, to scale.
+fn profile_plot(outcome: &PassageOutcome) -> Result<String> {
+    let (x, r) = &outcome.membrane;
+    let mut upper: Vec<(f64, f64)> = x.iter().zip(r).map(|(&x, &r)| (x, r)).collect();
+    if let (Some(first), Some(last)) = (upper.first().copied(), upper.last().copied()) {
+        upper.insert(0, (first.0, 0.0));
+        upper.push((last.0, 0.0));
+    }
+    let closed = capsim_io::plot::closed_profile(&upper);
+    let [xa, xb] = outcome.record.problem.feature;
+    let (lo, hi) = (
+        xa.min(x.iter().copied().fold(f64::INFINITY, f64::min)) - 1.0,
+        xb.max(x.iter().copied().fold(f64::NEG_INFINITY, f64::max)) + 1.0,
+    );
+    let near: Vec<[f64; 2]> = outcome
+        .wall
+        .iter()
+        .copied()
+        .filter(|w| (lo..=hi).contains(&w[0]))
+        .collect();
+    let curves = vec![
+        Curve::new("final membrane", closed, 0),
+        Curve::new("wall", near.iter().map(|w| (w[0], w[1])).collect(), 1),
+        Curve::new("", near.iter().map(|w| (w[0], -w[1])).collect(), 1),
+    ];
+    let mut frame = to_scale(
+        "The capsule at the end of its path (flow to the right)",
+        &curves,
+    );
+    frame.x_label = "x / R".into();
+    frame.y_label = "r / R".into();
+    line_chart(&frame, &curves)
+}
+
+/// Writes the files of `outcome` in `out`, summary.json (`summary`) last.
+pub fn write_passage_files(
+    out: &OutputDir,
+    outcome: &PassageOutcome,
+    summary: &[u8],
+    comments: &[String],
+) -> Result<()> {
+    out.write("passage.csv", &csv_text(comments, &outcome.history)?)?;
+    let motion = along_path(
+        &outcome.history,
+        "The passage: velocity, length and largest tension",
+        &[
+            ("U/V", |s| s.velocity),
+            ("L/2a", |s| s.length),
+            ("largest tension / E_s", |s| s.max_tension),
+        ],
+    )?;
+    out.write("passage.svg", motion.as_bytes())?;
+    let pressure = along_path(
+        &outcome.history,
+        "The extra pressure drop Δp⁺ R/μV",
+        &[("Δp⁺", |s| s.extra_pressure_drop)],
+    )?;
+    out.write("pressure.svg", pressure.as_bytes())?;
+    out.write("profile.svg", profile_plot(outcome)?.as_bytes())?;
+    out.write("summary.json", summary)?;
+    Ok(())
+}
