@@ -37,10 +37,10 @@ pub fn passage_command(
     pb.finish_and_clear();
     let record = &outcome.record;
     let summary = json_text(record)?;
-    let p = &record.problem;
+    let (p, c) = (&record.problem, &record.problem.capsule);
     let comments = vec![format!(
         "capsim tube --channel {}: narrowest R/R₀ = {}, a/R = {}, law {}, prestress {}, Ca = {}, N = {}",
-        p.channel, p.narrowest, p.confinement, p.law, p.prestress, p.ca, p.nodes
+        c.channel, p.narrowest, c.confinement, c.law, c.prestress, c.ca, c.nodes
     )];
     write_passage_files(&out, &outcome, &summary, &comments)?;
     if args.json {
@@ -53,10 +53,10 @@ pub fn passage_command(
 
 /// The passage on the terminal.
 fn print_passage(s: &PassageRecord, out: &OutputDir) {
-    let (p, m) = (&s.problem, &s.summary);
+    let (p, c, m) = (&s.problem, &s.problem.capsule, &s.summary);
     outln!(
         "capsim tube --channel {}: {} capsule, a/R = {}, prestress α = {}, Ca = {} (Ca_G = {}), λ = 1, N = {}; narrowest radius {} R over x/R in [{}, {}]",
-        p.channel, p.law, p.confinement, p.prestress, p.ca, p.ca_g, p.nodes, p.narrowest, p.feature[0], p.feature[1]
+        c.channel, c.law, c.confinement, c.prestress, c.ca, c.ca_g, c.nodes, p.narrowest, p.feature[0], p.feature[1]
     );
     outln!("  status              {} ({})", s.status, s.reason);
     let time = |t: Option<f64>| t.map_or("not reached".to_string(), |t| format!("{t:.5} R/V"));

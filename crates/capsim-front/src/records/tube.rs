@@ -11,7 +11,7 @@ use serde::Serialize;
 /// The tube problem as resolved.
 #[derive(Debug, Clone, Serialize)]
 pub struct TubeProblemRecord {
-    /// The channel: a straight tube.
+    /// The channel: tube (straight), constriction or pore.
     pub channel: &'static str,
     /// a/R.
     pub confinement: f64,
@@ -38,8 +38,16 @@ pub struct TubeProblemRecord {
 impl TubeProblemRecord {
     /// The record of `spec` built into `problem`.
     pub fn of(spec: &TubeSpec, problem: &CapsuleInTube) -> Self {
+        let sections = [problem.outer.inlet[0], problem.outer.outlet[0]];
+        let wall = (problem.outer.wall.nodes().len(), sections);
+        TubeProblemRecord::in_channel(spec, "tube", wall)
+    }
+
+    /// The record of `spec` in the channel named `channel`, its wall of `wall` = (nodes,
+    /// sections' x).
+    pub fn in_channel(spec: &TubeSpec, channel: &'static str, wall: (usize, [f64; 2])) -> Self {
         TubeProblemRecord {
-            channel: "tube",
+            channel,
             confinement: spec.confinement,
             ca: spec.ca,
             ca_g: CA_G_PER_CA * spec.ca,
@@ -50,8 +58,8 @@ impl TubeProblemRecord {
             prestress: spec.prestress,
             nodes: spec.nodes,
             wall_order: spec.resolution.order,
-            wall_nodes: problem.outer.wall.nodes().len(),
-            sections: [problem.outer.inlet[0], problem.outer.outlet[0]],
+            wall_nodes: wall.0,
+            sections: wall.1,
         }
     }
 }

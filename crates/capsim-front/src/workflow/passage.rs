@@ -3,8 +3,9 @@
 //! largest tension and Δp⁺ against the centroid's position; entry and exit times; the largest
 //! tension reached.
 
-use crate::keys::tube::{PassageChannel, CA_G_PER_CA};
+use crate::keys::tube::PassageChannel;
 use crate::records::provenance::Provenance;
+use crate::records::tube::TubeProblemRecord;
 use capsim::tube::passage::{default_path, pass_through, PassageSummary};
 use capsim::tube::spec::TubeSpec;
 use capsim::tube::transient::TubeRecord;
@@ -14,29 +15,16 @@ use capsim_core::rkc::IntegratorOptions;
 use serde::Serialize;
 use std::time::Instant;
 
-/// The channel of a passage in its record.
+/// The problem of a passage in its record: the capsule and the wall as `capsim tube` records
+/// them, and the channel's feature, the path and the final time.
 #[derive(Debug, Clone, Serialize)]
 pub struct PassageProblemRecord {
-    /// constriction or pore.
-    pub channel: &'static str,
+    #[serde(flatten)]
+    pub capsule: TubeProblemRecord,
     /// The narrowest radius over R.
     pub narrowest: f64,
     /// The feature's extent [x_a, x_b], units R.
     pub feature: [f64; 2],
-    /// a/R.
-    pub confinement: f64,
-    /// Ca = μV/E_s and Ca_G = 3 Ca (V the mean velocity of the wide tube).
-    pub ca: f64,
-    pub ca_g: f64,
-    /// The viscosity ratio λ = 1.
-    pub viscosity_ratio: f64,
-    pub law: &'static str,
-    pub psi: Option<f64>,
-    pub skalak_c: Option<f64>,
-    /// The inflation ratio α.
-    pub prestress: f64,
-    /// Material points on the whole meridian.
-    pub nodes: usize,
     /// The centroid's start (at rest) and end, units R.
     pub path: [f64; 2],
     /// The final time, units R/V.
@@ -101,19 +89,11 @@ pub fn passage(
         progress,
     )?;
     let (xa, xb) = geometry.feature();
+    let wall = (p.wall.len(), p.sections);
     let problem = PassageProblemRecord {
-        channel: geometry.name(),
+        capsule: TubeProblemRecord::in_channel(spec, geometry.name(), wall),
         narrowest: geometry.narrowest(),
         feature: [xa, xb],
-        confinement: a,
-        ca: spec.ca,
-        ca_g: CA_G_PER_CA * spec.ca,
-        viscosity_ratio: 1.0,
-        law: spec.law.name(),
-        psi: spec.law.psi(),
-        skalak_c: spec.law.skalak_c(),
-        prestress: spec.prestress,
-        nodes: spec.nodes,
         path: [path.0, path.1],
         t_max,
     };

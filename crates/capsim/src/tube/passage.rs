@@ -56,6 +56,8 @@ pub struct Passage {
     pub r: Vec<f64>,
     /// The wall's nodes (x, r), inlet to outlet.
     pub wall: Vec<[f64; 2]>,
+    /// The inlet's and the outlet's x (units R).
+    pub sections: [f64; 2],
 }
 
 /// The default path of the centroid through `channel` for a capsule of rest radius `a`:
@@ -93,6 +95,7 @@ pub fn pass_through(
         .iter()
         .map(|n| [n.x, n.r])
         .collect();
+    let sections = [problem.outer.inlet[0], problem.outer.outlet[0]];
     let n = x.len();
     let history = std::mem::take(&mut motion.history);
     drop(motion);
@@ -105,6 +108,7 @@ pub fn pass_through(
         r: end.y[n..].to_vec(),
         history,
         wall,
+        sections,
     })
 }
 
