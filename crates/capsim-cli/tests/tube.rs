@@ -256,6 +256,31 @@ fn a_passage_reports_the_librarys_and_bad_channels_are_refused() {
         dir.join("pore").to_str().unwrap(),
     ]);
     assert_eq!(pore.status.code(), Some(3), "{pore:?}");
+    // A wall read from a table in µm (examples/data/wall_profile.csv: narrowest 7.5 µm of 10).
+    let wall = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/data/wall_profile.csv"
+    );
+    let profile = capsim(&[
+        "tube",
+        "--channel",
+        "profile",
+        "--wall-profile",
+        wall,
+        "--confinement",
+        "0.4",
+        "--nodes",
+        "12",
+        "--t-max",
+        "0.2",
+        "--json",
+        "--out",
+        dir.join("profile").to_str().unwrap(),
+    ]);
+    assert_eq!(profile.status.code(), Some(3), "{profile:?}");
+    let s: serde_json::Value = serde_json::from_slice(&profile.stdout).unwrap();
+    let narrowest = s["problem"]["narrowest"].as_f64().unwrap();
+    assert!((narrowest - 0.75).abs() < 1e-5, "{narrowest}");
     for (args, field) in [
         (&["--channel", "constriction"][..], "throat"),
         (&["--throat", "0.5"][..], "throat"),
@@ -287,6 +312,12 @@ fn a_passage_reports_the_librarys_and_bad_channels_are_refused() {
         ),
         (&["--t-max", "3"][..], "t_max"),
         (&["--channel", "venturi"][..], "channel"),
+        (&["--wall-profile", "wall.csv"][..], "wall_profile"),
+        (&["--channel", "profile"][..], "wall_profile"),
+        (
+            &["--channel", "profile", "--wall-profile", "/nonexistent.csv"][..],
+            "data",
+        ),
     ] {
         let bad = dir.join("bad");
         let mut all = vec!["tube"];

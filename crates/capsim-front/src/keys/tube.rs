@@ -4,9 +4,10 @@
 
 use super::range::{NonNegative, OpenUnit, Positive, Prestress, TubeNodes, UnitInterval};
 use crate::CapsimError;
-use capsim::geometry::channel::{Channel, Constriction, Pore};
+use capsim::geometry::channel::{Channel, Constriction, Pore, ProfileChannel};
 use capsim::tube::spec::TubeSpec;
 use capsim::tube::TubeResolution;
+use capsim_io::table::{read_table, Column, Quantity};
 use clap::Args;
 use serde::{Deserialize, Serialize};
 
@@ -63,10 +64,11 @@ pub struct TubeKeys {
     #[arg(long, allow_hyphen_values = true)]
     pub max_seconds: Option<Positive>,
     /// The channel: tube (default; the steady motion in a straight tube), constriction (the
-    /// cosine throat of radius --throat over |x| ≤ --throat-length) or pore (a cylinder of
+    /// cosine throat of radius --throat over |x| ≤ --throat-length), pore (a cylinder of
     /// radius --pore-radius and length --pore-length between wide tubes, corners of radius
-    /// --corner); with a constriction or a pore the capsule is carried from rest upstream of
-    /// it to as far downstream (the passage)
+    /// --corner) or profile (the wall r = R(x) of --wall-profile); with a constriction, a
+    /// pore or a profile the capsule is carried from rest upstream of it to as far downstream
+    /// (the passage)
     #[arg(long)]
     pub channel: Option<String>,
     /// A constriction's narrowest radius R_t/R in (0, 1) (required with --channel constriction)
@@ -85,6 +87,11 @@ pub struct TubeKeys {
     /// 1 − R_p and half the length)
     #[arg(long, allow_hyphen_values = true)]
     pub corner: Option<Positive>,
+    /// With --channel profile: a table of the wall's radius along the axis, columns x and
+    /// radius in one length unit (the clamped cubic spline through them, straight beyond;
+    /// lengths scaled by the first radius, the inlet's R)
+    #[arg(long)]
+    pub wall_profile: Option<std::path::PathBuf>,
     /// A passage's final time, units R/V (default 30): reached before the capsule is through,
     /// the run is unfinished
     #[arg(long, allow_hyphen_values = true)]
@@ -92,8 +99,9 @@ pub struct TubeKeys {
 }
 
 /// The keys of a passage through a channel (none of them a straight tube's steady state's).
-pub const CHANNEL_KEYS: [&str; 7] = [
+pub const CHANNEL_KEYS: [&str; 8] = [
     "channel",
+    "wall_profile",
     "throat",
     "throat_length",
     "pore_radius",
@@ -106,12 +114,56 @@ pub const CHANNEL_KEYS: [&str; 7] = [
 pub const DEFAULT_PASSAGE_T_MAX: f64 = 30.0;
 
 /// A channel a capsule passes through.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum PassageChannel {
     /// A cosine constriction.
     Constriction(Constriction),
     /// A pore.
     Pore(Pore),
+    /// A wall profile from a file.
+    Profile(ProfileChannel),
+}
+
+/// The columns of a wall profile's table: x and radius, lengths.
+pub const PROFILE_COLUMNS: [Column; 2] = [
+    Column {
+        field: "x",
+        quantity: Quantity::Length,
+        required: true,
+    },
+    Column {
+        field: "radius",
+        quantity: Quantity::Length,
+        required: true,
+    },
+];
+
+/// The wall profile of the table at `path` ([`PROFILE_COLUMNS`]).
+fn read_profile(path: &std::path::Path) -> Result<ProfileChannel, CapsimError> {
+    // The table reader names the file `data`; here it is the wall profile.
+    let table = read_table(path, &PROFILE_COLUMNS, &Default::default()).map_err(|e| match e {
+        CapsimError::Refused {
+            field,
+            value,
+            reason,
+        } if field == "data" => CapsimError::Refused {
+            field: "wall_profile".into(),
+            value,
+            reason,
+        },
+        CapsimError::InvalidParameter {
+            field,
+            value,
+            expected,
+        } if field == "data" => CapsimError::InvalidParameter {
+            field: "wall_profile".into(),
+            value,
+            expected,
+        },
+        other => other,
+    })?;
+    let column = |field| table.values(field).unwrap_or(&[]);
+    ProfileChannel::new(column("x"), column("radius"))
 }
 
 impl PassageChannel {
@@ -120,6 +172,7 @@ impl PassageChannel {
         match self {
             PassageChannel::Constriction(c) => c,
             PassageChannel::Pore(p) => p,
+            PassageChannel::Profile(p) => p,
         }
     }
 }
@@ -183,7 +236,15 @@ impl TubeKeys {
             )),
             _ => Ok(()),
         };
-        let channel = match self.channel.as_deref().unwrap_or("tube") {
+        let channel = self.channel.as_deref().unwrap_or("tube");
+        if let (Some(path), false) = (&self.wall_profile, channel == "profile") {
+            return Err(CapsimError::refused(
+                "wall_profile",
+                path.display(),
+                "channel profile only",
+            ));
+        }
+        let channel = match channel {
             "tube" => {
                 refuse_all(&constriction, "tube")?;
                 refuse_all(&pore, "tube")?;
@@ -222,11 +283,22 @@ impl TubeKeys {
                 let corner = given(&self.corner).unwrap_or(largest.min(0.1));
                 PassageChannel::Pore(Pore::new(radius, length, corner)?)
             }
+            "profile" => {
+                refuse_all(&constriction, "profile")?;
+                refuse_all(&pore, "profile")?;
+                let path = self.wall_profile.as_deref().ok_or_else(|| {
+                    CapsimError::refused_setting(
+                        "wall_profile",
+                        "required with channel profile: a table with the columns x and radius",
+                    )
+                })?;
+                PassageChannel::Profile(read_profile(path)?)
+            }
             other => {
                 return Err(CapsimError::invalid(
                     "channel",
                     other,
-                    "tube, constriction or pore",
+                    "tube, constriction, pore or profile",
                 ))
             }
         };

@@ -188,12 +188,13 @@ def passage(
     prestress: float | None = None,  # Prestress α in [0, 1]: the rest sphere is the stress-free one inflated by 1 + α (default 0.05; a smaller α is reached from α = 0.05 at the problem's Ca, an uninflated capsule's rear being compressed at small Ca)
     nodes: int | None = None,  # Material points on the whole meridian, 8–256 (default 32)
     max_seconds: float | None = None,  # Time limit in seconds (default 900): past it the branch stops with status failed
-    channel: str | None = None,  # The channel: tube (default; the steady motion in a straight tube), constriction (the cosine throat of radius --throat over |x| ≤ --throat-length) or pore (a cylinder of radius --pore-radius and length --pore-length between wide tubes, corners of radius --corner); with a constriction or a pore the capsule is carried from rest upstream of it to as far downstream (the passage)
+    channel: str | None = None,  # The channel: tube (default; the steady motion in a straight tube), constriction (the cosine throat of radius --throat over |x| ≤ --throat-length), pore (a cylinder of radius --pore-radius and length --pore-length between wide tubes, corners of radius --corner) or profile (the wall r = R(x) of --wall-profile); with a constriction, a pore or a profile the capsule is carried from rest upstream of it to as far downstream (the passage)
     throat: float | None = None,  # A constriction's narrowest radius R_t/R in (0, 1) (required with --channel constriction)
     throat_length: float | None = None,  # A constriction's half-length ℓ/R > 0 (default 1)
     pore_radius: float | None = None,  # A pore's radius R_p/R in (0, 1) (required with --channel pore)
     pore_length: float | None = None,  # A pore's length ℓ/R, face to face (default 1)
     corner: float | None = None,  # A pore's corner radius c/R (default the smaller of 0.1 and its largest, half the step 1 − R_p and half the length)
+    wall_profile: str | None = None,  # With --channel profile: a table of the wall's radius along the axis, columns x and radius in one length unit (the clamped cubic spline through them, straight beyond; lengths scaled by the first radius, the inlet's R)
     t_max: float | None = None,  # A passage's final time, units R/V (default 30): reached before the capsule is through, the run is unfinished
 ) -> Passage:
     """A capsule carried from rest through a constriction or a pore (capsim tube --channel)."""
