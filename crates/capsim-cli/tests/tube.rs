@@ -316,7 +316,7 @@ fn a_passage_reports_the_librarys_and_bad_channels_are_refused() {
         (&["--channel", "profile"][..], "wall_profile"),
         (
             &["--channel", "profile", "--wall-profile", "/nonexistent.csv"][..],
-            "data",
+            "wall_profile",
         ),
     ] {
         let bad = dir.join("bad");
