@@ -77,6 +77,7 @@ def test_passage_matches_the_command(tmp_path):
     assert p.to_dict()["problem"] == summary["problem"]
     assert p.time[-1] == pytest.approx(0.3) and p.centroid.shape == p.velocity.shape
     assert p.entry_time is None and p.wall_x.shape == p.wall_r.shape
+    assert p.snapshots == []  # the centroid has not reached the pore
     with pytest.raises(TypeError, match="channel"):
         capsim.tube(channel="pore", pore_radius=0.6)
     with pytest.raises(ValueError, match="channel"):

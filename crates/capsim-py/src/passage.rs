@@ -19,7 +19,9 @@ use pyo3::types::PyDict;
 /// "failed"), reason, entry_time and exit_time (units R/V; None when not reached),
 /// max_tension (units E_s), and per kept state numpy arrays time, centroid, velocity (U/V),
 /// length (L/2a), tension (the largest), extra_pressure_drop (Δp⁺ R/μV) and volume; the final
-/// membrane x, r; the wall's nodes wall_x, wall_r. to_dict() is summary.json's record.
+/// membrane x, r; the wall's nodes wall_x, wall_r; snapshots, the shapes as the centroid
+/// passed the feature's start, middle and end (dicts of time, centroid, x, r). to_dict() is
+/// summary.json's record.
 #[pyclass(module = "capsim", frozen, get_all)]
 pub struct Passage {
     status: String,
@@ -38,6 +40,7 @@ pub struct Passage {
     r: Py<PyArray1<f64>>,
     wall_x: Py<PyArray1<f64>>,
     wall_r: Py<PyArray1<f64>>,
+    snapshots: Py<PyAny>,
     record: Py<PyAny>,
 }
 
@@ -65,6 +68,11 @@ impl Passage {
             r: array(o.membrane.1.clone()),
             wall_x: array(o.wall.iter().map(|w| w[0]).collect()),
             wall_r: array(o.wall.iter().map(|w| w[1]).collect()),
+            snapshots: json_to_python(
+                py,
+                &serde_json::to_value(&o.snapshots)
+                    .map_err(|e| PyRuntimeError::new_err(e.to_string()))?,
+            )?,
             record: json_to_python(py, &record)?,
         })
     }

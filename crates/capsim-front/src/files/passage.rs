@@ -1,6 +1,7 @@
 //! The files of a passage (`capsim tube --channel constriction|pore`): passage.csv (every kept
 //! state), passage.svg (U/V, L/2a and the largest tension against the centroid's position),
-//! pressure.svg (Δp⁺ against it), profile.svg (the final membrane in the channel, to scale),
+//! pressure.svg (Δp⁺ against it), profile.svg (the membrane at the feature's start, middle
+//! and end and at the run's end, in the channel, to scale),
 //! summary.json last.
 
 use crate::workflow::passage::PassageOutcome;
@@ -35,19 +36,33 @@ fn along_path(history: &[TubeRecord], title: &str, series: &[Series]) -> Result<
     line_chart(&frame, &curves)
 }
 
-/// profile.svg: the final membrane (closed through the poles, mirrored below the axis) and the
-/// wall through its nodes, to scale.
-fn profile_plot(outcome: &PassageOutcome) -> Result<String> {
-    let (x, r) = &outcome.membrane;
+/// A membrane through its nodes closed through the poles (mirrored below the axis).
+fn closed(x: &[f64], r: &[f64]) -> Vec<(f64, f64)> {
     let mut upper: Vec<(f64, f64)> = x.iter().zip(r).map(|(&x, &r)| (x, r)).collect();
     if let (Some(first), Some(last)) = (upper.first().copied(), upper.last().copied()) {
         upper.insert(0, (first.0, 0.0));
         upper.push((last.0, 0.0));
     }
-    let closed = capsim_io::plot::closed_profile(&upper);
+    capsim_io::plot::closed_profile(&upper)
+}
+
+/// profile.svg: the membrane as its centroid passed the feature's start, middle and end, and
+/// at the end of the run, with the wall through its nodes, to scale.
+fn profile_plot(outcome: &PassageOutcome) -> Result<String> {
+    let mut curves: Vec<Curve> = outcome
+        .snapshots
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let label = format!("t = {:.3} R/V, centroid x = {:.3} R", s.time, s.centroid);
+            Curve::new(&label, closed(&s.x, &s.r), i)
+        })
+        .collect();
+    let (x, r) = &outcome.membrane;
+    curves.push(Curve::new("end of the run", closed(x, r), curves.len()));
     let [xa, xb] = outcome.record.problem.feature;
     let (lo, hi) = (
-        xa.min(x.iter().copied().fold(f64::INFINITY, f64::min)) - 1.0,
+        xa - 1.0,
         xb.max(x.iter().copied().fold(f64::NEG_INFINITY, f64::max)) + 1.0,
     );
     let near: Vec<[f64; 2]> = outcome
@@ -56,15 +71,18 @@ fn profile_plot(outcome: &PassageOutcome) -> Result<String> {
         .copied()
         .filter(|w| (lo..=hi).contains(&w[0]))
         .collect();
-    let curves = vec![
-        Curve::new("final membrane", closed, 0),
-        Curve::new("wall", near.iter().map(|w| (w[0], w[1])).collect(), 1),
-        Curve::new("", near.iter().map(|w| (w[0], -w[1])).collect(), 1),
-    ];
-    let mut frame = to_scale(
-        "The capsule at the end of its path (flow to the right)",
-        &curves,
-    );
+    let wall = curves.len();
+    curves.push(Curve::new(
+        "wall",
+        near.iter().map(|w| (w[0], w[1])).collect(),
+        wall,
+    ));
+    curves.push(Curve::new(
+        "",
+        near.iter().map(|w| (w[0], -w[1])).collect(),
+        wall,
+    ));
+    let mut frame = to_scale("The capsule along its path (flow to the right)", &curves);
     frame.x_label = "x / R".into();
     frame.y_label = "r / R".into();
     line_chart(&frame, &curves)

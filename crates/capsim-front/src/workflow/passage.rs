@@ -8,7 +8,7 @@ use crate::records::provenance::Provenance;
 use crate::records::tube::TubeProblemRecord;
 use capsim::tube::passage::{default_path, pass_through, PassageSummary};
 use capsim::tube::spec::TubeSpec;
-use capsim::tube::transient::TubeRecord;
+use capsim::tube::transient::{Snapshot, TubeRecord};
 use capsim::CapsimError;
 use capsim_core::budget::Deadline;
 use capsim_core::rkc::IntegratorOptions;
@@ -57,6 +57,8 @@ pub struct PassageOutcome {
     /// The final membrane (x, r) and the wall's nodes.
     pub membrane: (Vec<f64>, Vec<f64>),
     pub wall: Vec<[f64; 2]>,
+    /// The shapes at the feature's start, middle and end.
+    pub snapshots: Vec<Snapshot>,
 }
 
 /// The passage of `spec`'s capsule through `channel` to `t_max`, stopped at `deadline`;
@@ -111,5 +113,6 @@ pub fn passage(
         history: p.history,
         membrane: (p.x, p.r),
         wall: p.wall,
+        snapshots: p.snapshots,
     })
 }

@@ -2,11 +2,11 @@
 //! profile) in the channel's frame ([`TubeMotion::through`]): its centroid from upstream of
 //! the feature to downstream of it, and what the passage measures: the time the front enters
 //! the feature and the time the rear leaves it, the largest tension reached (where a capsule
-//! would break) and the largest length.
+//! would break) and the largest length; the shapes at the feature's start, middle and end.
 
 use super::capsule::CapsuleInTube;
 use super::steady::capsule_in_channel;
-use super::transient::{TubeMotion, TubeRecord};
+use super::transient::{Snapshot, TubeMotion, TubeRecord};
 use super::TubeResolution;
 use crate::geometry::channel::Channel;
 use crate::membrane::MembraneLaw;
@@ -58,6 +58,9 @@ pub struct Passage {
     pub wall: Vec<[f64; 2]>,
     /// The inlet's and the outlet's x (units R).
     pub sections: [f64; 2],
+    /// The shapes as the centroid passed the feature's start, its middle and its end (the
+    /// first state at or past each).
+    pub snapshots: Vec<Snapshot>,
 }
 
 /// The default path of the centroid through `channel` for a capsule of rest radius `a`:
@@ -87,6 +90,8 @@ pub fn pass_through(
     let (problem, x, r) = capsule_in_channel(channel, capsule, path, resolution)?;
     let mut motion = TubeMotion::through(&problem, path.1, options.t_max);
     motion.progress = Some(Box::new(|s: &TubeRecord| progress(s)));
+    let (xa, xb) = channel.feature();
+    motion.snapshots_at = vec![xa, 0.5 * (xa + xb), xb];
     let end = motion.run(x.iter().chain(&r).copied().collect(), options);
     let wall = problem
         .outer
@@ -98,6 +103,7 @@ pub fn pass_through(
     let sections = [problem.outer.inlet[0], problem.outer.outlet[0]];
     let n = x.len();
     let history = std::mem::take(&mut motion.history);
+    let snapshots = std::mem::take(&mut motion.snapshots);
     drop(motion);
     let summary = summarise(&problem, &history, channel.feature());
     Ok(Passage {
@@ -109,6 +115,7 @@ pub fn pass_through(
         history,
         wall,
         sections,
+        snapshots,
     })
 }
 

@@ -76,6 +76,24 @@ pub struct TubeMotion<'a> {
     free_pressure: f64,
     /// Sees each kept state.
     pub progress: Option<Progress<'a>>,
+    /// Centroid positions, increasing, at which the shape is kept as it passes them.
+    pub snapshots_at: Vec<f64>,
+    /// The shapes kept: the centroid's position and time, and the nodes (x, r).
+    pub snapshots: Vec<Snapshot>,
+}
+
+/// A shape kept along a motion.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Snapshot {
+    /// Time (units R/V).
+    pub time: f64,
+    /// The centroid's axial position (units R).
+    pub centroid: f64,
+    /// The nodes' axial positions.
+    pub x: Vec<f64>,
+    /// Their radial positions.
+    pub r: Vec<f64>,
 }
 
 impl<'a> TubeMotion<'a> {
@@ -99,6 +117,8 @@ impl<'a> TubeMotion<'a> {
             history: Vec::new(),
             free_pressure: problem.particle_free(&[], &[]).0,
             progress: None,
+            snapshots_at: Vec::new(),
+            snapshots: Vec::new(),
         }
     }
 
@@ -122,6 +142,15 @@ impl<'a> TubeMotion<'a> {
         };
         if let Some(progress) = self.progress.as_mut() {
             progress(&record);
+        }
+        let due = self.snapshots_at.get(self.snapshots.len());
+        if due.is_some_and(|&at| record.centroid >= at) {
+            self.snapshots.push(Snapshot {
+                time: t,
+                centroid: record.centroid,
+                x: x.to_vec(),
+                r: r.to_vec(),
+            });
         }
         self.history.push(record);
     }
