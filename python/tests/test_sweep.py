@@ -80,3 +80,24 @@ def test_a_rerun_with_the_store_computes_only_the_missing_points(client, tmp_pat
     assert [f.stat().st_mtime_ns for f in files] == stamps
     assert np.array_equal(again["deformation"][:2], first["deformation"])
     assert len(list(store.glob("point-*.json"))) == 3
+
+
+def test_a_tube_sweep_over_confinement_and_ca_g(client, tmp_path):
+    grid = {"confinement": [0.5, 0.8], "ca_g": [0.02, 0.05], "nodes": 12}
+    store = tmp_path / "tube-store"
+    table = capsim.sweep(grid, model="tube", client=client, store=store)
+    assert list(table["status"]) == ["steady"] * 4
+    for _, row in table.iterrows():
+        t = capsim.tube(confinement=row["confinement"], ca_g=row["ca_g"], nodes=12)
+        assert row["velocity"] == t.velocity and row["length"] == t.length
+    again = capsim.sweep(grid, model="tube", store=store)
+    assert again["resumed"].all()
+    assert np.array_equal(again["extra_pressure_drop"], table["extra_pressure_drop"])
+    # The free capsule's store keys are not the tube's: the same keywords, another model.
+    assert not capsim.sweep({"nodes": 12, "ca": 0.02}, store=store)["resumed"].any()
+    with pytest.raises(TypeError, match="radius"):
+        capsim.sweep({"radius": [1.0]}, model="tube")
+    with pytest.raises(ValueError, match="confinement"):
+        capsim.sweep({"confinement": [1.5]}, model="tube")
+    with pytest.raises(ValueError, match="model"):
+        capsim.sweep(grid, model="pipe")

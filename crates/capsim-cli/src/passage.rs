@@ -79,6 +79,9 @@ fn print_passage(s: &PassageRecord, out: &OutputDir) {
         m.velocity_range[1]
     );
     outln!("  volume drift        {:.1e}", m.volume_drift);
+    for note in &s.notes {
+        outln!("  note                {note}");
+    }
     outln!(
         "  work                {} states kept, {:.1} s; path x/R from {} to {}",
         s.states,

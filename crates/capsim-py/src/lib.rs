@@ -37,6 +37,7 @@ fn _capsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<tube::TubeCritical>()?;
     m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
     m.add_function(wrap_pyfunction!(tube::tube, m)?)?;
+    m.add_function(wrap_pyfunction!(tube::check_tube_keys, m)?)?;
     m.add_function(wrap_pyfunction!(passage::passage, m)?)?;
     m.add_function(wrap_pyfunction!(tube::tube_critical, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

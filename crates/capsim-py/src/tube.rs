@@ -106,6 +106,18 @@ pub fn tube(py: Python<'_>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Tube
     Tube::new(py, &outcome.map_err(value_error)?)
 }
 
+/// Checks the keywords of ``capsim.tube`` without solving (for a sweep's grid): TypeError for
+/// a keyword it does not take, ValueError for a value out of range.
+#[pyfunction]
+#[pyo3(signature = (**kwargs))]
+pub fn check_tube_keys(py: Python<'_>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<()> {
+    let why = "the critical study is capsim.tube_critical(**keys), a passage through a channel capsim.passage(**keys)";
+    let model: TubeKeys = keys_except(py, kwargs, &[], &[], &steady_only(), why)?;
+    model.resolve().map_err(value_error)?;
+    model.max_seconds().map_err(value_error)?;
+    Ok(())
+}
+
 /// The loss of a tube capsule's steady state at N/2, 3N/4, N nodes (as `capsim tube
 /// --critical`): kind ("fold", "unbounded-length" or "stalled"), ca_critical and
 /// ca_critical_error (Ca = μV/E_s), ca_g_critical and ca_g_critical_error (Ca_G = 3 Ca),

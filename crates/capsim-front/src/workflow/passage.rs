@@ -41,6 +41,8 @@ pub struct PassageRecord {
     pub problem: PassageProblemRecord,
     /// What the passage measured.
     pub summary: PassageSummary,
+    /// What to know about the run (a volume drift that says the resolution is too coarse).
+    pub notes: Vec<String>,
     /// States kept.
     pub states: usize,
     /// Wall-clock time, seconds.
@@ -99,9 +101,11 @@ pub fn passage(
         path: [path.0, path.1],
         t_max,
     };
+    let notes = notes(&p.summary, spec.nodes);
     let record = PassageRecord {
         status: p.status.name(),
         reason: p.reason,
+        notes,
         problem,
         summary: p.summary,
         states: p.history.len(),
@@ -115,4 +119,20 @@ pub fn passage(
         wall: p.wall,
         snapshots: p.snapshots,
     })
+}
+
+/// The largest volume drift a passage accepts without a note.
+pub const VOLUME_DRIFT_NOTE: f64 = 1e-4;
+
+/// The notes of a passage measured by `summary` on `nodes` nodes.
+fn notes(summary: &PassageSummary, nodes: usize) -> Vec<String> {
+    let drift = summary.volume_drift;
+    (drift > VOLUME_DRIFT_NOTE)
+        .then(|| {
+            format!(
+                "the volume drifted by {drift:.1e} (more than {VOLUME_DRIFT_NOTE:.0e}): the membrane is too coarse for its shapes at N = {nodes}; raise --nodes"
+            )
+        })
+        .into_iter()
+        .collect()
 }

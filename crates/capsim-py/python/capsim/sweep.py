@@ -1,6 +1,7 @@
 """Steady states over a grid of problems, one task per point, on a dask.distributed cluster
 (or in this process), with results gathered into one table and a store that makes a rerun
-compute only the missing points."""
+compute only the missing points: free capsules and drops (``capsim.Problem``) or capsules in
+a tube (``capsim.tube``)."""
 
 import hashlib
 import itertools
@@ -9,10 +10,14 @@ import os
 import time
 from pathlib import Path
 
-from ._capsim import Problem
+from ._capsim import Problem, check_tube_keys, tube
 
 COLUMNS = ["status", "reason", "deformation", "taylor_deformation", "max_stretch",
            "equator_tension", "unstable_modes", "wall_seconds", "resumed"]
+TUBE_COLUMNS = ["status", "reason", "velocity", "extra_pressure_drop",
+                "extra_pressure_drop_reciprocal", "length", "width", "gap", "compression",
+                "wall_seconds", "resumed"]
+MODELS = ("free", "tube")
 
 
 def _points(grid):
@@ -25,14 +30,15 @@ def _points(grid):
     return [dict(point) for point in grid]
 
 
-def _check(points):
+def _check(points, model):
     """Refuses, before any point is computed, a grid that is wrong as a whole: a keyword or a
-    value's type that a Problem does not take (TypeError), or a value refused at every point
-    (ValueError). A value refused at some points only stays a row of status "invalid"."""
+    value's type that a Problem (or capsim.tube) does not take (TypeError), or a value refused
+    at every point (ValueError). A value refused at some points only stays a row of status
+    "invalid"."""
     refused = []
     for keywords in points:
         try:
-            Problem(**keywords)
+            Problem(**keywords) if model == "free" else check_tube_keys(**keywords)
         except TypeError:
             raise
         except ValueError as e:
@@ -41,8 +47,9 @@ def _check(points):
         raise refused[0]
 
 
-def _key(keywords):
-    text = json.dumps(keywords, sort_keys=True)
+def _key(keywords, model):
+    tagged = keywords if model == "free" else dict(keywords, _model=model)
+    text = json.dumps(tagged, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:20]
 
 
@@ -73,15 +80,34 @@ def solve_point(keywords, max_seconds=None):
     return row
 
 
-def _save(store, keywords, row):
-    path = store / f"point-{_key(keywords)}.json"
+def solve_tube_point(keywords, max_seconds=None):
+    """The row of one point of a tube sweep: the steady motion of ``capsim.tube(**keywords)``
+    (its time limit ``max_seconds`` unless the point sets its own). Status: "steady",
+    "failed" (the branch stopped short, or a time limit) or "invalid" (a keyword refused)."""
+    start = time.perf_counter()
+    row = dict.fromkeys(TUBE_COLUMNS)
+    if max_seconds is not None:
+        keywords = {"max_seconds": max_seconds, **keywords}
+    try:
+        t = tube(**keywords)
+    except (ValueError, TypeError) as e:
+        row.update(status="invalid", reason=str(e))
+    else:
+        row.update({name: getattr(t, name) for name in TUBE_COLUMNS[:9]})
+    row["wall_seconds"] = time.perf_counter() - start
+    row["resumed"] = False
+    return row
+
+
+def _save(store, keywords, row, model):
+    path = store / f"point-{_key(keywords, model)}.json"
     aside = path.with_suffix(".partial")
     aside.write_text(json.dumps({"keywords": keywords, "row": row}, sort_keys=True))
     os.replace(aside, path)
 
 
-def _load(store, keywords):
-    path = store / f"point-{_key(keywords)}.json"
+def _load(store, keywords, model):
+    path = store / f"point-{_key(keywords, model)}.json"
     if not path.exists():
         return None
     record = json.loads(path.read_text())
@@ -90,11 +116,15 @@ def _load(store, keywords):
     return dict(record["row"], resumed=True)
 
 
-def sweep(grid, *, client=None, store=None, max_seconds=None):
+def sweep(grid, *, model="free", client=None, store=None, max_seconds=None):
     """Steady states over a grid; returns a pandas DataFrame, one row per point in grid order:
     the point's keywords, then status, reason, deformation (the paper's D),
     taylor_deformation, max_stretch, equator_tension (units E_s; None for a drop),
-    unstable_modes, wall_seconds and resumed (True for a row read from the store).
+    unstable_modes, wall_seconds and resumed (True for a row read from the store). With
+    model="tube" each point is ``capsim.tube(**keywords)`` (a grid over confinement and ca_g,
+    say) and the columns after the keywords are status, reason, velocity (U/V),
+    extra_pressure_drop and extra_pressure_drop_reciprocal (Δp⁺ R/μV), length (L/2a), width,
+    gap, compression, wall_seconds and resumed.
 
     grid: a dict of Problem keywords to lists of values (their Cartesian product), e.g.
         ``{"law": ["neo-hookean", "drop"], "ca": [0.02, 0.04], "nodes": 16}``, or a list of
@@ -113,34 +143,36 @@ def sweep(grid, *, client=None, store=None, max_seconds=None):
     """
     import pandas as pd
 
+    if model not in MODELS:
+        raise ValueError(f"invalid model = {model!r}: expected one of {', '.join(MODELS)}")
+    solve, columns = (solve_point, COLUMNS) if model == "free" else (solve_tube_point, TUBE_COLUMNS)
     points = _points(grid)
-    _check(points)
+    _check(points, model)
     store = Path(store) if store is not None else None
     if store is not None:
         store.mkdir(parents=True, exist_ok=True)
-    rows = [(_load(store, kw) if store is not None else None) for kw in points]
+    rows = [(_load(store, kw, model) if store is not None else None) for kw in points]
     todo = [i for i, row in enumerate(rows) if row is None]
     if client is None:
         for i in todo:
-            rows[i] = solve_point(points[i], max_seconds)
+            rows[i] = solve(points[i], max_seconds)
             if store is not None:
-                _save(store, points[i], rows[i])
+                _save(store, points[i], rows[i], model)
     else:
         from distributed import as_completed
 
-        futures = {client.submit(solve_point, points[i], max_seconds, pure=False): i
-                   for i in todo}
+        futures = {client.submit(solve, points[i], max_seconds, pure=False): i for i in todo}
         for future in as_completed(futures):
             i = futures[future]
             if future.status == "finished":
                 rows[i] = future.result()
                 if store is not None:
-                    _save(store, points[i], rows[i])
+                    _save(store, points[i], rows[i], model)
             else:
-                row = dict.fromkeys(COLUMNS)
+                row = dict.fromkeys(columns)
                 row.update(status="failed", reason=f"task failed: {future.exception()!r}",
                            resumed=False)
                 rows[i] = row
     names = list(dict.fromkeys(k for kw in points for k in kw))
     table = [{**{k: kw.get(k) for k in names}, **row} for kw, row in zip(points, rows)]
-    return pd.DataFrame(table, columns=names + COLUMNS)
+    return pd.DataFrame(table, columns=names + columns)
