@@ -3,7 +3,8 @@
 //! is that of the current shape alone. For a sphere they coincide. On a spheroid (a, b, b) the
 //! ellipsoid of second moments is the spheroid itself, so D12 = (a − b)/(a + b); its profile is
 //! the ellipse of area πab and perimeter π(a + b) Σₙ C(½, n)² hⁿ, h = ((a − b)/(a + b))² (the
-//! Gauss–Kummer series), which gives 1 − circularity.
+//! Gauss–Kummer series), which gives 1 − circularity; its length L/2a, over the diameter of the
+//! sphere of equal volume (radius 1), is A.
 
 use capsim::geometry::shape::{Shape, ShapeKind};
 use capsim::observables::{DeformationMeasure, Observables};
@@ -71,6 +72,12 @@ fn on_a_spheroid_d12_is_taylors_and_the_circularity_is_the_ellipses() {
         let m = problem.reference_meridian();
         let d12 = DeformationMeasure::Ellipsoid.of(&problem, m);
         let circularity = DeformationMeasure::Circularity.of(&problem, m);
+        // Isovolumic with the unit sphere (a = 1): the length L/2a is the semi-axis A itself.
+        let length = DeformationMeasure::Length.of(&problem, m);
+        assert!(
+            (length - a).abs() < 1e-12,
+            "L/2a = {length} against A = {a}"
+        );
         let truth = 1.0 - 2.0 * std::f64::consts::PI * (a * b).sqrt() / ellipse_perimeter(a, b);
         println!("A/B = {aspect}: D12 = {d12}, 1 − c = {circularity:e} (truth {truth:e})");
         assert!((d12 - (a - b) / (a + b)).abs() < 1e-14, "{d12}");

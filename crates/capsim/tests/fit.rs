@@ -50,23 +50,6 @@ fn the_curve_is_the_steady_branch_up_to_the_fold() {
     assert!(worst < 1.5e-7, "{worst:e}");
 }
 
-/// SplitMix64 and Box–Muller: reproducible standard normal deviates.
-struct Normal(u64);
-
-impl Normal {
-    fn uniform(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn next(&mut self) -> f64 {
-        let (u, v) = (self.uniform().max(1e-300), self.uniform());
-        (-2.0 * u.ln()).sqrt() * (2.0 * std::f64::consts::PI * v).cos()
-    }
-}
-
 #[test]
 fn a_known_modulus_is_recovered_within_its_interval() {
     // Glycerol-like μ = 0.1 Pa·s, d = 50 µm, E_s = 0.05 N/m: Ω = 1e-4 · G.
@@ -104,7 +87,7 @@ fn a_known_modulus_is_recovered_within_its_interval() {
     // with and without the uncertainties given.
     let (sets, sigma) = (40, 0.004);
     let mut covered = [0usize; 2];
-    let mut normal = Normal(2026);
+    let mut normal = common::Normal(2026);
     for _ in 0..sets {
         let noise: Vec<f64> = (0..8).map(|_| sigma * normal.next()).collect();
         for (k, given) in [None, Some(sigma)].into_iter().enumerate() {
@@ -177,7 +160,7 @@ fn the_mooney_parameter_is_recovered_with_the_modulus() {
     .unwrap();
     println!("noise-free: E_s = {}, ψ' = {}", e.modulus, psi.value);
     assert!((e.modulus / 0.05 - 1.0).abs() < 7e-5 && (psi.value - 0.6).abs() < 4e-4);
-    let mut normal = Normal(7);
+    let mut normal = common::Normal(7);
     let noise: Vec<f64> = (0..rates.len()).map(|_| 0.003 * normal.next()).collect();
     let (e, psi) = fit_modulus_and_parameter(
         &curve_at,

@@ -9,6 +9,8 @@
 //!   laboratory units) with Gaussian noise: noise-free data give the modulus back, and over
 //!   400 noise seeds the 95 % interval covers the true modulus about 95 % of the time.
 
+mod common;
+
 use capsim::fit::{fit_modulus, Experiment, Measurement};
 use capsim::observables::DeformationMeasure;
 use capsim::problem::LawSpec;
@@ -84,23 +86,6 @@ fn the_curve_is_the_steady_branch_between_its_points() {
     assert!(d12.unwrap_err().to_string().contains("measure"));
 }
 
-/// SplitMix64 and Box–Muller: reproducible standard normal deviates.
-struct Normal(u64);
-
-impl Normal {
-    fn uniform(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn next(&mut self) -> f64 {
-        let (u, v) = (self.uniform().max(1e-300), self.uniform());
-        (-2.0 * u.ln()).sqrt() * (2.0 * std::f64::consts::PI * v).cos()
-    }
-}
-
 #[test]
 fn a_known_modulus_is_recovered_from_a_tube_within_its_interval() {
     // Deformability cytometry's conditions: μ = 15 mPa·s, R = 10 µm, a = 9 µm, E_s = 0.05 N/m;
@@ -136,7 +121,7 @@ fn a_known_modulus_is_recovered_from_a_tube_within_its_interval() {
     // without the uncertainties given.
     let (sets, sigma) = (400, 0.002);
     let mut covered = [0usize; 2];
-    let mut normal = Normal(29);
+    let mut normal = common::Normal(29);
     for _ in 0..sets {
         let noise: Vec<f64> = (0..8).map(|_| sigma * normal.next()).collect();
         for (k, given) in [None, Some(sigma)].into_iter().enumerate() {
