@@ -125,13 +125,9 @@ fn print_fit(f: &Fitted, out: &Path) {
     );
     print_parameter(f);
     let end = match (record.critical_shear_rate, record.ca_critical) {
-        (_, Some(ca)) if record.curve_flow_rate.is_some() => format!(
-            "no steady state computed above Q = {:.4e} µL/s (Ca = {ca:.5})",
-            record.curve_flow_rate.unwrap_or(0.0) * 1e9
-        ),
         (Some(g), Some(ca)) => format!("burst above G = {g:.4e} 1/s (Ω_c = {ca:.5})"),
         _ if record.curve_flow_rate.is_some() => format!(
-            "the model's curve computed to Q = {:.4e} µL/s (Ca = {:.5}, ca_max)",
+            "the model's curve computed to Q = {:.4e} µL/s (Ca = {:.5})",
             record.curve_flow_rate.unwrap_or(0.0) * 1e9,
             record.curve_ca_max
         ),

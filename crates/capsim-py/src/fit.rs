@@ -1,7 +1,7 @@
 //! `capsim.fit`: the membrane modulus from measured deformations.
 
 use crate::compute::{value_error, without_gil};
-use capsim::fit::curve::{CurveEnd, SteadyCurve};
+use capsim::fit::curve::SteadyCurve;
 use capsim::fit::law_parameter::{FreeParameter, ParameterFit};
 use capsim::fit::{Experiment, Measurement, ModulusFit};
 use capsim::solve::budget::Deadline;
@@ -14,7 +14,8 @@ use pyo3::prelude::*;
 
 /// The fitted membrane modulus (capsim.fit): modulus E_s (N/m), standard_error, interval (the
 /// 95 % confidence interval), chi_square, degrees_of_freedom, weighted (whether the
-/// uncertainties weighted the fit), ca_critical (Ω_c of the model, None without a fold),
+/// uncertainties weighted the fit), ca_critical (Ω_c of the model, None without a fold and
+/// for a tube),
 /// curve_ca_max (the model curve's end) and, per point, numpy
 /// arrays capillary_numbers, model (D of the fitted curve) and residuals (D − model).
 /// `curve(shear_rates)` evaluates the fitted D(G) (NaN beyond the curve's end).
@@ -27,6 +28,8 @@ pub struct Fit {
     notes: Vec<String>,
     /// G per unit of `curve`'s argument: 1 (shear rates), 1/(πR²a) in a tube (flow rates).
     rate_per_input: f64,
+    /// The record's Ω_c (none for a tube, whose curve stops where its continuation does).
+    ca_critical: Option<f64>,
     /// A tube fit's prestress α, when fitted.
     prestress: Option<capsim_front::records::fit::ParameterRecord>,
 }
@@ -100,7 +103,7 @@ impl Fit {
     /// fit's branch to its fold); None for a shear or planar fit, whose curve stops at ca_max.
     #[getter]
     fn ca_critical(&self) -> Option<f64> {
-        (self.curve.end() == CurveEnd::Fold).then(|| self.curve.ca_max())
+        self.ca_critical
     }
     /// What to know about the model (a compressed membrane in a shear or planar fit), as in
     /// fit.json's notes.
@@ -250,6 +253,7 @@ pub fn fit(
         experiment,
         parameter,
         prestress: fitted.record.prestress.clone(),
+        ca_critical: fitted.record.ca_critical,
         notes: fitted.record.notes,
         rate_per_input,
     })

@@ -174,6 +174,11 @@ pub fn fit_tube(
         row.flow_rate = Some(row.shear_rate * flow_rate);
     }
     record.curve_flow_rate = Some(record.curve_shear_rate * flow_rate);
+    // Where the states stop short the curve ends there for the fit, but that is where the
+    // continuation stopped, not a located loss of the steady state (`capsim tube --critical`):
+    // the notes say why, and no critical Ca is recorded.
+    record.ca_critical = None;
+    record.critical_shear_rate = None;
     debug_assert_eq!(plan.flow(), FitFlow::Tube);
     Ok(Fitted {
         curve: curve.curve,
