@@ -41,6 +41,8 @@ def test_tube_refuses_bad_keywords():
         capsim.tube(law="drop")
     with pytest.raises(TypeError, match="radius"):
         capsim.tube(radius=1.0)
+    with pytest.raises(ValueError, match="viscosity_ratio"):
+        capsim.tube(viscosity_ratio=-1.0)
 
 
 def test_tube_critical_matches_the_command(tmp_path):
@@ -64,10 +66,11 @@ def test_tube_critical_matches_the_command(tmp_path):
 
 def test_passage_matches_the_command(tmp_path):
     keys = dict(channel="pore", pore_radius=0.6, confinement=0.4, nodes=12, t_max=0.3)
-    p = capsim.passage(**keys)
+    p = capsim.passage(viscosity_ratio=5.0, **keys)
     out = subprocess.run(
         [CAPSIM, "tube", "--channel", "pore", "--pore-radius", "0.6", "--confinement", "0.4",
-         "--nodes", "12", "--t-max", "0.3", "--json", "--out", str(tmp_path / "out")],
+         "--nodes", "12", "--t-max", "0.3", "--viscosity-ratio", "5",
+         "--json", "--out", str(tmp_path / "out")],
         capture_output=True, text=True,
     )
     assert out.returncode == 3, out.stderr  # t_max before the pore: unfinished
@@ -75,6 +78,9 @@ def test_passage_matches_the_command(tmp_path):
     assert p.status == summary["status"] == "unfinished"
     assert p.to_dict()["summary"] == summary["summary"]
     assert p.to_dict()["problem"] == summary["problem"]
+    assert summary["problem"]["viscosity_ratio"] == 5.0
+    # The viscous inner fluid slows the shape's change from rest: λ is used.
+    assert p.velocity[-1] != capsim.passage(**keys).velocity[-1]
     assert p.time[-1] == pytest.approx(0.3) and p.centroid.shape == p.velocity.shape
     assert p.entry_time is None and p.wall_x.shape == p.wall_r.shape
     assert p.snapshots == []  # the centroid has not reached the pore

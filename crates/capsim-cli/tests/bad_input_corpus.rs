@@ -727,6 +727,7 @@ fn tube_cases() -> Vec<Case> {
         ("--nodes", &["4", "7", "257", "1.5", "-8"][..]),
         ("--max-seconds", &["0", "-1"][..]),
         ("--skalak-c", &["-1"][..]),
+        ("--viscosity-ratio", &["-1", "2e4", "nan", "inf"][..]),
     ] {
         let field = flag.trim_start_matches("--").replace('-', "_");
         for value in bad {
@@ -745,6 +746,7 @@ fn tube_cases() -> Vec<Case> {
         ("nodes", "32.5"),
         ("ca_g", "[1]"),
         ("law", "3"),
+        ("viscosity_ratio", "\"5\""),
     ] {
         let text = format!("{key} = {value}\n");
         cases.push(with_config(&["tube"], text.as_bytes(), &[key]));

@@ -50,6 +50,7 @@ fn the_command_reports_the_librarys_steady_state() {
         ca: 0.02,
         nodes: 16,
         resolution: TubeResolution::default(),
+        viscosity_ratio: 1.0,
     };
     let points = spec
         .steady_branch(&NewtonOptions::default(), &mut |_| {})
@@ -147,6 +148,7 @@ fn the_critical_study_reports_the_librarys_fold() {
         ca: 0.05 / 3.0,
         nodes: 24,
         resolution: TubeResolution::default(),
+        viscosity_ratio: 1.0,
     };
     let (_, loss) = spec
         .steady_loss(&NewtonOptions::default(), &mut |_| {})
@@ -213,7 +215,7 @@ fn a_passage_reports_the_librarys_and_bad_channels_are_refused() {
     };
     let p = pass_through(
         &channel,
-        (0.4, law, 0.05 / 3.0, 12),
+        ((0.4, law, 0.05 / 3.0, 12), 1.0),
         default_path(&channel, 0.4),
         (&TubeResolution::default(), &options),
         &mut |_| {},

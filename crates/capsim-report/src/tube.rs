@@ -197,6 +197,7 @@ fn branch(s: SettingsTube, name: &'static str, law: LawSpec, a: f64) -> Result<T
         ca: s.ca_g_max / CA_G_PER_CA,
         nodes: s.nodes,
         resolution: TubeResolution::default(),
+        viscosity_ratio: 1.0,
     };
     let mut seen = Vec::new();
     let solved = spec.steady_branch(&NewtonOptions::default(), &mut |p| seen.push(*p));

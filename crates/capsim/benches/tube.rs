@@ -22,6 +22,7 @@ fn spec(nodes: usize) -> TubeSpec {
         ca: 0.05 / 3.0,
         nodes,
         resolution: TubeResolution::default(),
+        viscosity_ratio: 1.0,
     }
 }
 

@@ -1,4 +1,4 @@
-//! Validation: a capsule on the axis of a straight tube (λ = 1).
+//! Validation: a capsule on the axis of a straight tube.
 //!
 //! - A membrane without load is carried by Poiseuille's flow unchanged: every node moves at
 //!   `2V(1 − r²/R²)` (the exact solution; the wall's response at the membrane is the only
@@ -9,7 +9,8 @@
 //!   symmetric flow, and the first-order shape change is fore–aft antisymmetric).
 //! - At a steady state the two extra pressure drops (end pressures, reciprocal theorem) agree,
 //!   the volume multiplier vanishes and U/V converges geometrically in the number of nodes.
-//! - The transient from rest ends on the Newton steady state.
+//! - The transient from rest ends on the Newton steady state, at the viscosity ratios 0.2, 1
+//!   and 5 (the steady state does not depend on λ; the transient's path does).
 //!
 //! An inflated capsule (prestress α = 0.05) keeps its membrane in tension; without prestress
 //! the rear of a capsule in a tube goes into compression at small Ca (both tensions negative
@@ -118,40 +119,48 @@ fn a_steady_state_converges_in_the_nodes() {
 }
 
 #[test]
-#[ignore = "a transient of about a minute: cargo test --release -p capsim --test tube_capsule -- --ignored"]
-fn the_transient_ends_on_the_newton_steady_state() {
-    let (p, x, r) = capsule(0.5, 0.05, 0.05, 16);
-    let mut motion = TubeMotion::new(&p, 1e-7, 40.0);
-    let options = IntegratorOptions {
-        t_max: 40.0,
-        atol: 1e-11,
-        rtol: 1e-9,
-        max_steps: 100_000,
-        initial_step: 1e-3,
-        deadline: Deadline::none(),
-    };
-    let end = motion.run(x.iter().chain(&r).copied().collect(), &options);
-    let n = x.len();
-    let u = motion.history.last().unwrap().velocity;
-    let s = p
-        .steady(
-            (&end.y[..n], &end.y[n..]),
-            u,
-            None,
-            &NewtonOptions::default(),
-        )
-        .unwrap();
-    let moved =
-        s.x.iter()
-            .chain(&s.r)
-            .zip(&end.y)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
-    println!(
-        "{:?}: U/V {u:.10} (Newton {:.10}), nodes moved {moved:.1e}",
-        end.stop, s.velocity
-    );
-    assert!(moved < 1e-5 && (u - s.velocity).abs() < 1e-6);
+#[ignore = "three transients of one to five minutes: cargo test --release -p capsim --test tube_capsule -- --ignored"]
+fn the_transient_ends_on_the_newton_steady_state_at_any_viscosity_ratio() {
+    // N = 24: the discrete velocity of the steady shape is rigid to 1e-10 (at N = 16 only to
+    // 3e-8, and the transient cannot settle below that).
+    for lambda in [1.0, 0.2, 5.0] {
+        let (mut p, x, r) = capsule(0.5, 0.05, 0.02, 24);
+        p.set_viscosity_ratio(lambda);
+        let mut motion = TubeMotion::new(&p, 1e-9, 40.0);
+        let options = IntegratorOptions {
+            t_max: 40.0,
+            atol: 1e-12,
+            rtol: 1e-10,
+            max_steps: 200_000,
+            initial_step: 1e-3,
+            deadline: Deadline::none(),
+        };
+        let end = motion.run(x.iter().chain(&r).copied().collect(), &options);
+        let n = x.len();
+        let last = *motion.history.last().unwrap();
+        let s = p
+            .steady(
+                (&end.y[..n], &end.y[n..]),
+                last.velocity,
+                None,
+                &NewtonOptions::default(),
+            )
+            .unwrap();
+        let moved =
+            s.x.iter()
+                .chain(&s.r)
+                .zip(&end.y)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+        let drift = last.volume / motion.history[0].volume - 1.0;
+        println!(
+            "λ = {lambda}: {:?} at t = {:.2}: U/V {:.12} (Newton {:.12}), nodes moved {moved:.1e}, volume {drift:.1e}",
+            end.stop, last.time, last.velocity, s.velocity
+        );
+        assert_eq!(end.stop.status, capsim_core::outcome::Status::Steady);
+        assert!(moved < 3e-9 && (last.velocity - s.velocity).abs() < 1e-9);
+        assert!(drift.abs() < 1e-9);
+    }
 }
 
 /// The signed volume `Σ a·(b × c)/6` of the fan triangles of a mesh's faces.

@@ -28,6 +28,7 @@ fn spec(alpha: f64, nodes: usize) -> TubeSpec {
         ca: 0.05 / 3.0,
         nodes,
         resolution: TubeResolution::default(),
+        viscosity_ratio: 1.0,
     }
 }
 

@@ -31,6 +31,7 @@ fn spec(ca: f64) -> TubeSpec {
         ca,
         nodes: NODES,
         resolution: TubeResolution::default(),
+        viscosity_ratio: 1.0,
     }
 }
 

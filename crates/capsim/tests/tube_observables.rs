@@ -134,6 +134,7 @@ fn a_nearly_round_capsule_lies_a_plus_five_radii_from_the_ends() {
         ca: 1e-3,
         nodes: 16,
         resolution: TubeResolution::default(),
+        viscosity_ratio: 1.0,
     };
     let b = spec
         .steady_branch(&NewtonOptions::default(), &mut |_| {})

@@ -127,7 +127,7 @@ fn a_stiff_capsule_moves_as_the_rigid_sphere_through_the_constriction() {
     for ca in [0.002, 0.001] {
         let passage = pass_through(
             &channel,
-            (A, law(), ca, 16),
+            ((A, law(), ca, 16), 1.0),
             path,
             (&TubeResolution::default(), &options(20.0)),
             &mut |_| {},

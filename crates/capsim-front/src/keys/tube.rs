@@ -52,6 +52,11 @@ pub struct TubeKeys {
     /// capsule's rear being compressed at small Ca).
     #[arg(long, allow_hyphen_values = true)]
     pub prestress: Option<Prestress>,
+    /// Viscosity ratio λ (inner over outer) in [0, 1e4] (default 1): a passage's motion
+    /// depends on it, the steady state in a straight tube does not (its membrane moves
+    /// rigidly)
+    #[arg(long, allow_hyphen_values = true)]
+    pub viscosity_ratio: Option<NonNegative>,
     /// Material points on the whole meridian, 8–256 (default 32).
     #[arg(long, allow_hyphen_values = true)]
     pub nodes: Option<TubeNodes>,
@@ -206,6 +211,7 @@ impl TubeKeys {
             ca: self.ca()?,
             nodes: self.nodes.map_or(DEFAULT_TUBE_NODES, |n| n.get()),
             resolution: TubeResolution::default(),
+            viscosity_ratio: self.viscosity_ratio.map_or(1.0, |l| l.get()),
         };
         spec.validate()?;
         Ok(spec)

@@ -19,7 +19,8 @@ pub struct TubeProblemRecord {
     pub ca: f64,
     /// Ca_G = μV/G_s = 3 Ca.
     pub ca_g: f64,
-    /// The viscosity ratio: λ = 1 (a capsule's steady state in a tube does not depend on it).
+    /// The viscosity ratio λ: a passage's motion depends on it, a steady state in the
+    /// straight tube does not (its membrane moves rigidly).
     pub viscosity_ratio: f64,
     pub law: &'static str,
     pub psi: Option<f64>,
@@ -51,7 +52,7 @@ impl TubeProblemRecord {
             confinement: spec.confinement,
             ca: spec.ca,
             ca_g: CA_G_PER_CA * spec.ca,
-            viscosity_ratio: 1.0,
+            viscosity_ratio: spec.viscosity_ratio,
             law: spec.law.name(),
             psi: spec.law.psi(),
             skalak_c: spec.law.skalak_c(),

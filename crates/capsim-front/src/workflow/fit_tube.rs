@@ -85,6 +85,7 @@ pub fn tube_model(
         ca: 1e-3,
         nodes: keywords.nodes.unwrap_or(DEFAULT_TUBE_NODES),
         resolution: TubeResolution::default(),
+        viscosity_ratio: 1.0,
     };
     spec.validate()?;
     Ok(spec)

@@ -87,7 +87,7 @@ pub fn passage(
     let law = spec.law.law_with_prestress(spec.prestress)?;
     let p = pass_through(
         geometry,
-        (a, law, spec.ca, spec.nodes),
+        ((a, law, spec.ca, spec.nodes), spec.viscosity_ratio),
         path,
         (&spec.resolution, &options),
         progress,

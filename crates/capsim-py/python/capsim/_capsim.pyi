@@ -168,6 +168,7 @@ def tube(
     psi: float | None = None,  # Mooney nonlinearity ψ' in [0, 1]
     skalak_c: float | None = None,  # Skalak area-dilatation parameter C ≥ 0
     prestress: float | None = None,  # Prestress α in [0, 1]: the rest sphere is the stress-free one inflated by 1 + α (default 0.05; a smaller α is reached from α = 0.05 at the problem's Ca, an uninflated capsule's rear being compressed at small Ca)
+    viscosity_ratio: float | None = None,  # Viscosity ratio λ (inner over outer) in [0, 1e4] (default 1): a passage's motion depends on it, the steady state in a straight tube does not (its membrane moves rigidly)
     nodes: int | None = None,  # Material points on the whole meridian, 8–256 (default 32)
     max_seconds: float | None = None,  # Time limit in seconds (default 900): past it the branch stops with status failed
 ) -> Tube:
@@ -186,6 +187,7 @@ def passage(
     psi: float | None = None,  # Mooney nonlinearity ψ' in [0, 1]
     skalak_c: float | None = None,  # Skalak area-dilatation parameter C ≥ 0
     prestress: float | None = None,  # Prestress α in [0, 1]: the rest sphere is the stress-free one inflated by 1 + α (default 0.05; a smaller α is reached from α = 0.05 at the problem's Ca, an uninflated capsule's rear being compressed at small Ca)
+    viscosity_ratio: float | None = None,  # Viscosity ratio λ (inner over outer) in [0, 1e4] (default 1): a passage's motion depends on it, the steady state in a straight tube does not (its membrane moves rigidly)
     nodes: int | None = None,  # Material points on the whole meridian, 8–256 (default 32)
     max_seconds: float | None = None,  # Time limit in seconds (default 900): past it the branch stops with status failed
     channel: str | None = None,  # The channel: tube (default; the steady motion in a straight tube), constriction (the cosine throat of radius --throat over |x| ≤ --throat-length), pore (a cylinder of radius --pore-radius and length --pore-length between wide tubes, corners of radius --corner) or profile (the wall r = R(x) of --wall-profile); with a constriction, a pore or a profile the capsule is carried from rest upstream of it to as far downstream (the passage)
@@ -212,6 +214,7 @@ def tube_critical(
     psi: float | None = None,  # Mooney nonlinearity ψ' in [0, 1]
     skalak_c: float | None = None,  # Skalak area-dilatation parameter C ≥ 0
     prestress: float | None = None,  # Prestress α in [0, 1]: the rest sphere is the stress-free one inflated by 1 + α (default 0.05; a smaller α is reached from α = 0.05 at the problem's Ca, an uninflated capsule's rear being compressed at small Ca)
+    viscosity_ratio: float | None = None,  # Viscosity ratio λ (inner over outer) in [0, 1e4] (default 1): a passage's motion depends on it, the steady state in a straight tube does not (its membrane moves rigidly)
     nodes: int | None = None,  # Material points on the whole meridian, 8–256 (default 32)
     max_seconds: float | None = None,  # Time limit in seconds (default 900): past it the branch stops with status failed
 ) -> TubeCritical:

@@ -75,6 +75,39 @@ impl FullMeridian {
     pub fn sin_series(&self, values: &[f64]) -> Vec<f64> {
         self.sin_coefficients.apply(values)
     }
+
+    /// The bases of the two classes at τ into `e` (2N values): `cos kτ`, k = 0..N−1, then
+    /// `sin kτ`, k = 1..N (the series of an axial and a radial component).
+    pub fn basis(&self, tau: f64, e: &mut [f64]) {
+        let n = self.nodes();
+        let (s1, c1) = tau.sin_cos();
+        let (mut c, mut s) = (1.0, 0.0);
+        for k in 0..=n {
+            if k < n {
+                e[k] = c;
+            }
+            if k > 0 {
+                e[n + k - 1] = s;
+            }
+            (c, s) = (c * c1 - s * s1, s * c1 + c * s1);
+        }
+    }
+
+    /// Rows on the coefficients of the two classes ([`FullMeridian::basis`]'s order) as rows
+    /// on the nodal values `[v_x; v_r]`: the rows times the coefficient matrices.
+    pub fn nodal_rows(&self, rows: &faer::Mat<f64>) -> faer::Mat<f64> {
+        let n = self.nodes();
+        let mut out = faer::Mat::<f64>::zeros(rows.nrows(), 2 * n);
+        for (half, matrix) in [&self.cos_coefficients, &self.sin_coefficients]
+            .into_iter()
+            .enumerate()
+        {
+            let c = faer::Mat::<f64>::from_fn(n, n, |k, j| matrix.get(k, j));
+            let product = rows.subcols(half * n, n) * &c;
+            out.subcols_mut(half * n, n).copy_from(&product);
+        }
+        out
+    }
 }
 
 /// `(Σ a_k cos kτ, d/dτ)` of a cosine series, by the recurrence of cos kτ and sin kτ.
@@ -148,5 +181,22 @@ mod tests {
         let (v, s) = sin_sum(&b, 2.9);
         assert!((v - 2.9f64.sin() - 0.2 * 5.8f64.sin()).abs() < 1e-14);
         assert!((s - 2.9f64.cos() - 0.4 * 5.8f64.cos()).abs() < 1e-13);
+    }
+
+    #[test]
+    fn a_basis_row_on_nodal_values_interpolates() {
+        // The row of the evaluation at τ = 0.7 as a nodal row reproduces x(0.7) and r(0.7).
+        let d = FullMeridian::new(8);
+        let tau = 0.7;
+        let mut e = vec![0.0; 16];
+        d.basis(tau, &mut e);
+        let row = d.nodal_rows(&faer::Mat::from_fn(1, 16, |_, k| e[k]));
+        let row: Vec<f64> = (0..16).map(|k| row[(0, k)]).collect();
+        let x: Vec<f64> = d.labels().iter().map(|t| (2.0 * t).cos()).collect();
+        let r: Vec<f64> = d.labels().iter().map(|t| (3.0 * t).sin()).collect();
+        let ex: f64 = row[..8].iter().zip(&x).map(|(a, b)| a * b).sum();
+        let er: f64 = row[8..].iter().zip(&r).map(|(a, b)| a * b).sum();
+        assert!((ex - (2.0 * tau).cos()).abs() < 1e-13);
+        assert!((er - (3.0 * tau).sin()).abs() < 1e-13);
     }
 }

@@ -8,8 +8,12 @@
 //! recursive bisection otherwise (the rule of [`crate::bim::panels`]). When the target is a
 //! break, the half of each adjacent part that touches it takes the product rule of the
 //! kernel's logarithm ([`capsim_core::quadrature`]).
+//!
+//! The same traversal gives the integral's row on a density of the curve's own trigonometric
+//! series ([`KnownSource::basis_rows`]): the matrix of an operator such as the membrane's double
+//! layer on its nodal velocities.
 
-use crate::bim::kernels::RingKernel;
+use crate::bim::kernels::{Block, RingKernel};
 use crate::bim::panels::{near_rule, singular_rule, SEPARATION};
 use crate::geometry::curve::CurvePoint;
 use capsim_core::quadrature::GaussRule;
@@ -22,6 +26,7 @@ pub trait KnownCurve: Sync {
 
 #[derive(Debug, Clone, Copy)]
 struct Sample {
+    tau: f64,
     point: CurvePoint,
     density: [f64; 2],
     weight: f64,
@@ -61,6 +66,50 @@ impl<'a> KnownSource<'a> {
         on: Option<usize>,
     ) -> [f64; 2] {
         let mut acc = [0.0; 2];
+        self.visit(kernel, target, on, &mut |_, g, blk| {
+            acc[0] += blk[0][0] * g[0] + blk[0][1] * g[1];
+            acc[1] += blk[1][0] * g[0] + blk[1][1] * g[1];
+        });
+        acc
+    }
+
+    /// The rows of `∫ K(x₀, y)·g(y) dl(y)` on the coefficients of a density expanded in a basis:
+    /// `g_β(τ) = Σ_k c_βk e_βk(τ)` with `basis(τ, e)` filling `e = [e_x0 … e_x(m−1), e_r0 …
+    /// e_r(m−1)]`; `rows[α][β m + k]` multiplies `c_βk` in component α of the integral.
+    pub fn basis_rows<K: RingKernel>(
+        &self,
+        kernel: &K,
+        target: (f64, f64),
+        on: Option<usize>,
+        m: usize,
+        basis: &dyn Fn(f64, &mut [f64]),
+    ) -> [Vec<f64>; 2] {
+        let mut rows = [vec![0.0; 2 * m], vec![0.0; 2 * m]];
+        let mut e = vec![0.0; 2 * m];
+        self.visit(kernel, target, on, &mut |tau, _, blk| {
+            basis(tau, &mut e);
+            for (alpha, row) in rows.iter_mut().enumerate() {
+                for beta in 0..2 {
+                    let c = blk[alpha][beta];
+                    let part = beta * m..(beta + 1) * m;
+                    for (r, v) in row[part.clone()].iter_mut().zip(&e[part]) {
+                        *r += c * v;
+                    }
+                }
+            }
+        });
+        rows
+    }
+
+    /// Every quadrature contribution at `target`: `f(τ, g(τ), w K)` with w the weight times the
+    /// line element (the log's product rule folded into the block beside a break).
+    fn visit<K: RingKernel>(
+        &self,
+        kernel: &K,
+        target: (f64, f64),
+        on: Option<usize>,
+        f: &mut dyn FnMut(f64, [f64; 2], &Block),
+    ) {
         for (p, samples) in self.samples.iter().enumerate() {
             let (a, b) = (self.breaks[p], self.breaks[p + 1]);
             if on == Some(p) || on == Some(p + 1) {
@@ -70,16 +119,15 @@ impl<'a> KnownSource<'a> {
                 } else {
                     ((b, mid), (mid, a))
                 };
-                self.singular(kernel, target, near, &mut acc);
+                self.singular(kernel, target, near, f);
                 let far = (far.0.min(far.1), far.0.max(far.1));
-                self.adaptive(kernel, target, far, 0, &mut acc);
+                self.adaptive(kernel, target, far, 0, f);
             } else if separated(target, samples) {
-                add(kernel, target, samples, &mut acc);
+                add(kernel, target, samples, f);
             } else {
-                self.adaptive(kernel, target, (a, b), 0, &mut acc);
+                self.adaptive(kernel, target, (a, b), 0, f);
             }
         }
-        acc
     }
 
     /// The part `[a, b]` by bisection until separated.
@@ -89,16 +137,16 @@ impl<'a> KnownSource<'a> {
         target: (f64, f64),
         (a, b): (f64, f64),
         depth: usize,
-        acc: &mut [f64; 2],
+        f: &mut dyn FnMut(f64, [f64; 2], &Block),
     ) {
         let samples = sample(self.curve, (a, b), near_rule());
         if separated(target, &samples) || depth >= MAX_DEPTH {
-            add(kernel, target, &samples, acc);
+            add(kernel, target, &samples, f);
             return;
         }
         let mid = 0.5 * (a + b);
-        self.adaptive(kernel, target, (a, mid), depth + 1, acc);
-        self.adaptive(kernel, target, (mid, b), depth + 1, acc);
+        self.adaptive(kernel, target, (a, mid), depth + 1, f);
+        self.adaptive(kernel, target, (mid, b), depth + 1, f);
     }
 
     /// The half-part from the target's label `from` to `to`, by the product rule of the log.
@@ -107,7 +155,7 @@ impl<'a> KnownSource<'a> {
         kernel: &K,
         target: (f64, f64),
         (from, to): (f64, f64),
-        acc: &mut [f64; 2],
+        f: &mut dyn FnMut(f64, [f64; 2], &Block),
     ) {
         let rule = singular_rule();
         let h = (to - from).abs();
@@ -117,15 +165,13 @@ impl<'a> KnownSource<'a> {
             .zip(&rule.weights)
             .zip(&rule.log_correction)
         {
-            let (point, g) = self.curve.at(from + (to - from) * v);
+            let tau = from + (to - from) * v;
+            let (point, g) = self.curve.at(tau);
             let (blk, log) =
                 kernel.block_and_log_part(target.0, target.1, point.x, point.r, point.normal());
             let dl = h * point.speed();
-            for i in 0..2 {
-                for j in 0..2 {
-                    acc[i] += (w * blk[i][j] + c * log[i][j]) * dl * g[j];
-                }
-            }
+            let weighted = [0, 1].map(|i| [0, 1].map(|j| (w * blk[i][j] + c * log[i][j]) * dl));
+            f(tau, g, &weighted);
         }
     }
 }
@@ -135,8 +181,10 @@ fn sample(curve: &dyn KnownCurve, (a, b): (f64, f64), rule: &GaussRule) -> Vec<S
         .iter()
         .zip(&rule.weights)
         .map(|(&v, &w)| {
-            let (point, density) = curve.at(a + (b - a) * v);
+            let tau = a + (b - a) * v;
+            let (point, density) = curve.at(tau);
             Sample {
+                tau,
                 point,
                 density,
                 weight: w * (b - a) * point.speed(),
@@ -154,9 +202,14 @@ fn separated((x0, s0): (f64, f64), samples: &[Sample]) -> bool {
         .all(|s| (s.point.x - x0).hypot(s.point.r - s0.abs()) >= SEPARATION * length)
 }
 
-/// Adds the samples' quadrature, the kernel evaluated in batches of at most
+/// Hands the samples' weighted blocks to `f`, the kernel evaluated in batches of at most
 /// [`crate::bim::kernels::stokeslet_batch::BATCH`] ([`RingKernel::blocks`]).
-fn add<K: RingKernel>(kernel: &K, (x0, s0): (f64, f64), samples: &[Sample], acc: &mut [f64; 2]) {
+fn add<K: RingKernel>(
+    kernel: &K,
+    (x0, s0): (f64, f64),
+    samples: &[Sample],
+    f: &mut dyn FnMut(f64, [f64; 2], &Block),
+) {
     use crate::bim::kernels::stokeslet_batch::BATCH;
     let mut blocks = [[[0.0; 2]; 2]; BATCH];
     for chunk in samples.chunks(BATCH) {
@@ -170,9 +223,7 @@ fn add<K: RingKernel>(kernel: &K, (x0, s0): (f64, f64), samples: &[Sample], acc:
         let out = &mut blocks[..chunk.len()];
         kernel.blocks(x0, s0, &x, &r, &n, out);
         for (s, blk) in chunk.iter().zip(out.iter()) {
-            let g = s.density;
-            acc[0] += s.weight * (blk[0][0] * g[0] + blk[0][1] * g[1]);
-            acc[1] += s.weight * (blk[1][0] * g[0] + blk[1][1] * g[1]);
+            f(s.tau, s.density, &blk.map(|row| row.map(|b| s.weight * b)));
         }
     }
 }

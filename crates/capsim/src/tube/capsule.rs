@@ -13,7 +13,9 @@
 //! solve the wall's equations with the membrane's velocity at the wall nodes as a known source:
 //! the wall's matrix does not depend on the capsule and is factorised once. The membrane is
 //! the whole meridian, front and rear free to differ ([`crate::bim::full_meridian`]); its
-//! integral is [`crate::bim::known`]'s.
+//! integral is [`crate::bim::known`]'s. At a viscosity ratio λ ≠ 1 the membrane's double layer
+//! joins ([`super::viscosity`]); the steady states do not depend on λ, and their equations take
+//! the velocity at λ = 1 ([`CapsuleInTube::velocity_at`]).
 
 use super::outer::{Outer, UNIT_RATE};
 use super::system::{matrix, rhs, rows};
@@ -41,9 +43,11 @@ pub struct CapsuleInTube {
     law: Box<dyn MembraneLaw>,
     /// The capillary number Ca = μV/E_s.
     pub ca: f64,
+    /// The viscosity ratio λ of the inner fluid to the outer (1 unless set).
+    lambda: f64,
     /// The channel's boundary.
     pub outer: Outer,
-    wall: faer::linalg::solvers::PartialPivLu<f64>,
+    pub(super) wall: faer::linalg::solvers::PartialPivLu<f64>,
     wall_rows: Vec<super::system::Row>,
     /// The particle-free solution of the unit flow (wall traction, p_in).
     unit: Vec<f64>,
@@ -96,6 +100,7 @@ impl CapsuleInTube {
             reference,
             law,
             ca,
+            lambda: 1.0,
             outer,
             wall,
             wall_rows,
@@ -138,13 +143,19 @@ impl CapsuleInTube {
         b
     }
 
-    /// The membrane's velocity at the nodes (x_j, r_j) in the flow of mean velocity `mean`.
+    /// The membrane's velocity at the nodes (x_j, r_j) in the flow of mean velocity `mean`, at
+    /// the problem's viscosity ratio.
     pub fn velocity(&self, x: &[f64], r: &[f64], mean: f64) -> MembraneFlow {
-        self.velocity_at(x, r, mean, self.ca)
+        self.evaluate(x, r, mean, self.ca, self.lambda)
     }
 
-    /// [`CapsuleInTube::velocity`] at the capillary number `ca` instead of the problem's.
+    /// The membrane's velocity at λ = 1 and the capillary number `ca` instead of the
+    /// problem's: the steady states' equations (a steady membrane moves rigidly, whatever λ).
     pub fn velocity_at(&self, x: &[f64], r: &[f64], mean: f64, ca: f64) -> MembraneFlow {
+        self.evaluate(x, r, mean, ca, 1.0)
+    }
+
+    fn evaluate(&self, x: &[f64], r: &[f64], mean: f64, ca: f64, lambda: f64) -> MembraneFlow {
         let geometry = Geometry::new(&self.disc, x, r);
         let membrane =
             MembraneState::new(&self.disc, &geometry, &self.reference, self.law.as_ref());
@@ -158,7 +169,7 @@ impl CapsuleInTube {
         let source = KnownSource::new(&curve, self.breaks(), MEMBRANE_POINTS);
         let scale = 1.0 / (8.0 * PI);
         let (z, nw) = self.wall_solution(&source, mean);
-        let velocity = (0..x.len())
+        let mut velocity: Vec<[f64; 2]> = (0..x.len())
             .into_par_iter()
             .map(|i| {
                 let target = (x[i], r[i]);
@@ -167,11 +178,25 @@ impl CapsuleInTube {
                 [channel[0] + scale * own[0], channel[1] + scale * own[1]]
             })
             .collect();
+        let mut inlet_pressure = z[2 * nw];
+        if lambda != 1.0 {
+            let dl = self.double_layer(&source, (x, r), &geometry, lambda);
+            match self.at_viscosity_ratio(&dl, lambda, &velocity) {
+                Some((u, dp)) => {
+                    velocity = u;
+                    inlet_pressure += dp;
+                }
+                None => {
+                    velocity.iter_mut().for_each(|v| *v = [f64::NAN; 2]);
+                    inlet_pressure = f64::NAN;
+                }
+            }
+        }
         MembraneFlow {
             velocity,
             geometry,
             membrane,
-            inlet_pressure: z[2 * nw],
+            inlet_pressure,
         }
     }
 
@@ -205,6 +230,16 @@ impl CapsuleInTube {
     /// The rest radius a, the reference sphere's metric dS/dτ.
     pub fn rest_radius(&self) -> f64 {
         self.reference.metric[0]
+    }
+
+    /// The viscosity ratio λ of the motions ([`CapsuleInTube::velocity`]).
+    pub fn viscosity_ratio(&self) -> f64 {
+        self.lambda
+    }
+
+    /// Sets the viscosity ratio λ > 0 of the motions (the caller checks the range).
+    pub fn set_viscosity_ratio(&mut self, lambda: f64) {
+        self.lambda = lambda;
     }
 
     /// Replaces the membrane law (a continuation in a law's parameter, e.g. the prestress).

@@ -28,7 +28,7 @@ impl CapsuleInTube {
         let mut ca = target.min(CONTINUATION_START);
         self.ca = ca;
         let u0 = {
-            let f = self.velocity(rest.0, rest.1, 1.0);
+            let f = self.velocity_at(rest.0, rest.1, 1.0, ca);
             self.centroid_velocity(rest.0, rest.1, &f.velocity)
         };
         let first = self.steady(rest, u0, None, options);

@@ -21,6 +21,7 @@ pub mod spec;
 pub mod steady;
 pub(crate) mod system;
 pub mod transient;
+pub mod viscosity;
 
 use crate::CapsimError;
 

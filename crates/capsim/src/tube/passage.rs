@@ -5,6 +5,7 @@
 //! would break) and the largest length; the shapes at the feature's start, middle and end.
 
 use super::capsule::CapsuleInTube;
+use super::spec::check_viscosity_ratio;
 use super::steady::capsule_in_channel;
 use super::transient::{Snapshot, TubeMotion, TubeRecord};
 use super::TubeResolution;
@@ -70,12 +71,12 @@ pub fn default_path(channel: &dyn Channel, a: f64) -> (f64, f64) {
     (xa - a - PATH_CLEARANCE, xb + a + PATH_CLEARANCE)
 }
 
-/// The capsule of `capsule` = (a/R, law, Ca, nodes) carried through `channel` along `path`
-/// (the centroid's start, at rest, and end), integrated with `options` (its `t_max` the
-/// limit); `progress` sees each kept state.
+/// The capsule of `capsule` = (a/R, law, Ca, nodes) with the inner fluid's viscosity ratio
+/// `lambda` carried through `channel` along `path` (the centroid's start, at rest, and end),
+/// integrated with `options` (its `t_max` the limit); `progress` sees each kept state.
 pub fn pass_through(
     channel: &dyn Channel,
-    capsule: (f64, Box<dyn MembraneLaw>, f64, usize),
+    (capsule, lambda): ((f64, Box<dyn MembraneLaw>, f64, usize), f64),
     path: (f64, f64),
     (resolution, options): (&TubeResolution, &IntegratorOptions),
     progress: &mut dyn FnMut(&TubeRecord),
@@ -87,7 +88,9 @@ pub fn pass_through(
             "a start upstream of the end",
         ));
     }
-    let (problem, x, r) = capsule_in_channel(channel, capsule, path, resolution)?;
+    check_viscosity_ratio(lambda)?;
+    let (mut problem, x, r) = capsule_in_channel(channel, capsule, path, resolution)?;
+    problem.set_viscosity_ratio(lambda);
     let mut motion = TubeMotion::through(&problem, path.1, options.t_max);
     motion.progress = Some(Box::new(|s: &TubeRecord| progress(s)));
     let (xa, xb) = channel.feature();

@@ -34,6 +34,25 @@ pub struct TubeSpec {
     pub nodes: usize,
     /// The wall's and the particle's panels.
     pub resolution: TubeResolution,
+    /// The viscosity ratio λ of the inner fluid to the outer, in [0, 1e4]: a motion's (a
+    /// passage's) rate depends on it, a steady state does not (its membrane moves rigidly).
+    pub viscosity_ratio: f64,
+}
+
+/// The viscosity ratios accepted.
+pub const VISCOSITY_RATIO_RANGE: std::ops::RangeInclusive<f64> = 0.0..=1e4;
+
+/// Refuses a viscosity ratio outside [`VISCOSITY_RATIO_RANGE`], naming the field.
+pub fn check_viscosity_ratio(lambda: f64) -> Result<(), CapsimError> {
+    if VISCOSITY_RATIO_RANGE.contains(&lambda) {
+        Ok(())
+    } else {
+        Err(CapsimError::invalid(
+            "viscosity_ratio",
+            lambda,
+            "a viscosity ratio λ in [0, 1e4]",
+        ))
+    }
 }
 
 /// One steady state of the branch with its observables.
@@ -97,6 +116,7 @@ impl TubeSpec {
                 "an integer in [8, 256] (material points on the whole meridian)",
             ));
         }
+        check_viscosity_ratio(self.viscosity_ratio)?;
         self.resolution.validate()
     }
 
@@ -104,7 +124,10 @@ impl TubeSpec {
     pub fn build(&self) -> Result<(CapsuleInTube, Vec<f64>, Vec<f64>), CapsimError> {
         self.validate()?;
         let law = self.law.law_with_prestress(self.prestress)?;
-        capsule_in_straight_tube(self.confinement, law, self.ca, self.nodes, &self.resolution)
+        let (mut problem, x, r) =
+            capsule_in_straight_tube(self.confinement, law, self.ca, self.nodes, &self.resolution)?;
+        problem.set_viscosity_ratio(self.viscosity_ratio);
+        Ok((problem, x, r))
     }
 
     /// The steady branch at the specification's α from Ca = 10⁻³ to its Ca, each point

@@ -161,7 +161,7 @@ impl CapsuleInTube {
                 multiplier: w[2 * n + 1],
             });
         }
-        let flow = self.velocity(&w[..n], &w[n..2 * n], 1.0);
+        let flow = self.velocity_at(&w[..n], &w[n..2 * n], 1.0, self.ca);
         Ok(TubeSteady {
             x: w[..n].to_vec(),
             r: w[n..2 * n].to_vec(),

@@ -1,5 +1,5 @@
-//! A capsule's motion from rest in a channel (λ = 1), by the engine's adaptive RKC integrator,
-//! in one of two frames:
+//! A capsule's motion from rest in a channel (at the problem's viscosity ratio λ), by the
+//! engine's adaptive RKC integrator, in one of two frames:
 //! - the frame moving with its centroid, in a straight tube ([`TubeMotion::new`]): the nodes
 //!   move at `u − U_c e_x`, U_c the centroid's velocity; the run is steady when no node moves
 //!   faster than a tolerance in that frame;
@@ -215,9 +215,16 @@ impl Evolution for TubeMotion<'_> {
     }
 
     fn stop(&self, t: f64, y: &[f64], s: &MotionSample) -> Option<Stop> {
-        if !s.positive || !s.speed.is_finite() {
+        if !s.positive {
             return Some(Stop::failed(format!(
                 "a node reached the axis at t = {t:.4}"
+            )));
+        }
+        if !s.speed.is_finite() {
+            return Some(Stop::failed(format!(
+                "the membrane's velocity is not finite at t = {t:.4} (a degenerate shape, or \
+                 the double layer's coupled solve at λ = {} did not converge)",
+                self.problem.viscosity_ratio()
             )));
         }
         match self.frame {
