@@ -1,6 +1,7 @@
 //! `capsim tube --channel constriction|pore`: the capsule carried from rest through the
 //! channel (`capsim_front::workflow::passage`), written as summary.json, passage.csv,
-//! passage.svg, pressure.svg and profile.svg.
+//! passage.svg, pressure.svg and profile.svg (with `--vtk` also frames/, passage.pvd and
+//! wall.vtp).
 
 use super::output::{json_text, OutputDir};
 use super::run::progress_bar;
@@ -42,7 +43,7 @@ pub fn passage_command(
         "capsim tube --channel {}: narrowest R/R₀ = {}, a/R = {}, law {}, prestress {}, Ca = {}, N = {}",
         c.channel, p.narrowest, c.confinement, c.law, c.prestress, c.ca, c.nodes
     )];
-    write_passage_files(&out, &outcome, &summary, &comments)?;
+    write_passage_files(&out, &outcome, (&summary, args.vtk), &comments)?;
     if args.json {
         out!("{}", String::from_utf8(summary)?);
     } else {
@@ -55,8 +56,8 @@ pub fn passage_command(
 fn print_passage(s: &PassageRecord, out: &OutputDir) {
     let (p, c, m) = (&s.problem, &s.problem.capsule, &s.summary);
     outln!(
-        "capsim tube --channel {}: {} capsule, a/R = {}, prestress α = {}, Ca = {} (Ca_G = {}), λ = 1, N = {}; narrowest radius {} R over x/R in [{}, {}]",
-        c.channel, c.law, c.confinement, c.prestress, c.ca, c.ca_g, c.nodes, p.narrowest, p.feature[0], p.feature[1]
+        "capsim tube --channel {}: {} capsule, a/R = {}, prestress α = {}, Ca = {} (Ca_G = {}), λ = {}, N = {}; narrowest radius {} R over x/R in [{}, {}]",
+        c.channel, c.law, c.confinement, c.prestress, c.ca, c.ca_g, c.viscosity_ratio, c.nodes, p.narrowest, p.feature[0], p.feature[1]
     );
     outln!("  status              {} ({})", s.status, s.reason);
     let time = |t: Option<f64>| t.map_or("not reached".to_string(), |t| format!("{t:.5} R/V"));

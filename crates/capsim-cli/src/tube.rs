@@ -41,7 +41,8 @@ pub struct TubeArgs {
     #[arg(long)]
     pub json: bool,
     /// Also write the steady membrane and the wall for ParaView (capsule.vtp with the stretches
-    /// and tensions, wall.vtp)
+    /// and tensions, wall.vtp); with a passage, the membrane along the path (frames/, listed by
+    /// passage.pvd with their times) and wall.vtp
     #[arg(long)]
     pub vtk: bool,
 }
@@ -73,14 +74,6 @@ pub fn tube_command(args: &TubeArgs) -> Result<u8> {
     let max_seconds = model.max_seconds()?;
     let deadline = capsim::solve::budget::Deadline::after_seconds(max_seconds).interruptible();
     if let Some(channel) = model.passage_channel()? {
-        if args.vtk {
-            return Err(CapsimError::refused(
-                "vtk",
-                "true",
-                "a passage writes no surfaces yet (its files: passage.csv/svg, pressure.svg, profile.svg)",
-            )
-            .into());
-        }
         let channel = (&channel, model.t_max());
         return super::passage::passage_command(args, &spec, channel, &files, deadline);
     }
@@ -234,12 +227,13 @@ fn kind_name(kind: LossKind) -> &'static str {
 fn print_summary(s: &TubeRecord, out: &OutputDir) {
     let p = &s.problem;
     outln!(
-        "capsim tube: {} capsule, a/R = {}, prestress α = {}, Ca = μV/E_s = {} (Ca_G = μV/G_s = {}), λ = 1, N = {}",
+        "capsim tube: {} capsule, a/R = {}, prestress α = {}, Ca = μV/E_s = {} (Ca_G = μV/G_s = {}), λ = {} (a steady state does not depend on it), N = {}",
         p.law,
         p.confinement,
         p.prestress,
         short(p.ca),
         short(p.ca_g),
+        p.viscosity_ratio,
         p.nodes
     );
     outln!("  status              {} ({})", s.status, s.reason);

@@ -196,6 +196,7 @@ fn a_passage_reports_the_librarys_and_bad_channels_are_refused() {
         "0.4",
         "--nodes",
         "12",
+        "--vtk",
         "--json",
         "--out",
         out.to_str().unwrap(),
@@ -238,9 +239,21 @@ fn a_passage_reports_the_librarys_and_bad_channels_are_refused() {
         "pressure.svg",
         "profile.svg",
         "summary.json",
+        "wall.vtp",
     ] {
         assert!(out.join(f).exists(), "{f}");
     }
+    // The membrane along the path for ParaView: every frame of the library's passage, listed
+    // with its time, each a surface with its tensions.
+    let pvd = std::fs::read_to_string(out.join("passage.pvd")).unwrap();
+    let frames = &p.surfaces.0;
+    assert!(frames.len() >= 40, "{} frames", frames.len());
+    assert_eq!(pvd.matches("<DataSet").count(), frames.len());
+    let (time, _) = frames[frames.len() / 2];
+    assert!(pvd.contains(&format!("timestep=\"{time:?}\"")), "{pvd}");
+    let last = format!("frames/frame_{:04}.vtp", frames.len() - 1);
+    let vtp = std::fs::read_to_string(out.join(&last)).unwrap();
+    assert!(vtp.contains("Name=\"tension_s\""), "{last}");
     let pore = capsim(&[
         "tube",
         "--channel",

@@ -35,7 +35,10 @@ fn bullet_coefficient(alpha: f64) -> f64 {
     let s = [[8.0 / 105.0, 4.0 / 35.0], [1.0 / 105.0, 3.0 / 35.0]];
     let b = [4.0 / 5.0, 4.0 / 15.0];
     let q = solve2(s, b).map(|v| -v);
-    let m = [[-(10.0 * t0 + 4.0 * k), 24.0 * k], [2.0 * k, -(12.0 * k + 10.0 * g)]];
+    let m = [
+        [-(10.0 * t0 + 4.0 * k), 24.0 * k],
+        [2.0 * k, -(12.0 * k + 10.0 * g)],
+    ];
     solve2(m, q)[0]
 }
 
@@ -112,5 +115,8 @@ fn a_small_capsule_turns_into_a_bullet_at_the_theory_s_rate() {
     // No P₂ at order Ca κ²: c₂/(Ca κ²) falls like κ².
     let p2_order = (p2s[1] / p2s[0]).log2();
     println!("c₂/(Ca κ²) {p2s:?}, order {p2_order:.2}");
-    assert!(p2s[0].abs() < 1e-3 && (p2_order - 2.0).abs() < 0.2, "{p2s:?}");
+    assert!(
+        p2s[0].abs() < 1e-3 && (p2_order - 2.0).abs() < 0.2,
+        "{p2s:?}"
+    );
 }

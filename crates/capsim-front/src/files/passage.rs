@@ -1,8 +1,9 @@
 //! The files of a passage (`capsim tube --channel constriction|pore`): passage.csv (every kept
 //! state), passage.svg (U/V, L/2a and the largest tension against the centroid's position),
 //! pressure.svg (Δp⁺ against it), profile.svg (the membrane at the feature's start, middle
-//! and end and at the run's end, in the channel, to scale),
-//! summary.json last.
+//! and end and at the run's end, in the channel, to scale), with `--vtk` the membrane along the
+//! path for ParaView (frames/frame_NNNN.vtp listed with their times by passage.pvd) and
+//! wall.vtp, summary.json last.
 
 use crate::workflow::passage::PassageOutcome;
 use anyhow::Result;
@@ -11,13 +12,18 @@ use capsim_io::output::{csv_text, OutputDir};
 use capsim_io::plot::{line_chart, to_scale, Curve, Frame};
 
 /// The files a passage writes (a folder holding others of them is rewritten whole).
-pub const PASSAGE_FILES: [&str; 5] = [
+pub const PASSAGE_FILES: [&str; 7] = [
     "summary.json",
     "passage.csv",
     "passage.svg",
     "pressure.svg",
     "profile.svg",
+    "passage.pvd",
+    "wall.vtp",
 ];
+
+/// The folder of a passage's frames (`--vtk`).
+pub const PASSAGE_FRAMES_DIR: &str = "frames";
 
 /// A plotted quantity: its label and its value at a kept state.
 type Series<'a> = (&'a str, fn(&TubeRecord) -> f64);
@@ -88,13 +94,37 @@ fn profile_plot(outcome: &PassageOutcome) -> Result<String> {
     line_chart(&frame, &curves)
 }
 
-/// Writes the files of `outcome` in `out`, summary.json (`summary`) last.
+/// The passage for ParaView: `frames/frame_NNNN.vtp` listed with their times by passage.pvd,
+/// and wall.vtp.
+fn write_surfaces(out: &OutputDir, outcome: &PassageOutcome) -> Result<()> {
+    let (frames, wall) = &outcome.surfaces;
+    let _ = std::fs::remove_dir_all(out.path().join(PASSAGE_FRAMES_DIR));
+    let folder = OutputDir::prepare(&out.path().join(PASSAGE_FRAMES_DIR), &[])?;
+    let mut listed = Vec::new();
+    for (k, (time, mesh)) in frames.iter().enumerate() {
+        let name = format!("frame_{k:04}.vtp");
+        folder.write(&name, capsim_io::vtk::polydata(mesh).as_bytes())?;
+        listed.push((*time, format!("{PASSAGE_FRAMES_DIR}/{name}")));
+    }
+    out.write(
+        "passage.pvd",
+        capsim_io::vtk::collection(&listed).as_bytes(),
+    )?;
+    out.write("wall.vtp", capsim_io::vtk::polydata(wall).as_bytes())?;
+    Ok(())
+}
+
+/// Writes the files of `outcome` in `out` (with `vtk` its surfaces), summary.json (`summary`)
+/// last.
 pub fn write_passage_files(
     out: &OutputDir,
     outcome: &PassageOutcome,
-    summary: &[u8],
+    (summary, vtk): (&[u8], bool),
     comments: &[String],
 ) -> Result<()> {
+    if vtk {
+        write_surfaces(out, outcome)?;
+    }
     out.write("passage.csv", &csv_text(comments, &outcome.history)?)?;
     let motion = along_path(
         &outcome.history,

@@ -11,6 +11,7 @@ use capsim::tube::spec::TubeSpec;
 use capsim::tube::transient::{Snapshot, TubeRecord};
 use capsim::CapsimError;
 use capsim_core::budget::Deadline;
+use capsim_core::mesh::PolygonMesh;
 use capsim_core::rkc::IntegratorOptions;
 use serde::Serialize;
 use std::time::Instant;
@@ -58,6 +59,8 @@ pub struct PassageOutcome {
     pub history: Vec<TubeRecord>,
     /// The final membrane (x, r) and the wall's nodes.
     pub membrane: (Vec<f64>, Vec<f64>),
+    /// The revolved membrane along the path with its times, and the revolved wall.
+    pub surfaces: (Vec<(f64, PolygonMesh)>, PolygonMesh),
     pub wall: Vec<[f64; 2]>,
     /// The shapes at the feature's start, middle and end.
     pub snapshots: Vec<Snapshot>,
@@ -118,6 +121,7 @@ pub fn passage(
         membrane: (p.x, p.r),
         wall: p.wall,
         snapshots: p.snapshots,
+        surfaces: p.surfaces,
     })
 }
 

@@ -227,6 +227,12 @@ impl CapsuleInTube {
         (solve_with(&self.wall, &b), nw)
     }
 
+    /// Stretches, tensions and load of the membrane through the nodes (x_j, r_j).
+    pub fn membrane_state(&self, x: &[f64], r: &[f64]) -> MembraneState {
+        let geometry = Geometry::new(&self.disc, x, r);
+        MembraneState::new(&self.disc, &geometry, &self.reference, self.law.as_ref())
+    }
+
     /// The rest radius a, the reference sphere's metric dS/dτ.
     pub fn rest_radius(&self) -> f64 {
         self.reference.metric[0]

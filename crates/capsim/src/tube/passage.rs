@@ -2,7 +2,8 @@
 //! profile) in the channel's frame ([`TubeMotion::through`]): its centroid from upstream of
 //! the feature to downstream of it, and what the passage measures: the time the front enters
 //! the feature and the time the rear leaves it, the largest tension reached (where a capsule
-//! would break) and the largest length; the shapes at the feature's start, middle and end.
+//! would break) and the largest length; the shapes at the feature's start, middle and end, and
+//! the revolved membrane along the path for ParaView.
 
 use super::capsule::CapsuleInTube;
 use super::spec::check_viscosity_ratio;
@@ -12,6 +13,7 @@ use super::TubeResolution;
 use crate::geometry::channel::Channel;
 use crate::membrane::MembraneLaw;
 use crate::CapsimError;
+use capsim_core::mesh::PolygonMesh;
 use capsim_core::outcome::Status;
 use capsim_core::rkc::IntegratorOptions;
 
@@ -62,7 +64,17 @@ pub struct Passage {
     /// The shapes as the centroid passed the feature's start, its middle and its end (the
     /// first state at or past each).
     pub snapshots: Vec<Snapshot>,
+    /// The revolved membrane at [`PASSAGE_FRAMES`] + 1 evenly spaced centroid positions along
+    /// the path (the first state at or past each) with its time, and the revolved wall: the
+    /// passage for ParaView.
+    pub surfaces: (Vec<(f64, PolygonMesh)>, PolygonMesh),
 }
+
+/// Intervals of the path between the frames of a passage.
+pub const PASSAGE_FRAMES: usize = 40;
+
+/// Points per ring of a passage's revolved surfaces.
+const FRAME_AZIMUTHS: usize = 48;
 
 /// The default path of the centroid through `channel` for a capsule of rest radius `a`:
 /// [`PATH_CLEARANCE`] + a upstream of its feature to as far downstream.
@@ -95,6 +107,10 @@ pub fn pass_through(
     motion.progress = Some(Box::new(|s: &TubeRecord| progress(s)));
     let (xa, xb) = channel.feature();
     motion.snapshots_at = vec![xa, 0.5 * (xa + xb), xb];
+    let step = (path.1 - path.0) / PASSAGE_FRAMES as f64;
+    motion.frames_at = (0..=PASSAGE_FRAMES)
+        .map(|k| path.0 + step * k as f64)
+        .collect();
     let end = motion.run(x.iter().chain(&r).copied().collect(), options);
     let wall = problem
         .outer
@@ -107,7 +123,16 @@ pub fn pass_through(
     let n = x.len();
     let history = std::mem::take(&mut motion.history);
     let snapshots = std::mem::take(&mut motion.snapshots);
+    let frames = std::mem::take(&mut motion.frames);
     drop(motion);
+    let meshes = frames
+        .iter()
+        .map(|f| {
+            let state = problem.membrane_state(&f.x, &f.r);
+            let mesh = problem.membrane_mesh((&f.x, &f.r), &state, FRAME_AZIMUTHS);
+            (f.time, mesh)
+        })
+        .collect();
     let summary = summarise(&problem, &history, channel.feature());
     Ok(Passage {
         status: end.stop.status,
@@ -119,6 +144,7 @@ pub fn pass_through(
         wall,
         sections,
         snapshots,
+        surfaces: (meshes, problem.wall_mesh(FRAME_AZIMUTHS)),
     })
 }
 

@@ -80,6 +80,10 @@ pub struct TubeMotion<'a> {
     pub snapshots_at: Vec<f64>,
     /// The shapes kept: the centroid's position and time, and the nodes (x, r).
     pub snapshots: Vec<Snapshot>,
+    /// Centroid positions, increasing, at which the shape is kept as a frame of the motion.
+    pub frames_at: Vec<f64>,
+    /// The frames kept.
+    pub frames: Vec<Snapshot>,
 }
 
 /// A shape kept along a motion.
@@ -119,6 +123,8 @@ impl<'a> TubeMotion<'a> {
             progress: None,
             snapshots_at: Vec::new(),
             snapshots: Vec::new(),
+            frames_at: Vec::new(),
+            frames: Vec::new(),
         }
     }
 
@@ -143,14 +149,17 @@ impl<'a> TubeMotion<'a> {
         if let Some(progress) = self.progress.as_mut() {
             progress(&record);
         }
-        let due = self.snapshots_at.get(self.snapshots.len());
-        if due.is_some_and(|&at| record.centroid >= at) {
-            self.snapshots.push(Snapshot {
-                time: t,
-                centroid: record.centroid,
-                x: x.to_vec(),
-                r: r.to_vec(),
-            });
+        let shape = || Snapshot {
+            time: t,
+            centroid: record.centroid,
+            x: x.to_vec(),
+            r: r.to_vec(),
+        };
+        if due(&self.snapshots_at, self.snapshots.len(), record.centroid) {
+            self.snapshots.push(shape());
+        }
+        if due(&self.frames_at, self.frames.len(), record.centroid) {
+            self.frames.push(shape());
         }
         self.history.push(record);
     }
@@ -165,6 +174,11 @@ impl<'a> TubeMotion<'a> {
         let n = y.len() / 2;
         self.problem.measures(&y[..n], &y[n..]).centroid
     }
+}
+
+/// True when the next position of `at` after `kept` shapes is reached by the centroid.
+fn due(at: &[f64], kept: usize, centroid: f64) -> bool {
+    at.get(kept).is_some_and(|&p| centroid >= p)
 }
 
 impl Evolution for TubeMotion<'_> {
