@@ -67,6 +67,19 @@ pub fn shifted_legendre_log_moment(k: usize) -> f64 {
 }
 
 impl GaussRule {
+    /// The n-point rule, built once per n for the whole process and shared (a rule of a size
+    /// asked for again and again, e.g. the membrane's 4N points at every evaluation).
+    pub fn shared(n: usize) -> &'static GaussRule {
+        use std::collections::HashMap;
+        use std::sync::{Mutex, OnceLock};
+        static RULES: OnceLock<Mutex<HashMap<usize, &'static GaussRule>>> = OnceLock::new();
+        let rules = RULES.get_or_init(|| Mutex::new(HashMap::new()));
+        let mut rules = rules.lock().unwrap_or_else(|e| e.into_inner());
+        rules
+            .entry(n)
+            .or_insert_with(|| Box::leak(Box::new(GaussRule::new(n))))
+    }
+
     /// Builds the n-point rule (Newton iteration on P_n from Tricomi's initial guesses).
     pub fn new(n: usize) -> Self {
         assert!(n >= 1, "a Gauss rule needs at least one node");

@@ -192,15 +192,36 @@ pub fn damped_newton(
     solve(&system, w0, None, opts).map_err(|f| f.error)
 }
 
-/// Solves `F(w) = 0` from `w0` starting from the approximate Jacobian `first` (of a nearby
-/// point) with Broyden updates (see the module docs); `jacobian` supplies a fresh one when the
-/// updated Jacobian stops halving the residual.
+/// The start of Broyden's method: an approximate Jacobian (of a nearby point) and the decrease
+/// of the residual's measure a Broyden step must reach to be kept.
+#[derive(Debug, Clone)]
+pub struct Broyden {
+    /// The approximate Jacobian.
+    pub jacobian: Mat<f64>,
+    /// A step is kept when the residual's measure falls below this fraction of the last
+    /// (in (0, 1); past it a fresh Jacobian is taken).
+    pub decrease: f64,
+}
+
+impl Broyden {
+    /// A start whose steps must halve the residual.
+    pub fn halving(jacobian: Mat<f64>) -> Self {
+        Broyden {
+            jacobian,
+            decrease: 0.5,
+        }
+    }
+}
+
+/// Solves `F(w) = 0` from `w0` starting from `first`'s approximate Jacobian with Broyden
+/// updates (see the module docs); `jacobian` supplies a fresh one when the updated Jacobian
+/// stops reducing the residual by `first.decrease`.
 pub fn broyden_newton(
     residual: ResidualFn,
     jacobian: JacobianFn,
     admissible: &dyn Fn(&[f64]) -> bool,
     w0: &[f64],
-    first: Mat<f64>,
+    first: Broyden,
     opts: &NewtonOptions,
 ) -> Result<NewtonReport, CapsimError> {
     let system = Closures {
@@ -275,15 +296,17 @@ impl Iterate {
     }
 }
 
-/// Newton on `system` from `w0` (`approximate` = None) or Broyden from the Jacobian
-/// `approximate` (the system's linear solve must then be dense).
+/// Newton on `system` from `w0` (`approximate` = None) or Broyden from `approximate` (the
+/// system's linear solve must then be dense).
 pub fn solve(
     system: &dyn NewtonSystem,
     w0: &[f64],
-    mut approximate: Option<Mat<f64>>,
+    approximate: Option<Broyden>,
     opts: &NewtonOptions,
 ) -> Result<NewtonReport, NewtonFailure> {
     let broyden = approximate.is_some();
+    let decrease = approximate.as_ref().map_or(0.5, |b| b.decrease);
+    let mut approximate = approximate.map(|b| b.jacobian);
     let mut it = Iterate::start(w0, system.residual(w0));
     for _ in 0..opts.max_iterations {
         let r0 = it.res.measure;
@@ -295,7 +318,7 @@ pub fn solve(
         }
         let minus: Vec<f64> = it.res.values.iter().map(|v| -v).collect();
         if let Some(a) = approximate.as_mut() {
-            if broyden_step(system, a, &minus, &mut it) {
+            if broyden_step(system, (a, decrease), &minus, &mut it) {
                 continue;
             }
         }
@@ -375,11 +398,11 @@ fn line_search(
     }
 }
 
-/// A full step with the Broyden-updated Jacobian `a`, kept (and `a` updated) when it halves
-/// the residual's measure.
+/// A full step with the Broyden-updated Jacobian `a`, kept (and `a` updated) when it reduces
+/// the residual's measure below `decrease` times the last.
 fn broyden_step(
     system: &dyn NewtonSystem,
-    a: &mut Mat<f64>,
+    (a, decrease): (&mut Mat<f64>, f64),
     minus: &[f64],
     it: &mut Iterate,
 ) -> bool {
@@ -390,7 +413,7 @@ fn broyden_step(
     }
     let rt = system.residual(&trial);
     it.report.statistics.residual_evaluations += 1;
-    if !(rt.measure.is_finite() && rt.measure < 0.5 * it.res.measure) {
+    if !(rt.measure.is_finite() && rt.measure < decrease * it.res.measure) {
         return false;
     }
     let df: Vec<f64> = rt
@@ -438,6 +461,7 @@ mod tests {
         let newton_calls = calls.swap(0, Ordering::Relaxed);
         // The Jacobian of a neighbouring point, (1.2, 0.9), as the seed.
         let seed = exact(&[1.2, 0.9]);
+        let seed = Broyden::halving(seed);
         let broyden = broyden_newton(&residual, &jacobian, &|_| true, &start, seed, &opts).unwrap();
         let broyden_calls = calls.load(Ordering::Relaxed);
         println!(

@@ -45,10 +45,10 @@ const MAX_DEPTH: usize = 40;
 impl<'a> KnownSource<'a> {
     /// The curve cut at `breaks` (increasing labels), each part sampled by `points` Gauss points.
     pub fn new(curve: &'a dyn KnownCurve, breaks: Vec<f64>, points: usize) -> Self {
-        let rule = GaussRule::new(points);
+        let rule = GaussRule::shared(points);
         let samples = breaks
             .windows(2)
-            .map(|w| sample(curve, (w[0], w[1]), &rule))
+            .map(|w| sample(curve, (w[0], w[1]), rule))
             .collect();
         KnownSource {
             curve,
@@ -103,12 +103,12 @@ impl<'a> KnownSource<'a> {
 
     /// Every quadrature contribution at `target`: `f(τ, g(τ), w K)` with w the weight times the
     /// line element (the log's product rule folded into the block beside a break).
-    fn visit<K: RingKernel>(
+    fn visit<K: RingKernel, F: FnMut(f64, [f64; 2], &Block)>(
         &self,
         kernel: &K,
         target: (f64, f64),
         on: Option<usize>,
-        f: &mut dyn FnMut(f64, [f64; 2], &Block),
+        f: &mut F,
     ) {
         for (p, samples) in self.samples.iter().enumerate() {
             let (a, b) = (self.breaks[p], self.breaks[p + 1]);
@@ -131,13 +131,13 @@ impl<'a> KnownSource<'a> {
     }
 
     /// The part `[a, b]` by bisection until separated.
-    fn adaptive<K: RingKernel>(
+    fn adaptive<K: RingKernel, F: FnMut(f64, [f64; 2], &Block)>(
         &self,
         kernel: &K,
         target: (f64, f64),
         (a, b): (f64, f64),
         depth: usize,
-        f: &mut dyn FnMut(f64, [f64; 2], &Block),
+        f: &mut F,
     ) {
         let samples = sample(self.curve, (a, b), near_rule());
         if separated(target, &samples) || depth >= MAX_DEPTH {
@@ -150,12 +150,12 @@ impl<'a> KnownSource<'a> {
     }
 
     /// The half-part from the target's label `from` to `to`, by the product rule of the log.
-    fn singular<K: RingKernel>(
+    fn singular<K: RingKernel, F: FnMut(f64, [f64; 2], &Block)>(
         &self,
         kernel: &K,
         target: (f64, f64),
         (from, to): (f64, f64),
-        f: &mut dyn FnMut(f64, [f64; 2], &Block),
+        f: &mut F,
     ) {
         let rule = singular_rule();
         let h = (to - from).abs();
@@ -197,18 +197,20 @@ fn sample(curve: &dyn KnownCurve, (a, b): (f64, f64), rule: &GaussRule) -> Vec<S
 /// away from every sample.
 fn separated((x0, s0): (f64, f64), samples: &[Sample]) -> bool {
     let length: f64 = samples.iter().map(|s| s.weight).sum();
-    samples
-        .iter()
-        .all(|s| (s.point.x - x0).hypot(s.point.r - s0.abs()) >= SEPARATION * length)
+    let least = (SEPARATION * length).powi(2);
+    samples.iter().all(|s| {
+        let (dx, dr) = (s.point.x - x0, s.point.r - s0.abs());
+        dx * dx + dr * dr >= least
+    })
 }
 
 /// Hands the samples' weighted blocks to `f`, the kernel evaluated in batches of at most
 /// [`crate::bim::kernels::stokeslet_batch::BATCH`] ([`RingKernel::blocks`]).
-fn add<K: RingKernel>(
+fn add<K: RingKernel, F: FnMut(f64, [f64; 2], &Block)>(
     kernel: &K,
     (x0, s0): (f64, f64),
     samples: &[Sample],
-    f: &mut dyn FnMut(f64, [f64; 2], &Block),
+    f: &mut F,
 ) {
     use crate::bim::kernels::stokeslet_batch::BATCH;
     let mut blocks = [[[0.0; 2]; 2]; BATCH];

@@ -170,9 +170,9 @@ impl PanelCurve {
         let length: f64 = nodes.iter().map(|c| c.weight).sum();
         let near = nodes
             .iter()
-            .map(|c| distance(target, c.x, c.r))
+            .map(|c| distance_squared(target, c.x, c.r))
             .fold(f64::INFINITY, f64::min);
-        if near >= SEPARATION * length {
+        if near >= (SEPARATION * length).powi(2) {
             let x: Vec<f64> = nodes.iter().map(|c| c.x).collect();
             let r: Vec<f64> = nodes.iter().map(|c| c.r).collect();
             let normals: Vec<(f64, f64)> = nodes.iter().map(|c| c.normal).collect();
@@ -234,9 +234,9 @@ impl PanelCurve {
             .sum();
         let near = points
             .iter()
-            .map(|(_, c)| distance(target, c.x, c.r))
+            .map(|(_, c)| distance_squared(target, c.x, c.r))
             .fold(f64::INFINITY, f64::min);
-        if near < SEPARATION * length && depth < MAX_DEPTH {
+        if near < (SEPARATION * length).powi(2) && depth < MAX_DEPTH {
             let mid = 0.5 * (a + b);
             self.bisect(kernel, target, panel, (a, mid), rule, depth + 1, out);
             self.bisect(kernel, target, panel, (mid, b), rule, depth + 1, out);
@@ -295,20 +295,25 @@ impl PanelCurve {
 }
 
 /// Integral `∫ K(x₀, y)·g(y) dl(y)` over a whole piece of a density known as a function of the
-/// point, by the bisection of [`PanelCurve`]'s near panels from 8 equal parts (the target must
-/// not be on the piece).
+/// point, by the bisection of [`PanelCurve`]'s near panels from the whole piece (a far target
+/// takes one rule; the target must not be on the piece).
 pub fn integrate_known<K: RingKernel>(
     kernel: &K,
     target: (f64, f64),
     piece: &CurvePiece,
     density: &dyn Fn(&CurvePoint) -> [f64; 2],
 ) -> [f64; 2] {
-    let rule = near_rule();
     let mut acc = [0.0; 2];
-    for k in 0..8 {
-        let (a, b) = (k as f64 / 8.0, (k + 1) as f64 / 8.0);
-        known_part(kernel, target, piece, density, (a, b), rule, 0, &mut acc);
-    }
+    known_part(
+        kernel,
+        target,
+        piece,
+        density,
+        (0.0, 1.0),
+        near_rule(),
+        0,
+        &mut acc,
+    );
     acc
 }
 
@@ -335,9 +340,9 @@ fn known_part<K: RingKernel>(
         .sum();
     let near = points
         .iter()
-        .map(|c| distance(target, c.x, c.r))
+        .map(|c| distance_squared(target, c.x, c.r))
         .fold(f64::INFINITY, f64::min);
-    if near < SEPARATION * length && depth < MAX_DEPTH {
+    if near < (SEPARATION * length).powi(2) && depth < MAX_DEPTH {
         let mid = 0.5 * (a + b);
         known_part(
             kernel,
@@ -370,9 +375,11 @@ fn known_part<K: RingKernel>(
     }
 }
 
-/// Distance from the target and from its image through the axis to the point (x, r).
-fn distance((x0, s0): (f64, f64), x: f64, r: f64) -> f64 {
-    (x - x0).hypot(r - s0.abs())
+/// The squared distance from the target and from its image through the axis to the point
+/// (x, r) (the nearer of the two: `|s0|`).
+fn distance_squared((x0, s0): (f64, f64), x: f64, r: f64) -> f64 {
+    let (dx, dr) = (x - x0, r - s0.abs());
+    dx * dx + dr * dr
 }
 
 fn add_scaled(acc: &mut Block, b: &Block, w: f64) {

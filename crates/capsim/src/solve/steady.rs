@@ -20,7 +20,7 @@ use crate::problem::Problem;
 use crate::solve::budget::Deadline;
 pub use crate::solve::equations::{residual, SteadyState, SteadyUnknowns};
 use crate::solve::jacobian::jacobian;
-use crate::solve::newton::{broyden_newton, damped_newton, NewtonOptions, NewtonReport};
+use crate::solve::newton::{broyden_newton, damped_newton, Broyden, NewtonOptions, NewtonReport};
 use faer::prelude::*;
 use faer::Mat;
 
@@ -100,7 +100,7 @@ pub fn newton_near(
     let w0 = start.to_vector();
     let report: NewtonReport = match near {
         Some(jw) => {
-            let first = square(&w0, &full(&w0), jw);
+            let first = Broyden::halving(square(&w0, &full(&w0), jw));
             broyden_newton(
                 &value,
                 &square_jacobian,

@@ -19,11 +19,12 @@
 //! A walk whose step cannot be shortened further stops there (stalled), with its last Ca.
 
 use super::capsule::CapsuleInTube;
+use super::steady::BROYDEN_DECREASE;
 use super::steady::{difference_jacobian, TubeSteady, ELONGATION_ROOM};
 use crate::CapsimError;
 use capsim_core::continuation::brent::{self, parabola_gap};
 use capsim_core::continuation::FoldAtResolution;
-use capsim_core::newton::{broyden_newton, NewtonOptions};
+use capsim_core::newton::{broyden_newton, Broyden, NewtonOptions};
 use faer::Mat;
 
 /// The walk's first step in ℓ = L₁/a.
@@ -129,7 +130,10 @@ impl CapsuleInTube {
         };
         let differences = |w: &[f64], f: &[f64]| difference_jacobian(&residual, w, f);
         let admissible = |w: &[f64]| w[n..2 * n].iter().all(|&v| v > 0.0);
-        let first = near.unwrap_or_else(|| differences(w0, &residual(w0)));
+        let first = Broyden {
+            jacobian: near.unwrap_or_else(|| differences(w0, &residual(w0))),
+            decrease: BROYDEN_DECREASE,
+        };
         let report = broyden_newton(&residual, &differences, &admissible, w0, first, options)?;
         let w = report.solution;
         let ca = w[2 * n + 2].exp();

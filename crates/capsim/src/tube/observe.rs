@@ -38,7 +38,7 @@ impl CapsuleInTube {
     /// The shape measures of the meridian through the nodes (x_j, r_j).
     pub fn measures(&self, x: &[f64], r: &[f64]) -> ShapeMeasures {
         let (a, b) = (self.disc.cos_series(x), self.disc.sin_series(r));
-        let rule = GaussRule::new(POINTS_PER_NODE * x.len());
+        let rule = GaussRule::shared(POINTS_PER_NODE * x.len());
         let (mut volume, mut moment, mut second) = (0.0, 0.0, 0.0);
         for (&v, &w) in rule.nodes.iter().zip(&rule.weights) {
             let tau = PI * v;
@@ -122,7 +122,7 @@ impl CapsuleInTube {
             self.disc.cos_series(&ux),
             self.disc.sin_series(&ur),
         ];
-        let rule = GaussRule::new(POINTS_PER_NODE * x.len());
+        let rule = GaussRule::shared(POINTS_PER_NODE * x.len());
         let mut flux = 0.0;
         for (&v, &w) in rule.nodes.iter().zip(&rule.weights) {
             let tau = PI * v;
@@ -160,7 +160,7 @@ impl CapsuleInTube {
             self.disc.sin_series(r),
             self.disc.cos_series(values),
         ];
-        let rule = GaussRule::new(POINTS_PER_NODE * x.len());
+        let rule = GaussRule::shared(POINTS_PER_NODE * x.len());
         let mut sum = 0.0;
         for (&v, &w) in rule.nodes.iter().zip(&rule.weights) {
             let tau = PI * v;

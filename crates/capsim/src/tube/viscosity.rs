@@ -160,7 +160,7 @@ impl CapsuleInTube {
     fn flux_weights(&self, x: &[f64], r: &[f64], geometry: &Geometry) -> (Vec<f64>, f64) {
         let n = x.len();
         let (a, b) = (self.disc.cos_series(x), self.disc.sin_series(r));
-        let rule = GaussRule::new(4 * n);
+        let rule = GaussRule::shared(4 * n);
         let mut row = vec![0.0; 2 * n];
         let mut e = vec![0.0; 2 * n];
         for (&v, &w) in rule.nodes.iter().zip(&rule.weights) {
