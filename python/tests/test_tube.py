@@ -34,7 +34,7 @@ def test_tube_matches_the_command(tmp_path):
 
 def test_tube_refuses_bad_keywords():
     with pytest.raises(ValueError, match="confinement"):
-        capsim.tube(confinement=1.2)
+        capsim.tube(confinement=1.3)
     with pytest.raises(ValueError, match="ca_g"):
         capsim.tube(ca=0.01, ca_g=0.03)
     with pytest.raises(ValueError, match="law"):

@@ -721,7 +721,7 @@ fn newer_command_cases() -> Vec<Case> {
 fn tube_cases() -> Vec<Case> {
     let mut cases = Vec::new();
     for (flag, bad) in [
-        ("--confinement", &["0", "1", "1.2", "-0.5", "nan", "x"][..]),
+        ("--confinement", &["0", "1.21", "2", "-0.5", "nan", "x"][..]),
         ("--ca", &["0", "-1", "inf", "1e309"][..]),
         ("--ca-g", &["0", "-0.05", "nan"][..]),
         ("--nodes", &["4", "7", "257", "1.5", "-8"][..]),
@@ -740,6 +740,23 @@ fn tube_cases() -> Vec<Case> {
         case(&["tube", "--law", "rubber"], &["law"]),
         case(&["tube", "--law", "mooney"], &["psi"]),
         case(&["tube", "--psi", "0.5"], &["psi"]),
+        // A passage and the critical study start from rest: a/R < 1.
+        case(
+            &[
+                "tube",
+                "--confinement",
+                "1.05",
+                "--channel",
+                "constriction",
+                "--throat",
+                "0.8",
+            ],
+            &["confinement"],
+        ),
+        case(
+            &["tube", "--confinement", "1.05", "--critical"],
+            &["confinement"],
+        ),
     ]);
     for (key, value) in [
         ("confinement", "\"0.9\""),

@@ -83,6 +83,50 @@ fn the_command_reports_the_librarys_steady_state() {
     );
 }
 
+/// A capsule that does not fit the tube at rest (a/R = 1.02): the library's route through
+/// a/R = 0.9 and the continuation in a/R, its branch down in Ca recorded.
+#[test]
+fn a_capsule_wider_than_the_tube_is_reached_by_continuation_in_confinement() {
+    let dir = temp_dir("wide");
+    let o = capsim(&[
+        "tube",
+        "--confinement",
+        "1.02",
+        "--nodes",
+        "16",
+        "--json",
+        "--out",
+        dir.join("out").to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{o:?}");
+    let summary: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let spec = TubeSpec {
+        confinement: 1.02,
+        law: LawSpec::NeoHookean,
+        prestress: 0.05,
+        ca: 0.05 / 3.0,
+        nodes: 16,
+        resolution: TubeResolution::default(),
+        viscosity_ratio: 1.0,
+    };
+    let b = spec
+        .steady_branch(&NewtonOptions::default(), &mut |_| {})
+        .unwrap();
+    assert_eq!(summary["problem"]["confinement"].as_f64(), Some(1.02));
+    assert_eq!(
+        summary["steady"]["velocity"].as_f64(),
+        Some(b.points[b.points.len() - 1].velocity)
+    );
+    assert!(summary["reason"]
+        .as_str()
+        .unwrap()
+        .contains("continuation in a/R"));
+    assert_eq!(
+        summary["branch_points"].as_u64(),
+        Some(b.points.len() as u64)
+    );
+}
+
 #[test]
 fn a_branch_that_stops_short_is_failed_with_exit_4() {
     let dir = temp_dir("failed");

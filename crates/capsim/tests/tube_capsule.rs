@@ -21,6 +21,7 @@ use capsim::problem::LawSpec;
 use capsim::solve::newton::NewtonOptions;
 use capsim::tube::capsule::CapsuleInTube;
 use capsim::tube::rigid::{solve_rigid, Motion, Spheroid};
+use capsim::tube::spec::{Route, TubeSpec};
 use capsim::tube::steady::{capsule_in_straight_tube, TubeSteady};
 use capsim::tube::transient::TubeMotion;
 use capsim::tube::TubeResolution;
@@ -240,4 +241,30 @@ fn the_continuation_in_confinement_is_path_independent_and_reaches_past_one() {
     );
     assert!((via.velocity - direct.velocity).abs() < 1e-8);
     assert!(o.gap > 0.1 && o.length > 1.2 && o.volume_multiplier.abs() < 1e-4);
+    // The specification at a/R = 1.05 takes that route (from its problem built at a/R = 0.9,
+    // whose wall is cut 0.09 R nearer), then follows its branch down in Ca.
+    let spec = TubeSpec {
+        confinement: 1.05,
+        law: LawSpec::NeoHookean,
+        prestress: 0.05,
+        ca,
+        nodes: 24,
+        resolution: TubeResolution::default(),
+        viscosity_ratio: 1.0,
+    };
+    let b = spec
+        .steady_branch(&NewtonOptions::default(), &mut |_| {})
+        .unwrap();
+    let end = b.points[b.points.len() - 1];
+    println!(
+        "the route: U/V {:.10} (the path above {:.10}), {} points down to Ca = {:.1e}, {:?}",
+        end.velocity,
+        o.velocity,
+        b.points.len(),
+        b.points[0].ca,
+        b.route
+    );
+    assert!(matches!(b.route, Route::InConfinement { .. }));
+    assert!((end.velocity - o.velocity).abs() < 1e-8 && (end.ca - ca).abs() < 1e-15);
+    assert!(b.points.windows(2).all(|w| w[0].ca < w[1].ca));
 }

@@ -166,6 +166,14 @@ range_key!(
 );
 
 range_key!(
+    /// A tube capsule's confinement a/R in (0, 1.2] (`capsim::tube::spec::MAX_CONFINEMENT`;
+    /// from 1 on reached by continuation in a/R).
+    Confinement(f64),
+    "a/R in (0, 1.2] (from 1 on reached by continuation in a/R)",
+    |v| v > 0.0 && v <= 1.2
+);
+
+range_key!(
     /// Material points on a tube capsule's whole meridian, 8–256
     /// (`capsim::tube::spec::TUBE_NODES_RANGE`).
     TubeNodes(usize),

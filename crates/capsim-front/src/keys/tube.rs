@@ -2,7 +2,9 @@
 //! a capsule on the axis of a straight tube. Defaults: the neo-Hookean capsule at a/R = 0.9,
 //! Ca_G = 0.05, inflated by α = 0.05, on 32 nodes.
 
-use super::range::{NonNegative, OpenUnit, Positive, Prestress, TubeNodes, UnitInterval};
+use super::range::{
+    Confinement, NonNegative, OpenUnit, Positive, Prestress, TubeNodes, UnitInterval,
+};
 use crate::CapsimError;
 use capsim::geometry::channel::{Channel, Constriction, Pore, ProfileChannel};
 use capsim::tube::spec::TubeSpec;
@@ -27,10 +29,12 @@ pub const CA_G_PER_CA: f64 = 3.0;
 #[derive(Debug, Clone, Default, PartialEq, Args, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct TubeKeys {
-    /// Confinement a/R in (0, 1): the rest radius a (inflated, if prestressed) over the tube's
-    /// radius R (default 0.9).
+    /// Confinement a/R in (0, 1.2]: the rest radius a (inflated, if prestressed) over the
+    /// tube's radius R (default 0.9); a capsule that does not fit at rest (a/R ≥ 1) is reached
+    /// from a/R = 0.9 by continuation in a/R at its Ca, its branch then followed down in Ca
+    /// (a passage and the critical study start from rest: a/R < 1)
     #[arg(long, allow_hyphen_values = true)]
-    pub confinement: Option<OpenUnit>,
+    pub confinement: Option<Confinement>,
     /// Capillary number Ca = μV/E_s (V the mean velocity), > 0; or give --ca-g.
     #[arg(long, allow_hyphen_values = true)]
     pub ca: Option<Positive>,
@@ -218,7 +222,7 @@ impl TubeKeys {
     }
 
     /// The channel of a passage (none for the straight tube's steady motion); the keys of the
-    /// other channels refused, and the critical study with a passage.
+    /// other channels refused, the critical study with a passage, and a/R ≥ 1 with either.
     pub fn passage_channel(&self) -> Result<Option<PassageChannel>, CapsimError> {
         let given = |v: &Option<Positive>| v.map(|p| p.get());
         let unit = |v: &Option<OpenUnit>| v.map(|p| p.get());
@@ -243,6 +247,19 @@ impl TubeKeys {
             _ => Ok(()),
         };
         let channel = self.channel.as_deref().unwrap_or("tube");
+        let confinement = self.confinement.map_or(DEFAULT_CONFINEMENT, |c| c.get());
+        if confinement >= 1.0 && (self.critical || channel != "tube") {
+            let what = if self.critical {
+                "the critical study"
+            } else {
+                "a passage"
+            };
+            return Err(CapsimError::refused(
+                "confinement",
+                confinement,
+                format!("{what} starts from rest, where a capsule fits the tube: a/R < 1"),
+            ));
+        }
         if let (Some(path), false) = (&self.wall_profile, channel == "profile") {
             return Err(CapsimError::refused(
                 "wall_profile",

@@ -68,7 +68,7 @@ pub fn tube(
     progress: &mut dyn FnMut(&TubePoint),
 ) -> Result<TubeOutcome, CapsimError> {
     let start = Instant::now();
-    let (problem, _, _) = spec.build()?;
+    let (problem, _, _) = spec.branch_problem()?;
     let problem_record = TubeProblemRecord::of(spec, &problem);
     drop(problem);
     let options = NewtonOptions {
@@ -152,7 +152,7 @@ pub fn tube_critical(
 ) -> Result<TubeCriticalOutcome, CapsimError> {
     let start = Instant::now();
     let nodes = critical_nodes(spec)?;
-    let (problem, _, _) = spec.build()?;
+    let (problem, _, _) = spec.branch_problem()?;
     let problem_record = TubeProblemRecord::of(spec, &problem);
     drop(problem);
     let options = NewtonOptions {
@@ -201,8 +201,16 @@ pub fn tube_critical(
     Ok(TubeCriticalOutcome { record, walks })
 }
 
-/// The resolutions of `spec`'s critical study, N/2, 3N/4, N (N = `spec.nodes`, at least 16).
+/// The resolutions of `spec`'s critical study, N/2, 3N/4, N (N = `spec.nodes`, at least 16);
+/// a capsule that does not fit the tube at rest refused (the study's branches start there).
 pub fn critical_nodes(spec: &TubeSpec) -> Result<Vec<usize>, CapsimError> {
+    if spec.confinement >= 1.0 {
+        return Err(CapsimError::refused(
+            "confinement",
+            spec.confinement,
+            "the critical study starts from rest, where a capsule fits the tube: a/R < 1",
+        ));
+    }
     if spec.nodes < 2 * TUBE_NODES_RANGE.start() {
         return Err(CapsimError::invalid(
             "nodes",

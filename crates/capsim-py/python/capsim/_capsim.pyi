@@ -161,7 +161,7 @@ class FoldStudy3d:
 
 def tube(
     *,
-    confinement: float | None = None,  # Confinement a/R in (0, 1): the rest radius a (inflated, if prestressed) over the tube's radius R (default 0.9)
+    confinement: str | None = None,  # Confinement a/R in (0, 1.2]: the rest radius a (inflated, if prestressed) over the tube's radius R (default 0.9); a capsule that does not fit at rest (a/R ≥ 1) is reached from a/R = 0.9 by continuation in a/R at its Ca, its branch then followed down in Ca (a passage and the critical study start from rest: a/R < 1)
     ca: float | None = None,  # Capillary number Ca = μV/E_s (V the mean velocity), > 0; or give --ca-g
     ca_g: float | None = None,  # Capillary number Ca_G = μV/G_s = 3 Ca as the tube literature uses it, > 0 (default 0.05); or give --ca
     law: str | None = None,  # Membrane law: neo-hookean, mooney or skalak
@@ -180,7 +180,7 @@ class Tube:
 
 def passage(
     *,
-    confinement: float | None = None,  # Confinement a/R in (0, 1): the rest radius a (inflated, if prestressed) over the tube's radius R (default 0.9)
+    confinement: str | None = None,  # Confinement a/R in (0, 1.2]: the rest radius a (inflated, if prestressed) over the tube's radius R (default 0.9); a capsule that does not fit at rest (a/R ≥ 1) is reached from a/R = 0.9 by continuation in a/R at its Ca, its branch then followed down in Ca (a passage and the critical study start from rest: a/R < 1)
     ca: float | None = None,  # Capillary number Ca = μV/E_s (V the mean velocity), > 0; or give --ca-g
     ca_g: float | None = None,  # Capillary number Ca_G = μV/G_s = 3 Ca as the tube literature uses it, > 0 (default 0.05); or give --ca
     law: str | None = None,  # Membrane law: neo-hookean, mooney or skalak
@@ -207,7 +207,7 @@ class Passage:
 
 def tube_critical(
     *,
-    confinement: float | None = None,  # Confinement a/R in (0, 1): the rest radius a (inflated, if prestressed) over the tube's radius R (default 0.9)
+    confinement: str | None = None,  # Confinement a/R in (0, 1.2]: the rest radius a (inflated, if prestressed) over the tube's radius R (default 0.9); a capsule that does not fit at rest (a/R ≥ 1) is reached from a/R = 0.9 by continuation in a/R at its Ca, its branch then followed down in Ca (a passage and the critical study start from rest: a/R < 1)
     ca: float | None = None,  # Capillary number Ca = μV/E_s (V the mean velocity), > 0; or give --ca-g
     ca_g: float | None = None,  # Capillary number Ca_G = μV/G_s = 3 Ca as the tube literature uses it, > 0 (default 0.05); or give --ca
     law: str | None = None,  # Membrane law: neo-hookean, mooney or skalak

@@ -22,7 +22,9 @@ pub const TUBE_NODES_RANGE: std::ops::RangeInclusive<usize> = 8..=256;
 /// A capsule on the axis of a straight tube.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TubeSpec {
-    /// Confinement a/R (a the radius of the rest sphere, inflated if prestressed), in (0, 1).
+    /// Confinement a/R (a the radius of the rest sphere, inflated if prestressed), in
+    /// (0, [`MAX_CONFINEMENT`]]: from 1 on (no rest shape fits) the steady branch is reached by
+    /// continuation in a/R; a problem built from rest needs a/R < 1.
     pub confinement: f64,
     /// The membrane law (a drop is refused: its steady state needs its own formulation).
     pub law: LawSpec,
@@ -116,6 +118,13 @@ impl TubeSpec {
                 "an integer in [8, 256] (material points on the whole meridian)",
             ));
         }
+        if !(self.confinement > 0.0 && self.confinement <= MAX_CONFINEMENT) {
+            return Err(CapsimError::invalid(
+                "confinement",
+                self.confinement,
+                "a/R in (0, 1.2] (from 1 on reached by continuation in a/R)",
+            ));
+        }
         check_viscosity_ratio(self.viscosity_ratio)?;
         self.resolution.validate()
     }
@@ -130,6 +139,21 @@ impl TubeSpec {
         Ok((problem, x, r))
     }
 
+    /// The problem the steady branch is solved in, with its rest meridian: for a/R ≥ 1 the one
+    /// built at [`CONFINEMENT_START`] (its wall, its rest sphere), whose rest radius the
+    /// continuation in a/R then moves.
+    pub fn branch_problem(&self) -> Result<(CapsuleInTube, Vec<f64>, Vec<f64>), CapsimError> {
+        self.validate()?;
+        if self.confinement >= 1.0 {
+            let inside = TubeSpec {
+                confinement: CONFINEMENT_START,
+                ..*self
+            };
+            return inside.build();
+        }
+        self.build()
+    }
+
     /// The steady branch at the specification's α from Ca = 10⁻³ to its Ca, each point
     /// observed; `progress` sees each point as it is solved. A capsule inflated by less than
     /// [`PATH_PRESTRESS`] is reached from one inflated by that much (module docs): its branch
@@ -139,6 +163,9 @@ impl TubeSpec {
         options: &NewtonOptions,
         progress: &mut dyn FnMut(&TubePoint),
     ) -> Result<TubeBranch, CapsimError> {
+        if self.confinement >= 1.0 {
+            return self.branch_through_confinement(options, progress);
+        }
         let (mut problem, x, r) = self.build()?;
         let a = self.confinement;
         let mut observed = |_: f64, s: &TubeSteady, p: &CapsuleInTube| progress(&p.observe(s, a));
@@ -161,6 +188,49 @@ impl TubeSpec {
             let lowest = branch[0].0;
             (branch, Route::FromInflated { lowest, stopped })
         };
+        self.finish(problem, branch, route)
+    }
+
+    /// The branch of a capsule that does not fit the tube at rest (a/R ≥ 1): the steady state
+    /// at [`CONFINEMENT_START`] and the specification's Ca, continued in a/R to the
+    /// specification's (`CapsuleInTube::steady_in_confinement`), then followed down in Ca as
+    /// far as it goes. The wall is cut for the capsule at [`CONFINEMENT_START`]; each point
+    /// records its distance to the ends.
+    fn branch_through_confinement(
+        &self,
+        options: &NewtonOptions,
+        progress: &mut dyn FnMut(&TubePoint),
+    ) -> Result<TubeBranch, CapsimError> {
+        self.validate()?;
+        let inside = TubeSpec {
+            confinement: CONFINEMENT_START,
+            ..*self
+        };
+        let start = inside.steady_branch(options, &mut |_| {})?;
+        let mut problem = start.problem;
+        let path = problem.steady_in_confinement(start.last, self.confinement, options)?;
+        let at = last_state(path)?.1;
+        let a = self.confinement;
+        let mut observed = |_: f64, s: &TubeSteady, p: &CapsuleInTube| progress(&p.observe(s, a));
+        observed(self.ca, &at, &problem);
+        let (branch, stopped) = problem.steady_down_in_ca(at, options, &mut observed)?;
+        let route = Route::InConfinement {
+            from: CONFINEMENT_START,
+            start: Box::new(start.route),
+            lowest: branch[0].0,
+            stopped,
+        };
+        self.finish(problem, branch, route)
+    }
+
+    /// The branch's points observed, the problem left at the specification's Ca.
+    fn finish(
+        &self,
+        mut problem: CapsuleInTube,
+        branch: Vec<(f64, TubeSteady)>,
+        route: Route,
+    ) -> Result<TubeBranch, CapsimError> {
+        let a = self.confinement;
         let points = branch
             .iter()
             .map(|(ca, s)| {
@@ -178,6 +248,15 @@ impl TubeSpec {
         })
     }
 }
+
+/// The confinement a/R from which a capsule that does not fit the tube at rest is reached by
+/// continuation in a/R.
+pub const CONFINEMENT_START: f64 = 0.9;
+
+/// The largest confinement a/R accepted (reached by continuation in a/R; the wall is cut for
+/// the capsule at [`CONFINEMENT_START`], which leaves more than 4.5 R beyond a capsule of
+/// L/2a ≤ 1.5 at this a/R).
+pub const MAX_CONFINEMENT: f64 = 1.2;
 
 /// The prestress of the route to a capsule inflated less: the branch in Ca is followed at this
 /// α, which keeps the membrane in tension, then α is lowered to the problem's at its Ca.
@@ -199,6 +278,19 @@ pub enum Route {
         /// Why the branch stops there (none when it reached 10⁻³).
         stopped: Option<String>,
     },
+    /// At the confinement `from` by the route `start` to the problem's Ca, then in a/R to the
+    /// problem's; the branch at the problem's a/R runs from `lowest` (where the continuation
+    /// down in Ca stopped, for the reason `stopped`) to the problem's Ca.
+    InConfinement {
+        /// The confinement of the start.
+        from: f64,
+        /// How the start was reached.
+        start: Box<Route>,
+        /// The smallest Ca of the branch.
+        lowest: f64,
+        /// Why the branch stops there (none when it reached 10⁻³).
+        stopped: Option<String>,
+    },
 }
 
 impl Route {
@@ -210,6 +302,22 @@ impl Route {
                 let mut s = format!(
                     "reached from a capsule inflated by α = {PATH_PRESTRESS} (continuation in Ca, then in α); \
                      the branch at this α reaches down to Ca = {lowest:.4e}"
+                );
+                if let Some(why) = stopped {
+                    s.push_str(&format!(", where it stops: {why}"));
+                }
+                s
+            }
+            Route::InConfinement {
+                from,
+                start,
+                lowest,
+                stopped,
+            } => {
+                let mut s = format!(
+                    "reached from a/R = {from} (there {}) by continuation in a/R at this Ca; \
+                     the branch at this a/R reaches down to Ca = {lowest:.4e}",
+                    start.describe()
                 );
                 if let Some(why) = stopped {
                     s.push_str(&format!(", where it stops: {why}"));
