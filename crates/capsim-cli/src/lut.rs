@@ -11,7 +11,7 @@ use capsim_front::keys::command::OutKey;
 use capsim_front::keys::lut::LutKeys;
 use capsim_front::keys::tube::TubeKeys;
 use capsim_front::keys::{self};
-use capsim_front::workflow::lut::{lut, LutRecord};
+use capsim_front::workflow::lut::{lut, lut_inputs, LutRecord};
 use capsim_front::CapsimError;
 use clap::Args;
 use serde::Serialize;
@@ -65,19 +65,7 @@ fn layered(args: &LutArgs) -> Result<(TubeKeys, LutKeys, OutKey), CapsimError> {
 /// Runs the command; returns the exit status.
 pub fn lut_command(args: &LutArgs) -> Result<u8> {
     let (capsule, table, files) = layered(args)?;
-    let why = "a table's rows are set by --confinements and --ca-g-max";
-    for (name, given) in [
-        ("confinement", capsule.confinement.is_some()),
-        ("ca", capsule.ca.is_some()),
-        ("ca_g", capsule.ca_g.is_some()),
-        ("critical", capsule.critical),
-    ] {
-        if given {
-            return Err(CapsimError::refused_setting(name, why).into());
-        }
-    }
-    let template = capsule.resolve()?;
-    let plan = table.resolve(template.law.name())?;
+    let (template, plan) = lut_inputs(&capsule, &table)?;
     let max_seconds = capsule.max_seconds()?;
     let deadline = capsim::solve::budget::Deadline::after_seconds(max_seconds).interruptible();
     let out = OutputDir::prepare(&files.dir(DEFAULT_OUT), &LUT_FILES)?;

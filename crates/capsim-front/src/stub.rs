@@ -7,8 +7,8 @@ use crate::keys::command::CaMaxKey;
 use crate::keys::model2d::Model2dKeys;
 use crate::keys::model3d::Model3dKeys;
 use crate::keys::range::{
-    ClusteringStrength, Degree, FineDegree, Finite, Nodes, NonNegative, OpenUnit, Positive,
-    Prestress, Stretch, TubeNodes, UnitInterval,
+    ClusteringStrength, Confinement, Degree, FineDegree, Finite, Nodes, NonNegative, OpenUnit,
+    PointCount, Positive, Prestress, Stretch, TubeNodes, UnitInterval,
 };
 use crate::keys::run3d::Run3dKeys;
 use crate::keys::transient2d::Transient2dKeys;
@@ -31,6 +31,7 @@ fn python_type(arg: &clap::Arg) -> &'static str {
         TypeId::of::<ClusteringStrength>(),
         TypeId::of::<Prestress>(),
         TypeId::of::<OpenUnit>(),
+        TypeId::of::<Confinement>(),
     ];
     let ints = [
         TypeId::of::<usize>(),
@@ -38,6 +39,7 @@ fn python_type(arg: &clap::Arg) -> &'static str {
         TypeId::of::<FineDegree>(),
         TypeId::of::<Nodes>(),
         TypeId::of::<TubeNodes>(),
+        TypeId::of::<PointCount>(),
     ];
     let list = arg.get_value_delimiter().is_some();
     match (
@@ -67,6 +69,7 @@ fn parameters<K: clap::Args>(indent: &str, skip: &[&str]) -> String {
         let ty = match (id, python_type(arg)) {
             ("ca", _) => "float | None",
             ("semi_axes", _) => "tuple[float, float] | None",
+            ("confinements", _) => "Sequence[float] | None",
             (_, ty) => ty,
         };
         let default = if ty == "bool" { "False" } else { "None" };
@@ -184,6 +187,16 @@ pub fn python_stub() -> String {
          class TubeCritical:\n    def __getattr__(self, name: str) -> Any: ...\n    \
          def to_dict(self) -> dict[str, Any]: ...\n",
         parameters::<crate::keys::tube::TubeKeys>("    ", &steady_only)
+    ));
+    let mut set_by_table = vec!["confinement", "ca", "ca_g", "viscosity_ratio"];
+    set_by_table.extend_from_slice(&steady_only);
+    s.push_str(&format!(
+        "\ndef lut(\n    *,\n{}{}) -> Lut:\n    \"\"\"A look-up table for deformability cytometry \
+         in dclab's format (capsim lut).\"\"\"\n\nclass Lut:\n    def __getattr__(self, name: str) -> Any: \
+         ...\n    def write(self, path: str) -> None: ...\n    \
+         def to_dict(self) -> dict[str, Any]: ...\n",
+        parameters::<crate::keys::tube::TubeKeys>("    ", &set_by_table),
+        parameters::<crate::keys::lut::LutKeys>("    ", &[])
     ));
     s
 }

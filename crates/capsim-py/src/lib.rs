@@ -10,6 +10,7 @@
 mod compute;
 mod fit;
 mod keys;
+mod lut;
 mod passage;
 mod problem;
 mod problem3d;
@@ -34,11 +35,13 @@ fn _capsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<problem3d::FoldStudy3d>()?;
     m.add_class::<tube::Tube>()?;
     m.add_class::<passage::Passage>()?;
+    m.add_class::<lut::Lut>()?;
     m.add_class::<tube::TubeCritical>()?;
     m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
     m.add_function(wrap_pyfunction!(tube::tube, m)?)?;
     m.add_function(wrap_pyfunction!(tube::check_tube_keys, m)?)?;
     m.add_function(wrap_pyfunction!(passage::passage, m)?)?;
+    m.add_function(wrap_pyfunction!(lut::lut, m)?)?;
     m.add_function(wrap_pyfunction!(tube::tube_critical, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("__commit__", env!("CAPSIM_COMMIT"))?;

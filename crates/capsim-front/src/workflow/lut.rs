@@ -11,7 +11,8 @@
 //! a shell's E_s scales as ηQ/W² (and E = E_s/h with h fixed), so a table is written for one
 //! channel width, flow rate and viscosity, and is to be used at those.
 
-use crate::keys::lut::LutPlan;
+use crate::keys::lut::{LutKeys, LutPlan};
+use crate::keys::tube::TubeKeys;
 use crate::keys::tube::CA_G_PER_CA;
 use crate::CapsimError;
 use capsim::tube::spec::{TubePoint, TubeSpec};
@@ -85,6 +86,30 @@ pub struct LutRecord {
 pub struct LutOutcome {
     pub record: LutRecord,
     pub points: Vec<LutPoint>,
+}
+
+/// The capsule's template and the table's plan from their keys: the capsule's keys that a
+/// table sets itself (its rows' confinements and capillary numbers) or that do not apply to
+/// its steady states (the critical study, a passage's channel, λ) refused.
+pub fn lut_inputs(capsule: &TubeKeys, table: &LutKeys) -> Result<(TubeSpec, LutPlan), CapsimError> {
+    let rows = "a table's rows are set by confinements and ca_g_min, ca_g_max";
+    let steady = "a table holds steady states in a straight tube, which do not depend on it";
+    let refused = [
+        ("confinement", capsule.confinement.is_some(), rows),
+        ("ca", capsule.ca.is_some(), rows),
+        ("ca_g", capsule.ca_g.is_some(), rows),
+        ("critical", capsule.critical, steady),
+        ("channel", capsule.channel.is_some(), steady),
+        ("viscosity_ratio", capsule.viscosity_ratio.is_some(), steady),
+        ("t_max", capsule.t_max.is_some(), steady),
+    ];
+    if let Some((name, _, why)) = refused.iter().find(|(_, given, _)| *given) {
+        return Err(CapsimError::refused_setting(name, *why));
+    }
+    capsule.passage_channel()?;
+    let template = capsule.resolve()?;
+    let plan = table.resolve(template.law.name())?;
+    Ok((template, plan))
 }
 
 /// The table of `plan` for the capsule of `template` (its law, prestress, nodes and

@@ -161,7 +161,7 @@ class FoldStudy3d:
 
 def tube(
     *,
-    confinement: str | None = None,  # Confinement a/R in (0, 1.2]: the rest radius a (inflated, if prestressed) over the tube's radius R (default 0.9); a capsule that does not fit at rest (a/R ≥ 1) is reached from a/R = 0.9 by continuation in a/R at its Ca, its branch then followed down in Ca (a passage and the critical study start from rest: a/R < 1)
+    confinement: float | None = None,  # Confinement a/R in (0, 1.2]: the rest radius a (inflated, if prestressed) over the tube's radius R (default 0.9); a capsule that does not fit at rest (a/R ≥ 1) is reached from a/R = 0.9 by continuation in a/R at its Ca, its branch then followed down in Ca (a passage and the critical study start from rest: a/R < 1)
     ca: float | None = None,  # Capillary number Ca = μV/E_s (V the mean velocity), > 0; or give --ca-g
     ca_g: float | None = None,  # Capillary number Ca_G = μV/G_s = 3 Ca as the tube literature uses it, > 0 (default 0.05); or give --ca
     law: str | None = None,  # Membrane law: neo-hookean, mooney or skalak
@@ -180,7 +180,7 @@ class Tube:
 
 def passage(
     *,
-    confinement: str | None = None,  # Confinement a/R in (0, 1.2]: the rest radius a (inflated, if prestressed) over the tube's radius R (default 0.9); a capsule that does not fit at rest (a/R ≥ 1) is reached from a/R = 0.9 by continuation in a/R at its Ca, its branch then followed down in Ca (a passage and the critical study start from rest: a/R < 1)
+    confinement: float | None = None,  # Confinement a/R in (0, 1.2]: the rest radius a (inflated, if prestressed) over the tube's radius R (default 0.9); a capsule that does not fit at rest (a/R ≥ 1) is reached from a/R = 0.9 by continuation in a/R at its Ca, its branch then followed down in Ca (a passage and the critical study start from rest: a/R < 1)
     ca: float | None = None,  # Capillary number Ca = μV/E_s (V the mean velocity), > 0; or give --ca-g
     ca_g: float | None = None,  # Capillary number Ca_G = μV/G_s = 3 Ca as the tube literature uses it, > 0 (default 0.05); or give --ca
     law: str | None = None,  # Membrane law: neo-hookean, mooney or skalak
@@ -207,7 +207,7 @@ class Passage:
 
 def tube_critical(
     *,
-    confinement: str | None = None,  # Confinement a/R in (0, 1.2]: the rest radius a (inflated, if prestressed) over the tube's radius R (default 0.9); a capsule that does not fit at rest (a/R ≥ 1) is reached from a/R = 0.9 by continuation in a/R at its Ca, its branch then followed down in Ca (a passage and the critical study start from rest: a/R < 1)
+    confinement: float | None = None,  # Confinement a/R in (0, 1.2]: the rest radius a (inflated, if prestressed) over the tube's radius R (default 0.9); a capsule that does not fit at rest (a/R ≥ 1) is reached from a/R = 0.9 by continuation in a/R at its Ca, its branch then followed down in Ca (a passage and the critical study start from rest: a/R < 1)
     ca: float | None = None,  # Capillary number Ca = μV/E_s (V the mean velocity), > 0; or give --ca-g
     ca_g: float | None = None,  # Capillary number Ca_G = μV/G_s = 3 Ca as the tube literature uses it, > 0 (default 0.05); or give --ca
     law: str | None = None,  # Membrane law: neo-hookean, mooney or skalak
@@ -222,4 +222,29 @@ def tube_critical(
 
 class TubeCritical:
     def __getattr__(self, name: str) -> Any: ...
+    def to_dict(self) -> dict[str, Any]: ...
+
+def lut(
+    *,
+    law: str | None = None,  # Membrane law: neo-hookean, mooney or skalak
+    psi: float | None = None,  # Mooney nonlinearity ψ' in [0, 1]
+    skalak_c: float | None = None,  # Skalak area-dilatation parameter C ≥ 0
+    prestress: float | None = None,  # Prestress α in [0, 1]: the rest sphere is the stress-free one inflated by 1 + α (default 0.05; a smaller α is reached from α = 0.05 at the problem's Ca, an uninflated capsule's rear being compressed at small Ca)
+    nodes: int | None = None,  # Material points on the whole meridian, 8–256 (default 32)
+    max_seconds: float | None = None,  # Time limit in seconds (default 900): past it the branch stops with status failed
+    channel_width: float | None = None,  # Width W of the cytometer's square channel, µm (default 20); the tube of radius R = 1.094·W/2 stands for it, as in dclab's own axisymmetric tables
+    flow_rate: float | None = None,  # Flow rate Q through the channel, µL/s (default 0.04)
+    viscosity: float | None = None,  # Viscosity η of the medium, mPa·s (default 15)
+    shell_thickness: float | None = None,  # Thickness h of the capsule's shell, µm (required): the table's modulus is the shell's Young's modulus E = E_s/h, E_s the membrane's surface modulus
+    confinements: Sequence[float] | None = None,  # The rows' confinements a/R, each in (0, 1) (default 0.5,0.6,0.7,0.8,0.9)
+    ca_g_min: float | None = None,  # The smallest Ca_G = μV/G_s of each row, > 0 (default 0.005)
+    ca_g_max: float | None = None,  # The largest Ca_G of each row, above --ca-g-min (default 0.1; a row stops earlier where its steady branch does)
+    points: int | None = None,  # Points of each row, equally spaced in ln Ca_G from --ca-g-min to --ca-g-max, 2–200 (default 20)
+    identifier: str | None = None,  # The table's identifier for dclab (default capsim-LAW-W{width}-Q{rate}-eta{viscosity}-h{thickness}, e.g. capsim-neo-hookean-W20-Q0.04-eta15-h1)
+) -> Lut:
+    """A look-up table for deformability cytometry in dclab's format (capsim lut)."""
+
+class Lut:
+    def __getattr__(self, name: str) -> Any: ...
+    def write(self, path: str) -> None: ...
     def to_dict(self) -> dict[str, Any]: ...
