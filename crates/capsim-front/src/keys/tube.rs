@@ -175,6 +175,18 @@ fn read_profile(path: &std::path::Path) -> Result<ProfileChannel, CapsimError> {
     ProfileChannel::new(column("x"), column("radius"))
 }
 
+/// Refuses the first of `keys` given: a key of another channel than `channel`.
+fn refuse_all(keys: &[(&str, Option<f64>)], channel: &str) -> Result<(), CapsimError> {
+    match keys.iter().find(|(_, v)| v.is_some()) {
+        Some((field, Some(v))) => Err(CapsimError::refused(
+            field,
+            v,
+            format!("a key of another channel than {channel}"),
+        )),
+        _ => Ok(()),
+    }
+}
+
 impl PassageChannel {
     /// The channel's geometry.
     pub fn geometry(&self) -> &dyn Channel {
@@ -224,42 +236,8 @@ impl TubeKeys {
     /// The channel of a passage (none for the straight tube's steady motion); the keys of the
     /// other channels refused, the critical study with a passage, and a/R ≥ 1 with either.
     pub fn passage_channel(&self) -> Result<Option<PassageChannel>, CapsimError> {
-        let given = |v: &Option<Positive>| v.map(|p| p.get());
-        let unit = |v: &Option<OpenUnit>| v.map(|p| p.get());
-        let constriction = [
-            ("throat", unit(&self.throat)),
-            ("throat_length", given(&self.throat_length)),
-        ];
-        let pore = [
-            ("pore_radius", unit(&self.pore_radius)),
-            ("pore_length", given(&self.pore_length)),
-            ("corner", given(&self.corner)),
-        ];
-        let refuse_all = |keys: &[(&str, Option<f64>)], channel: &str| match keys
-            .iter()
-            .find(|(_, v)| v.is_some())
-        {
-            Some((field, Some(v))) => Err(CapsimError::refused(
-                field,
-                v,
-                format!("a key of another channel than {channel}"),
-            )),
-            _ => Ok(()),
-        };
         let channel = self.channel.as_deref().unwrap_or("tube");
-        let confinement = self.confinement.map_or(DEFAULT_CONFINEMENT, |c| c.get());
-        if confinement >= 1.0 && (self.critical || channel != "tube") {
-            let what = if self.critical {
-                "the critical study"
-            } else {
-                "a passage"
-            };
-            return Err(CapsimError::refused(
-                "confinement",
-                confinement,
-                format!("{what} starts from rest, where a capsule fits the tube: a/R < 1"),
-            ));
-        }
+        self.check_from_rest(channel)?;
         if let (Some(path), false) = (&self.wall_profile, channel == "profile") {
             return Err(CapsimError::refused(
                 "wall_profile",
@@ -267,6 +245,7 @@ impl TubeKeys {
                 "channel profile only",
             ));
         }
+        let (constriction, pore) = (self.constriction_keys(), self.pore_keys());
         let channel = match channel {
             "tube" => {
                 refuse_all(&constriction, "tube")?;
@@ -282,29 +261,11 @@ impl TubeKeys {
             }
             "constriction" => {
                 refuse_all(&pore, "constriction")?;
-                let throat = unit(&self.throat).ok_or_else(|| {
-                    CapsimError::refused_setting(
-                        "throat",
-                        "required with channel constriction: its narrowest radius R_t/R in (0, 1)",
-                    )
-                })?;
-                PassageChannel::Constriction(Constriction::new(
-                    throat,
-                    given(&self.throat_length).unwrap_or(1.0),
-                )?)
+                self.constriction()?
             }
             "pore" => {
                 refuse_all(&constriction, "pore")?;
-                let radius = unit(&self.pore_radius).ok_or_else(|| {
-                    CapsimError::refused_setting(
-                        "pore_radius",
-                        "required with channel pore: its radius R_p/R in (0, 1)",
-                    )
-                })?;
-                let length = given(&self.pore_length).unwrap_or(1.0);
-                let largest = (0.5 * (1.0 - radius)).min(0.5 * length);
-                let corner = given(&self.corner).unwrap_or(largest.min(0.1));
-                PassageChannel::Pore(Pore::new(radius, length, corner)?)
+                self.pore()?
             }
             "profile" => {
                 refuse_all(&constriction, "profile")?;
@@ -333,6 +294,71 @@ impl TubeKeys {
             ));
         }
         Ok(Some(channel))
+    }
+
+    /// Refuses a/R ≥ 1 for the studies that start from rest: a passage through `channel`
+    /// (other than the straight tube) and the critical study.
+    fn check_from_rest(&self, channel: &str) -> Result<(), CapsimError> {
+        let confinement = self.confinement.map_or(DEFAULT_CONFINEMENT, |c| c.get());
+        if confinement < 1.0 || !(self.critical || channel != "tube") {
+            return Ok(());
+        }
+        let what = if self.critical {
+            "the critical study"
+        } else {
+            "a passage"
+        };
+        Err(CapsimError::refused(
+            "confinement",
+            confinement,
+            format!("{what} starts from rest, where a capsule fits the tube: a/R < 1"),
+        ))
+    }
+
+    /// A constriction's keys, as given.
+    fn constriction_keys(&self) -> [(&'static str, Option<f64>); 2] {
+        [
+            ("throat", self.throat.map(|p| p.get())),
+            ("throat_length", self.throat_length.map(|p| p.get())),
+        ]
+    }
+
+    /// A pore's keys, as given.
+    fn pore_keys(&self) -> [(&'static str, Option<f64>); 3] {
+        [
+            ("pore_radius", self.pore_radius.map(|p| p.get())),
+            ("pore_length", self.pore_length.map(|p| p.get())),
+            ("corner", self.corner.map(|p| p.get())),
+        ]
+    }
+
+    /// The cosine constriction of the keys (its throat required).
+    fn constriction(&self) -> Result<PassageChannel, CapsimError> {
+        let throat = self.throat.map(|p| p.get()).ok_or_else(|| {
+            CapsimError::refused_setting(
+                "throat",
+                "required with channel constriction: its narrowest radius R_t/R in (0, 1)",
+            )
+        })?;
+        let length = self.throat_length.map_or(1.0, |p| p.get());
+        Ok(PassageChannel::Constriction(Constriction::new(
+            throat, length,
+        )?))
+    }
+
+    /// The pore of the keys (its radius required; the corner by default the smaller of 0.1
+    /// and its largest).
+    fn pore(&self) -> Result<PassageChannel, CapsimError> {
+        let radius = self.pore_radius.map(|p| p.get()).ok_or_else(|| {
+            CapsimError::refused_setting(
+                "pore_radius",
+                "required with channel pore: its radius R_p/R in (0, 1)",
+            )
+        })?;
+        let length = self.pore_length.map_or(1.0, |p| p.get());
+        let largest = (0.5 * (1.0 - radius)).min(0.5 * length);
+        let corner = self.corner.map_or(largest.min(0.1), |p| p.get());
+        Ok(PassageChannel::Pore(Pore::new(radius, length, corner)?))
     }
 
     /// A passage's final time (default [`DEFAULT_PASSAGE_T_MAX`]).

@@ -22,7 +22,7 @@
 //! conditioned for λ → 0, and for λ → ∞ as long as the translation is its only rigid mode (on
 //! the axis it is). The membrane's own part (dense, 2N × 2N) is factorised and preconditions a
 //! restarted GMRES solve of the whole (the channel's answer applied as products: one solve with
-//! the wall's factors each), to a relative residual of [`TOLERANCE`].
+//! the wall's factors each), to a relative residual of 1e-13.
 //!
 //! A steady membrane moves rigidly, `u = U e_x`, and then `u₁ = U e_x` too: the steady states
 //! do not depend on λ.
