@@ -54,7 +54,8 @@ pub enum CapsimError {
     /// No steady state was reached at the requested capillary number.
     #[error("no steady state reached at {parameter} = {target} (continuation stalled at {parameter} = {reached:.6}: {cause})")]
     NoSteadyState {
-        /// The continued parameter's name: Ω in a linear flow, Ca in a tube, α for a prestress.
+        /// The continued parameter's name: Ω in a linear flow, Ca in a tube, α for a prestress,
+        /// a/R for a confinement.
         parameter: &'static str,
         /// The requested Ω.
         target: f64,

@@ -310,7 +310,7 @@ impl CapsuleInTube {
     /// from the steady state `from` at the current rest radius, at the problem's Ca: each step
     /// stretches the last shape along the axis to the new volume and solves, from
     /// [`CONFINEMENT_STEP`]. This reaches a/R ≥ 1, where no rest shape fits the tube. The
-    /// branch's (a, state) in order.
+    /// branch's (a, state) in order; a continuation that stalls is no steady state (in a/R).
     pub fn steady_in_confinement(
         &mut self,
         from: TubeSteady,
@@ -333,14 +333,12 @@ impl CapsuleInTube {
         match self.natural_continuation(parameter, (a, from), range, options, &mut |_, _, _| {}) {
             (branch, None) => Ok(branch),
             (_, Some(Halt::Failed(e))) if e.is_budget() => Err(e),
-            (branch, Some(e)) => Err(CapsimError::refused(
-                "confinement",
+            (branch, Some(e)) => Err(CapsimError::NoSteadyState {
+                parameter: "a/R",
                 target,
-                format!(
-                    "the continuation in a/R stalled at {:.6}: {e}",
-                    branch[branch.len() - 1].0
-                ),
-            )),
+                reached: branch[branch.len() - 1].0,
+                cause: e.to_string(),
+            }),
         }
     }
 
