@@ -125,6 +125,25 @@ fn a_capsule_wider_than_the_tube_is_reached_by_continuation_in_confinement() {
         summary["branch_points"].as_u64(),
         Some(b.points.len() as u64)
     );
+    // At a/R = 1.2 the continuation stalls at N = 16 (near 1.16): no steady state, exit 4,
+    // the a/R reached in the reason (not a refusal of the input).
+    let o = capsim(&[
+        "tube",
+        "--confinement",
+        "1.2",
+        "--nodes",
+        "16",
+        "--json",
+        "--out",
+        dir.join("wider").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(4), "{o:?}");
+    let summary: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let reason = summary["reason"].as_str().unwrap();
+    assert!(
+        reason.contains("no steady state reached at a/R = 1.2"),
+        "{reason}"
+    );
 }
 
 #[test]
