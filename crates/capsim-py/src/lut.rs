@@ -14,7 +14,7 @@ use capsim_front::keys::tube::{TubeKeys, CA_G_PER_CA};
 use capsim_front::records::provenance::Provenance;
 use capsim_front::workflow::lut::{lut as make_table, lut_inputs, LutOutcome, LutPoint};
 use numpy::PyArray1;
-use pyo3::exceptions::{PyOSError, PyRuntimeError};
+use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -78,14 +78,7 @@ impl Lut {
     /// Writes the table in dclab's text format to `path` (as lut.txt of `capsim lut`). The
     /// file appears whole or not at all (written aside, then renamed).
     fn write(&self, path: std::path::PathBuf) -> PyResult<()> {
-        let mut aside = path.clone().into_os_string();
-        aside.push(".partial");
-        std::fs::write(&aside, &self.text)
-            .and_then(|_| std::fs::rename(&aside, &path))
-            .map_err(|e| {
-                let _ = std::fs::remove_file(&aside);
-                PyOSError::new_err(format!("cannot write {}: {e}", path.display()))
-            })
+        crate::results::write_whole(&path, self.text.as_bytes())
     }
 
     /// The record: summary.json's keys (the plan, the rows, what the modulus means).

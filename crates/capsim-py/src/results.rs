@@ -186,15 +186,7 @@ impl State {
             )));
         }
         let surface = revolved_surface(&self.problem, &self.meridian, azimuths);
-        let text = capsim_io::vtk::polydata(&surface);
-        let mut aside = path.clone().into_os_string();
-        aside.push(".partial");
-        std::fs::write(&aside, text)
-            .and_then(|_| std::fs::rename(&aside, &path))
-            .map_err(|e| {
-                let _ = std::fs::remove_file(&aside);
-                PyOSError::new_err(format!("cannot write {}: {e}", path.display()))
-            })
+        write_whole(&path, capsim_io::vtk::polydata(&surface).as_bytes())
     }
     /// The summary as a dict, with the keys and values of summary.json.
     fn to_dict(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
@@ -506,4 +498,16 @@ impl Critical {
             self.converged()
         )
     }
+}
+
+/// Writes `bytes` to `path` whole or not at all: aside (`path.partial`), then renamed.
+pub(crate) fn write_whole(path: &std::path::Path, bytes: &[u8]) -> PyResult<()> {
+    let mut aside = path.to_path_buf().into_os_string();
+    aside.push(".partial");
+    std::fs::write(&aside, bytes)
+        .and_then(|_| std::fs::rename(&aside, path))
+        .map_err(|e| {
+            let _ = std::fs::remove_file(&aside);
+            PyOSError::new_err(format!("cannot write {}: {e}", path.display()))
+        })
 }

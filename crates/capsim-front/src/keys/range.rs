@@ -170,7 +170,7 @@ range_key!(
     /// from 1 on reached by continuation in a/R).
     Confinement(f64),
     "a/R in (0, 1.2] (from 1 on reached by continuation in a/R)",
-    |v| v > 0.0 && v <= 1.2
+    |v| v > 0.0 && v <= capsim::tube::spec::MAX_CONFINEMENT
 );
 
 range_key!(

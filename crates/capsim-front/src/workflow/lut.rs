@@ -90,7 +90,7 @@ pub struct LutOutcome {
 
 /// The capsule's template and the table's plan from their keys: the capsule's keys that a
 /// table sets itself (its rows' confinements and capillary numbers) or that do not apply to
-/// its steady states (the critical study, a passage's channel, λ) refused.
+/// its steady states (the critical study, a passage's channel and keys, λ) refused.
 pub fn lut_inputs(capsule: &TubeKeys, table: &LutKeys) -> Result<(TubeSpec, LutPlan), CapsimError> {
     let rows = "a table's rows are set by confinements and ca_g_min, ca_g_max";
     let steady = "a table holds steady states in a straight tube, which do not depend on it";
@@ -101,11 +101,11 @@ pub fn lut_inputs(capsule: &TubeKeys, table: &LutKeys) -> Result<(TubeSpec, LutP
         ("critical", capsule.critical, steady),
         ("channel", capsule.channel.is_some(), steady),
         ("viscosity_ratio", capsule.viscosity_ratio.is_some(), steady),
-        ("t_max", capsule.t_max.is_some(), steady),
     ];
     if let Some((name, _, why)) = refused.iter().find(|(_, given, _)| *given) {
         return Err(CapsimError::refused_setting(name, *why));
     }
+    // The other channels' keys and t_max, refused as for the straight tube's steady state.
     capsule.passage_channel()?;
     let template = capsule.resolve()?;
     let plan = table.resolve(template.law.name())?;

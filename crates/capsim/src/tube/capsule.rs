@@ -108,21 +108,19 @@ impl CapsuleInTube {
         }
     }
 
+    /// The wall's single-layer blocks and the sections' terms at a target off the wall: what
+    /// the channel's velocity there is made of, for any wall solution.
+    pub(super) fn channel_row(&self, target: (f64, f64)) -> ChannelRow {
+        ChannelRow {
+            wall: self.outer.wall_row(target, None),
+            terms: self.outer.section_terms(target),
+        }
+    }
+
     /// The channel's part of the velocity at a target off the wall (all but the membrane's
     /// own integral), for the wall solution z at mean velocity `mean`.
     fn channel_velocity(&self, target: (f64, f64), z: &[f64], mean: f64) -> [f64; 2] {
-        let nw = self.outer.wall.nodes().len();
-        let wall = self.outer.wall_row(target, None);
-        let terms = self.outer.section_terms(target);
-        let scale = 1.0 / (8.0 * PI);
-        [0, 1].map(|c| {
-            let w: f64 = wall
-                .iter()
-                .enumerate()
-                .map(|(j, b)| b[c][0] * z[2 * j] + b[c][1] * z[2 * j + 1])
-                .sum();
-            -scale * w + terms.per_pressure[c] * z[2 * nw] + mean * terms.known[c]
-        })
+        channel_velocity_with(&self.channel_row(target), z, mean)
     }
 
     /// The particle-free unit flow's pressure drop, and its velocity at the nodes (x_j, r_j).
@@ -169,18 +167,21 @@ impl CapsuleInTube {
         let source = KnownSource::new(&curve, self.breaks(), MEMBRANE_POINTS);
         let scale = 1.0 / (8.0 * PI);
         let (z, nw) = self.wall_solution(&source, mean);
+        let rows: Vec<ChannelRow> = (0..x.len())
+            .into_par_iter()
+            .map(|i| self.channel_row((x[i], r[i])))
+            .collect();
         let mut velocity: Vec<[f64; 2]> = (0..x.len())
             .into_par_iter()
             .map(|i| {
-                let target = (x[i], r[i]);
-                let own = source.integral(&Stokeslet, target, Some(i + 1));
-                let channel = self.channel_velocity(target, &z, mean);
+                let own = source.integral(&Stokeslet, (x[i], r[i]), Some(i + 1));
+                let channel = channel_velocity_with(&rows[i], &z, mean);
                 [channel[0] + scale * own[0], channel[1] + scale * own[1]]
             })
             .collect();
         let mut inlet_pressure = z[2 * nw];
         if lambda != 1.0 {
-            let dl = self.double_layer(&source, (x, r), &geometry, lambda);
+            let dl = self.double_layer(&source, (x, r), (&geometry, &rows), lambda);
             match self.at_viscosity_ratio(&dl, lambda, &velocity) {
                 Some((u, dp)) => {
                     velocity = u;
@@ -257,6 +258,30 @@ impl CapsuleInTube {
     pub fn unit_rate(&self) -> f64 {
         UNIT_RATE
     }
+}
+
+/// The channel's blocks at one target ([`CapsuleInTube::channel_row`]).
+pub(super) struct ChannelRow {
+    /// The wall's single-layer blocks, one per wall node.
+    pub(super) wall: Vec<crate::bim::kernels::Block>,
+    /// The sections' terms.
+    pub(super) terms: super::outer::SectionTerms,
+}
+
+/// The channel's velocity from its blocks at a target, for the wall solution z (tractions,
+/// then p_in) at mean velocity `mean`.
+fn channel_velocity_with(row: &ChannelRow, z: &[f64], mean: f64) -> [f64; 2] {
+    let nw = row.wall.len();
+    let scale = 1.0 / (8.0 * PI);
+    [0, 1].map(|c| {
+        let w: f64 = row
+            .wall
+            .iter()
+            .enumerate()
+            .map(|(j, b)| b[c][0] * z[2 * j] + b[c][1] * z[2 * j + 1])
+            .sum();
+        -scale * w + row.terms.per_pressure[c] * z[2 * nw] + mean * row.terms.known[c]
+    })
 }
 
 /// `z` of `A z = b` from A's LU factors.

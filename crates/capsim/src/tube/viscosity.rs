@@ -27,7 +27,7 @@
 //! A steady membrane moves rigidly, `u = U e_x`, and then `u₁ = U e_x` too: the steady states
 //! do not depend on λ.
 
-use super::capsule::CapsuleInTube;
+use super::capsule::{CapsuleInTube, ChannelRow};
 use crate::bim::kernels::Stresslet;
 use crate::bim::known::KnownSource;
 use crate::geometry::Geometry;
@@ -61,12 +61,12 @@ const TOLERANCE: f64 = 1e-13;
 
 impl CapsuleInTube {
     /// The double layer's parts at λ for the membrane of `source` through the nodes (x, r)
-    /// with its `geometry` (module docs).
+    /// with its `geometry` and the channel's blocks at its nodes (module docs).
     pub(super) fn double_layer(
         &self,
         source: &KnownSource,
         (x, r): (&[f64], &[f64]),
-        geometry: &Geometry,
+        (geometry, channel): (&Geometry, &[ChannelRow]),
         lambda: f64,
     ) -> DoubleLayer {
         let n = x.len();
@@ -107,7 +107,7 @@ impl CapsuleInTube {
         DoubleLayer {
             own: own.partial_piv_lu(),
             seen: self.seen_by_wall(&rows_at),
-            channel: self.channel_matrix(x, r),
+            channel: channel_matrix(channel, self.outer.wall.nodes().len()),
         }
     }
 
@@ -125,33 +125,6 @@ impl CapsuleInTube {
         // Rows 0..2N_w are the wall's (x, r) pairs in order; the inlet's axial row is next.
         Mat::from_fn(2 * nodes.len() + 1, seen.ncols(), |row, col| {
             -seen[(row, col)]
-        })
-    }
-
-    /// The channel's velocity at the membrane's nodes as a matrix on the wall solution
-    /// `[f_wall; p_in]` (the channel velocity without its known part).
-    fn channel_matrix(&self, x: &[f64], r: &[f64]) -> Mat<f64> {
-        let n = x.len();
-        let nw = self.outer.wall.nodes().len();
-        let scale = 1.0 / (8.0 * PI);
-        let parts: Vec<_> = (0..n)
-            .into_par_iter()
-            .map(|i| {
-                let target = (x[i], r[i]);
-                (
-                    self.outer.wall_row(target, None),
-                    self.outer.section_terms(target).per_pressure,
-                )
-            })
-            .collect();
-        Mat::from_fn(2 * n, 2 * nw + 1, |row, col| {
-            let (i, c) = (row % n, row / n);
-            let (wall, per_pressure) = &parts[i];
-            if col == 2 * nw {
-                per_pressure[c]
-            } else {
-                -scale * wall[col / 2][c][col % 2]
-            }
         })
     }
 
@@ -221,4 +194,19 @@ impl CapsuleInTube {
         let dp = (1.0 - lambda) * z[(z.nrows() - 1, 0)];
         Some(((0..n).map(|j| [u[j], u[n + j]]).collect(), dp))
     }
+}
+
+/// The channel's velocity at the membrane's nodes, from its blocks there, as a matrix on the
+/// wall solution `[f_wall; p_in]` (the channel velocity without its known part).
+fn channel_matrix(rows: &[ChannelRow], nw: usize) -> Mat<f64> {
+    let n = rows.len();
+    let scale = 1.0 / (8.0 * PI);
+    Mat::from_fn(2 * n, 2 * nw + 1, |row, col| {
+        let (i, c) = (row % n, row / n);
+        if col == 2 * nw {
+            rows[i].terms.per_pressure[c]
+        } else {
+            -scale * rows[i].wall[col / 2][c][col % 2]
+        }
+    })
 }
